@@ -1,0 +1,80 @@
+# SPDX-License-Identifier: MIT
+# Thin front end over CMake and the pipeline. `make help` lists the targets.
+
+config ?= release
+BUILD  := build/$(config)
+DAVN   := $(BUILD)/davn
+JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
+
+# Debian 12 packages davn needs to build, test and make datasets.
+DEBIAN_PACKAGES := build-essential cmake pkg-config git \
+  libeigen3-dev libpugixml-dev libhdf5-dev zlib1g-dev libssl-dev \
+  libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev catch2 \
+  sumo sumo-tools \
+  python3-h5py python3-numpy python3-matplotlib \
+  clang-14 libclang-rt-14-dev
+
+CMAKE_FLAGS_release  := -DCMAKE_BUILD_TYPE=Release
+CMAKE_FLAGS_debug    := -DCMAKE_BUILD_TYPE=Debug
+CMAKE_FLAGS_sanitize := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDAVN_SANITIZE=ON
+CMAKE_FLAGS_fuzz     := -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDAVN_FUZZ=ON -DDAVN_TESTS=OFF \
+                        -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14
+ifeq ($(origin CMAKE_FLAGS_$(config)),undefined)
+  $(error unknown config '$(config)': use release, debug, sanitize or fuzz)
+endif
+
+export SUMO_HOME ?= /usr/share/sumo
+
+.PHONY: all deps configure build test dataset dataset-quick bench fuzz clean help
+
+all: build
+
+help:
+	@echo "make               install missing Debian packages, configure and build ($(BUILD))"
+	@echo "make test          build and run every test (config=sanitize for ASan+UBSan)"
+	@echo "make dataset       build, then run data/configs/default-sweep.toml (the report's sweep)"
+	@echo "make dataset-quick a short sweep for a quick look"
+	@echo "make bench         run the benchmarks in bench/"
+	@echo "make fuzz          run the libFuzzer targets (FUZZ_SECONDS=60 each)"
+	@echo "make deps          install the Debian packages that are missing"
+
+deps:
+	@missing=""; for p in $(DEBIAN_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -z "$$missing" ]; then exit 0; fi; \
+	echo "davn: installing missing Debian packages:$$missing"; \
+	if [ "$$(id -u)" = 0 ]; then SUDO=""; \
+	elif command -v sudo >/dev/null 2>&1; then SUDO="sudo"; \
+	else echo "davn: need root or sudo to install:$$missing" >&2; \
+	     echo "      run as root: apt-get install$$missing" >&2; exit 1; fi; \
+	$$SUDO apt-get update -qq && \
+	DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing
+
+$(BUILD)/CMakeCache.txt: | deps
+	cmake -S . -B $(BUILD) $(CMAKE_FLAGS_$(config))
+
+configure: deps $(BUILD)/CMakeCache.txt
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 1500
+
+dataset: build
+	$(DAVN) sweep data/configs/default-sweep.toml -j $(JOBS)
+
+dataset-quick: build
+	$(DAVN) sweep data/configs/quick-sweep.toml -j $(JOBS)
+
+bench: build
+	bench/run $(BUILD)
+
+FUZZ_SECONDS ?= 60
+fuzz:
+	$(MAKE) config=fuzz build
+	fuzz/run build/fuzz $(FUZZ_SECONDS)
+
+clean:
+	rm -rf build

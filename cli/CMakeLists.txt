@@ -1,0 +1,12 @@
+# SPDX-License-Identifier: MIT
+# The davn executable: one source file per subcommand.
+add_executable(davn
+  main.cpp
+  traffic.cpp
+  ingest.cpp
+  replay.cpp
+  validate.cpp
+  inspect.cpp
+  sweep.cpp)
+target_link_libraries(davn PRIVATE davn_pipeline davn_common CLI11::CLI11 davn_flags)
+set_target_properties(davn PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

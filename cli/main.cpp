@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+#include "cli/commands.hpp"
+#include "common/error.hpp"
+#include "common/log.hpp"
+#include "common/version.hpp"
+
+#include <fmt/format.h>
+
+#include <exception>
+#include <string>
+
+int main(int argc, char** argv) {
+    CLI::App app{"davn: machine-learning datasets for UAV placement over a highway, "
+                 "generated from recorded SUMO traffic traces"};
+    app.name("davn");
+    app.set_version_flag("--version",
+                         fmt::format("davn {} (commit {})", davn::version(), davn::git_commit()));
+    app.require_subcommand(1);
+    app.failure_message(CLI::FailureMessage::help);
+
+    davn::cli::add_traffic(app);
+    davn::cli::add_ingest(app);
+    davn::cli::add_replay(app);
+    davn::cli::add_validate(app);
+    davn::cli::add_inspect(app);
+    davn::cli::add_sweep(app);
+
+    // CLI11 reports a mistyped subcommand as "a subcommand is required";
+    // name the word instead.
+    if (argc >= 2 && argv[1][0] != '-') {
+        try {
+            app.get_subcommand(argv[1]);
+        } catch (const CLI::OptionNotFound&) {
+            davn::log_line(fmt::format("davn: error: unknown subcommand '{}'; see 'davn --help'", argv[1]));
+            return 2;
+        }
+    }
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::Success& e) {
+        return app.exit(e);  // --help, --version
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return 2;  // CLI11's own codes (105-115) are usage errors to us
+    } catch (const std::exception& e) {
+        davn::log_line(fmt::format("davn: error: {}", e.what()));
+        return davn::exit_code_for(e);
+    }
+    return 0;
+}

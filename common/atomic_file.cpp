@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: MIT
+#include "common/atomic_file.hpp"
+
+#include "common/error.hpp"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <random>
+#include <system_error>
+#include <unistd.h>
+
+namespace davn {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temp_sibling(const fs::path& target) {
+    // The name only has to be unique among concurrent writers; it never
+    // reaches an output, so a nondeterministic source is fine here.
+    std::random_device rd;
+    const auto tag = fmt::format(".{}.tmp-{}-{:08x}", target.filename().string(),
+                                 static_cast<long>(::getpid()), rd());
+    return target.parent_path() / tag;
+}
+
+} // namespace
+
+AtomicOutput::AtomicOutput(fs::path target, bool force, Kind kind)
+    : m_target(std::move(target)), m_kind(kind), m_force(force) {
+    if (m_target.filename().empty()) {
+        m_target = m_target.parent_path();
+    }
+    std::error_code ec;
+    if (fs::exists(m_target, ec) && !m_force) {
+        throw UsageError(fmt::format("'{}' exists; use --force to replace it", m_target.string()));
+    }
+    const auto parent = m_target.parent_path().empty() ? fs::path(".") : m_target.parent_path();
+    if (!fs::is_directory(parent, ec)) {
+        throw Error(fmt::format("cannot write '{}': folder '{}' does not exist",
+                                m_target.string(), parent.string()));
+    }
+    m_temp = temp_sibling(m_target);
+    if (m_kind == Kind::directory) {
+        if (!fs::create_directory(m_temp, ec)) {
+            throw Error(fmt::format("cannot create folder '{}': {}", m_temp.string(), ec.message()));
+        }
+    }
+}
+
+AtomicOutput::~AtomicOutput() {
+    if (!m_done) {
+        std::error_code ec;
+        fs::remove_all(m_temp, ec);
+    }
+}
+
+void AtomicOutput::commit() {
+    std::error_code ec;
+    if (m_kind == Kind::directory && fs::exists(m_target, ec)) {
+        // rename() cannot replace a non-empty folder; this path is only taken with --force.
+        fs::remove_all(m_target, ec);
+    }
+    if (std::rename(m_temp.c_str(), m_target.c_str()) != 0) {
+        throw Error(fmt::format("cannot rename '{}' to '{}': {}", m_temp.string(),
+                                m_target.string(), std::strerror(errno)));
+    }
+    m_done = true;
+}
+
+void AtomicOutput::keep_as(const fs::path& other) {
+    std::error_code ec;
+    fs::remove_all(other, ec);
+    if (std::rename(m_temp.c_str(), other.c_str()) != 0) {
+        throw Error(fmt::format("cannot rename '{}' to '{}': {}", m_temp.string(), other.string(),
+                                std::strerror(errno)));
+    }
+    m_done = true;
+}
+
+} // namespace davn

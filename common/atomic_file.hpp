@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <filesystem>
+
+namespace davn {
+
+// A file or folder written under a temporary sibling name and renamed to its
+// final name only by commit(), so a failed or killed run never leaves a
+// half-written output under the final name. Without commit() the temporary
+// is removed on destruction.
+class AtomicOutput {
+public:
+    enum class Kind { file, directory };
+
+    // Refuses (davn::Error) an existing target unless `force`.
+    AtomicOutput(std::filesystem::path target, bool force, Kind kind = Kind::file);
+    ~AtomicOutput();
+    AtomicOutput(const AtomicOutput&) = delete;
+    AtomicOutput& operator=(const AtomicOutput&) = delete;
+
+    const std::filesystem::path& temp_path() const noexcept { return m_temp; }
+    const std::filesystem::path& target() const noexcept { return m_target; }
+
+    // Renames the temporary over the target (replacing it when forced).
+    void commit();
+    // Keeps the temporary under another name (for diagnosis) instead.
+    void keep_as(const std::filesystem::path& other);
+
+private:
+    std::filesystem::path m_target;
+    std::filesystem::path m_temp;
+    Kind m_kind;
+    bool m_force;
+    bool m_done = false;
+};
+
+} // namespace davn

@@ -1,0 +1,16 @@
+# SPDX-License-Identifier: MIT
+# Writes OUT: a C++ table of (name, text) for every file in FILES.
+set(body "// Generated from schemas/*.json; do not edit.\n#include \"schemas/embedded.hpp\"\n\nnamespace davn::schemas {\nnamespace {\n")
+set(table "")
+set(i 0)
+list(SORT FILES)
+foreach(f IN LISTS FILES)
+  get_filename_component(name ${f} NAME_WE)
+  file(READ ${f} text)
+  string(APPEND body "constexpr char text_${i}[] = R\"davnschema(${text})davnschema\";\n")
+  string(APPEND table "    {\"${name}\", text_${i}},\n")
+  math(EXPR i "${i} + 1")
+endforeach()
+string(APPEND body "constexpr EmbeddedSchema table[] = {\n${table}    {nullptr, nullptr}};\n} // namespace\n\n")
+string(APPEND body "const EmbeddedSchema* embedded_schemas() noexcept { return table; }\n\n} // namespace davn::schemas\n")
+file(WRITE ${OUT} "${body}")

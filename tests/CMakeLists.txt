@@ -1,0 +1,25 @@
+# SPDX-License-Identifier: MIT
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(davn_catch_main OBJECT main.cpp support/run.cpp)
+target_link_libraries(davn_catch_main PUBLIC Catch2::Catch2 davn_flags)
+target_include_directories(davn_catch_main PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(davn_catch_main PRIVATE
+  DAVN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DAVN_BINARY="$<TARGET_FILE:davn>")
+
+# davn_add_test(NAME LIBS <libs...> SOURCES <files...>): one Catch2 executable,
+# its cases discovered by ctest. tests/support finds the source tree
+# (fixtures) and the davn binary (CLI tests).
+function(davn_add_test name)
+  cmake_parse_arguments(T "" "" "LIBS;SOURCES" ${ARGN})
+  add_executable(${name} ${T_SOURCES} $<TARGET_OBJECTS:davn_catch_main>)
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 davn_flags ${T_LIBS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  add_dependencies(${name} davn)
+  catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                       DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(common)

@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: MIT
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "tests/support/run.hpp"
+
+#include <catch2/catch.hpp>
+
+namespace fs = std::filesystem;
+using davn::AtomicOutput;
+
+TEST_CASE("atomic output appears only on commit", "[common][atomic]") {
+    davn::test::TempDir dir;
+    const auto target = dir / "out.h5";
+    {
+        AtomicOutput out(target, false);
+        davn::test::write_file(out.temp_path(), "partial");
+        CHECK(out.temp_path().parent_path() == dir.path());
+        CHECK_FALSE(fs::exists(target));
+    }  // no commit: the temporary is removed
+    CHECK_FALSE(fs::exists(target));
+    CHECK(fs::is_empty(dir.path()));
+
+    AtomicOutput out(target, false);
+    davn::test::write_file(out.temp_path(), "complete");
+    out.commit();
+    CHECK(davn::test::read_file(target) == "complete");
+}
+
+TEST_CASE("atomic output refuses an existing target unless forced", "[common][atomic]") {
+    davn::test::TempDir dir;
+    const auto target = dir / "out";
+    davn::test::write_file(target, "old");
+    CHECK_THROWS_AS(AtomicOutput(target, false), davn::UsageError);
+    {
+        AtomicOutput out(target, true);
+        davn::test::write_file(out.temp_path(), "new");
+        CHECK(davn::test::read_file(target) == "old");  // untouched until commit
+        out.commit();
+    }
+    CHECK(davn::test::read_file(target) == "new");
+}
+
+TEST_CASE("atomic folder output can be kept under a diagnosis name", "[common][atomic]") {
+    davn::test::TempDir dir;
+    const auto target = dir / "run";
+    AtomicOutput out(target, false, AtomicOutput::Kind::directory);
+    REQUIRE(fs::is_directory(out.temp_path()));
+    davn::test::write_file(out.temp_path() / "log", "x");
+    out.keep_as(dir / "run.failed");
+    CHECK_FALSE(fs::exists(target));
+    CHECK(davn::test::read_file(dir / "run.failed" / "log") == "x");
+}
+
+TEST_CASE("atomic output into a missing folder is an error naming it", "[common][atomic]") {
+    CHECK_THROWS_WITH(AtomicOutput("/nonexistent/dir/out.h5", false),
+                      "cannot write '/nonexistent/dir/out.h5': folder '/nonexistent/dir' does not exist");
+}
