@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: MIT
+#include "models/params.hpp"
+
+#include "common/error.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <string>
+
+namespace davn::models {
+namespace {
+
+[[noreturn]] void fail(std::string_view key, double value, std::string_view rule) {
+    throw UsageError(fmt::format("invalid value {} for '{}': {}", value, key, rule));
+}
+
+void finite(std::string_view key, double v) {
+    if (!std::isfinite(v)) fail(key, v, "must be a finite number");
+}
+void positive(std::string_view key, double v) {
+    finite(key, v);
+    if (!(v > 0.0)) fail(key, v, "must be > 0");
+}
+void non_negative(std::string_view key, double v) {
+    finite(key, v);
+    if (!(v >= 0.0)) fail(key, v, "must be >= 0");
+}
+void unit_interval(std::string_view key, double v) {
+    finite(key, v);
+    if (!(v >= 0.0 && v <= 1.0)) fail(key, v, "must be in [0, 1]");
+}
+
+template <class Check>
+void each(std::string_view key, const std::vector<double>& v, std::size_t n, Check check) {
+    if (v.size() != n)
+        throw UsageError(fmt::format(
+            "invalid length {} of '{}': must equal the UAV count {} (the length of 'uav.speeds_kmh')",
+            v.size(), key, n));
+    for (std::size_t i = 0; i < v.size(); ++i) check(fmt::format("{}[{}]", key, i), v[i]);
+}
+
+} // namespace
+
+std::size_t uav_count(const Params& p) noexcept { return p.uav.speeds_kmh.size(); }
+
+void validate(const Params& p) {
+    const auto& sc = p.scenario;
+    positive("scenario.ring_radius_m", sc.ring_radius_m);
+    if (sc.lanes < 1) fail("scenario.lanes", sc.lanes, "must be >= 1");
+    positive("scenario.speed_limit_kmh", sc.speed_limit_kmh);
+    positive("scenario.step_s", sc.step_s);
+    unit_interval("scenario.aggressive_share", sc.aggressive_share);
+    unit_interval("scenario.emergency_share", sc.emergency_share);
+    if (sc.aggressive_share + sc.emergency_share > 1.0)
+        fail("scenario.emergency_share", sc.emergency_share,
+             "'scenario.aggressive_share' + 'scenario.emergency_share' must be <= 1");
+    for (std::size_t i = 0; i < sc.densities_veh_per_km.size(); ++i)
+        positive(fmt::format("scenario.densities_veh_per_km[{}]", i), sc.densities_veh_per_km[i]);
+
+    const auto& u = p.uav;
+    const std::size_t n = u.speeds_kmh.size();
+    if (n == 0) throw UsageError("invalid length 0 of 'uav.speeds_kmh': at least one UAV is needed");
+    for (std::size_t i = 0; i < n; ++i) non_negative(fmt::format("uav.speeds_kmh[{}]", i), u.speeds_kmh[i]);
+    positive("uav.range_m", u.range_m);
+    positive("uav.tx_power_w", u.tx_power_w);
+    non_negative("uav.weight_n", u.weight_n);
+
+    const auto& t = p.trajectory;
+    each("trajectory.center_x_m", t.center_x_m, n, finite);
+    each("trajectory.center_y_m", t.center_y_m, n, finite);
+    each("trajectory.semi_axis_a_m", t.semi_axis_a_m, n, positive);
+    each("trajectory.semi_axis_b_m", t.semi_axis_b_m, n, positive);
+    each("trajectory.rotation_deg", t.rotation_deg, n, finite);
+    positive("trajectory.z_min_m", t.z_min_m); // z > 0 keeps every link distance > 0
+    positive("trajectory.z_max_m", t.z_max_m);
+    if (t.z_max_m < t.z_min_m)
+        fail("trajectory.z_max_m", t.z_max_m, "must be >= 'trajectory.z_min_m'");
+    finite("trajectory.z0_m", t.z0_m);
+    if (t.z0_m < t.z_min_m || t.z0_m > t.z_max_m)
+        fail("trajectory.z0_m", t.z0_m, "must lie in ['trajectory.z_min_m', 'trajectory.z_max_m']");
+    non_negative("trajectory.vertical_speed_kmh", t.vertical_speed_kmh);
+    unit_interval("trajectory.p_up", t.p_up);
+
+    const auto& c = p.channel;
+    positive("channel.carrier_frequency_hz", c.carrier_frequency_hz);
+    positive("channel.speed_of_light_mps", c.speed_of_light_mps);
+    positive("channel.los_a", c.los_a);
+    positive("channel.los_b", c.los_b);
+    finite("channel.eta_los_db", c.eta_los_db);
+    finite("channel.eta_nlos_db", c.eta_nlos_db);
+    finite("channel.eta_d2d_db", c.eta_d2d_db);
+    finite("channel.noise_density_dbm_per_hz", c.noise_density_dbm_per_hz);
+    positive("channel.bandwidth_hz", c.bandwidth_hz);
+    positive("channel.message_size_bytes", c.message_size_bytes);
+
+    const auto& e = p.energy;
+    non_negative("energy.p0_w", e.p0_w);
+    non_negative("energy.p1_w", e.p1_w);
+    positive("energy.tip_speed_mps", e.tip_speed_mps);
+    positive("energy.induced_velocity_mps", e.induced_velocity_mps);
+    non_negative("energy.fuselage_drag_ratio", e.fuselage_drag_ratio);
+    positive("energy.air_density_kg_m3", e.air_density_kg_m3);
+    non_negative("energy.rotor_solidity", e.rotor_solidity);
+    positive("energy.rotor_disc_area_m2", e.rotor_disc_area_m2);
+
+    const auto& q = p.queue;
+    non_negative("queue.safety_rate_per_vehicle_hz", q.safety_rate_per_vehicle_hz);
+    non_negative("queue.state_rate_per_vehicle_hz", q.state_rate_per_vehicle_hz);
+    if (q.safety_rate_per_vehicle_hz + q.state_rate_per_vehicle_hz <= 0.0)
+        fail("queue.state_rate_per_vehicle_hz", q.state_rate_per_vehicle_hz,
+             "'queue.safety_rate_per_vehicle_hz' + 'queue.state_rate_per_vehicle_hz' must be > 0");
+    positive("queue.safety_size_bytes", q.safety_size_bytes);
+    positive("queue.state_size_bytes", q.state_size_bytes);
+    if (q.soc_cores < 1) fail("queue.soc_cores", q.soc_cores, "must be >= 1");
+    positive("queue.soc_clock_hz", q.soc_clock_hz);
+    positive("queue.service_rate_hz", q.service_rate_hz);
+
+    positive("delay.deadline_s", p.delay.deadline_s);
+
+    positive("safety.leader_distance_m", p.safety.leader_distance_m);
+    positive("safety.ttc_s", p.safety.ttc_s);
+    positive("safety.blocking_distance_m", p.safety.blocking_distance_m);
+}
+
+std::string_view to_string(Interference v) noexcept {
+    return v == Interference::all ? "all" : "none";
+}
+std::string_view to_string(QueueDiscipline v) noexcept {
+    return v == QueueDiscipline::preemptive ? "preemptive" : "nonpreemptive";
+}
+std::string_view to_string(ServiceModel v) noexcept {
+    return v == ServiceModel::soc ? "soc" : "rate";
+}
+
+Interference parse_interference(std::string_view word, std::string_view key) {
+    if (word == "all") return Interference::all;
+    if (word == "none") return Interference::none;
+    throw UsageError(fmt::format("invalid value '{}' for '{}': must be \"all\" or \"none\"", word, key));
+}
+QueueDiscipline parse_queue_discipline(std::string_view word, std::string_view key) {
+    if (word == "preemptive") return QueueDiscipline::preemptive;
+    if (word == "nonpreemptive") return QueueDiscipline::nonpreemptive;
+    throw UsageError(fmt::format(
+        "invalid value '{}' for '{}': must be \"preemptive\" or \"nonpreemptive\"", word, key));
+}
+ServiceModel parse_service_model(std::string_view word, std::string_view key) {
+    if (word == "soc") return ServiceModel::soc;
+    if (word == "rate") return ServiceModel::rate;
+    throw UsageError(fmt::format("invalid value '{}' for '{}': must be \"soc\" or \"rate\"", word, key));
+}
+
+} // namespace davn::models
