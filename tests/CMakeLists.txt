@@ -23,3 +23,4 @@ function(davn_add_test name)
 endfunction()
 
 add_subdirectory(common)
+add_subdirectory(pipeline)

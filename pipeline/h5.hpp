@@ -1,0 +1,234 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Thin RAII wrappers over the HDF5 C API: one checked call each, errors as
+// davn::Error naming the file and object. The only place that includes HDF5.
+//
+// Every file is written so that the same content gives the same bytes:
+// object time tracking is off for the file, its groups and datasets, and the
+// library version bounds are fixed.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace davn::pipeline::h5 {
+
+using Id = std::int64_t;  // hid_t
+
+// `boolean` is stored as h5py stores numpy bool (an int8 enum FALSE/TRUE), in
+// memory as std::uint8_t 0/1.
+enum class Type { float64, float32, int32, int64, uint64, uint8, boolean, string };
+
+std::string_view type_name(Type t) noexcept;  // "float64", ...
+Type type_from_name(std::string_view name);   // throws davn::Error
+
+template <typename T> constexpr Type type_of();
+template <> constexpr Type type_of<double>() { return Type::float64; }
+template <> constexpr Type type_of<float>() { return Type::float32; }
+template <> constexpr Type type_of<std::int32_t>() { return Type::int32; }
+template <> constexpr Type type_of<std::int64_t>() { return Type::int64; }
+template <> constexpr Type type_of<std::uint64_t>() { return Type::uint64; }
+template <> constexpr Type type_of<std::uint8_t>() { return Type::uint8; }
+
+namespace detail {
+
+// Owns one HDF5 identifier; closes it with the matching H5?close.
+class Handle {
+public:
+    Handle() = default;
+    Handle(Id id, std::string where) : m_id(id), m_where(std::move(where)) {}
+    ~Handle();
+    Handle(Handle&& o) noexcept;
+    Handle& operator=(Handle&& o) noexcept;
+    Handle(const Handle&) = delete;
+    Handle& operator=(const Handle&) = delete;
+
+    Id id() const noexcept { return m_id; }
+    const std::string& where() const noexcept { return m_where; }  // "file.h5:/group/name"
+    bool valid() const noexcept { return m_id >= 0; }
+    void close();  // throws on failure; the destructor never throws
+
+private:
+    Id m_id = -1;
+    std::string m_where;
+};
+
+} // namespace detail
+
+// An attribute value as read back, for generic code (validate, inspect, hash).
+struct AttributeValue {
+    Type type = Type::string;
+    std::vector<std::uint64_t> dims;  // empty for a scalar
+    std::vector<double> numbers;      // numeric types, converted
+    std::vector<std::int64_t> integers;  // integer types, exact
+    std::vector<std::string> strings;    // string type
+};
+
+// What attribute-carrying objects (groups, datasets) share.
+class Object {
+public:
+    const std::string& where() const noexcept { return m_h.where(); }
+    Id id() const noexcept { return m_h.id(); }
+
+    void set_attr(const std::string& name, std::string_view value);
+    void set_attr(const std::string& name, const char* value) { set_attr(name, std::string_view(value)); }
+    void set_attr(const std::string& name, double value);
+    void set_attr(const std::string& name, std::int64_t value);
+    void set_attr(const std::string& name, std::uint64_t value);
+    void set_attr(const std::string& name, bool value);
+    void set_attr(const std::string& name, std::span<const std::string> values);
+    void set_attr(const std::string& name, std::span<const double> values);
+
+    bool has_attr(const std::string& name) const;
+    std::vector<std::string> attr_names() const;  // in name order
+    AttributeValue attr(const std::string& name) const;
+    std::string attr_string(const std::string& name) const;
+    std::vector<std::string> attr_strings(const std::string& name) const;
+    double attr_double(const std::string& name) const;
+    std::int64_t attr_int(const std::string& name) const;
+
+protected:
+    Object() = default;
+    explicit Object(detail::Handle h) : m_h(std::move(h)) {}
+    detail::Handle m_h;
+};
+
+struct DatasetOptions {
+    std::vector<std::uint64_t> chunk;  // empty: contiguous (only for fixed shapes)
+    int gzip_level = 0;                // 0: no deflate
+    bool shuffle = false;
+    bool fletcher32 = false;
+    bool extensible = false;           // first dimension unlimited (append())
+};
+
+class Dataset : public Object {
+public:
+    Dataset() = default;
+
+    Type type() const;
+    std::vector<std::uint64_t> dims() const;
+    std::uint64_t size() const;  // product of dims
+    std::string filters() const;  // e.g. "shuffle,deflate(4),fletcher32"
+
+    // Appends along the first dimension (the dataset must be extensible);
+    // `values` holds whole rows.
+    template <typename T> void append(std::span<const T> values) { append_raw(type_of<T>(), values.data(), values.size()); }
+    void append_strings(std::span<const std::string> values);
+    void append_bools(std::span<const std::uint8_t> values) { append_raw(Type::boolean, values.data(), values.size()); }
+
+    // Writes the whole dataset at once (its size must match).
+    template <typename T> void write(std::span<const T> values) { write_raw(type_of<T>(), values.data(), values.size()); }
+    void write_strings(std::span<const std::string> values);
+    void write_bools(std::span<const std::uint8_t> values) { write_raw(Type::boolean, values.data(), values.size()); }
+
+    // Reads rows [first, first + count) along the first dimension into `out`
+    // (resized to count * row size); the buffer is reused by the caller.
+    // A boolean dataset reads as std::uint8_t 0/1.
+    template <typename T> void read_rows(std::uint64_t first, std::uint64_t count, std::vector<T>& out) const {
+        out.resize(static_cast<std::size_t>(count * row_size()));
+        read_rows_raw(type_of<T>(), first, count, out.data());
+    }
+    template <typename T> std::vector<T> read() const {
+        std::vector<T> out;
+        const auto d = dims();
+        read_rows(0, d.empty() ? 1 : d[0], out);
+        return out;
+    }
+    std::vector<std::string> read_strings() const;
+
+    // Raw bytes of the whole dataset in its file type, converted to native
+    // little-endian layout; strings as their UTF-8 bytes each followed by NUL.
+    std::vector<std::byte> read_bytes() const;
+
+    // Dimension scales (hdf5_hl).
+    void make_scale(const std::string& name);
+    void attach_scale(const Dataset& scale, unsigned dim);
+
+private:
+    friend class Group;
+    explicit Dataset(detail::Handle h) : Object(std::move(h)) {}
+    std::uint64_t row_size() const;
+    void append_raw(Type t, const void* data, std::size_t n);
+    void write_raw(Type t, const void* data, std::size_t n);
+    void read_rows_raw(Type t, std::uint64_t first, std::uint64_t count, void* out) const;
+};
+
+class Group : public Object {
+public:
+    Group() = default;
+
+    Group create_group(const std::string& name);
+    Group open_group(const std::string& name) const;
+    bool exists(const std::string& path) const;  // a link of that (relative or absolute) path
+
+    Dataset create_dataset(const std::string& name, Type type, std::vector<std::uint64_t> dims,
+                           const DatasetOptions& options = {});
+    Dataset open_dataset(const std::string& path) const;
+
+    // One-shot writes of a whole 1-D (or shaped) array.
+    template <typename T>
+    Dataset write(const std::string& name, std::span<const T> values, std::vector<std::uint64_t> dims = {},
+                  const DatasetOptions& options = {}) {
+        if (dims.empty()) {
+            dims = {values.size()};
+        }
+        auto ds = create_dataset(name, type_of<T>(), std::move(dims), options);
+        ds.write(values);
+        return ds;
+    }
+    Dataset write_strings(const std::string& name, std::span<const std::string> values,
+                          const DatasetOptions& options = {});
+
+    // Names of the links in this group, in name order, and whether each is a group.
+    struct Member {
+        std::string name;
+        bool is_group;
+    };
+    std::vector<Member> members() const;
+
+private:
+    friend class File;
+    explicit Group(detail::Handle h) : Object(std::move(h)) {}
+};
+
+class File {
+public:
+    // Creates (truncates) `path` for writing.
+    static File create(const std::filesystem::path& path);
+    static File open(const std::filesystem::path& path);  // read-only
+
+    File() = default;
+    Group& root() noexcept { return m_root; }
+    const Group& root() const noexcept { return m_root; }
+    const std::filesystem::path& path() const noexcept { return m_path; }
+
+    // Flushes and closes, surfacing errors; the destructor closes silently.
+    void close();
+
+private:
+    std::filesystem::path m_path;
+    detail::Handle m_file;
+    Group m_root;
+};
+
+// Every dataset path below `root`, depth first in name order.
+std::vector<std::string> dataset_paths(const Group& root);
+
+// Canonical content hash. One text line per object, depth first in name
+// order, with attributes after their object in name order:
+//   "group <path>\n"
+//   "dataset <path> <type> <d0>x<d1>... <sha256 of read_bytes()>\n"
+//   "attribute <path> <name> <type> <d0>x...|scalar <sha256 of value bytes>\n"
+// where value bytes are, per element, int64 or float64 little-endian for
+// numbers and the UTF-8 text plus NUL for strings. The hash is the SHA-256 of
+// all lines. Root attributes named in `excluded_root_attributes` and the
+// dimension-scale bookkeeping attributes (DIMENSION_LIST, REFERENCE_LIST)
+// are left out. Equal for equal content whatever the chunking or filters.
+std::string content_hash(const File& file, std::span<const std::string> excluded_root_attributes);
+
+} // namespace davn::pipeline::h5
