@@ -2,6 +2,7 @@
 # Wires the stages together: traffic runs, trace files, replay, datasets,
 # sweeps. The only library that includes HDF5 (in h5.cpp alone).
 add_library(davn_pipeline STATIC
+  config.cpp
   h5.cpp)
 target_include_directories(davn_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(davn_pipeline PRIVATE ${HDF5_INCLUDE_DIRS})

@@ -2,3 +2,7 @@
 davn_add_test(test_h5
   LIBS davn_pipeline
   SOURCES h5.cpp)
+
+davn_add_test(test_config
+  LIBS davn_pipeline
+  SOURCES config.cpp)

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The replay configuration: every model parameter (models::Params) plus the
+// dataset seed, read from TOML. Keys are the Params member paths
+// ("channel.eta_los_db"); `seed` is top level. Without a file the defaults
+// are the report's values, identical to data/configs/report.toml.
+
+#include "models/params.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace davn::pipeline {
+
+struct Config {
+    models::Params params;
+    std::uint64_t seed = 1;  // dataset seed (D7)
+};
+
+// Reads a TOML file over the defaults. Unknown keys and values of the wrong
+// type are davn::UsageError naming the key and the file.
+Config load_config(const std::filesystem::path& path);
+Config parse_config(std::string_view toml_text, std::string_view source_name);
+
+// Applies one "key=value" override; the value is TOML ("1.5", "[1, 2]",
+// "\"all\"") or a bare word taken as a string ("nonpreemptive").
+void apply_override(Config& config, std::string_view assignment);
+// Applies a parsed value to one key (used by sweeps, whose values come from TOML).
+void apply_value_text(Config& config, std::string_view key, std::string_view toml_value, std::string_view source);
+
+// Every key in its stable order (the order of normalised text).
+std::vector<std::string> config_keys();
+// The value of one key as TOML text ("0.28", "[5.0, 10.0]", "\"all\"").
+std::string value_text(const Config& config, std::string_view key);
+
+// The normalised effective configuration: every key with its value, tables
+// in a fixed order, no comments. Equal configs give equal text.
+std::string normalised_text(const Config& config);
+
+} // namespace davn::pipeline
