@@ -1,6 +1,13 @@
 # SPDX-License-Identifier: MIT
 # Pure physics, queueing and trajectories. The only library that uses Eigen.
 add_library(davn_models STATIC
-  params.cpp)
+  params.cpp
+  channel.cpp
+  energy.cpp
+  queue.cpp
+  delay.cpp
+  safety.cpp
+  trajectory.cpp
+  step.cpp)
 target_include_directories(davn_models PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(davn_models PUBLIC davn_common PRIVATE Eigen3::Eigen)
