@@ -1,6 +1,9 @@
 # SPDX-License-Identifier: MIT
 # XML -> column arrays. The only library that includes pugixml and zlib.
 add_library(davn_ingest STATIC
-  placeholder.cpp)
+  source.cpp
+  fcd_reader.cpp
+  collisions.cpp
+  fcd_check.cpp)
 target_include_directories(davn_ingest PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(davn_ingest PUBLIC davn_common PRIVATE pugixml::pugixml ZLIB::ZLIB)

@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: MIT
+#include "ingest/collisions.hpp"
+
+#include "common/error.hpp"
+#include "ingest/source.hpp"
+
+#include <fmt/format.h>
+#include <pugixml.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace davn::ingest {
+
+namespace {
+
+std::string slurp(const std::filesystem::path& path, std::string* sha = nullptr) {
+    ByteStream in(path, false);
+    std::string text;
+    std::vector<char> buf(1 << 16);
+    for (;;) {
+        const auto got = in.read(buf.data(), buf.size());
+        if (got == 0) break;
+        text.append(buf.data(), got);
+    }
+    if (in.gzip_truncated())
+        throw Error(fmt::format("cannot decompress {}: the gzip stream ends without its end marker "
+                                "(the file was cut short)",
+                                display_name(path)));
+    if (sha) *sha = in.sha256();
+    return text;
+}
+
+// line:column of byte `offset` of the original text.
+std::string place(const std::string& name, const std::string& original, std::size_t offset) {
+    std::size_t line = 1, col = 1;
+    for (std::size_t i = 0; i < offset && i < original.size(); ++i) {
+        if (original[i] == '\n') {
+            ++line;
+            col = 1;
+        } else if ((static_cast<unsigned char>(original[i]) & 0xC0) != 0x80) {
+            ++col;
+        }
+    }
+    return fmt::format("{}:{}:{}", name, line, col);
+}
+
+} // namespace
+
+CollisionLog parse_collisions(std::string text, const std::string& name) {
+    CollisionLog log;
+    log.file_name = name;
+    const std::string original = text;  // the parse below overwrites `text`
+    if (std::all_of(text.begin(), text.end(), [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }))
+        throw Error(fmt::format("cannot parse {}: empty file", name));
+    pugi::xml_document doc;
+    const auto res = doc.load_buffer_inplace(text.data(), text.size(), pugi::parse_escapes, pugi::encoding_utf8);
+    auto at = [&](const char* p) {
+        const auto off = (p >= text.data() && p <= text.data() + text.size()) ? static_cast<std::size_t>(p - text.data()) : 0;
+        return place(name, original, off);
+    };
+    if (!res) {
+        if (res.status == pugi::status_end_element_mismatch && static_cast<std::size_t>(res.offset) >= text.size())
+            throw Error(fmt::format("cannot parse {}: truncated collision file (ends at {} inside an element)", name,
+                                    place(name, original, text.size())));
+        throw Error(fmt::format("cannot parse {}: malformed XML at {}: {}", name,
+                                place(name, original, static_cast<std::size_t>(res.offset)), res.description()));
+    }
+    const auto root = doc.document_element();
+    if (!root) throw Error(fmt::format("cannot parse {}: no root element", name));
+    if (std::strcmp(root.name(), "collisions") != 0)
+        throw Error(fmt::format("cannot parse {}: wrong root element <{}> at {} (expected <collisions>)", name,
+                                root.name(), at(root.name() - 1)));
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    for (auto c = root.child("collision"); c; c = c.next_sibling("collision")) {
+        Collision row;
+        row.where = at(c.name() - 1);
+        auto text_attr = [&](const char* attr, bool required) -> std::string {
+            const auto a = c.attribute(attr);
+            if (!a) {
+                if (required)
+                    throw Error(fmt::format("cannot parse {}: collision at {} has no attribute '{}'", name, row.where,
+                                            attr));
+                return {};
+            }
+            return a.value();
+        };
+        auto num_attr = [&](const char* attr, bool required) -> double {
+            const auto a = c.attribute(attr);
+            if (!a) {
+                if (required)
+                    throw Error(fmt::format("cannot parse {}: collision at {} has no attribute '{}'", name, row.where,
+                                            attr));
+                return nan;
+            }
+            const char* v = a.value();
+            const char* e = v + std::strlen(v);
+            double d = 0.0;
+            const auto [p, ec] = std::from_chars(v, e, d);
+            if (ec != std::errc() || p != e || v == e || !std::isfinite(d))
+                throw Error(fmt::format("cannot parse attribute '{}' of collision at {}: '{}' is not a finite number",
+                                        attr, at(v), v));
+            return d;
+        };
+        row.time = num_attr("time", true);
+        row.collider = text_attr("collider", true);
+        row.victim = text_attr("victim", true);
+        row.type = text_attr("type", false);
+        row.lane = text_attr("lane", false);
+        row.pos = num_attr("pos", false);
+        row.collider_speed = num_attr("colliderSpeed", false);
+        row.victim_speed = num_attr("victimSpeed", false);
+        log.rows.push_back(std::move(row));
+    }
+    return log;
+}
+
+CollisionLog read_collisions(const std::filesystem::path& path) {
+    std::string sha;
+    auto text = slurp(path, &sha);
+    auto log = parse_collisions(std::move(text), display_name(path));
+    log.sha256 = sha;
+    return log;
+}
+
+std::vector<std::string> emergency_types(const std::vector<std::filesystem::path>& files) {
+    std::vector<std::string> out;
+    for (const auto& f : files) {
+        auto text = slurp(f);
+        pugi::xml_document doc;
+        const auto res = doc.load_buffer_inplace(text.data(), text.size(), pugi::parse_default, pugi::encoding_utf8);
+        if (!res)
+            throw Error(fmt::format("cannot parse {}: malformed XML at byte offset {}: {}", display_name(f),
+                                    res.offset, res.description()));
+        for (const auto& x : doc.select_nodes("//vType[@vClass='emergency']")) {
+            std::string id = x.node().attribute("id").value();
+            if (!id.empty() && std::find(out.begin(), out.end(), id) == out.end()) out.push_back(id);
+        }
+    }
+    return out;
+}
+
+} // namespace davn::ingest

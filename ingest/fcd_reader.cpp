@@ -1,0 +1,704 @@
+// SPDX-License-Identifier: MIT
+#include "ingest/fcd_reader.hpp"
+
+#include "common/error.hpp"
+#include "common/log.hpp"
+#include "ingest/source.hpp"
+
+#include <fmt/format.h>
+#include <pugixml.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <optional>
+#include <unordered_map>
+
+namespace davn::ingest {
+
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+// In-place, no conversions beyond entity escapes: values keep pointing into
+// our buffer, which gives every error its byte offset for free.
+constexpr unsigned parse_flags = pugi::parse_escapes | pugi::parse_fragment;
+
+struct StringHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view s) const noexcept { return std::hash<std::string_view>{}(s); }
+};
+
+// Strings numbered in order of first appearance.
+class Interner {
+public:
+    std::int32_t find(std::string_view s) const {
+        const auto it = m_index.find(s);
+        return it == m_index.end() ? -1 : it->second;
+    }
+    std::int32_t intern(std::string_view s, bool& added) {
+        const auto it = m_index.find(s);
+        if (it != m_index.end()) {
+            added = false;
+            return it->second;
+        }
+        const auto i = static_cast<std::int32_t>(m_names.size());
+        m_names.emplace_back(s);
+        m_index.emplace(m_names.back(), i);
+        added = true;
+        return i;
+    }
+    const std::vector<std::string>& names() const noexcept { return m_names; }
+
+private:
+    std::vector<std::string> m_names;
+    std::unordered_map<std::string, std::int32_t, StringHash, std::equal_to<>> m_index;
+};
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+// NUL-terminated `s` equals the literal.
+template <std::size_t N> bool is(const char* s, const char (&lit)[N]) {
+    for (std::size_t i = 0; i < N; ++i)
+        if (s[i] != lit[i]) return false;
+    return true;
+}
+
+// Exact fast path for the plain decimals SUMO prints ("-12.34"): with at
+// most 15 significant digits the mantissa and 10^k are exact doubles, and
+// one IEEE division rounds correctly, so the result equals std::from_chars.
+// Anything else (exponents, more digits, junk) returns false.
+bool fast_decimal(const char* s, double& out) {
+    static constexpr double pow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                       1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    const bool neg = *s == '-';
+    if (neg) ++s;
+    std::uint64_t m = 0;
+    int digits = 0, frac = 0;
+    const char* d0 = s;
+    while (static_cast<unsigned>(*s - '0') < 10u) {
+        m = m * 10 + static_cast<unsigned>(*s - '0');
+        ++s;
+        ++digits;
+    }
+    if (s == d0) return false;
+    if (*s == '.') {
+        ++s;
+        const char* f0 = s;
+        while (static_cast<unsigned>(*s - '0') < 10u) {
+            m = m * 10 + static_cast<unsigned>(*s - '0');
+            ++s;
+            ++digits;
+            ++frac;
+        }
+        if (s == f0) return false;
+    }
+    if (*s != '\0' || digits > 15) return false;
+    double v = static_cast<double>(m);
+    if (frac) v /= pow10[frac];
+    out = neg ? -v : v;
+    return true;
+}
+
+// Start of the last "<timestep" in [b, e), or e.
+const char* last_timestep_start(const char* b, const char* e) {
+    static constexpr char tag[] = "<timestep";
+    constexpr std::size_t n = sizeof(tag) - 1;
+    const char* p = e;
+    while (p > b) {
+        const void* hit = memrchr(b, '<', static_cast<std::size_t>(p - b));
+        if (!hit) return e;
+        const char* q = static_cast<const char*>(hit);
+        if (static_cast<std::size_t>(e - q) > n && std::memcmp(q, tag, n) == 0 &&
+            (is_space(q[n]) || q[n] == '>' || q[n] == '/'))
+            return q;
+        p = q;
+    }
+    return e;
+}
+
+const char* find(const char* b, const char* e, std::string_view what) {
+    const auto it = std::search(b, e, what.begin(), what.end());
+    return it;
+}
+
+} // namespace
+
+void FcdBatch::clear() noexcept {
+    time.clear();
+    count.clear();
+    vehicle.clear();
+    lane.clear();
+    leader.clear();
+    x.clear();
+    y.clear();
+    speed.clear();
+    angle.clear();
+    pos.clear();
+    acceleration.clear();
+    leader_gap.clear();
+    leader_speed.clear();
+}
+
+std::vector<std::string> attribute_names(unsigned present) {
+    static constexpr std::pair<unsigned, const char*> names[] = {
+        {attr_angle, "angle"}, {attr_type, "type"}, {attr_pos, "pos"}, {attr_lane, "lane"},
+        {attr_acceleration, "acceleration"}, {attr_leader, "leader"}};
+    std::vector<std::string> out;
+    for (const auto& [bit, name] : names)
+        if (present & bit) out.emplace_back(name);
+    return out;
+}
+
+struct FcdReader::Impl {
+    std::filesystem::path path;
+    FcdOptions options;
+    FcdSummary summary;
+    std::unique_ptr<ByteStream> stream;
+    std::string_view memory;  // parse_fcd_text: the whole document
+    std::size_t memory_pos = 0;
+    bool read_done = false;
+
+    std::vector<char> buf;
+    std::size_t len = 0;         // bytes in buf
+    std::uint64_t buf_offset = 0;  // offset of buf[0] in the uncompressed XML
+    bool input_eof = false;
+    const char* chunk_base = nullptr;  // buffer the current DOM points into
+
+    pugi::xml_document doc;
+    FcdBatch batch;
+    Interner vehicles, lanes;
+    std::vector<std::string> types;
+    std::vector<std::uint64_t> seen_in_step;  // per vehicle: 1 + last step number
+    std::vector<std::int32_t> lane_cache, leader_cache;
+    struct Pending {
+        std::size_t record;
+        const char* id;
+    };
+    std::vector<Pending> pending;
+    std::vector<std::int32_t> order, prev_order;  // vehicles of this and the previous step
+    std::size_t step_first = 0;
+    std::vector<std::string> ignored_attributes, ignored_elements;
+    std::string last_time_text;
+    bool have_time = false;
+    double last_time = 0.0;
+
+    // ---- places and messages
+    std::string name() const { return memory.data() ? std::string("<memory>") : display_name(path); }
+
+    std::string where_abs(std::uint64_t offset) const {
+        if (!memory.data()) return where(path, offset);
+        Place p;
+        for (std::size_t i = 0; i < offset && i < memory.size(); ++i) {
+            if (memory[i] == '\n') {
+                ++p.line;
+                p.column = 1;
+            } else if ((static_cast<unsigned char>(memory[i]) & 0xC0) != 0x80) {
+                ++p.column;
+            }
+        }
+        return fmt::format("<memory>:{}:{}", p.line, p.column);
+    }
+
+    std::uint64_t offset_of(const char* p) const {
+        if (p >= buf.data() && p <= buf.data() + len)
+            return buf_offset + static_cast<std::uint64_t>(p - buf.data());
+        return buf_offset;
+    }
+    std::string where_ptr(const char* p) const { return where_abs(offset_of(p)); }
+    // An element's place: its '<', just before the name pugixml points at.
+    std::string where_node(pugi::xml_node n) const { return where_ptr(n.name() - 1); }
+
+    // ---- input
+    std::size_t raw_read(char* dst, std::size_t n) {
+        if (memory.data()) {
+            const auto k = std::min(n, memory.size() - memory_pos);
+            std::memcpy(dst, memory.data() + memory_pos, k);
+            memory_pos += k;
+            return k;
+        }
+        return stream->read(dst, n);
+    }
+
+    // Reads until the buffer is full or the input ends.
+    void fill() {
+        while (!input_eof && len < buf.size()) {
+            const auto got = raw_read(buf.data() + len, buf.size() - len);
+            if (got == 0)
+                input_eof = true;
+            else
+                len += got;
+        }
+    }
+
+    void grow() {
+        buf.resize(buf.size() * 2);
+        fill();
+    }
+
+    // Drops the first n bytes of the buffer.
+    void consume(std::size_t n) {
+        std::memmove(buf.data(), buf.data() + n, len - n);
+        len -= n;
+        buf_offset += n;
+    }
+
+    // ---- prolog: declaration, comments, root start tag
+    // Returns the offset just past the root start tag, or nullopt when the
+    // buffer ends inside the prolog. Sets `self_closed` for <fcd-export/>.
+    std::optional<std::size_t> parse_prolog(bool& self_closed) {
+        const char* b = buf.data();
+        const char* e = b + len;
+        const char* p = b;
+        if (e - p >= 3 && std::memcmp(p, "\xEF\xBB\xBF", 3) == 0) p += 3;
+        for (;;) {
+            while (p < e && is_space(*p)) ++p;
+            if (p == e) return std::nullopt;
+            if (*p != '<')
+                throw Error(fmt::format("cannot parse {}: malformed XML at {}: expected '<' before the root element",
+                                        name(), where_ptr(p)));
+            if (e - p < 4) return std::nullopt;
+            if (p[1] == '?') {
+                const char* q = find(p, e, "?>");
+                if (q == e) return std::nullopt;
+                p = q + 2;
+            } else if (std::memcmp(p, "<!--", 4) == 0) {
+                const char* q = find(p + 4, e, "-->");
+                if (q == e) return std::nullopt;
+                const std::string_view text(p + 4, static_cast<std::size_t>(q - p - 4));
+                if (summary.sumo_version.empty() && text.find("SUMO") != std::string_view::npos) {
+                    const auto v = text.find("Version ");
+                    if (v != std::string_view::npos) {
+                        auto s = text.substr(v + 8);
+                        std::size_t k = 0;
+                        while (k < s.size() && !is_space(s[k])) ++k;
+                        summary.sumo_version = std::string(s.substr(0, k));
+                    }
+                }
+                p = q + 3;
+            } else if (p[1] == '!') {
+                const char* q = std::find(p, e, '>');
+                if (q == e) return std::nullopt;
+                p = q + 1;
+            } else {
+                const char* n0 = p + 1;
+                const char* n1 = n0;
+                while (n1 < e && !is_space(*n1) && *n1 != '>' && *n1 != '/') ++n1;
+                if (n1 == e) return std::nullopt;
+                const std::string_view root(n0, static_cast<std::size_t>(n1 - n0));
+                if (root != "fcd-export")
+                    throw Error(fmt::format("cannot parse {}: wrong root element <{}> at {} (expected <fcd-export>)",
+                                            name(), root, where_ptr(p)));
+                char quote = 0;
+                for (const char* q = n1; q < e; ++q) {
+                    if (quote) {
+                        if (*q == quote) quote = 0;
+                    } else if (*q == '"' || *q == '\'') {
+                        quote = *q;
+                    } else if (*q == '>') {
+                        self_closed = q[-1] == '/';
+                        return static_cast<std::size_t>(q + 1 - b);
+                    } else if (*q == '<') {
+                        throw Error(fmt::format("cannot parse {}: malformed XML at {}: unterminated start tag <fcd-export>",
+                                                name(), where_ptr(q)));
+                    }
+                }
+                return std::nullopt;
+            }
+        }
+    }
+
+    // ---- numbers
+    double number(const char* value, const char* attr, pugi::xml_node v, const char* id) {
+        double fast = 0.0;
+        if (fast_decimal(value, fast)) return fast;
+        const char* end = value + std::strlen(value);
+        double d = 0.0;
+        const auto [ptr, ec] = std::from_chars(value, end, d);
+        if (ec != std::errc() || ptr != end || !std::isfinite(d) || value == end) {
+            const char* what = (ec == std::errc() && ptr == end && value != end) ? "not a finite number"
+                                                                                 : "not a number";
+            if (id)
+                throw Error(fmt::format("cannot parse attribute '{}' of {} '{}' at {}: '{}' is {}", attr, v.name(),
+                                        id, where_ptr(value), value, what));
+            throw Error(fmt::format("cannot parse attribute '{}' of {} at {}: '{}' is {}", attr, v.name(),
+                                    where_ptr(value), value, what));
+        }
+        return d;
+    }
+
+    void note_ignored(std::vector<std::string>& list, std::string_view what) {
+        for (const auto& s : list)
+            if (s == what) return;
+        list.emplace_back(what);
+    }
+
+    // ---- one parsed chunk of complete timesteps
+    void parse_chunk(char* b, std::size_t n, FcdHandler& handler) {
+        if (n == 0) return;
+        chunk_base = b;
+        const auto res = doc.load_buffer_inplace(b, n, parse_flags, pugi::encoding_utf8);
+        if (!res)
+            throw Error(fmt::format("cannot parse {}: malformed XML at {}: {}", name(),
+                                    where_abs(offset_of(b) + static_cast<std::uint64_t>(res.offset)),
+                                    res.description()));
+        batch.clear();
+        for (pugi::xml_node ts = doc.first_child(); ts; ts = ts.next_sibling()) {
+            if (ts.type() != pugi::node_element) continue;
+            if (std::strcmp(ts.name(), "timestep") != 0) {
+                note_ignored(ignored_elements, ts.name());
+                continue;
+            }
+            timestep(ts);
+        }
+        if (batch.steps() > 0) handler.on_batch(batch);
+    }
+
+    void timestep(pugi::xml_node ts) {
+        const char* time_text = nullptr;
+        for (pugi::xml_attribute a = ts.first_attribute(); a; a = a.next_attribute()) {
+            if (std::strcmp(a.name(), "time") == 0)
+                time_text = a.value();
+            else
+                note_ignored(ignored_attributes, std::string("timestep/") + a.name());
+        }
+        if (!time_text)
+            throw Error(fmt::format("cannot parse {}: timestep without attribute 'time' at {}", name(),
+                                    where_node(ts)));
+        const double t = number(time_text, "time", ts, nullptr);
+        if (have_time && !(t > last_time))
+            throw Error(fmt::format("cannot parse {}: time {} of the timestep at {} is not greater than the "
+                                    "previous time {}",
+                                    name(), time_text, where_node(ts), last_time_text));
+        if (summary.steps == 1) {
+            summary.step_length = t - last_time;
+        } else if (summary.steps > 1 && std::abs((t - last_time) - summary.step_length) > 1e-9) {
+            summary.uniform_steps = false;
+        }
+        if (summary.steps == 0) summary.first_time = t;
+        summary.last_time = t;
+        have_time = true;
+        last_time = t;
+        last_time_text = time_text;
+        const std::uint64_t step_no = ++summary.steps;  // 1-based mark for seen_in_step
+
+        const std::size_t first = batch.records();
+        step_first = first;
+        order.clear();
+        pending.clear();
+        for (pugi::xml_node v = ts.first_child(); v; v = v.next_sibling()) {
+            if (v.type() != pugi::node_element) continue;
+            if (std::strcmp(v.name(), "vehicle") != 0) {
+                note_ignored(ignored_elements, std::string("timestep/") + v.name());
+                continue;
+            }
+            record(v, step_no);
+        }
+        // Leaders named before their own record in this step.
+        for (const auto& p : pending) {
+            bool added = false;
+            const auto li = vehicles.intern(p.id, added);
+            if (added) add_vehicle_slot("");
+            batch.leader[p.record] = li;
+        }
+        const auto n = batch.records() - first;
+        order.resize(n);
+        std::swap(order, prev_order);
+        batch.time.push_back(t);
+        batch.count.push_back(static_cast<std::uint32_t>(n));
+        summary.records += n;
+    }
+
+    void add_vehicle_slot(std::string_view type) {
+        types.emplace_back(type);
+        seen_in_step.push_back(0);
+        lane_cache.push_back(-1);
+        leader_cache.push_back(-1);
+    }
+
+    void record(pugi::xml_node v, std::uint64_t step_no) {
+        const char *id = nullptr, *type = nullptr, *lane = nullptr, *leader = nullptr;
+        const char *x = nullptr, *y = nullptr, *speed = nullptr, *angle = nullptr, *pos = nullptr;
+        const char *accel = nullptr, *lgap = nullptr, *lspeed = nullptr;
+        for (pugi::xml_attribute a = v.first_attribute(); a; a = a.next_attribute()) {
+            const char* an = a.name();
+            const char* val = a.value();
+            switch (an[0]) {
+            case 'x':
+                if (an[1] == 0) { x = val; continue; }
+                break;
+            case 'y':
+                if (an[1] == 0) { y = val; continue; }
+                break;
+            case 'i':
+                if (is(an, "id")) { id = val; continue; }
+                break;
+            case 'p':
+                if (is(an, "pos")) { pos = val; continue; }
+                break;
+            case 't':
+                if (is(an, "type")) { type = val; continue; }
+                break;
+            case 's':
+                if (is(an, "speed")) { speed = val; continue; }
+                break;
+            case 'a':
+                if (is(an, "angle")) { angle = val; continue; }
+                if (is(an, "acceleration")) { accel = val; continue; }
+                break;
+            case 'l':
+                if (is(an, "lane")) { lane = val; continue; }
+                if (is(an, "leaderID")) { leader = val; continue; }
+                if (is(an, "leaderGap")) { lgap = val; continue; }
+                if (is(an, "leaderSpeed")) { lspeed = val; continue; }
+                break;
+            default:
+                break;
+            }
+            note_ignored(ignored_attributes, an);
+        }
+        if (!id)
+            throw Error(fmt::format("cannot parse {}: vehicle without attribute 'id' at {}", name(), where_node(v)));
+        for (const auto& [value, attr] : {std::pair{x, "x"}, std::pair{y, "y"}, std::pair{speed, "speed"}})
+            if (!value)
+                throw Error(fmt::format("cannot parse {}: vehicle '{}' at {} has no attribute '{}'", name(), id,
+                                        where_node(v), attr));
+
+        // Steps list mostly the same vehicles in the same order: try the
+        // vehicle at this position of the previous step before hashing.
+        const std::size_t k = batch.records() - step_first;
+        bool added = false;
+        std::int32_t vi = -1;
+        if (k < prev_order.size() && vehicles.names()[prev_order[k]] == id) vi = prev_order[k];
+        else vi = vehicles.intern(id, added);
+        if (k < order.size()) order[k] = vi;
+        else order.push_back(vi);
+        std::string_view base;
+        if (type) {
+            base = type;
+            base = base.substr(0, base.find('@'));  // bluelight renames: car@veh.12
+        }
+        if (added) add_vehicle_slot(base);
+        else if (types[vi].empty() && !base.empty()) types[vi] = base;
+        if (seen_in_step[vi] == step_no)
+            throw Error(fmt::format("cannot parse {}: vehicle '{}' appears twice in the timestep t={} at {}", name(),
+                                    id, last_time_text, where_node(v)));
+        seen_in_step[vi] = step_no;
+
+        unsigned present = 0;
+        batch.vehicle.push_back(vi);
+        batch.x.push_back(number(x, "x", v, id));
+        batch.y.push_back(number(y, "y", v, id));
+        batch.speed.push_back(number(speed, "speed", v, id));
+        if (angle) present |= attr_angle;
+        batch.angle.push_back(angle ? number(angle, "angle", v, id) : nan);
+        if (pos) present |= attr_pos;
+        batch.pos.push_back(pos ? number(pos, "pos", v, id) : nan);
+        if (accel) present |= attr_acceleration;
+        batch.acceleration.push_back(accel ? number(accel, "acceleration", v, id) : nan);
+        if (type) present |= attr_type;
+
+        std::int32_t li = -1;
+        if (lane) {
+            present |= attr_lane;
+            const auto c = lane_cache[vi];
+            if (c >= 0 && lanes.names()[c] == lane) {
+                li = c;
+            } else {
+                bool lane_added = false;
+                li = lanes.intern(lane, lane_added);
+                lane_cache[vi] = li;
+            }
+        }
+        batch.lane.push_back(li);
+
+        std::int32_t ldr = -1;
+        double gap = nan, lsp = nan;
+        if (leader || lgap || lspeed) present |= attr_leader;
+        if (leader && *leader) {
+            const auto c = leader_cache[vi];
+            if (c >= 0 && vehicles.names()[c] == leader) {
+                ldr = c;
+            } else {
+                ldr = vehicles.find(leader);
+                if (ldr < 0) pending.push_back({batch.records() - 1, leader});
+                else leader_cache[vi] = ldr;
+            }
+            if (lgap) gap = number(lgap, "leaderGap", v, id);
+            if (lspeed) lsp = number(lspeed, "leaderSpeed", v, id);
+        } else if (!leader) {
+            // Without leaderID the numbers stand for themselves.
+            if (lgap) gap = number(lgap, "leaderGap", v, id);
+            if (lspeed) lsp = number(lspeed, "leaderSpeed", v, id);
+        } else {
+            // leaderID="": no leader; SUMO's -1 placeholders must still be numbers.
+            if (lgap) number(lgap, "leaderGap", v, id);
+            if (lspeed) number(lspeed, "leaderSpeed", v, id);
+        }
+        batch.leader.push_back(ldr);
+        batch.leader_gap.push_back(gap);
+        batch.leader_speed.push_back(lsp);
+        summary.present |= present;
+    }
+
+    [[noreturn]] void truncated_error(std::uint64_t end_offset) {
+        if (!have_time)
+            throw Error(fmt::format("cannot parse {}: truncated FCD before the first complete timestep "
+                                    "(the file ends at {} without </fcd-export>)",
+                                    name(), where_abs(end_offset)));
+        throw Error(fmt::format("cannot parse {}: truncated FCD after the last complete timestep t={} (the file "
+                                "ends at {} without </fcd-export>); --allow-truncated keeps the complete timesteps",
+                                name(), last_time_text, where_abs(end_offset)));
+    }
+
+    void run(FcdHandler& handler) {
+        if (read_done) throw Error("FcdReader::read called twice");
+        read_done = true;
+        buf.resize(std::max<std::size_t>(options.chunk_bytes, 4096));
+        fill();
+        if (len == 0) throw Error(fmt::format("cannot parse {}: empty file", name()));
+
+        bool self_closed = false;
+        std::optional<std::size_t> body;
+        for (;;) {
+            if (std::all_of(buf.data(), buf.data() + len, is_space) && input_eof)
+                throw Error(fmt::format("cannot parse {}: empty file (no XML element)", name()));
+            body = parse_prolog(self_closed);
+            if (body) break;
+            if (input_eof) {
+                summary.truncated = true;
+                truncated_error(buf_offset + len);
+            }
+            grow();
+        }
+        consume(*body);
+        if (self_closed) {
+            fill();
+            if (!std::all_of(buf.data(), buf.data() + len, is_space))
+                throw Error(fmt::format("cannot parse {}: malformed XML at {}: content after the root element",
+                                        name(), where_abs(buf_offset)));
+            finish();
+            return;
+        }
+
+        for (;;) {
+            fill();
+            if (!input_eof) {
+                const char* b = buf.data();
+                const char* cut = last_timestep_start(b, b + len);
+                if (cut == b + len || cut == b) {  // no boundary yet: a timestep bigger than the buffer
+                    grow();
+                    continue;
+                }
+                const auto n = static_cast<std::size_t>(cut - b);
+                parse_chunk(buf.data(), n, handler);
+                consume(n);
+                continue;
+            }
+            // The end of the input: expect </fcd-export>, then only whitespace.
+            const char* b = buf.data();
+            const char* e = b + len;
+            const char* t = e;
+            while (t > b && is_space(t[-1])) --t;
+            const char* close = nullptr;
+            if (t > b && t[-1] == '>') {
+                const char* q = t - 1;
+                while (q > b && is_space(q[-1])) --q;
+                static constexpr std::string_view tag = "</fcd-export";
+                if (static_cast<std::size_t>(q - b) >= tag.size() &&
+                    std::memcmp(q - tag.size(), tag.data(), tag.size()) == 0)
+                    close = q - tag.size();
+            }
+            if (close) {
+                parse_chunk(buf.data(), static_cast<std::size_t>(close - b), handler);
+                break;
+            }
+            // Cut short: keep the timesteps that are complete.
+            summary.truncated = true;
+            const std::uint64_t end_offset = buf_offset + len;
+            const char* cut = last_timestep_start(b, e);
+            if (cut != e) {
+                const auto n = static_cast<std::size_t>(cut - b);
+                parse_chunk(buf.data(), n, handler);
+                consume(n);
+                // The last timestep counts if it is closed.
+                b = buf.data();
+                e = b + len;
+                const char* gt = std::find(b, e, '>');
+                const char* end = nullptr;
+                if (gt != e && gt[-1] == '/') {
+                    end = gt + 1;
+                } else {
+                    const char* c = find(b, e, "</timestep>");
+                    if (c != e) end = c + 11;
+                }
+                if (end) {
+                    pugi::xml_document probe;
+                    std::vector<char> copy(b, end);
+                    if (probe.load_buffer_inplace(copy.data(), copy.size(), parse_flags, pugi::encoding_utf8))
+                        parse_chunk(buf.data(), static_cast<std::size_t>(end - b), handler);
+                }
+            } else {
+                // No timestep starts here; what precedes must still be well formed.
+                parse_chunk(buf.data(), 0, handler);
+            }
+            if (!options.allow_truncated || !have_time) truncated_error(end_offset);
+            warn("{} is truncated after the last complete timestep t={}; keeping {} complete timesteps", name(),
+                 last_time_text, summary.steps);
+            break;
+        }
+        finish();
+    }
+
+    void finish() {
+        if (stream) {
+            summary.sha256 = stream->sha256();
+            summary.file_bytes = stream->file_bytes();
+            summary.gzip = stream->gzip();
+            if (stream->gzip_truncated() && !summary.truncated) {
+                if (!options.allow_truncated)
+                    throw Error(fmt::format("cannot decompress {}: the gzip stream ends without its end marker "
+                                            "(the file was cut short)",
+                                            name()));
+                summary.truncated = true;
+            }
+        }
+        summary.xml_bytes = buf_offset + len;
+        if (summary.steps < 2) summary.step_length = nan;
+        std::sort(ignored_attributes.begin(), ignored_attributes.end());
+        std::sort(ignored_elements.begin(), ignored_elements.end());
+        summary.ignored_attributes = ignored_attributes;
+        summary.ignored_elements = ignored_elements;
+        if (!ignored_attributes.empty())
+            log("{}: ignoring attributes {}", name(), fmt::join(ignored_attributes, ", "));
+        if (!ignored_elements.empty())
+            log("{}: ignoring elements {}", name(), fmt::join(ignored_elements, ", "));
+    }
+};
+
+FcdReader::FcdReader(std::filesystem::path path, FcdOptions options) : m_impl(std::make_unique<Impl>()) {
+    m_impl->path = std::move(path);
+    m_impl->options = options;
+    m_impl->summary.file_name = display_name(m_impl->path);
+    if (!m_impl->path.empty()) m_impl->stream = std::make_unique<ByteStream>(m_impl->path, options.prefetch);
+}
+
+FcdReader::FcdReader(Text text, FcdOptions options) : m_impl(std::make_unique<Impl>()) {
+    m_impl->options = options;
+    m_impl->options.prefetch = false;
+    m_impl->memory = text.text.data() ? text.text : std::string_view("", 0);
+    m_impl->summary.file_name = "<memory>";
+}
+
+FcdReader::~FcdReader() = default;
+
+void FcdReader::read(FcdHandler& handler) { m_impl->run(handler); }
+const FcdSummary& FcdReader::summary() const noexcept { return m_impl->summary; }
+const std::vector<std::string>& FcdReader::vehicle_ids() const noexcept { return m_impl->vehicles.names(); }
+const std::vector<std::string>& FcdReader::vehicle_types() const noexcept { return m_impl->types; }
+const std::vector<std::string>& FcdReader::lane_ids() const noexcept { return m_impl->lanes.names(); }
+std::int32_t FcdReader::find_vehicle(std::string_view id) const { return m_impl->vehicles.find(id); }
+
+} // namespace davn::ingest

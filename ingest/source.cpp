@@ -1,0 +1,326 @@
+// SPDX-License-Identifier: MIT
+#include "ingest/source.hpp"
+
+#include "common/error.hpp"
+#include "common/sha256.hpp"
+
+#include <fmt/format.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <condition_variable>
+#include <cstring>
+#include <exception>
+#include <fcntl.h>
+#include <mutex>
+#include <thread>
+#include <unistd.h>
+#include <vector>
+
+namespace davn::ingest {
+
+namespace {
+
+constexpr std::size_t raw_block = 1 << 20;        // compressed/plain read() size
+constexpr std::size_t prefetch_block = 2 << 20;   // one hand-over block
+constexpr std::size_t prefetch_blocks = 4;        // blocks in flight
+
+class Fd {
+public:
+    explicit Fd(const std::filesystem::path& path) : m_path(path) {
+        m_fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+        if (m_fd < 0)
+            throw Error(fmt::format("cannot open '{}': {}", path.string(), std::strerror(errno)));
+    }
+    ~Fd() {
+        if (m_fd >= 0) ::close(m_fd);
+    }
+    Fd(const Fd&) = delete;
+    Fd& operator=(const Fd&) = delete;
+
+    std::size_t read(unsigned char* dst, std::size_t n) {
+        for (;;) {
+            const auto got = ::read(m_fd, dst, n);
+            if (got >= 0) return static_cast<std::size_t>(got);
+            if (errno == EINTR) continue;
+            throw Error(fmt::format("cannot read '{}': {}", m_path.string(), std::strerror(errno)));
+        }
+    }
+
+private:
+    std::filesystem::path m_path;
+    int m_fd = -1;
+};
+
+} // namespace
+
+std::string display_name(const std::filesystem::path& path) {
+    auto name = path.filename().string();
+    return name.empty() ? path.string() : name;
+}
+
+bool is_gzip(const std::filesystem::path& path) {
+    Fd fd(path);
+    unsigned char magic[2] = {0, 0};
+    std::size_t got = 0;
+    while (got < 2) {
+        const auto n = fd.read(magic + got, 2 - got);
+        if (n == 0) break;
+        got += n;
+    }
+    return got == 2 && magic[0] == 0x1f && magic[1] == 0x8b;
+}
+
+struct ByteStream::Impl {
+    // --- producer side (the prefetch thread, or the caller without one)
+    std::filesystem::path path;
+    Fd fd;
+    bool gz = false;
+    bool gz_truncated = false;
+    bool gz_open = false;   // inside a gzip member
+    bool eof = false;       // no more uncompressed bytes
+    z_stream z{};
+    std::vector<unsigned char> raw;
+    std::size_t raw_pos = 0, raw_len = 0;
+    bool raw_eof = false;
+    std::uint64_t raw_offset = 0;   // file bytes consumed before raw[0]
+    Sha256 sha;
+    std::string digest;
+    std::uint64_t bytes = 0;
+
+    // --- prefetch hand-over
+    bool prefetch = false;
+    std::thread worker;
+    std::mutex mutex;
+    std::condition_variable cv;
+    std::vector<std::vector<char>> blocks;
+    std::vector<std::size_t> block_len;
+    std::size_t head = 0, tail = 0, filled = 0;  // ring of filled blocks
+    bool done = false, stop = false;
+    std::exception_ptr failure;
+    std::size_t cur_pos = 0;  // consumer position in blocks[head]
+
+    Impl(const std::filesystem::path& p) : path(p), fd(p), raw(raw_block) {}
+
+    ~Impl() {
+        if (worker.joinable()) {
+            {
+                std::lock_guard lock(mutex);
+                stop = true;
+            }
+            cv.notify_all();
+            worker.join();
+        }
+        if (gz) inflateEnd(&z);
+    }
+
+    bool fill_raw() {
+        if (raw_eof) return false;
+        raw_offset += raw_len;
+        raw_pos = 0;
+        raw_len = fd.read(raw.data(), raw.size());
+        if (raw_len == 0) {
+            raw_eof = true;
+            digest = sha.hex_digest();
+            return false;
+        }
+        sha.update(std::span(reinterpret_cast<const std::byte*>(raw.data()), raw_len));
+        bytes += raw_len;
+        return true;
+    }
+
+    void start() {
+        fill_raw();
+        gz = raw_len >= 2 && raw[0] == 0x1f && raw[1] == 0x8b;
+        if (gz) {
+            if (inflateInit2(&z, 15 + 16) != Z_OK)
+                throw Error(fmt::format("cannot start gzip decompression of '{}'", path.string()));
+            gz_open = true;
+        }
+    }
+
+    [[noreturn]] void corrupt(const char* what) {
+        const std::uint64_t at = raw_offset + raw_pos;
+        throw Error(fmt::format("cannot decompress {}: corrupt gzip data at compressed byte offset {} ({})",
+                                display_name(path), at, what ? what : "unknown error"));
+    }
+
+    // Fills dst with up to n uncompressed bytes; 0 at the end.
+    std::size_t produce(char* dst, std::size_t n) {
+        std::size_t out = 0;
+        while (out < n && !eof) {
+            if (!gz) {
+                if (raw_pos == raw_len && !fill_raw()) {
+                    eof = true;
+                    break;
+                }
+                const auto k = std::min(n - out, raw_len - raw_pos);
+                std::memcpy(dst + out, raw.data() + raw_pos, k);
+                raw_pos += k;
+                out += k;
+                continue;
+            }
+            if (raw_pos == raw_len && !fill_raw()) {
+                if (gz_open) gz_truncated = true;
+                eof = true;
+                break;
+            }
+            if (!gz_open) {
+                // Another gzip member may follow (concatenated .gz files).
+                if (raw[raw_pos] != 0x1f) corrupt("unexpected bytes after the gzip stream");
+                inflateReset(&z);
+                gz_open = true;
+            }
+            z.next_in = raw.data() + raw_pos;
+            z.avail_in = static_cast<uInt>(raw_len - raw_pos);
+            z.next_out = reinterpret_cast<Bytef*>(dst + out);
+            z.avail_out = static_cast<uInt>(n - out);
+            const int rc = inflate(&z, Z_NO_FLUSH);
+            const std::size_t used = (raw_len - raw_pos) - z.avail_in;
+            const std::size_t made = (n - out) - z.avail_out;
+            raw_pos += used;
+            out += made;
+            if (rc == Z_STREAM_END) {
+                gz_open = false;
+            } else if (rc == Z_DATA_ERROR || rc == Z_NEED_DICT || rc == Z_STREAM_ERROR || rc == Z_MEM_ERROR) {
+                corrupt(z.msg);
+            } else if (rc == Z_BUF_ERROR && used == 0 && made == 0 && raw_pos < raw_len) {
+                corrupt(z.msg);
+            }
+        }
+        return out;
+    }
+
+    void run_worker() {
+        try {
+            for (;;) {
+                std::size_t slot;
+                {
+                    std::unique_lock lock(mutex);
+                    cv.wait(lock, [&] { return stop || filled < blocks.size(); });
+                    if (stop) return;
+                    slot = tail;
+                }
+                auto& b = blocks[slot];
+                const auto got = produce(b.data(), b.size());
+                {
+                    std::lock_guard lock(mutex);
+                    block_len[slot] = got;
+                    tail = (tail + 1) % blocks.size();
+                    ++filled;
+                    if (got == 0) done = true;
+                }
+                cv.notify_all();
+                if (got == 0) return;
+            }
+        } catch (...) {
+            {
+                std::lock_guard lock(mutex);
+                failure = std::current_exception();
+                done = true;
+            }
+            cv.notify_all();
+        }
+    }
+
+    std::size_t consume(char* dst, std::size_t n) {
+        std::size_t out = 0;
+        while (out < n) {
+            std::unique_lock lock(mutex);
+            cv.wait(lock, [&] { return filled > 0 || (done && failure); });
+            if (filled == 0) std::rethrow_exception(failure);
+            const auto len = block_len[head];
+            if (len == 0) return out;  // the end marker stays in place
+            lock.unlock();
+            const auto k = std::min(n - out, len - cur_pos);
+            std::memcpy(dst + out, blocks[head].data() + cur_pos, k);
+            cur_pos += k;
+            out += k;
+            if (cur_pos == len) {
+                cur_pos = 0;
+                lock.lock();
+                head = (head + 1) % blocks.size();
+                --filled;
+                lock.unlock();
+                cv.notify_all();
+            }
+        }
+        return out;
+    }
+
+    void wait_done() {
+        if (!prefetch) return;
+        std::unique_lock lock(mutex);
+        cv.wait(lock, [&] { return done; });
+    }
+};
+
+ByteStream::ByteStream(const std::filesystem::path& path, bool prefetch)
+    : m_impl(std::make_unique<Impl>(path)) {
+    m_impl->start();
+    if (prefetch) {
+        m_impl->prefetch = true;
+        m_impl->blocks.assign(prefetch_blocks, std::vector<char>(prefetch_block));
+        m_impl->block_len.assign(prefetch_blocks, 0);
+        m_impl->worker = std::thread([impl = m_impl.get()] { impl->run_worker(); });
+    }
+}
+
+ByteStream::~ByteStream() = default;
+
+std::size_t ByteStream::read(char* dst, std::size_t n) {
+    if (n == 0) return 0;
+    return m_impl->prefetch ? m_impl->consume(dst, n) : m_impl->produce(dst, n);
+}
+
+bool ByteStream::gzip() const noexcept { return m_impl->gz; }
+
+bool ByteStream::gzip_truncated() const noexcept {
+    m_impl->wait_done();
+    return m_impl->gz_truncated;
+}
+
+std::string ByteStream::sha256() const {
+    m_impl->wait_done();
+    return m_impl->digest;
+}
+
+std::uint64_t ByteStream::file_bytes() const noexcept {
+    m_impl->wait_done();
+    return m_impl->bytes;
+}
+
+Place place_of(const std::filesystem::path& path, std::uint64_t offset) {
+    Place p;
+    try {
+        ByteStream in(path, false);
+        std::vector<char> buf(1 << 20);
+        std::uint64_t pos = 0;
+        while (pos < offset) {
+            const auto got = in.read(buf.data(), buf.size());
+            if (got == 0) break;
+            const auto k = static_cast<std::size_t>(std::min<std::uint64_t>(got, offset - pos));
+            const char* b = buf.data();
+            for (std::size_t i = 0; i < k; ++i) {
+                if (b[i] == '\n') {
+                    ++p.line;
+                    p.column = 1;
+                } else if ((static_cast<unsigned char>(b[i]) & 0xC0) != 0x80) {
+                    ++p.column;  // columns count characters, not UTF-8 continuation bytes
+                }
+            }
+            pos += got;
+        }
+    } catch (const std::exception&) {
+        // A corrupt tail cannot move an earlier place; keep what was counted.
+    }
+    return p;
+}
+
+std::string where(const std::filesystem::path& path, std::uint64_t offset) {
+    const auto p = place_of(path, offset);
+    return fmt::format("{}:{}:{}", display_name(path), p.line, p.column);
+}
+
+} // namespace davn::ingest

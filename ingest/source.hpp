@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace davn::ingest {
+
+// Where a byte of the uncompressed XML sits in the original file.
+struct Place {
+    std::uint64_t line = 1;
+    std::uint64_t column = 1;
+};
+
+// "fcd.xml:1043:17": file name (not the full path) and 1-based line:column
+// of byte `offset` of the uncompressed XML. Re-reads the file up to the
+// offset, so it costs nothing until an error needs it.
+std::string where(const std::filesystem::path& path, std::uint64_t offset);
+Place place_of(const std::filesystem::path& path, std::uint64_t offset);
+
+// The name used in messages: the file name without its folder.
+std::string display_name(const std::filesystem::path& path);
+
+// True when the file starts with the gzip magic bytes (1f 8b).
+bool is_gzip(const std::filesystem::path& path);
+
+// A stream of the uncompressed bytes of a .xml or .xml.gz file (detected by
+// its magic bytes), with the sha256 of the file's own bytes computed on the
+// way. With `prefetch`, reading, decompressing and hashing run on a second
+// thread, a few blocks ahead of the consumer.
+class ByteStream {
+public:
+    ByteStream(const std::filesystem::path& path, bool prefetch = true);
+    ~ByteStream();
+    ByteStream(const ByteStream&) = delete;
+    ByteStream& operator=(const ByteStream&) = delete;
+
+    // Copies up to n bytes into dst; 0 means the end of the data. Throws
+    // davn::Error on a read error or corrupt gzip data.
+    std::size_t read(char* dst, std::size_t n);
+
+    bool gzip() const noexcept;
+    // A gzip stream that ended before its end-of-stream marker (the file was
+    // cut short). Valid once read() returned 0.
+    bool gzip_truncated() const noexcept;
+    // sha256 of the file's bytes (compressed bytes for .gz) and its size;
+    // valid once read() returned 0.
+    std::string sha256() const;
+    std::uint64_t file_bytes() const noexcept;
+
+    struct Impl;
+
+private:
+    std::unique_ptr<Impl> m_impl;
+};
+
+} // namespace davn::ingest
