@@ -825,6 +825,11 @@ std::vector<std::string> dataset_paths(const Group& root) {
 }
 
 std::string content_hash(const File& file, std::span<const std::string> excluded_root_attributes) {
+    return content_hash(file, excluded_root_attributes, {});
+}
+
+std::string content_hash(const File& file, std::span<const std::string> excluded_root_attributes,
+                         const std::map<std::string, std::string>& known_data) {
     Sha256 h;
     h.update("group /\n");
     hash_attributes(h, file.root(), "/", excluded_root_attributes);
@@ -833,11 +838,16 @@ std::string content_hash(const File& file, std::span<const std::string> excluded
             h.update(fmt::format("group {}\n", p));
             hash_attributes(h, *g, p, {});
         } else {
-            const auto bytes = ds->read_bytes();
-            Sha256 dh;
-            dh.update(std::span(bytes));
-            h.update(fmt::format("dataset {} {} {} {}\n", p, type_name(ds->type()), shape_text(ds->dims()),
-                                 dh.hex_digest()));
+            std::string digest;
+            if (const auto it = known_data.find(p); it != known_data.end()) {
+                digest = it->second;
+            } else {
+                const auto bytes = ds->read_bytes();
+                Sha256 dh;
+                dh.update(std::span(bytes));
+                digest = dh.hex_digest();
+            }
+            h.update(fmt::format("dataset {} {} {} {}\n", p, type_name(ds->type()), shape_text(ds->dims()), digest));
             hash_attributes(h, *ds, p, {});
         }
     });

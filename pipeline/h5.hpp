@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -230,5 +231,11 @@ std::vector<std::string> dataset_paths(const Group& root);
 // dimension-scale bookkeeping attributes (DIMENSION_LIST, REFERENCE_LIST)
 // are left out. Equal for equal content whatever the chunking or filters.
 std::string content_hash(const File& file, std::span<const std::string> excluded_root_attributes);
+
+// The same hash, taking the sha256 of read_bytes() from `known_data` (path ->
+// hex digest) for the datasets it names instead of reading them: for a
+// writer that hashed its columns while appending them.
+std::string content_hash(const File& file, std::span<const std::string> excluded_root_attributes,
+                         const std::map<std::string, std::string>& known_data);
 
 } // namespace davn::pipeline::h5
