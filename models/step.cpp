@@ -155,7 +155,8 @@ void links_pass(const Derived& k, const StepInput& in, detail::StepScratch& s) {
                     if (o != i) interference += CBlkMap(s.rx.data() + o * np + b);
             BlkMap sinr(s.sinr.data() + i * np + b);
             sinr = CBlkMap(s.rx.data() + i * np + b) / (interference + k.noise_w);
-            const auto take = (CBlkMap(s.d_hor.data() + i * np + b) <= k.range_m) && (sinr > best);
+            // Evaluated once: a lazy expression would see `best` after its update.
+            const Eigen::Array<bool, block, 1> take = (CBlkMap(s.d_hor.data() + i * np + b) <= k.range_m) && (sinr > best);
             best = take.select(sinr, best);
             best_index = take.select(Blk::Constant(static_cast<double>(i)), best_index);
         }

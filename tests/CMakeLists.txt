@@ -23,4 +23,5 @@ function(davn_add_test name)
 endfunction()
 
 add_subdirectory(common)
+add_subdirectory(models)
 add_subdirectory(pipeline)

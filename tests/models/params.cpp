@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: MIT
+#include "common/error.hpp"
+#include "models/params.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace davn::models;
+
+TEST_CASE("default parameters are the report's and validate", "[models][params]") {
+    Params p;
+    REQUIRE_NOTHROW(validate(p));
+    CHECK(uav_count(p) == 4); // D4: four UAVs
+    CHECK(p.uav.range_m == 500.0);   // D8
+    CHECK(p.channel.interference == Interference::all); // D13
+    CHECK(p.queue.discipline == QueueDiscipline::preemptive); // D21
+    CHECK(p.queue.service == ServiceModel::soc); // D19
+}
+
+TEST_CASE("validation names the offending key", "[models][params]") {
+    Params p;
+    SECTION("negative range") {
+        p.uav.range_m = -3;
+        CHECK_THROWS_MATCHES(validate(p), davn::UsageError,
+                             Catch::Message("invalid value -3 for 'uav.range_m': must be > 0"));
+    }
+    SECTION("per-UAV vector of another length") {
+        p.trajectory.rotation_deg = {0, 90, 0};
+        CHECK_THROWS_MATCHES(validate(p), davn::UsageError,
+                             Catch::Message("invalid length 3 of 'trajectory.rotation_deg': must equal the UAV "
+                                            "count 4 (the length of 'uav.speeds_kmh')"));
+    }
+    SECTION("element of a per-UAV vector") {
+        p.uav.speeds_kmh[2] = -1;
+        CHECK_THROWS_MATCHES(validate(p), davn::UsageError,
+                             Catch::Message("invalid value -1 for 'uav.speeds_kmh[2]': must be >= 0"));
+    }
+    SECTION("start height outside Z") {
+        p.trajectory.z0_m = 99;
+        CHECK_THROWS_MATCHES(validate(p), davn::UsageError,
+                             Catch::Message("invalid value 99 for 'trajectory.z0_m': must lie in "
+                                            "['trajectory.z_min_m', 'trajectory.z_max_m']"));
+    }
+    SECTION("probability") {
+        p.trajectory.p_up = 1.5;
+        CHECK_THROWS_MATCHES(validate(p), davn::UsageError,
+                             Catch::Message("invalid value 1.5 for 'trajectory.p_up': must be in [0, 1]"));
+    }
+    SECTION("no UAV") {
+        p.uav.speeds_kmh.clear();
+        CHECK_THROWS_AS(validate(p), davn::UsageError);
+    }
+    SECTION("five UAVs when every vector has five entries") {
+        for (auto* v : {&p.uav.speeds_kmh, &p.trajectory.center_x_m, &p.trajectory.center_y_m,
+                        &p.trajectory.semi_axis_a_m, &p.trajectory.semi_axis_b_m, &p.trajectory.rotation_deg})
+            v->push_back(v->back());
+        CHECK_NOTHROW(validate(p));
+        CHECK(uav_count(p) == 5);
+    }
+}
+
+TEST_CASE("enum words round-trip and bad words are refused", "[models][params]") {
+    CHECK(parse_interference("none") == Interference::none);
+    CHECK(to_string(parse_interference("all")) == "all");
+    CHECK(parse_queue_discipline("nonpreemptive") == QueueDiscipline::nonpreemptive);
+    CHECK(to_string(QueueDiscipline::preemptive) == "preemptive");
+    CHECK(parse_service_model("rate") == ServiceModel::rate);
+    CHECK(to_string(ServiceModel::soc) == "soc");
+    CHECK_THROWS_MATCHES(parse_service_model("fast"), davn::UsageError,
+                         Catch::Message("invalid value 'fast' for 'queue.service': must be \"soc\" or \"rate\""));
+    CHECK_THROWS_MATCHES(parse_interference("some"), davn::UsageError,
+                         Catch::Message("invalid value 'some' for 'channel.interference': must be \"all\" or \"none\""));
+}
