@@ -3,6 +3,7 @@
 set(body "// Generated from schemas/*.json; do not edit.\n#include \"schemas/embedded.hpp\"\n\nnamespace davn::schemas {\nnamespace {\n")
 set(table "")
 set(i 0)
+string(REPLACE "|" ";" FILES "${FILES}")
 list(SORT FILES)
 foreach(f IN LISTS FILES)
   get_filename_component(name ${f} NAME_WE)
