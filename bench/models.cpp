@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <numbers>
 #include <vector>
 
@@ -22,6 +23,14 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// CPU time of this thread: on a shared machine it is less disturbed by
+// other processes than wall time.
+double thread_cpu_s() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 } // namespace
@@ -73,22 +82,26 @@ int main() {
 
     double checksum = 0.0;
     // Best of three passes over all 9000 steps.
-    double links_s = 1e30, step_s = 1e30;
+    double links_s = 1e30, step_s = 1e30, links_cpu = 1e30, step_cpu = 1e30;
     LinkResult lr;
     StepResult sr;
     for (int rep = 0; rep < 3; ++rep) {
         t0 = std::chrono::steady_clock::now();
+        double c0 = thread_cpu_s();
         for (std::size_t t = 0; t < steps; ++t) {
             evaluate_links(p, input(t), lr);
             checksum += lr.delay2_s[t % (n * U)];
         }
         links_s = std::min(links_s, seconds_since(t0));
+        links_cpu = std::min(links_cpu, thread_cpu_s() - c0);
         t0 = std::chrono::steady_clock::now();
+        c0 = thread_cpu_s();
         for (std::size_t t = 0; t < steps; ++t) {
             evaluate_step(p, input(t), sr);
             checksum += sr.mean_energy_j[0];
         }
         step_s = std::min(step_s, seconds_since(t0));
+        step_cpu = std::min(step_cpu, thread_cpu_s() - c0);
     }
 
     // Safety episodes over the same trace shape (every vehicle led by the next).
@@ -118,10 +131,12 @@ int main() {
     const double links = static_cast<double>(steps * n * U);
     std::printf("inputs: %zu steps x %zu vehicles x %zu UAVs = %.1f M links (checksum %.6g)\n", steps, n, U,
                 links / 1e6, checksum);
-    std::printf("evaluate_links (SINR, rate, D2V energy, both delay classes on every link): %.3f s, %.1f M links/s\n",
-                links_s, links / links_s / 1e6);
-    std::printf("evaluate_step (serving choice, per-UAV aggregates, D2D, queue): %.3f s for %zu steps, %.1f M links/s\n",
-                step_s, steps, links / step_s / 1e6);
+    std::printf("evaluate_links (SINR, rate, D2V energy, both delay classes on every link): "
+                "%.3f s wall, %.3f s CPU: %.1f M links/s (wall), %.1f M links/s (CPU)\n",
+                links_s, links_cpu, links / links_s / 1e6, links / links_cpu / 1e6);
+    std::printf("evaluate_step (serving choice, per-vehicle and per-UAV outputs, D2D, queue): "
+                "%.3f s wall, %.3f s CPU for %zu steps: %.1f M links/s (wall), %.1f M links/s (CPU)\n",
+                step_s, step_cpu, steps, links / step_s / 1e6, links / step_cpu / 1e6);
     std::printf("uav_trajectory: %.3f s for %zu UAVs x %zu steps\n", traj_s, U, steps);
     std::printf("safety_step: %.3f s for %zu steps x %zu vehicles\n", safety_s, steps, n);
     return 0;
