@@ -277,7 +277,10 @@ void write_attribute(Id obj, const std::string& where, const std::string& name, 
     Temp mt(memory_type(t));
     Temp attr(check(H5Acreate2(obj, name.c_str(), ft, space, H5P_DEFAULT, H5P_DEFAULT),
                     fmt::format("cannot create attribute '{}' of {}", name, where)));
-    check(H5Awrite(attr, mt, data), fmt::format("cannot write attribute '{}' of {}", name, where));
+    // An empty list has no buffer, but H5Awrite refuses a null one.
+    const std::uint64_t dummy = 0;
+    check(H5Awrite(attr, mt, data != nullptr ? data : &dummy),
+          fmt::format("cannot write attribute '{}' of {}", name, where));
 }
 
 } // namespace
@@ -346,6 +349,9 @@ AttributeValue Object::attr(const std::string& name) const {
     v.type = classify(ft, what);
     v.dims = space_dims(space);
     const auto n = static_cast<std::size_t>(std::max<hssize_t>(H5Sget_simple_extent_npoints(space), 0));
+    if (n == 0) {
+        return v;  // an empty list: nothing to read (and H5Aread refuses a null buffer)
+    }
     switch (v.type) {
     case Type::string:
         v.strings = read_vlen_strings(n, [&](Id mt, char** buf) {
