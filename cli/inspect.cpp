@@ -1,12 +1,18 @@
 // SPDX-License-Identifier: MIT
 #include "cli/commands.hpp"
-#include "common/error.hpp"
+#include "pipeline/validate.hpp"
+
+#include <fmt/format.h>
+
+#include <memory>
 
 namespace davn::cli {
 
 void add_inspect(CLI::App& app) {
-    auto* sub = app.add_subcommand("inspect", "(not available in this build)");
-    sub->callback([] { throw Error("'davn inspect' is not available in this build"); });
+    auto file = std::make_shared<std::string>();
+    auto* sub = app.add_subcommand("inspect", "Summarise a trace or dataset: dimensions, provenance, feature ranges");
+    sub->add_option("FILE", *file, "trace or dataset (.h5)")->required();
+    sub->callback([file] { fmt::print("{}", pipeline::inspect_file(*file)); });
 }
 
 } // namespace davn::cli

@@ -1,0 +1,354 @@
+// SPDX-License-Identifier: MIT
+#include "pipeline/schema.hpp"
+
+#include "common/error.hpp"
+#include "schemas/embedded.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+namespace davn::pipeline {
+
+namespace {
+
+using json = nlohmann::json;
+
+std::string str(const json& j, const char* key, std::string fallback = {}) {
+    return j.contains(key) ? j.at(key).get<std::string>() : std::move(fallback);
+}
+
+AttributeSpec parse_attribute(const json& j) {
+    AttributeSpec a;
+    a.name = j.at("name").get<std::string>();
+    a.type = j.at("type").get<std::string>();
+    a.required = j.value("required", true);
+    a.units = str(j, "units");
+    a.description = str(j, "description");
+    return a;
+}
+
+Schema parse_schema(std::string_view name, const char* text) {
+    Schema s;
+    try {
+        const auto j = json::parse(text);
+        s.version = j.at("schema_version").get<std::string>();
+        s.title = str(j, "title");
+        s.description = str(j, "description");
+        if (j.contains("dimensions")) {
+            for (const auto& [k, v] : j.at("dimensions").items()) {
+                s.dimensions[k] = v.get<std::string>();
+            }
+        }
+        for (const auto& a : j.value("attributes", json::array())) {
+            s.attributes.push_back(parse_attribute(a));
+        }
+        s.provenance_attributes = j.value("provenance_attributes", std::vector<std::string>{});
+        for (const auto& g : j.value("groups", json::array())) {
+            s.groups.push_back(g.get<std::string>());
+        }
+        for (const auto& d : j.at("datasets")) {
+            DatasetSpec ds;
+            ds.path = d.at("path").get<std::string>();
+            ds.dtype = h5::type_from_name(d.at("dtype").get<std::string>());
+            for (const auto& e : d.at("shape")) {
+                ds.shape.push_back(e.is_number() ? std::to_string(e.get<long long>()) : e.get<std::string>());
+            }
+            if (d.contains("units") && d.at("units").is_array()) {
+                ds.units_list = d.at("units").get<std::vector<std::string>>();
+            } else {
+                ds.units = str(d, "units");
+            }
+            ds.long_name = str(d, "long_name");
+            ds.description = str(d, "description");
+            ds.required = d.value("required", true);
+            if (d.contains("checks")) {
+                const auto& c = d.at("checks");
+                if (c.contains("min")) ds.checks.min = c.at("min").get<double>();
+                if (c.contains("max")) ds.checks.max = c.at("max").get<double>();
+                ds.checks.allowed = c.value("allowed", std::vector<double>{});
+                ds.checks.finite = c.value("finite", false);
+                ds.checks.increasing = c.value("increasing", false);
+                ds.checks.nondecreasing = c.value("nondecreasing", false);
+                ds.checks.index_into = str(c, "index_into");
+                ds.checks.allow_minus_one = c.value("allow_minus_one", false);
+            }
+            for (const auto& a : d.value("attributes", json::array())) {
+                ds.attributes.push_back(parse_attribute(a));
+            }
+            s.datasets.push_back(std::move(ds));
+        }
+    } catch (const json::exception& e) {
+        // A build-time file: a mistake here is a bug in davn, not user input.
+        throw Error(fmt::format("cannot read schema '{}': {}", name, e.what()));
+    }
+    if (s.version != name) {
+        throw Error(fmt::format("schema file '{}' declares schema_version '{}'", name, s.version));
+    }
+    return s;
+}
+
+const std::vector<Schema>& all_schemas() {
+    static const std::vector<Schema> schemas = [] {
+        std::vector<Schema> out;
+        for (const auto* e = schemas::embedded_schemas(); e->name != nullptr; ++e) {
+            if (std::string_view(e->name).find("-v") == std::string_view::npos) {
+                continue;  // not a layout (e.g. a placeholder)
+            }
+            out.push_back(parse_schema(e->name, e->text));
+        }
+        return out;
+    }();
+    return schemas;
+}
+
+bool attribute_matches(const h5::AttributeValue& v, std::string_view type) {
+    const bool scalar = v.dims.empty();
+    const bool list = v.dims.size() == 1;
+    if (type == "string") return v.type == h5::Type::string && scalar;
+    if (type == "string[]") return v.type == h5::Type::string && list;
+    if (type == "float64") return (v.type == h5::Type::float64) && scalar;
+    if (type == "float64[]") return (v.type == h5::Type::float64) && list;
+    if (type == "int64") return (v.type == h5::Type::int64) && scalar;
+    if (type == "uint64") return (v.type == h5::Type::uint64) && scalar;
+    if (type == "bool") return v.type == h5::Type::boolean && scalar;
+    return false;
+}
+
+std::string type_of_value(const h5::AttributeValue& v) {
+    return fmt::format("{}{}", h5::type_name(v.type), v.dims.empty() ? "" : "[]");
+}
+
+void check_attributes(const h5::Object& obj, const std::string& where, const std::vector<AttributeSpec>& specs,
+                      std::vector<Violation>& out) {
+    for (const auto& a : specs) {
+        const auto at = fmt::format("{}@{}", where, a.name);
+        if (!obj.has_attr(a.name)) {
+            if (a.required) {
+                out.push_back({at, "missing required attribute"});
+            }
+            continue;
+        }
+        try {
+            const auto v = obj.attr(a.name);
+            if (!attribute_matches(v, a.type)) {
+                out.push_back({at, fmt::format("has type {}, expected {}", type_of_value(v), a.type)});
+            }
+        } catch (const Error& e) {
+            out.push_back({at, e.what()});
+        }
+    }
+}
+
+// Dimension sizes bound by the first dataset that names them.
+class Dims {
+public:
+    // Returns an error text, or empty when `size` agrees with `entry`.
+    std::string bind(const std::string& entry, std::uint64_t size) {
+        if (!entry.empty() && std::all_of(entry.begin(), entry.end(), ::isdigit)) {
+            const auto want = std::stoull(entry);
+            return want == size ? "" : fmt::format("has {} where the layout fixes {}", size, want);
+        }
+        std::string name = entry;
+        std::uint64_t offset = 0;
+        if (const auto plus = entry.find('+'); plus != std::string::npos) {
+            name = entry.substr(0, plus);
+            offset = std::stoull(entry.substr(plus + 1));
+        }
+        if (size < offset) {
+            return fmt::format("has {} elements, fewer than {}", size, entry);
+        }
+        const auto value = size - offset;
+        auto [it, inserted] = m_sizes.emplace(name, value);
+        if (!inserted && it->second != value) {
+            return fmt::format("has {} = {} where {} = {} elsewhere", entry, size, name, it->second);
+        }
+        return {};
+    }
+
+private:
+    std::map<std::string, std::uint64_t> m_sizes;
+};
+
+void check_values(const h5::File& file, const DatasetSpec& spec, const h5::Dataset& ds, std::vector<Violation>& out) {
+    const auto& c = spec.checks;
+    const bool any = c.min || c.max || !c.allowed.empty() || c.finite || c.increasing || c.nondecreasing ||
+                     !c.index_into.empty();
+    if (!any || spec.dtype == h5::Type::string) {
+        return;
+    }
+    const auto values = ds.read<double>();
+    std::uint64_t limit = 0;
+    if (!c.index_into.empty()) {
+        if (!file.root().exists(c.index_into)) {
+            out.push_back({spec.path, fmt::format("indexes {}, which is missing", c.index_into)});
+            return;
+        }
+        const auto d = file.root().open_dataset(c.index_into).dims();
+        limit = d.empty() ? 1 : d[0];
+    }
+    // Report the first offending element of each kind, with its count.
+    struct Finding {
+        std::size_t first = 0;
+        std::size_t count = 0;
+        double value = 0;
+    };
+    std::map<std::string, Finding> found;
+    auto note = [&](const std::string& rule, std::size_t i, double v) {
+        auto& f = found[rule];
+        if (f.count++ == 0) {
+            f.first = i;
+            f.value = v;
+        }
+    };
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        const double v = values[i];
+        if (std::isnan(v)) {
+            if (c.finite || !c.index_into.empty()) note("is not finite", i, v);
+            continue;  // NaN marks "no value" elsewhere; min/max do not apply
+        }
+        if (c.finite && !std::isfinite(v)) note("is not finite", i, v);
+        if (c.min && v < *c.min) note(fmt::format("is below the minimum {}", *c.min), i, v);
+        if (c.max && v > *c.max) note(fmt::format("is above the maximum {}", *c.max), i, v);
+        if (!c.allowed.empty() && std::find(c.allowed.begin(), c.allowed.end(), v) == c.allowed.end()) {
+            note(fmt::format("is not one of {}", fmt::join(c.allowed, ", ")), i, v);
+        }
+        if (i > 0 && c.increasing && !(v > values[i - 1])) note("does not increase", i, v);
+        if (i > 0 && c.nondecreasing && v < values[i - 1]) note("decreases", i, v);
+        if (!c.index_into.empty()) {
+            const bool none = c.allow_minus_one && v == -1;
+            if (!none && (v < 0 || v >= static_cast<double>(limit) || v != std::floor(v))) {
+                note(fmt::format("is not an index into {} ({} entries)", c.index_into, limit), i, v);
+            }
+        }
+    }
+    for (const auto& [rule, f] : found) {
+        out.push_back({spec.path, fmt::format("element {} = {} {}{}", f.first, f.value, rule,
+                                              f.count > 1 ? fmt::format(" ({} elements in all)", f.count) : "")});
+    }
+}
+
+} // namespace
+
+const DatasetSpec& Schema::dataset(std::string_view path) const {
+    for (const auto& d : datasets) {
+        if (d.path == path) {
+            return d;
+        }
+    }
+    throw Error(fmt::format("schema {} describes no dataset '{}'", version, path));
+}
+
+const Schema& schema(std::string_view version) {
+    for (const auto& s : all_schemas()) {
+        if (s.version == version) {
+            return s;
+        }
+    }
+    throw Error(fmt::format("unknown schema_version '{}' (this build knows {})", version,
+                            fmt::join(schema_versions(), ", ")));
+}
+
+std::vector<std::string> schema_versions() {
+    std::vector<std::string> out;
+    for (const auto& s : all_schemas()) {
+        out.push_back(s.version);
+    }
+    return out;
+}
+
+h5::Dataset create_described(h5::Group& root, const DatasetSpec& spec, std::vector<std::uint64_t> dims,
+                             const h5::DatasetOptions& options) {
+    auto ds = root.create_dataset(spec.path, spec.dtype, std::move(dims), options);
+    if (!spec.units_list.empty()) {
+        ds.set_attr("units", std::span<const std::string>(spec.units_list));
+    } else {
+        ds.set_attr("units", spec.units);
+    }
+    ds.set_attr("long_name", spec.long_name);
+    return ds;
+}
+
+std::vector<Violation> check_against_schema(const h5::File& file) {
+    std::vector<Violation> out;
+    const auto& root = file.root();
+    if (!root.has_attr("schema_version")) {
+        out.push_back({"/@schema_version", "missing: the file declares no layout"});
+        return out;
+    }
+    std::string version;
+    try {
+        version = root.attr_string("schema_version");
+    } catch (const Error& e) {
+        out.push_back({"/@schema_version", e.what()});
+        return out;
+    }
+    const Schema* s = nullptr;
+    try {
+        s = &schema(version);
+    } catch (const Error& e) {
+        out.push_back({"/@schema_version", e.what()});
+        return out;
+    }
+    check_attributes(root, "/", s->attributes, out);
+    for (const auto& g : s->groups) {
+        if (!root.exists(g)) {
+            out.push_back({g, "missing required group"});
+        }
+    }
+    Dims dims;
+    for (const auto& spec : s->datasets) {
+        if (!root.exists(spec.path)) {
+            if (spec.required) {
+                out.push_back({spec.path, "missing required dataset"});
+            }
+            continue;
+        }
+        h5::Dataset ds;
+        try {
+            ds = root.open_dataset(spec.path);
+        } catch (const Error& e) {
+            out.push_back({spec.path, e.what()});
+            continue;
+        }
+        h5::Type t{};
+        try {
+            t = ds.type();
+        } catch (const Error& e) {
+            out.push_back({spec.path, e.what()});
+            continue;
+        }
+        if (t != spec.dtype) {
+            out.push_back({spec.path, fmt::format("has dtype {}, expected {}", h5::type_name(t), h5::type_name(spec.dtype))});
+        }
+        const auto d = ds.dims();
+        if (d.size() != spec.shape.size()) {
+            out.push_back({spec.path, fmt::format("has rank {}, expected {} ({})", d.size(), spec.shape.size(),
+                                                  fmt::join(spec.shape, ", "))});
+        } else {
+            for (std::size_t i = 0; i < d.size(); ++i) {
+                if (auto err = dims.bind(spec.shape[i], d[i]); !err.empty()) {
+                    out.push_back({spec.path, fmt::format("dimension {} {}", i, err)});
+                }
+            }
+        }
+        std::vector<AttributeSpec> attrs = spec.attributes;
+        attrs.push_back({"units", spec.units_list.empty() ? "string" : "string[]", true, "", ""});
+        attrs.push_back({"long_name", "string", true, "", ""});
+        check_attributes(ds, spec.path, attrs, out);
+        if (t == spec.dtype) {
+            try {
+                check_values(file, spec, ds, out);
+            } catch (const Error& e) {
+                out.push_back({spec.path, e.what()});
+            }
+        }
+    }
+    return out;
+}
+
+} // namespace davn::pipeline
