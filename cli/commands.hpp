@@ -1,7 +1,14 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "pipeline/config.hpp"
+
 #include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
 
 // Each subcommand lives in its own file and registers itself on the app.
 // The callback it installs does the work; errors leave it as exceptions
@@ -14,5 +21,10 @@ void add_replay(CLI::App& app);
 void add_validate(CLI::App& app);
 void add_inspect(CLI::App& app);
 void add_sweep(CLI::App& app);
+
+// The effective config of replay and sweep: the file (or the built-in
+// defaults), then each --set in order, then --seed.
+pipeline::Config effective_config(const std::string& file, const std::vector<std::string>& sets,
+                                  std::optional<std::uint64_t> seed);
 
 } // namespace davn::cli

@@ -1,12 +1,69 @@
 // SPDX-License-Identifier: MIT
 #include "cli/commands.hpp"
-#include "common/error.hpp"
+#include "common/log.hpp"
+#include "pipeline/replay.hpp"
+
+#include <chrono>
+#include <memory>
+#include <optional>
 
 namespace davn::cli {
 
+namespace {
+
+struct ReplayArgs {
+    std::string trace;
+    std::string output;
+    std::string config;
+    std::vector<std::string> sets;
+    std::optional<std::uint64_t> seed;
+    bool per_vehicle = false;
+    bool force = false;
+    bool quiet = false;
+};
+
+} // namespace
+
+// The effective config of replay and sweep: file (or defaults), then --set, then --seed.
+pipeline::Config effective_config(const std::string& file, const std::vector<std::string>& sets,
+                                  std::optional<std::uint64_t> seed) {
+    auto config = file.empty() ? pipeline::Config{} : pipeline::load_config(file);
+    for (const auto& s : sets) {
+        pipeline::apply_override(config, s);
+    }
+    if (seed) {
+        config.seed = *seed;
+    }
+    return config;
+}
+
 void add_replay(CLI::App& app) {
-    auto* sub = app.add_subcommand("replay", "(not available in this build)");
-    sub->callback([] { throw Error("'davn replay' is not available in this build"); });
+    auto a = std::make_shared<ReplayArgs>();
+    auto* sub = app.add_subcommand("replay", "Replay a trace against the UAVs and write a dataset");
+    sub->add_option("TRACE", a->trace, "trace file made by 'davn ingest'")->required();
+    sub->add_option("-o,--output", a->output, "dataset file to write (.h5)")->required();
+    sub->add_option("--config", a->config, "TOML config (default: the report's values, data/configs/report.toml)");
+    sub->add_option("--set", a->sets, "override one key, e.g. --set uav.range_m=400 (repeatable)");
+    sub->add_option("--seed", a->seed, "dataset seed (overrides the config's seed)");
+    sub->add_flag("--per-vehicle", a->per_vehicle, "also store serving UAV, SINR, rate and delay per trace record");
+    sub->add_flag("--force", a->force, "replace an existing output");
+    sub->add_flag("-q,--quiet", a->quiet, "no progress output");
+    sub->callback([a] {
+        pipeline::ReplayOptions opt;
+        opt.trace = a->trace;
+        opt.output = a->output;
+        opt.config = effective_config(a->config, a->sets, a->seed);
+        opt.per_vehicle = a->per_vehicle;
+        opt.force = a->force;
+        opt.progress = !a->quiet;
+        const auto start = std::chrono::steady_clock::now();
+        const auto r = pipeline::replay(opt);
+        if (!a->quiet) {
+            log("replay: wrote {} ({} steps, {} records, {} collision events) in {:.2f} s", a->output, r.steps,
+                r.records, r.collisions,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        }
+    });
 }
 
 } // namespace davn::cli

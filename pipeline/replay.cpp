@@ -1,0 +1,228 @@
+// SPDX-License-Identifier: MIT
+#include "pipeline/replay.hpp"
+
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "common/log.hpp"
+#include "models/safety.hpp"
+#include "models/step.hpp"
+#include "models/trajectory.hpp"
+#include "pipeline/dataset.hpp"
+#include "pipeline/h5.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace davn::pipeline {
+
+namespace {
+
+// Steps read from the trace at a time: the record buffers are sized for one
+// such block and reused, so memory stays flat over an hour of traffic.
+constexpr std::uint64_t block_steps = 512;
+
+std::vector<std::string> trace_sources(const h5::Group& root) {
+    std::vector<std::string> out;
+    out.push_back(fmt::format("{} {}", root.attr_string("fcd_file"), root.attr_string("fcd_sha256")));
+    if (!root.attr_string("collisions_file").empty()) {
+        out.push_back(fmt::format("{} {}", root.attr_string("collisions_file"), root.attr_string("collisions_sha256")));
+    }
+    if (!root.attr_string("manifest_sha256").empty()) {
+        out.push_back(fmt::format("manifest.json {}", root.attr_string("manifest_sha256")));
+    }
+    return out;
+}
+
+} // namespace
+
+std::vector<std::int32_t> collision_events_per_step(std::size_t steps, std::span<const std::int32_t> step,
+                                                    std::span<const std::int32_t> collider,
+                                                    std::span<const std::int32_t> victim) {
+    std::vector<std::int32_t> events(steps, 0);
+    std::map<std::pair<std::int32_t, std::int32_t>, std::int64_t> last_seen;
+    // Rows are in time order; a pair seen at the previous step continues its event.
+    for (std::size_t k = 0; k < step.size(); ++k) {
+        const auto s = step[k];
+        if (s < 0 || static_cast<std::size_t>(s) >= steps) {
+            continue;  // a collision at a time no recorded step has
+        }
+        const auto key = std::make_pair(collider[k], victim[k]);
+        const auto it = last_seen.find(key);
+        const bool continues = it != last_seen.end() && (it->second == s || it->second == s - 1);
+        if (!continues) {
+            ++events[static_cast<std::size_t>(s)];
+        }
+        last_seen[key] = s;
+    }
+    return events;
+}
+
+ReplayResult replay(const ReplayOptions& opt) {
+    const auto& params = opt.config.params;
+    models::validate(params);
+
+    const auto trace = h5::File::open(opt.trace);
+    const auto& root = trace.root();
+    const auto trace_name = opt.trace.filename().string();
+    if (!root.has_attr("schema_version") || !root.attr_string("schema_version").starts_with("trace-")) {
+        throw Error(fmt::format("cannot replay '{}': not a davn trace (no trace schema_version)", opt.trace.string()));
+    }
+    if (root.attr_string("schema_version") != "trace-v1") {
+        throw Error(fmt::format("cannot replay '{}': trace layout '{}' is not known to this build", opt.trace.string(),
+                                root.attr_string("schema_version")));
+    }
+
+    const auto times = root.open_dataset("/steps/time").read<double>();
+    const auto offsets = root.open_dataset("/steps/offset").read<std::uint64_t>();
+    const std::uint64_t T = times.size();
+    if (offsets.size() != T + 1) {
+        throw Error(fmt::format("cannot replay '{}': /steps/offset has {} entries for {} steps", trace_name,
+                                offsets.size(), T));
+    }
+    const double step_s = params.scenario.step_s;
+    if (T >= 2) {
+        const double trace_step = root.attr_double("step_length");
+        if (std::abs(trace_step - step_s) > 1e-9 || !root.attr("uniform_steps").integers.at(0)) {
+            throw Error(fmt::format("cannot replay '{}': its step is {} s{}, the configured period "
+                                    "scenario.step_s is {} s",
+                                    trace_name, trace_step,
+                                    root.attr("uniform_steps").integers.at(0) ? "" : " (not uniform)", step_s));
+        }
+    }
+    const auto present = root.attr_strings("fcd_attributes");
+    const bool has_leader = std::find(present.begin(), present.end(), "leader") != present.end();
+    if (!has_leader) {
+        warn("trace '{}' has no leader attributes: risky and blocking times are NaN", trace_name);
+    }
+
+    // Vehicle kinds and collisions are small: read them whole.
+    const auto emergency = root.open_dataset("/vehicles/emergency").read<std::uint8_t>();
+    const auto collisions = collision_events_per_step(
+        T, root.open_dataset("/collisions/step").read<std::int32_t>(),
+        root.open_dataset("/collisions/collider").read<std::int32_t>(),
+        root.open_dataset("/collisions/victim").read<std::int32_t>());
+
+    // Trajectories of the whole trace, one independent stream per UAV (D7).
+    const auto U = models::uav_count(params);
+    std::vector<models::Trajectory> traj;
+    traj.reserve(U);
+    for (std::size_t i = 0; i < U; ++i) {
+        traj.push_back(models::uav_trajectory(params, i, opt.config.seed, T));
+    }
+
+    DatasetProvenance prov;
+    prov.config_text = normalised_text(opt.config);
+    prov.seed = opt.config.seed;
+    prov.trace_content_hash = root.attr_string("content_hash");
+    prov.trace_sources = trace_sources(root);
+    prov.trace_truncated = root.attr("truncated").integers.at(0) != 0;
+    prov.sumo_version = root.attr_string("sumo_version");
+    prov.step_length_s = step_s;
+    prov.leader_attributes = has_leader;
+
+    AtomicOutput out(opt.output, opt.force);
+    DatasetWriter writer(out.temp_path(), prov, U, opt.per_vehicle);
+
+    const auto ds_vehicle = root.open_dataset("/records/vehicle");
+    const auto ds_x = root.open_dataset("/records/x");
+    const auto ds_y = root.open_dataset("/records/y");
+    const auto ds_speed = root.open_dataset("/records/speed");
+    const auto ds_leader = root.open_dataset("/records/leader");
+    const auto ds_gap = root.open_dataset("/records/leader_gap");
+    const auto ds_lspeed = root.open_dataset("/records/leader_speed");
+
+    // Buffers reused for every block and step.
+    std::vector<std::int32_t> vehicle, leader;
+    std::vector<double> x, y, speed, gap, lspeed;
+    std::vector<std::uint32_t> step_vehicle;
+    std::vector<std::int64_t> step_leader;
+    std::vector<std::uint8_t> step_emergency;
+    std::vector<double> risky, blocking;
+    std::vector<double> ux(U), uy(U), uz(U), umove(U);
+    std::vector<std::int8_t> uheading(U);
+    models::SafetyState safety;
+    models::StepResult result;
+
+    Progress progress("replay", static_cast<double>(T), "steps");
+    ReplayResult rr;
+    for (std::uint64_t b0 = 0; b0 < T; b0 += block_steps) {
+        const std::uint64_t b1 = std::min(T, b0 + block_steps);
+        const std::uint64_t r0 = offsets[b0];
+        const std::uint64_t nr = offsets[b1] - r0;
+        ds_vehicle.read_rows(r0, nr, vehicle);
+        ds_x.read_rows(r0, nr, x);
+        ds_y.read_rows(r0, nr, y);
+        if (has_leader) {
+            ds_speed.read_rows(r0, nr, speed);
+            ds_leader.read_rows(r0, nr, leader);
+            ds_gap.read_rows(r0, nr, gap);
+            ds_lspeed.read_rows(r0, nr, lspeed);
+        }
+        for (std::uint64_t t = b0; t < b1; ++t) {
+            const std::size_t first = offsets[t] - r0;
+            const std::size_t n = offsets[t + 1] - offsets[t];
+            step_vehicle.resize(n);
+            for (std::size_t j = 0; j < n; ++j) {
+                step_vehicle[j] = static_cast<std::uint32_t>(vehicle[first + j]);
+            }
+            risky.resize(n);
+            blocking.resize(n);
+            if (has_leader) {
+                step_leader.resize(n);
+                step_emergency.resize(n);
+                for (std::size_t j = 0; j < n; ++j) {
+                    step_leader[j] = leader[first + j];
+                    step_emergency[j] = emergency[step_vehicle[j]];
+                }
+                const models::SafetyInput sin{step_vehicle,
+                                              std::span<const double>(speed).subspan(first, n),
+                                              step_leader,
+                                              std::span<const double>(gap).subspan(first, n),
+                                              std::span<const double>(lspeed).subspan(first, n),
+                                              step_emergency};
+                models::safety_step(static_cast<std::int64_t>(t), sin, params.safety, step_s, safety, risky,
+                                    blocking);
+            }
+            for (std::size_t i = 0; i < U; ++i) {
+                ux[i] = traj[i].x_m[t];
+                uy[i] = traj[i].y_m[t];
+                uz[i] = traj[i].z_m[t];
+                umove[i] = traj[i].move_energy_j[t];
+                uheading[i] = traj[i].heading[t];
+            }
+            models::StepInput in;
+            in.vehicle_x_m = std::span<const double>(x).subspan(first, n);
+            in.vehicle_y_m = std::span<const double>(y).subspan(first, n);
+            in.uav_x_m = ux;
+            in.uav_y_m = uy;
+            in.uav_z_m = uz;
+            in.move_energy_j = umove;
+            if (has_leader) {
+                in.risky_time_s = risky;
+                in.blocking_time_s = blocking;
+            }
+            models::evaluate_step(params, in, result);
+            const UavStep us{ux, uy, uz, uheading};
+            writer.add_step(times[t], us, result, collisions[t], static_cast<std::uint32_t>(n), step_vehicle,
+                            has_leader ? std::span<const double>(risky) : std::span<const double>(),
+                            has_leader ? std::span<const double>(blocking) : std::span<const double>());
+            rr.collisions += static_cast<std::uint64_t>(collisions[t]);
+        }
+        rr.records += nr;
+        if (opt.progress) {
+            progress.update(static_cast<double>(b1));
+        }
+    }
+    writer.finish();
+    out.commit();
+    if (opt.progress) {
+        progress.finish();
+    }
+    rr.steps = T;
+    return rr;
+}
+
+} // namespace davn::pipeline
