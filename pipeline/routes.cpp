@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: MIT
+#include "pipeline/routes.hpp"
+
+#include "common/error.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace davn::pipeline {
+
+std::string_view vtype_id(VehicleKind kind) noexcept {
+    switch (kind) {
+    case VehicleKind::ordinary: return "ordinary";
+    case VehicleKind::aggressive: return "aggressive";
+    case VehicleKind::emergency: return "emergency";
+    }
+    return "ordinary";
+}
+
+int vehicle_count(double density_veh_per_km) {
+    // 4.002 km: the ring's circumference, 2 pi 637 m, as the report rounds it.
+    return static_cast<int>(std::llround(density_veh_per_km * 4.002));
+}
+
+VehicleCounts vehicle_quotas(int total, double aggressive_share, double emergency_share) {
+    VehicleCounts c;
+    c.total = total;
+    c.aggressive = static_cast<int>(std::llround(aggressive_share * total));
+    c.emergency = static_cast<int>(std::llround(emergency_share * total));
+    // Two shares that sum to at most 1 can still both round up past the total.
+    if (c.aggressive > total) {
+        c.aggressive = total;
+    }
+    if (c.emergency > total - c.aggressive) {
+        c.emergency = total - c.aggressive;
+    }
+    c.ordinary = total - c.aggressive - c.emergency;
+    return c;
+}
+
+RoutePlan plan_routes(const VehicleCounts& counts, std::uint64_t seed,
+                      const std::vector<RingEdge>& ring, int lanes) {
+    if (ring.empty() || lanes < 1) {
+        throw Error("cannot plan routes: the ring has no edges or lanes");
+    }
+    double circumference = 0.0;
+    for (const auto& e : ring) {
+        circumference += e.length_m;
+    }
+
+    std::vector<VehicleKind> kinds;
+    kinds.reserve(static_cast<std::size_t>(counts.total));
+    kinds.insert(kinds.end(), static_cast<std::size_t>(counts.aggressive), VehicleKind::aggressive);
+    kinds.insert(kinds.end(), static_cast<std::size_t>(counts.emergency), VehicleKind::emergency);
+    kinds.insert(kinds.end(), static_cast<std::size_t>(counts.ordinary), VehicleKind::ordinary);
+    detail::SplitMix64 rng(seed);
+    detail::shuffle(kinds, rng);
+
+    RoutePlan plan;
+    plan.counts = counts;
+    plan.vehicles.reserve(kinds.size());
+    const double spacing = circumference / static_cast<double>(counts.total);
+    for (std::size_t k = 0; k < kinds.size(); ++k) {
+        double s = (static_cast<double>(k) + 0.5) * spacing;
+        std::size_t edge = 0;
+        while (edge + 1 < ring.size() && s >= ring[edge].length_m) {
+            s -= ring[edge].length_m;
+            ++edge;
+        }
+        Departure d;
+        d.id = fmt::format("v{}", k);
+        d.kind = kinds[k];
+        d.edge = edge;
+        d.pos_m = s;
+        d.lane = static_cast<int>(k % static_cast<std::size_t>(lanes));
+        plan.vehicles.push_back(std::move(d));
+    }
+    return plan;
+}
+
+std::string routes_xml(const RoutePlan& plan, const std::vector<RingEdge>& ring, int repeat) {
+    std::string out;
+    out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    out += "<!-- Written by davn traffic. Every vehicle departs at time 0 and circulates for\n"
+           "     the whole run: its route goes once round the ring from its start edge and\n"
+           "     is repeated. departSpeed 0 can always be inserted at these spacings. -->\n";
+    out += "<routes>\n";
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+        std::string edges;
+        for (std::size_t j = 0; j < ring.size(); ++j) {
+            if (j > 0) {
+                edges += ' ';
+            }
+            edges += ring[(i + j) % ring.size()].id;
+        }
+        out += fmt::format("    <route id=\"loop_{}\" edges=\"{}\" repeat=\"{}\"/>\n", ring[i].id,
+                           edges, repeat);
+    }
+    for (const auto& v : plan.vehicles) {
+        out += fmt::format("    <vehicle id=\"{}\" type=\"{}\" route=\"loop_{}\" depart=\"0.00\" "
+                           "departLane=\"{}\" departPos=\"{:.2f}\" departSpeed=\"0\"/>\n",
+                           v.id, vtype_id(v.kind), ring[v.edge].id, v.lane, v.pos_m);
+    }
+    out += "</routes>\n";
+    return out;
+}
+
+namespace detail {
+
+std::uint64_t SplitMix64::next() noexcept {
+    std::uint64_t z = (m_state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+}
+
+double SplitMix64::uniform01() noexcept {
+    return static_cast<double>(next() >> 11) * 0x1.0p-53;
+}
+
+std::size_t uniform_index(SplitMix64& rng, std::size_t n) noexcept {
+    const auto j = static_cast<std::size_t>(rng.uniform01() * static_cast<double>(n));
+    return j < n ? j : n - 1;
+}
+
+} // namespace detail
+
+} // namespace davn::pipeline
