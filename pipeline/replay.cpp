@@ -9,6 +9,7 @@
 #include "models/trajectory.hpp"
 #include "pipeline/dataset.hpp"
 #include "pipeline/h5.hpp"
+#include "pipeline/trace_file.hpp"
 
 #include <fmt/format.h>
 
@@ -64,32 +65,19 @@ ReplayResult replay(const ReplayOptions& opt) {
     const auto& params = opt.config.params;
     models::validate(params);
 
-    const auto trace = h5::File::open(opt.trace);
-    const auto& root = trace.root();
+    const TraceReader trace(opt.trace);
+    const auto& root = trace.file().root();
     const auto trace_name = opt.trace.filename().string();
-    if (!root.has_attr("schema_version") || !root.attr_string("schema_version").starts_with("trace-")) {
-        throw Error(fmt::format("cannot replay '{}': not a davn trace (no trace schema_version)", opt.trace.string()));
-    }
-    if (root.attr_string("schema_version") != "trace-v1") {
-        throw Error(fmt::format("cannot replay '{}': trace layout '{}' is not known to this build", opt.trace.string(),
-                                root.attr_string("schema_version")));
-    }
-
-    const auto times = root.open_dataset("/steps/time").read<double>();
-    const auto offsets = root.open_dataset("/steps/offset").read<std::uint64_t>();
-    const std::uint64_t T = times.size();
-    if (offsets.size() != T + 1) {
-        throw Error(fmt::format("cannot replay '{}': /steps/offset has {} entries for {} steps", trace_name,
-                                offsets.size(), T));
-    }
+    const std::uint64_t T = trace.step_count();
+    const auto times = trace.times();
+    const auto offsets = trace.offsets();
     const double step_s = params.scenario.step_s;
     if (T >= 2) {
-        const double trace_step = root.attr_double("step_length");
-        if (std::abs(trace_step - step_s) > 1e-9 || !root.attr("uniform_steps").integers.at(0)) {
+        const bool uniform = root.attr_int("uniform_steps") != 0;
+        if (std::abs(trace.step_length() - step_s) > 1e-9 || !uniform) {
             throw Error(fmt::format("cannot replay '{}': its step is {} s{}, the configured period "
                                     "scenario.step_s is {} s",
-                                    trace_name, trace_step,
-                                    root.attr("uniform_steps").integers.at(0) ? "" : " (not uniform)", step_s));
+                                    trace_name, trace.step_length(), uniform ? "" : " (not uniform)", step_s));
         }
     }
     const auto present = root.attr_strings("fcd_attributes");
@@ -98,12 +86,9 @@ ReplayResult replay(const ReplayOptions& opt) {
         warn("trace '{}' has no leader attributes: risky and blocking times are NaN", trace_name);
     }
 
-    // Vehicle kinds and collisions are small: read them whole.
-    const auto emergency = root.open_dataset("/vehicles/emergency").read<std::uint8_t>();
-    const auto collisions = collision_events_per_step(
-        T, root.open_dataset("/collisions/step").read<std::int32_t>(),
-        root.open_dataset("/collisions/collider").read<std::int32_t>(),
-        root.open_dataset("/collisions/victim").read<std::int32_t>());
+    const auto emergency = trace.emergency();
+    const auto& c = trace.collisions();
+    const auto collisions = collision_events_per_step(T, c.step, c.collider, c.victim);
 
     // Trajectories of the whole trace, one independent stream per UAV (D7).
     const auto U = models::uav_count(params);
@@ -116,9 +101,9 @@ ReplayResult replay(const ReplayOptions& opt) {
     DatasetProvenance prov;
     prov.config_text = normalised_text(opt.config);
     prov.seed = opt.config.seed;
-    prov.trace_content_hash = root.attr_string("content_hash");
+    prov.trace_content_hash = trace.content_hash();
     prov.trace_sources = trace_sources(root);
-    prov.trace_truncated = root.attr("truncated").integers.at(0) != 0;
+    prov.trace_truncated = trace.truncated();
     prov.sumo_version = root.attr_string("sumo_version");
     prov.step_length_s = step_s;
     prov.leader_attributes = has_leader;
@@ -126,17 +111,10 @@ ReplayResult replay(const ReplayOptions& opt) {
     AtomicOutput out(opt.output, opt.force);
     DatasetWriter writer(out.temp_path(), prov, U, opt.per_vehicle);
 
-    const auto ds_vehicle = root.open_dataset("/records/vehicle");
-    const auto ds_x = root.open_dataset("/records/x");
-    const auto ds_y = root.open_dataset("/records/y");
-    const auto ds_speed = root.open_dataset("/records/speed");
-    const auto ds_leader = root.open_dataset("/records/leader");
-    const auto ds_gap = root.open_dataset("/records/leader_gap");
-    const auto ds_lspeed = root.open_dataset("/records/leader_speed");
-
     // Buffers reused for every block and step.
-    std::vector<std::int32_t> vehicle, leader;
-    std::vector<double> x, y, speed, gap, lspeed;
+    const unsigned columns = col_vehicle | col_x | col_y |
+                             (has_leader ? col_speed | col_leader | col_leader_gap | col_leader_speed : 0u);
+    TraceRecords rec;
     std::vector<std::uint32_t> step_vehicle;
     std::vector<std::int64_t> step_leader;
     std::vector<std::uint8_t> step_emergency;
@@ -150,23 +128,13 @@ ReplayResult replay(const ReplayOptions& opt) {
     ReplayResult rr;
     for (std::uint64_t b0 = 0; b0 < T; b0 += block_steps) {
         const std::uint64_t b1 = std::min(T, b0 + block_steps);
-        const std::uint64_t r0 = offsets[b0];
-        const std::uint64_t nr = offsets[b1] - r0;
-        ds_vehicle.read_rows(r0, nr, vehicle);
-        ds_x.read_rows(r0, nr, x);
-        ds_y.read_rows(r0, nr, y);
-        if (has_leader) {
-            ds_speed.read_rows(r0, nr, speed);
-            ds_leader.read_rows(r0, nr, leader);
-            ds_gap.read_rows(r0, nr, gap);
-            ds_lspeed.read_rows(r0, nr, lspeed);
-        }
+        trace.read_steps(b0, b1 - b0, rec, columns);
         for (std::uint64_t t = b0; t < b1; ++t) {
-            const std::size_t first = offsets[t] - r0;
-            const std::size_t n = offsets[t + 1] - offsets[t];
+            const std::size_t first = rec.offset[t - b0];
+            const std::size_t n = rec.offset[t - b0 + 1] - first;
             step_vehicle.resize(n);
             for (std::size_t j = 0; j < n; ++j) {
-                step_vehicle[j] = static_cast<std::uint32_t>(vehicle[first + j]);
+                step_vehicle[j] = static_cast<std::uint32_t>(rec.vehicle[first + j]);
             }
             risky.resize(n);
             blocking.resize(n);
@@ -174,14 +142,14 @@ ReplayResult replay(const ReplayOptions& opt) {
                 step_leader.resize(n);
                 step_emergency.resize(n);
                 for (std::size_t j = 0; j < n; ++j) {
-                    step_leader[j] = leader[first + j];
+                    step_leader[j] = rec.leader[first + j];
                     step_emergency[j] = emergency[step_vehicle[j]];
                 }
                 const models::SafetyInput sin{step_vehicle,
-                                              std::span<const double>(speed).subspan(first, n),
+                                              std::span<const double>(rec.speed).subspan(first, n),
                                               step_leader,
-                                              std::span<const double>(gap).subspan(first, n),
-                                              std::span<const double>(lspeed).subspan(first, n),
+                                              std::span<const double>(rec.leader_gap).subspan(first, n),
+                                              std::span<const double>(rec.leader_speed).subspan(first, n),
                                               step_emergency};
                 models::safety_step(static_cast<std::int64_t>(t), sin, params.safety, step_s, safety, risky,
                                     blocking);
@@ -194,8 +162,8 @@ ReplayResult replay(const ReplayOptions& opt) {
                 uheading[i] = traj[i].heading[t];
             }
             models::StepInput in;
-            in.vehicle_x_m = std::span<const double>(x).subspan(first, n);
-            in.vehicle_y_m = std::span<const double>(y).subspan(first, n);
+            in.vehicle_x_m = std::span<const double>(rec.x).subspan(first, n);
+            in.vehicle_y_m = std::span<const double>(rec.y).subspan(first, n);
             in.uav_x_m = ux;
             in.uav_y_m = uy;
             in.uav_z_m = uz;
@@ -211,7 +179,7 @@ ReplayResult replay(const ReplayOptions& opt) {
                             has_leader ? std::span<const double>(blocking) : std::span<const double>());
             rr.collisions += static_cast<std::uint64_t>(collisions[t]);
         }
-        rr.records += nr;
+        rr.records += rec.records();
         if (opt.progress) {
             progress.update(static_cast<double>(b1));
         }
