@@ -21,6 +21,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -663,7 +664,26 @@ TrafficResult run_traffic(const TrafficOptions& o) {
             if (progress) {
                 progress->finish();
             }
-            write_text(dir / "sumo-console.log", console);
+            // SUMO's log (sumo.log) repeats its console messages; keep the
+            // console only for what the log lacks (e.g. a crash before the
+            // log was opened).
+            std::string extra;
+            {
+                std::error_code ec;
+                const auto logged = fs::exists(dir / "sumo.log", ec)
+                                        ? split_lines(read_text(dir / "sumo.log"))
+                                        : std::vector<std::string>{};
+                const std::set<std::string> seen(logged.begin(), logged.end());
+                for (const auto& line : split_lines(console)) {
+                    if (!seen.contains(line)) {
+                        extra += line;
+                        extra += '\n';
+                    }
+                }
+            }
+            if (!extra.empty()) {
+                write_text(dir / "sumo-console.log", extra);
+            }
 
             if (sumo_status != 0) {
                 failure = fmt::format("sumo exited with status {}", sumo_status);
