@@ -11,6 +11,8 @@
 
 #include <array>
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
 
 namespace davn::pipeline {
 
@@ -21,6 +23,20 @@ namespace {
 // slice of an hour without inflating all of it.
 constexpr std::uint64_t chunk_steps = 1024;
 constexpr std::uint64_t chunk_records = 65536;
+
+// Test hook: with DAVN_TEST_KILL_AFTER_CHUNKS=N the process kills itself
+// (SIGKILL) after writing N chunks of steps, so tests can show that a run
+// killed mid-write leaves nothing under the final name.
+void chunk_written() {
+    static const long kill_after = [] {
+        const char* v = std::getenv("DAVN_TEST_KILL_AFTER_CHUNKS");
+        return v != nullptr ? std::atol(v) : 0L;
+    }();
+    static long written = 0;
+    if (kill_after > 0 && ++written >= kill_after) {
+        std::raise(SIGKILL);
+    }
+}
 
 h5::DatasetOptions chunked(std::vector<std::uint64_t> chunk) {
     h5::DatasetOptions o;
@@ -97,6 +113,7 @@ struct DatasetWriter::Impl {
             c->flush();
         }
         unstable.flush();
+        chunk_written();
     }
 
     void flush_records() {

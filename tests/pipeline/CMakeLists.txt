@@ -6,3 +6,7 @@ davn_add_test(test_h5
 davn_add_test(test_config
   LIBS davn_pipeline
   SOURCES config.cpp)
+
+davn_add_test(test_replay
+  LIBS davn_pipeline
+  SOURCES replay.cpp)
