@@ -1,0 +1,509 @@
+// SPDX-License-Identifier: MIT
+#include "pipeline/sweep.hpp"
+
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "common/log.hpp"
+#include "common/sha256.hpp"
+#include "pipeline/config.hpp"
+#include "pipeline/dataset.hpp"
+#include "pipeline/traffic.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <toml++/toml.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <cmath>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace davn::pipeline {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+
+// Version of the ingest step's output for the same run: part of trace keys.
+constexpr const char* trace_layout = "trace-v1";
+
+std::string place(const fs::path& file, const toml::source_region& r) {
+    return r.begin.line == 0 ? file.string() : fmt::format("{}:{}:{}", file.string(), r.begin.line, r.begin.column);
+}
+
+std::string number_text(double v) {
+    auto s = fmt::format("{}", v);
+    return s;
+}
+
+// A number or a list of numbers, as a list.
+std::vector<double> numbers(const toml::table& t, const char* key, const fs::path& file, std::vector<double> fallback) {
+    const auto* n = t.get(key);
+    if (n == nullptr) {
+        return fallback;
+    }
+    std::vector<double> out;
+    auto one = [&](const toml::node& e) {
+        if (auto f = e.as_floating_point()) {
+            out.push_back(f->get());
+        } else if (auto i = e.as_integer()) {
+            out.push_back(static_cast<double>(i->get()));
+        } else {
+            throw UsageError(fmt::format("wrong type for '{}' at {}: expected a number or a list of numbers", key,
+                                         place(file, e.source())));
+        }
+    };
+    if (const auto* arr = n->as_array()) {
+        for (const auto& e : *arr) {
+            one(e);
+        }
+        if (out.empty()) {
+            throw UsageError(fmt::format("empty list for '{}' at {}", key, place(file, n->source())));
+        }
+    } else {
+        one(*n);
+    }
+    return out;
+}
+
+std::vector<std::uint64_t> whole_numbers(const toml::table& t, const char* key, const fs::path& file,
+                                         std::vector<std::uint64_t> fallback) {
+    if (t.get(key) == nullptr) {
+        return fallback;
+    }
+    std::vector<std::uint64_t> out;
+    for (double v : numbers(t, key, file, {})) {
+        if (v < 0 || v != std::floor(v)) {
+            throw UsageError(fmt::format("invalid value {} for '{}' in {}: must be a whole number >= 0", v, key,
+                                         file.string()));
+        }
+        out.push_back(static_cast<std::uint64_t>(v));
+    }
+    return out;
+}
+
+std::vector<std::int64_t> seconds_ms(const toml::table& t, const char* key, const fs::path& file, double fallback) {
+    std::vector<std::int64_t> out;
+    for (double v : numbers(t, key, file, {fallback})) {
+        out.push_back(parse_seconds_ms(number_text(v), fmt::format("{} in {}", key, file.string())));
+    }
+    return out;
+}
+
+std::string seconds_text(std::int64_t ms) {
+    return ms % 1000 == 0 ? fmt::format("{}", ms / 1000) : fmt::format("{}.{:03}", ms / 1000, ms % 1000);
+}
+
+void check_keys(const toml::table& t, std::initializer_list<std::string_view> allowed, const std::string& prefix,
+                const fs::path& file) {
+    for (const auto& [k, v] : t) {
+        if (std::find(allowed.begin(), allowed.end(), k.str()) == allowed.end()) {
+            throw UsageError(fmt::format("unknown sweep key '{}{}' at {}", prefix, k.str(), place(file, k.source())));
+        }
+    }
+}
+
+// TOML text of one value node, in the form config keys read.
+std::string value_toml(const toml::node& n) {
+    if (const auto* str = n.as_string()) {
+        return fmt::format("\"{}\"", str->get());
+    }
+    if (const auto* arr = n.as_array()) {
+        std::string out = "[";
+        for (std::size_t i = 0; i < arr->size(); ++i) {
+            out += (i ? ", " : "") + value_toml(*arr->get(i));
+        }
+        return out + "]";
+    }
+    if (auto f = n.as_floating_point()) return fmt::format("{}", f->get());
+    if (auto i = n.as_integer()) return fmt::format("{}", i->get());
+    if (auto b = n.as_boolean()) return b->get() ? "true" : "false";
+    return "{}";  // a table or date: no config key takes one, so applying it reports the key
+}
+
+std::string short_key(const std::string& key) { return key.substr(0, 16); }
+
+} // namespace
+
+SweepSpec load_sweep(const fs::path& path) {
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) {
+        throw UsageError(fmt::format("cannot read sweep '{}': no such file", path.string()));
+    }
+    toml::table doc;
+    try {
+        doc = toml::parse_file(path.string());
+    } catch (const toml::parse_error& e) {
+        throw UsageError(fmt::format("cannot parse {}: {}", place(path, e.source()), e.description()));
+    }
+    check_keys(doc, {"name", "output", "traffic", "replay"}, "", path);
+    SweepSpec s;
+    s.source = path;
+    s.name = doc["name"].value_or(path.stem().string());
+    s.output_dir = doc["output"].value_or(std::string("out/") + s.name);
+
+    const toml::table empty;
+    const auto* traffic = doc["traffic"].as_table();
+    const auto& tr = traffic != nullptr ? *traffic : empty;
+    check_keys(tr, {"densities", "seeds", "duration", "warmup", "aggressive", "emergency"}, "traffic.", path);
+    s.densities = numbers(tr, "densities", path, {});
+    if (s.densities.empty()) {
+        throw UsageError(fmt::format("missing 'traffic.densities' in {}", path.string()));
+    }
+    s.seeds = whole_numbers(tr, "seeds", path, {1});
+    s.durations_ms = seconds_ms(tr, "duration", path, 3600);
+    s.warmups_ms = seconds_ms(tr, "warmup", path, 0);
+    s.aggressive_shares = numbers(tr, "aggressive", path, {0.15});
+    s.emergency_shares = numbers(tr, "emergency", path, {0.03});
+
+    const auto* replay = doc["replay"].as_table();
+    const auto& rp = replay != nullptr ? *replay : empty;
+    check_keys(rp, {"config", "seeds", "per_vehicle", "grid"}, "replay.", path);
+    if (auto c = rp["config"].value<std::string>()) {
+        s.base_config = path.parent_path() / *c;
+    }
+    s.dataset_seeds = whole_numbers(rp, "seeds", path, {});
+    s.per_vehicle = rp["per_vehicle"].value_or(false);
+
+    // Every value of the grid is checked against a config now, not when its job runs.
+    Config base = s.base_config.empty() ? Config{} : load_config(s.base_config);
+    if (const auto* grid = rp["grid"].as_table()) {
+        for (const auto& [k, node] : *grid) {
+            const std::string key(k.str());
+            const auto where = place(path, k.source());
+            const auto* list = node.as_array();
+            if (list == nullptr || list->empty()) {
+                throw UsageError(fmt::format("'replay.grid.\"{}\"' at {} needs a non-empty list of values", key, where));
+            }
+            const bool list_valued = value_text(base, key).starts_with('[');
+            SweepSpec::Axis axis{key, {}};
+            for (const auto& v : *list) {
+                if (list_valued && !v.is_array()) {
+                    throw UsageError(fmt::format(
+                        "'replay.grid.\"{}\"' at {}: the key holds a list, so give a list of lists", key, where));
+                }
+                const auto text = value_toml(v);
+                Config probe = base;
+                apply_value_text(probe, key, text, fmt::format("{} (replay.grid)", where));
+                axis.values.push_back(text);
+            }
+            s.grid.push_back(std::move(axis));
+        }
+    }
+    return s;
+}
+
+SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, const std::string& scenario_sha256) {
+    SweepPlan plan;
+    const Config base = spec.base_config.empty() ? Config{} : load_config(spec.base_config);
+    const auto out = spec.output_dir;
+
+    // Every combination of the replay grid, as (key, value) lists.
+    std::vector<std::vector<std::pair<std::string, std::string>>> variants{{}};
+    for (const auto& axis : spec.grid) {
+        std::vector<std::vector<std::pair<std::string, std::string>>> next;
+        for (const auto& v : variants) {
+            for (const auto& value : axis.values) {
+                auto w = v;
+                w.emplace_back(axis.key, value);
+                next.push_back(std::move(w));
+            }
+        }
+        variants = std::move(next);
+    }
+    std::vector<std::optional<std::uint64_t>> seeds;
+    if (spec.dataset_seeds.empty()) {
+        seeds.emplace_back();
+    }
+    for (auto s : spec.dataset_seeds) {
+        seeds.emplace_back(s);
+    }
+
+    for (double density : spec.densities)
+    for (auto seed : spec.seeds)
+    for (auto duration : spec.durations_ms)
+    for (auto warmup : spec.warmups_ms)
+    for (double aggressive : spec.aggressive_shares)
+    for (double emergency : spec.emergency_shares) {
+        TrafficOptions t;
+        t.density_veh_per_km = density;
+        t.seed = seed;
+        t.duration_ms = duration;
+        t.warmup_ms = warmup;
+        t.aggressive_share = aggressive;
+        t.emergency_share = emergency;
+        validate(t);
+        const std::vector<std::pair<std::string, std::string>> traffic_params{
+            {"density", number_text(density)},      {"traffic_seed", std::to_string(seed)},
+            {"duration_s", seconds_text(duration)}, {"warmup_s", seconds_text(warmup)},
+            {"aggressive", number_text(aggressive)}, {"emergency", number_text(emergency)}};
+
+        SweepJob run;
+        run.kind = "traffic";
+        run.key = traffic_job_key(t, sumo_version, scenario_sha256);
+        run.output = out / "runs" / short_key(run.key);
+        run.args = {"traffic", "--density", number_text(density), "--seed", std::to_string(seed),
+                    "--duration", seconds_text(duration), "--warmup", seconds_text(warmup),
+                    "--aggressive", number_text(aggressive), "--emergency", number_text(emergency),
+                    "-o", run.output.string()};
+        run.label = fmt::format("traffic density {} seed {}", number_text(density), seed);
+        run.parameters = traffic_params;
+        const auto run_index = plan.jobs.size();
+        plan.jobs.push_back(run);
+
+        SweepJob ingest;
+        ingest.kind = "ingest";
+        ingest.key = sha256_hex(fmt::format("ingest\n{}\n{}\n", trace_layout, run.key));
+        ingest.output = out / "traces" / (short_key(ingest.key) + ".h5");
+        ingest.args = {"ingest", run.output.string(), "-o", ingest.output.string()};
+        ingest.depends = {run_index};
+        ingest.label = fmt::format("ingest density {} seed {}", number_text(density), seed);
+        ingest.parameters = traffic_params;
+        const auto ingest_index = plan.jobs.size();
+        plan.jobs.push_back(ingest);
+
+        for (const auto& variant : variants) {
+            for (const auto& dataset_seed : seeds) {
+                Config c = base;
+                for (const auto& [k, v] : variant) {
+                    apply_value_text(c, k, v, spec.source.string());
+                }
+                if (dataset_seed) {
+                    c.seed = *dataset_seed;
+                }
+                const auto text = normalised_text(c);
+                SweepJob r;
+                r.kind = "replay";
+                r.key = sha256_hex(fmt::format("replay\nmodel {}\n{}\ntrace {}\nper_vehicle {}\n{}", model_version,
+                                               dataset_schema_version, ingest.key, spec.per_vehicle, text));
+                const auto config_file = out / "configs" / (short_key(r.key) + ".toml");
+                r.output = out / "datasets" / (short_key(r.key) + ".h5");
+                r.args = {"replay", ingest.output.string(), "--config", config_file.string(), "-o",
+                          r.output.string(), "--quiet"};
+                if (spec.per_vehicle) {
+                    r.args.push_back("--per-vehicle");
+                }
+                r.depends = {ingest_index};
+                r.inputs = {{config_file, text}};
+                r.parameters = traffic_params;
+                std::string grid_text;
+                for (const auto& [k, v] : variant) {
+                    r.parameters.emplace_back(k, v);
+                    grid_text += fmt::format(" {}={}", k, v);
+                }
+                r.parameters.emplace_back("seed", std::to_string(c.seed));
+                r.label = fmt::format("replay density {} seed {}{}", number_text(density), seed, grid_text);
+                plan.jobs.push_back(std::move(r));
+            }
+        }
+    }
+    return plan;
+}
+
+std::string jobs_json(const SweepPlan& plan) {
+    json jobs = json::array();
+    for (std::size_t i = 0; i < plan.jobs.size(); ++i) {
+        const auto& j = plan.jobs[i];
+        json params = json::object();
+        for (const auto& [k, v] : j.parameters) {
+            params[k] = v;
+        }
+        jobs.push_back({{"index", i},
+                        {"kind", j.kind},
+                        {"key", j.key},
+                        {"args", j.args},
+                        {"output", j.output.string()},
+                        {"depends", j.depends},
+                        {"parameters", params}});
+    }
+    return json({{"jobs", jobs}}).dump(2) + "\n";
+}
+
+namespace {
+
+void write_text_atomically(const fs::path& path, const std::string& text) {
+    AtomicOutput out(path, true);
+    {
+        std::ofstream f(out.temp_path(), std::ios::binary);
+        f << text;
+        if (!f.good()) {
+            throw Error(fmt::format("cannot write '{}'", out.temp_path().string()));
+        }
+    }
+    out.commit();
+}
+
+// Starts one job as a child process with its output in `log`.
+pid_t start_job(const fs::path& davn, const SweepJob& job, const fs::path& log) {
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+        throw Error(fmt::format("cannot start job '{}': {}", job.label, std::strerror(errno)));
+    }
+    if (pid == 0) {
+        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        const int null = ::open("/dev/null", O_RDONLY);
+        if (fd >= 0) {
+            ::dup2(fd, 1);
+            ::dup2(fd, 2);
+        }
+        if (null >= 0) {
+            ::dup2(null, 0);
+        }
+        std::vector<std::string> args{davn.string()};
+        args.insert(args.end(), job.args.begin(), job.args.end());
+        std::vector<char*> argv;
+        for (auto& a : args) {
+            argv.push_back(a.data());
+        }
+        argv.push_back(nullptr);
+        ::execv(davn.c_str(), argv.data());
+        std::fprintf(stderr, "cannot run %s: %s\n", davn.c_str(), std::strerror(errno));
+        ::_exit(127);
+    }
+    return pid;
+}
+
+std::string log_tail(const fs::path& log, std::size_t lines) {
+    std::ifstream in(log);
+    std::vector<std::string> all;
+    for (std::string l; std::getline(in, l);) {
+        all.push_back(l);
+    }
+    std::string out;
+    for (std::size_t i = all.size() > lines ? all.size() - lines : 0; i < all.size(); ++i) {
+        out += "    " + all[i] + "\n";
+    }
+    return out;
+}
+
+} // namespace
+
+SweepSummary run_sweep(const SweepSpec& spec, const SweepPlan& plan, const fs::path& davn_binary, unsigned parallel,
+                       bool show_progress) {
+    const auto out = spec.output_dir;
+    for (const char* d : {"runs", "traces", "configs", "datasets", "logs"}) {
+        fs::create_directories(out / d);
+    }
+    write_text_atomically(out / "jobs.json", jobs_json(plan));
+
+    for (const auto& job : plan.jobs) {
+        for (const auto& [path, text] : job.inputs) {
+            std::error_code ec;
+            if (!fs::exists(path, ec) || sha256_file(path) != sha256_hex(text)) {
+                write_text_atomically(path, text);
+            }
+        }
+    }
+
+    enum class State { pending, running, done, failed, skipped };
+    std::vector<State> state(plan.jobs.size(), State::pending);
+    SweepSummary summary;
+    std::size_t to_run = 0;
+    for (std::size_t i = 0; i < plan.jobs.size(); ++i) {
+        std::error_code ec;
+        if (fs::exists(plan.jobs[i].output, ec)) {
+            state[i] = State::done;
+            ++summary.reused;
+        } else {
+            ++to_run;
+        }
+    }
+    log("sweep {}: {} jobs, {} to run, {} up to date, {} at a time", spec.name, plan.jobs.size(), to_run,
+        summary.reused, parallel);
+
+    Progress progress(fmt::format("sweep {}", spec.name), static_cast<double>(to_run), "jobs");
+    std::map<pid_t, std::size_t> running;
+    std::size_t finished = 0;
+    auto log_path = [&](const SweepJob& j) { return out / "logs" / fmt::format("{}-{}.log", j.kind, short_key(j.key)); };
+    while (true) {
+        // Start every job whose inputs are ready, up to the limit; skip those whose inputs failed.
+        for (std::size_t i = 0; i < plan.jobs.size() && running.size() < parallel; ++i) {
+            if (state[i] != State::pending) {
+                continue;
+            }
+            bool ready = true;
+            bool blocked = false;
+            for (auto d : plan.jobs[i].depends) {
+                ready = ready && state[d] == State::done;
+                blocked = blocked || state[d] == State::failed || state[d] == State::skipped;
+            }
+            if (blocked) {
+                state[i] = State::skipped;
+                ++summary.skipped;
+                ++finished;
+                continue;
+            }
+            if (ready) {
+                running[start_job(davn_binary, plan.jobs[i], log_path(plan.jobs[i]))] = i;
+                state[i] = State::running;
+            }
+        }
+        if (running.empty()) {
+            break;
+        }
+        int status = 0;
+        const pid_t pid = ::waitpid(-1, &status, 0);
+        if (pid < 0) {
+            if (errno == EINTR) continue;
+            throw Error(fmt::format("cannot wait for sweep jobs: {}", std::strerror(errno)));
+        }
+        const auto it = running.find(pid);
+        if (it == running.end()) {
+            continue;
+        }
+        const auto i = it->second;
+        running.erase(it);
+        const auto& job = plan.jobs[i];
+        std::error_code ec;
+        if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(job.output, ec)) {
+            state[i] = State::done;
+            ++summary.ran;
+        } else {
+            state[i] = State::failed;
+            ++summary.failed;
+            log("sweep: {} failed (exit {}); log {}:\n{}", job.label, WIFEXITED(status) ? WEXITSTATUS(status) : -1,
+                log_path(job).string(), log_tail(log_path(job), 5));
+        }
+        ++finished;
+        if (show_progress) {
+            progress.update(static_cast<double>(finished));
+        }
+    }
+    if (show_progress) {
+        progress.finish();
+    }
+
+    // The index: every dataset the sweep made, with what made it.
+    json datasets = json::array();
+    for (std::size_t i = 0; i < plan.jobs.size(); ++i) {
+        const auto& j = plan.jobs[i];
+        if (j.kind != "replay" || state[i] != State::done) {
+            continue;
+        }
+        const auto& ingest = plan.jobs[j.depends.front()];
+        const auto& run = plan.jobs[ingest.depends.front()];
+        json params = json::object();
+        for (const auto& [k, v] : j.parameters) {
+            params[k] = v;
+        }
+        datasets.push_back({{"dataset", fs::relative(j.output, out).string()},
+                            {"key", j.key},
+                            {"config", fs::relative(j.inputs.front().first, out).string()},
+                            {"trace", fs::relative(ingest.output, out).string()},
+                            {"run", fs::relative(run.output, out).string()},
+                            {"parameters", params}});
+        summary.datasets.push_back(j.output);
+    }
+    write_text_atomically(out / "index.json",
+                          json({{"sweep", spec.name}, {"datasets", datasets}}).dump(2) + "\n");
+    return summary;
+}
+
+} // namespace davn::pipeline
