@@ -32,7 +32,7 @@ TEST_CASE("golden draws of the UAV streams for seed 1", "[models][rng]") {
     }
 }
 
-TEST_CASE("uniform draws lie in [0, 1)", "[models][rng]") {
+TEST_CASE("uniform draws lie in 0 <= u < 1", "[models][rng]") {
     auto r = uav_stream(42, 3);
     double lo = 1, hi = 0, sum = 0;
     for (int k = 0; k < 100000; ++k) {
