@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "models/safety.hpp"
 
+#include "common/error.hpp"
+
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <limits>
 
@@ -31,6 +35,19 @@ void safety_step(std::int64_t step, const SafetyInput& in, const SafetyParams& s
                  SafetyState& st, std::span<double> risky_time_s, std::span<double> blocking_time_s,
                  std::span<std::uint8_t> risky, std::span<std::uint8_t> blocking) {
     const std::size_t n = in.vehicle.size();
+    const auto check = [n](std::string_view what, std::size_t got) {
+        if (got != n)
+            throw Error(fmt::format("cannot evaluate safety step: '{}' has {} entries, expected {}", what, got, n));
+    };
+    check("speed_mps", in.speed_mps.size());
+    check("leader", in.leader.size());
+    check("leader_gap_m", in.leader_gap_m.size());
+    check("leader_speed_mps", in.leader_speed_mps.size());
+    check("emergency", in.emergency.size());
+    check("risky_time_s", risky_time_s.size());
+    check("blocking_time_s", blocking_time_s.size());
+    if (!risky.empty()) check("risky", risky.size());
+    if (!blocking.empty()) check("blocking", blocking.size());
     for (std::size_t r = 0; r < n; ++r) grow(st, in.vehicle[r]);
     // Pass 1: mark the leaders of emergency vehicles close behind them.
     for (std::size_t r = 0; r < n; ++r) {

@@ -43,7 +43,7 @@ bool is_risky(double speed_mps, double leader_gap_m, double leader_speed_mps, bo
 // vehicle absent from step - 1 starts a new episode). Writes, per input row,
 // the durations risky_time_s and blocking_time_s (= consecutive steps ending
 // now in that state * step_s, 0 when not in it) and, if not empty, the
-// 0/1 states risky and blocking.
+// 0/1 states risky and blocking. Throws davn::Error when lengths disagree.
 // D25: a vehicle is blocking when it is the FCD leader of an emergency
 // vehicle whose leaderGap is in [0, blocking_distance] (SUMO's leader is the
 // vehicle ahead on the same lane, so "on its lane" holds by construction).

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include "common/error.hpp"
 #include "models/safety.hpp"
 
 #include <catch2/catch.hpp>
@@ -80,4 +81,15 @@ TEST_CASE("a leader that is not itself in the step's rows", "[models][safety]") 
     CHECK(risky[0] == 1); // an emergency vehicle can itself be risky
     CHECK(blocking[0] == 0);
     CHECK(st.last_step.size() > 1000); // the state grew to hold the leader
+}
+
+TEST_CASE("safety step refuses columns of different lengths", "[models][safety]") {
+    SafetyState st;
+    std::vector<std::uint32_t> id = {0, 1};
+    std::vector<double> v = {30, 30}, gap = {10}, vl = {10, 10}, rt(2), bt(2);
+    std::vector<std::int64_t> leader = {-1, -1};
+    std::vector<std::uint8_t> em = {0, 0};
+    CHECK_THROWS_MATCHES(safety_step(0, SafetyInput{id, v, leader, gap, vl, em}, SafetyParams{}, 0.4, st, rt, bt),
+                         davn::Error,
+                         Catch::Message("cannot evaluate safety step: 'leader_gap_m' has 1 entries, expected 2"));
 }
