@@ -239,6 +239,7 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
         t.warmup_ms = warmup;
         t.aggressive_share = aggressive;
         t.emergency_share = emergency;
+        t.run_dir = out / "runs" / "pending";  // the real name comes from the key, which needs valid options
         validate(t);
         const std::vector<std::pair<std::string, std::string>> traffic_params{
             {"density", number_text(density)},      {"traffic_seed", std::to_string(seed)},

@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: MIT
+// davn sweep end to end with real SUMO runs of 20 simulated seconds.
+#include "common/sha256.hpp"
+#include "pipeline/validate.hpp"
+#include "tests/support/run.hpp"
+
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+using davn::test::run_davn;
+using davn::test::TempDir;
+
+namespace {
+
+std::string sweep_text(const std::string& grid) {
+    return fmt::format(R"(name = "t"
+[traffic]
+densities = [10]
+seeds = [3]
+duration = 20
+[replay]
+config = "{}"
+[replay.grid]
+{}
+)",
+                       (davn::test::source_dir() / "data/configs/report.toml").string(), grid);
+}
+
+nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(davn::test::read_file(p)); }
+
+} // namespace
+
+TEST_CASE("a sweep runs each stage once and reuses what is stored", "[pipeline][sweep]") {
+    TempDir dir;
+    davn::test::write_file(dir / "s.toml", sweep_text(R"("uav.range_m" = [400, 450])"));
+    const auto out = dir / "out";
+    auto r = run_davn({"sweep", (dir / "s.toml").string(), "-o", out.string(), "-j", "2"});
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, Catch::Contains("4 jobs, 4 to run, 0 up to date"));
+
+    const auto index = read_json(out / "index.json");
+    REQUIRE(index["datasets"].size() == 2);
+    std::vector<std::string> files;
+    for (const auto& d : index["datasets"]) {
+        const auto file = out / d["dataset"].get<std::string>();
+        files.push_back(file.string());
+        CHECK(davn::pipeline::validate_file(file).violations.empty());
+        CHECK(d["parameters"]["density"] == "10");
+        CHECK(fs::exists(out / d["trace"].get<std::string>()));
+        CHECK(fs::exists(out / d["run"].get<std::string>() / "manifest.json"));
+    }
+    CHECK(index["datasets"][0]["parameters"]["uav.range_m"] == "400");
+    CHECK(index["datasets"][1]["parameters"]["uav.range_m"] == "450");
+    // stdout lists the datasets, then the index.
+    CHECK_THAT(r.out, Catch::Contains(files[0]) && Catch::Contains(files[1]) && Catch::EndsWith("index.json\n"));
+    CHECK(read_json(out / "jobs.json")["jobs"].size() == 4);
+
+    SECTION("a second run does no work") {
+        r = run_davn({"sweep", (dir / "s.toml").string(), "-o", out.string()});
+        REQUIRE(r.status == 0);
+        CHECK_THAT(r.err, Catch::Contains("4 jobs, 0 to run, 4 up to date"));
+    }
+    SECTION("changing one replay value reruns only that replay") {
+        const auto run_dir = out / index["datasets"][0]["run"].get<std::string>();
+        const auto trace = out / index["datasets"][0]["trace"].get<std::string>();
+        const auto run_time = fs::last_write_time(run_dir / "manifest.json");
+        const auto trace_sum = davn::sha256_file(trace);
+        davn::test::write_file(dir / "s.toml", sweep_text(R"("uav.range_m" = [400, 480])"));
+        r = run_davn({"sweep", (dir / "s.toml").string(), "-o", out.string()});
+        REQUIRE(r.status == 0);
+        CHECK_THAT(r.err, Catch::Contains("4 jobs, 1 to run, 3 up to date"));
+        CHECK(fs::last_write_time(run_dir / "manifest.json") == run_time);
+        CHECK(davn::sha256_file(trace) == trace_sum);
+    }
+    SECTION("-j1 and -j2 give the same bytes from the same stored trace") {
+        // (A new SUMO run would differ in its header's date, hence in the sources' sha256.)
+        std::vector<std::string> before;
+        for (const auto& d : index["datasets"]) {
+            before.push_back(davn::sha256_file(out / d["dataset"].get<std::string>()));
+        }
+        fs::remove_all(out / "datasets");
+        r = run_davn({"sweep", (dir / "s.toml").string(), "-o", out.string(), "-j", "1"});
+        REQUIRE(r.status == 0);
+        CHECK_THAT(r.err, Catch::Contains("4 jobs, 2 to run, 2 up to date"));
+        for (std::size_t i = 0; i < before.size(); ++i) {
+            CHECK(davn::sha256_file(out / index["datasets"][i]["dataset"].get<std::string>()) == before[i]);
+        }
+    }
+}
+
+TEST_CASE("sweep --list prints the job list and runs nothing", "[pipeline][sweep]") {
+    TempDir dir;
+    davn::test::write_file(dir / "s.toml", sweep_text(R"("channel.interference" = ["all", "none"])"));
+    const auto r = run_davn({"sweep", (dir / "s.toml").string(), "-o", (dir / "out").string(), "--list"});
+    REQUIRE(r.status == 0);
+    const auto jobs = nlohmann::json::parse(r.out)["jobs"];
+    REQUIRE(jobs.size() == 4);
+    CHECK(jobs[0]["kind"] == "traffic");
+    CHECK(jobs[1]["kind"] == "ingest");
+    CHECK(jobs[1]["depends"] == nlohmann::json::array({0}));
+    CHECK(jobs[2]["kind"] == "replay");
+    CHECK(jobs[2]["args"][0] == "replay");
+    CHECK(jobs[2]["key"] != jobs[3]["key"]);
+    CHECK_FALSE(fs::exists(dir / "out"));
+}
+
+TEST_CASE("sweep file errors exit 2 and name the key", "[pipeline][sweep][errors]") {
+    TempDir dir;
+    auto check = [&](const std::string& text, const std::string& message) {
+        davn::test::write_file(dir / "s.toml", text);
+        const auto r = run_davn({"sweep", (dir / "s.toml").string(), "-o", (dir / "out").string()});
+        CHECK(r.status == 2);
+        CHECK_THAT(r.err, Catch::Contains(message));
+    };
+    check("[traffic]\ndensities = [10]\nspeed = 3\n", "unknown sweep key 'traffic.speed'");
+    check("[traffic]\nseeds = [1]\n", "missing 'traffic.densities'");
+    check(sweep_text(R"("uav.range" = [1, 2])"), "unknown config key 'uav.range'");
+    check(sweep_text(R"("uav.range_m" = ["far"])"), "wrong type for 'uav.range_m'");
+    check(sweep_text(R"("uav.speeds_kmh" = [5, 10])"), "the key holds a list, so give a list of lists");
+    check("[traffic]\ndensities = [-5]\n", "density");
+    CHECK_FALSE(fs::exists(dir / "out"));
+}
