@@ -1,0 +1,309 @@
+// SPDX-License-Identifier: MIT
+// `davn traffic` end to end: real SUMO runs, SUMOs that fail in the ways
+// real runs fail (fake programs via DAVN_SUMO / DAVN_NETCONVERT), and usage
+// errors.
+#include "common/sha256.hpp"
+#include "ingest/fcd_check.hpp"
+#include "tests/support/run.hpp"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <sys/stat.h>
+
+using davn::test::read_file;
+using davn::test::run_davn;
+using davn::test::TempDir;
+using davn::test::write_file;
+using json = nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+json manifest_of(const fs::path& dir) { return json::parse(read_file(dir / "manifest.json")); }
+
+fs::path script(const TempDir& tmp, const std::string& name, const std::string& body) {
+    const auto p = tmp / name;
+    write_file(p, "#!/bin/sh\n" + body);
+    ::chmod(p.c_str(), 0755);
+    return p;
+}
+
+// A fake sumo answers --version like the real one, then does `body`.
+fs::path fake_sumo(const TempDir& tmp, const std::string& name, const std::string& body) {
+    return script(tmp, name,
+                  "if [ \"$1\" = --version ]; then echo 'Eclipse SUMO sumo Version 1.15.0'; "
+                  "exit 0; fi\n" +
+                      body);
+}
+
+void check_failed_run(const davn::test::RunResult& r, const fs::path& run,
+                      const std::string& failure) {
+    CHECK(r.status == 1);
+    CHECK_FALSE(fs::exists(run));
+    fs::path failed = run;
+    failed += ".failed";
+    REQUIRE(fs::exists(failed / "manifest.json"));
+    const auto m = manifest_of(failed);
+    CHECK(m["status"] == "failed");
+    CHECK_THAT(m["failure"].get<std::string>(), Catch::Contains(failure));
+    CHECK_THAT(r.err, Catch::Contains("the run failed: ") && Catch::Contains(failure));
+    CHECK_THAT(r.err, Catch::Contains(".failed"));
+    // No temporary sibling is left behind.
+    for (const auto& e : fs::directory_iterator(run.parent_path())) {
+        CHECK_THAT(e.path().filename().string(), !Catch::Contains(".tmp-"));
+    }
+}
+
+} // namespace
+
+TEST_CASE("a short real run records a complete, checked run folder", "[pipeline][traffic][sumo]") {
+    TempDir tmp("davn-traffic");
+    const auto run = tmp / "run";
+    // 60 simulated seconds at 10 veh/km: 40 vehicles, 150 steps, under a second.
+    const auto r = run_davn({"traffic", "--density", "10", "--seed", "3", "--duration", "60",
+                             "-o", run.string()});
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    for (const char* f : {"fcd.xml.gz", "collisions.xml", "manifest.json", "run.sumocfg",
+                          "ring.net.xml", "routes.rou.xml", "sumo.log", "netconvert.log",
+                          "scenario/ring.nod.xml", "scenario/ring.edg.xml",
+                          "scenario/vtypes.add.xml"}) {
+        CHECK(fs::exists(run / f));
+    }
+    const auto m = manifest_of(run);
+    CHECK(m["status"] == "ok");
+    CHECK(m["format"] == "davn-traffic-run/1");
+    CHECK_THAT(m["sumo"]["version"].get<std::string>(), Catch::Contains("SUMO"));
+    CHECK(m["sumo"]["exit_status"] == 0);
+    CHECK(m["parameters"]["seed"] == 3);
+    CHECK(m["parameters"]["duration_ms"] == 60000);
+    CHECK(m["parameters"]["warmup_ms"] == 0);
+    CHECK(m["parameters"]["step_ms"] == 400);
+    CHECK_THAT(m["parameters"]["density_veh_per_km"].get<double>(), Catch::WithinAbs(10, 0));
+    // round(10 * 4.002) = 40; round(0.15 * 40) = 6; round(0.03 * 40) = 1.
+    CHECK(m["vehicles"]["total"] == 40);
+    CHECK(m["vehicles"]["aggressive"] == 6);
+    CHECK(m["vehicles"]["emergency"] == 1);
+    CHECK(m["vehicles"]["ordinary"] == 33);
+    CHECK(m["command_line"].size() == 10);
+    CHECK(m["command_line"][1] == "traffic");
+    CHECK(m["davn"]["version"].is_string());
+    CHECK(m["davn"]["commit"].is_string());
+    CHECK(m["scenario"]["sha256"].get<std::string>().size() == 64);
+    CHECK(m["job"].get<std::string>().size() == 64);
+    CHECK(m["wall_time_s"].get<double>() > 0.0);
+
+    // Every file is listed with its sha256, and nothing else.
+    std::size_t files = 0;
+    for (const auto& e : fs::recursive_directory_iterator(run)) {
+        if (e.is_regular_file() && e.path().filename() != "manifest.json") {
+            ++files;
+            const auto rel = fs::relative(e.path(), run).generic_string();
+            INFO(rel);
+            REQUIRE(m["files"].contains(rel));
+            CHECK(m["files"][rel] == davn::sha256_file(e.path()));
+        }
+    }
+    CHECK(m["files"].size() == files);
+
+    // The FCD, checked independently of davn's own check.
+    const auto s = davn::ingest::scan_fcd_summary(run / "fcd.xml.gz");
+    CHECK(s.closed);
+    REQUIRE(s.times_ms.size() == 150);
+    for (std::size_t i = 0; i < s.times_ms.size(); ++i) {
+        CHECK(s.times_ms[i] == static_cast<std::int64_t>(i) * 400);
+        CHECK(s.vehicles[i] == 40);
+    }
+    // Front bumpers on the lane centres, 637 +- 3.2 m (and never beyond the
+    // carriageway's edges at 637 +- 4.8 m).
+    CHECK(s.radius_min_m > 637.0 - 4.8);
+    CHECK(s.radius_max_m < 637.0 + 4.8);
+    CHECK_THAT(s.radius_min_m, Catch::WithinAbs(633.8, 0.2));
+    CHECK_THAT(s.radius_max_m, Catch::WithinAbs(640.2, 0.2));
+    CHECK(m["recording"]["timesteps"] == 150);
+    CHECK(m["recording"]["last_time_ms"] == 59600);
+
+    // The configuration asks for what the run must contain.
+    const auto cfg = read_file(run / "run.sumocfg");
+    CHECK_THAT(cfg, Catch::Contains(R"(<step-length value="0.4"/>)"));
+    CHECK_THAT(cfg, Catch::Contains(R"(<seed value="3"/>)"));
+    CHECK_THAT(cfg, Catch::Contains(R"(<time-to-teleport value="-1"/>)"));
+    CHECK_THAT(cfg, Catch::Contains(R"(<collision.mingap-factor value="0"/>)"));
+    CHECK_THAT(cfg, Catch::Contains(R"(<fcd-output.max-leader-distance value="100"/>)"));
+    CHECK_THAT(read_file(run / "collisions.xml"), Catch::Contains("</collisions>"));
+
+    SECTION("the same seed gives the same routes") {
+        const auto again = tmp / "again";
+        REQUIRE(run_davn({"traffic", "--density", "10", "--seed", "3", "--duration", "60", "-o",
+                          again.string()})
+                    .status == 0);
+        CHECK(read_file(again / "routes.rou.xml") == read_file(run / "routes.rou.xml"));
+        CHECK(manifest_of(again)["job"] == m["job"]);
+    }
+    SECTION("an existing run folder is refused without --force") {
+        const auto again = run_davn({"traffic", "--density", "10", "--seed", "3", "--duration",
+                                     "60", "-o", run.string()});
+        CHECK(again.status == 2);
+        CHECK_THAT(again.err, Catch::Contains("exists; use --force"));
+        const auto forced = run_davn({"traffic", "--density", "10", "--seed", "4", "--duration",
+                                      "4", "--force", "-o", run.string()});
+        CHECK(forced.status == 0);
+        CHECK(manifest_of(run)["parameters"]["seed"] == 4);
+    }
+}
+
+TEST_CASE("--warmup simulates first and records from the warm-up time on",
+          "[pipeline][traffic][sumo]") {
+    TempDir tmp("davn-traffic");
+    const auto run = tmp / "run";
+    const auto r = run_davn({"traffic", "--density", "5", "--seed", "1", "--warmup", "8",
+                             "--duration", "4", "-o", run.string()});
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const auto s = davn::ingest::scan_fcd_summary(run / "fcd.xml.gz");
+    // 4 s / 0.4 s = 10 steps at simulation times 8.0 .. 11.6 s; round(5 * 4.002) = 20.
+    REQUIRE(s.times_ms.size() == 10);
+    CHECK(s.times_ms.front() == 8000);
+    CHECK(s.times_ms.back() == 11600);
+    CHECK(std::all_of(s.vehicles.begin(), s.vehicles.end(), [](auto v) { return v == 20; }));
+    CHECK(manifest_of(run)["parameters"]["warmup_ms"] == 8000);
+}
+
+TEST_CASE("a SUMO that aborts mid-run gives a failed run", "[pipeline][traffic][failure]") {
+    TempDir tmp("davn-traffic");
+    // What an assertion does: a gzip stream cut inside a record, the
+    // collision file without its root's end, exit status 134.
+    const auto sumo = fake_sumo(
+        tmp, "sumo-abort",
+        "printf '<fcd-export>\\n<timestep time=\"0.00\">\\n<vehicle id=\"v0\" x=\"637.0\" "
+        "y=\"0.0\"/>\\n<vehicle id=\"v1\" x=' | gzip -c > fcd.xml.gz\n"
+        "printf '<collisions>\\n' > collisions.xml\n"
+        "echo \"sumo: MSLCM_LC2013.cpp:1188: Assertion 'curr.lane != nullptr' failed.\" >&2\n"
+        "exit 134\n");
+    const auto run = tmp / "run";
+    const auto r = run_davn({"traffic", "--density", "10", "--seed", "1", "--duration", "60",
+                             "-o", run.string()},
+                            {"DAVN_SUMO=" + sumo.string()});
+    check_failed_run(r, run, "sumo exited with status 134");
+    CHECK_THAT(r.err, Catch::Contains("Assertion 'curr.lane != nullptr' failed"));
+    CHECK(manifest_of(fs::path(run.string() + ".failed"))["sumo"]["exit_status"] == 134);
+}
+
+TEST_CASE("a SUMO that exits 0 with a truncated gzip stream gives a failed run",
+          "[pipeline][traffic][failure]") {
+    TempDir tmp("davn-traffic");
+    const auto gz = read_file(davn::test::source_dir() / "data/fixtures/ring-small/fcd.xml.gz");
+    write_file(tmp / "half.gz", gz.substr(0, gz.size() / 2));
+    const auto sumo = fake_sumo(tmp, "sumo-cut",
+                                "cp '" + (tmp / "half.gz").string() +
+                                    "' fcd.xml.gz\nprintf '<collisions>\\n</collisions>\\n' > "
+                                    "collisions.xml\nexit 0\n");
+    const auto run = tmp / "run";
+    const auto r = run_davn({"traffic", "--density", "10", "--seed", "1", "--duration", "60",
+                             "-o", run.string()},
+                            {"DAVN_SUMO=" + sumo.string()});
+    check_failed_run(r, run, "fcd.xml.gz is cut off");
+}
+
+TEST_CASE("a SUMO stopped early exits 0 but gives a failed run", "[pipeline][traffic][failure]") {
+    TempDir tmp("davn-traffic");
+    const auto run = tmp / "run";
+    SECTION("stopped at 20 s of 60 (what SIGTERM leaves: closed files, exit 0)") {
+        // The real SUMO, told to end early: its files are complete and closed.
+        const auto sumo = fake_sumo(tmp, "sumo-short", "exec sumo \"$@\" --end 20\n");
+        const auto r = run_davn({"traffic", "--density", "10", "--seed", "1", "--duration", "60",
+                                 "-o", run.string()},
+                                {"DAVN_SUMO=" + sumo.string()});
+        check_failed_run(r, run, "fcd.xml.gz ends at time 19.60 s, not at the last step 59.60 s");
+        const auto s = davn::ingest::scan_fcd_summary(fs::path(run.string() + ".failed") /
+                                                      "fcd.xml.gz");
+        CHECK(s.closed);
+    }
+    SECTION("killed by SIGTERM") {
+        // The real SUMO on a one-hour run, sent SIGTERM after half a second.
+        const auto sumo = fake_sumo(tmp, "sumo-term",
+                                    "sumo \"$@\" & pid=$!\nsleep 0.5\nkill -TERM $pid\n"
+                                    "wait $pid\nexit $?\n");
+        const auto r = run_davn({"traffic", "--density", "10", "--seed", "1", "-o",
+                                 run.string()},
+                                {"DAVN_SUMO=" + sumo.string()});
+        check_failed_run(r, run, "");
+        // SUMO exits 0 on SIGTERM with its files closed, so the short FCD
+        // is what gives it away (unless the signal came before SUMO set up
+        // its handler: then the status does).
+        CHECK_THAT(r.err, Catch::Contains("fcd.xml.gz ends at time") ||
+                              Catch::Contains("sumo exited with status 143"));
+    }
+}
+
+TEST_CASE("a SUMO that cannot load its net gives a failed run", "[pipeline][traffic][failure]") {
+    TempDir tmp("davn-traffic");
+    // netconvert builds the net, then the file is cut short: SUMO's XML
+    // parser refuses it at load time.
+    const auto netconvert = script(tmp, "netconvert-broken",
+                                   "netconvert \"$@\" || exit $?\n"
+                                   "truncate -s -400 ring.net.xml\n");
+    const auto run = tmp / "run";
+    const auto r = run_davn({"traffic", "--density", "10", "--seed", "1", "--duration", "60",
+                             "-o", run.string()},
+                            {"DAVN_NETCONVERT=" + netconvert.string()});
+    check_failed_run(r, run, "sumo exited with status 1");
+    CHECK_THAT(r.err, Catch::Contains("Error"));
+}
+
+TEST_CASE("a missing sumo is named with how to install it", "[pipeline][traffic][failure]") {
+    TempDir tmp("davn-traffic");
+    const auto run = tmp / "run";
+    const auto r = run_davn({"traffic", "--density", "10", "--seed", "1", "-o", run.string()},
+                            {"DAVN_SUMO=" + (tmp / "no-such-sumo").string()});
+    CHECK(r.status == 1);
+    CHECK_THAT(r.err, Catch::Contains("cannot find 'sumo'") &&
+                          Catch::Contains("apt-get install sumo sumo-tools"));
+    CHECK_FALSE(fs::exists(run));
+    CHECK_FALSE(fs::exists(tmp / "run.failed"));
+}
+
+TEST_CASE("davn traffic usage errors exit 2 naming the argument", "[pipeline][traffic][cli]") {
+    TempDir tmp("davn-traffic");
+    const auto out = (tmp / "run").string();
+    struct Case {
+        std::vector<std::string> args;
+        std::string message;
+    };
+    const std::vector<Case> cases = {
+        {{"--density", "0", "--seed", "1"}, "invalid --density 0: must be a number above 0"},
+        {{"--density", "-5", "--seed", "1"}, "invalid --density -5: must be a number above 0"},
+        {{"--density", "10", "--seed", "1", "--aggressive", "1.5"},
+         "invalid --aggressive 1.5: must lie in [0, 1]"},
+        {{"--density", "10", "--seed", "1", "--emergency", "-0.1"},
+         "invalid --emergency -0.1: must lie in [0, 1]"},
+        {{"--density", "10", "--seed", "1", "--aggressive", "0.9", "--emergency", "0.2"},
+         "invalid --aggressive 0.9 with --emergency 0.2: the shares sum above 1"},
+        {{"--density", "10", "--seed", "1", "--duration", "3600.1"},
+         "invalid --duration 3600.10 s: must be a positive multiple of the 0.4 s step"},
+        {{"--density", "10", "--seed", "1", "--duration", "abc"},
+         "invalid --duration 'abc': expected seconds as a non-negative decimal"},
+        {{"--density", "10", "--seed", "1", "--warmup", "-4"},
+         "invalid --warmup '-4': expected seconds as a non-negative decimal"},
+        {{"--density", "10", "--seed", "1", "--warmup", "1"},
+         "invalid --warmup 1.00 s: must be a non-negative multiple of the 0.4 s step"},
+        {{"--seed", "1"}, "--density"},
+        {{"--density", "10"}, "--seed"},
+        {{"--density", "ten", "--seed", "1"}, "--density"},
+    };
+    for (const auto& c : cases) {
+        auto args = std::vector<std::string>{"traffic"};
+        args.insert(args.end(), c.args.begin(), c.args.end());
+        args.insert(args.end(), {"-o", out});
+        const auto r = run_davn(args);
+        INFO(c.message);
+        CHECK(r.status == 2);
+        CHECK_THAT(r.err, Catch::Contains(c.message));
+        CHECK_FALSE(fs::exists(out));
+    }
+    const auto r = run_davn({"traffic", "--density", "10", "--seed", "1"});
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::Contains("--output"));
+}
