@@ -1,12 +1,69 @@
 // SPDX-License-Identifier: MIT
 #include "cli/commands.hpp"
 #include "common/error.hpp"
+#include "common/log.hpp"
+#include "pipeline/trace_ingest.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
 
 namespace davn::cli {
 
+namespace {
+
+struct IngestArgs {
+    std::string input;
+    std::string collisions;
+    std::vector<std::string> emergency_types;
+    std::string out;
+    bool allow_truncated = false;
+    bool force = false;
+};
+
+} // namespace
+
 void add_ingest(CLI::App& app) {
-    auto* sub = app.add_subcommand("ingest", "(not available in this build)");
-    sub->callback([] { throw Error("'davn ingest' is not available in this build"); });
+    auto args = std::make_shared<IngestArgs>();
+    auto* sub = app.add_subcommand(
+        "ingest", "stream a run's FCD and collision output (or a FCD file of any origin) into a trace file");
+    sub->add_option("INPUT", args->input,
+                    "a run folder written by 'davn traffic', or an FCD file (.xml or .xml.gz)")
+        ->required();
+    sub->add_option("-o,--output", args->out, "the trace file to write (.h5)")->required();
+    sub->add_option("--collisions", args->collisions, "SUMO collision output to include (FCD file input only)");
+    sub->add_option("--emergency-type", args->emergency_types,
+                    "a base vehicle type that counts as emergency (repeatable; FCD file input only)");
+    sub->add_flag("--allow-truncated", args->allow_truncated,
+                  "keep the complete timesteps of a FCD that was cut short (marks the trace truncated)");
+    sub->add_flag("--force", args->force, "replace an existing output file");
+    sub->callback([args] {
+        namespace fs = std::filesystem;
+        pipeline::IngestOptions o;
+        if (fs::is_directory(args->input)) {
+            if (!args->collisions.empty() || !args->emergency_types.empty())
+                throw UsageError("--collisions and --emergency-type apply to FCD file input; a run folder "
+                                 "brings its own");
+            o = pipeline::ingest_options_for_run(args->input);
+        } else {
+            if (!fs::exists(args->input)) throw UsageError(fmt::format("no such file or folder '{}'", args->input));
+            o.fcd = args->input;
+            o.collisions = args->collisions;
+            o.emergency_types = args->emergency_types;
+        }
+        o.output = args->out;
+        o.allow_truncated = args->allow_truncated;
+        o.force = args->force;
+        const auto r = pipeline::ingest_trace(o);
+        const auto& s = r.summary;
+        log("ingested {}: {} steps, {} records, {} vehicles, {} collisions in {:.2f} s ({:.0f} MB/s of XML){} -> {}",
+            s.file_name, s.steps, s.records, r.vehicles, r.collisions, r.seconds,
+            r.seconds > 0 ? static_cast<double>(s.xml_bytes) / 1e6 / r.seconds : 0.0,
+            s.truncated ? " [truncated]" : "", o.output.string());
+    });
 }
 
 } // namespace davn::cli

@@ -34,6 +34,11 @@ std::string slurp(const std::filesystem::path& path, std::string* sha = nullptr)
     return text;
 }
 
+std::string lower_first(std::string s) {
+    if (!s.empty() && s[0] >= 'A' && s[0] <= 'Z') s[0] = static_cast<char>(s[0] - 'A' + 'a');
+    return s;
+}
+
 // line:column of byte `offset` of the original text.
 std::string place(const std::string& name, const std::string& original, std::size_t offset) {
     std::size_t line = 1, col = 1;
@@ -55,7 +60,7 @@ CollisionLog parse_collisions(std::string text, const std::string& name) {
     log.file_name = name;
     const std::string original = text;  // the parse below overwrites `text`
     if (std::all_of(text.begin(), text.end(), [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }))
-        throw Error(fmt::format("cannot parse {}: empty file", name));
+        throw Error(fmt::format("cannot read {} as collisions: empty file", name));
     pugi::xml_document doc;
     const auto res = doc.load_buffer_inplace(text.data(), text.size(), pugi::parse_escapes, pugi::encoding_utf8);
     auto at = [&](const char* p) {
@@ -63,17 +68,19 @@ CollisionLog parse_collisions(std::string text, const std::string& name) {
         return place(name, original, off);
     };
     if (!res) {
-        if (res.status == pugi::status_end_element_mismatch && static_cast<std::size_t>(res.offset) >= text.size())
-            throw Error(fmt::format("cannot parse {}: truncated collision file (ends at {} inside an element)", name,
+        // An element left open with nothing but white space after it: cut short.
+        if (res.status == pugi::status_end_element_mismatch &&
+            original.find_first_not_of(" \t\r\n", static_cast<std::size_t>(res.offset)) == std::string::npos)
+            throw Error(fmt::format("truncated collision file: {} ends at {} inside an element", name,
                                     place(name, original, text.size())));
-        throw Error(fmt::format("cannot parse {}: malformed XML at {}: {}", name,
-                                place(name, original, static_cast<std::size_t>(res.offset)), res.description()));
+        throw Error(fmt::format("cannot parse XML at {}: {}", place(name, original, static_cast<std::size_t>(res.offset)),
+                                lower_first(res.description())));
     }
     const auto root = doc.document_element();
-    if (!root) throw Error(fmt::format("cannot parse {}: no root element", name));
+    if (!root) throw Error(fmt::format("cannot read {} as collisions: no root element", name));
     if (std::strcmp(root.name(), "collisions") != 0)
-        throw Error(fmt::format("cannot parse {}: wrong root element <{}> at {} (expected <collisions>)", name,
-                                root.name(), at(root.name() - 1)));
+        throw Error(fmt::format("cannot read {} as collisions: wrong root element <{}> at {} (expected <collisions>)",
+                                name, root.name(), at(root.name() - 1)));
     constexpr double nan = std::numeric_limits<double>::quiet_NaN();
     for (auto c = root.child("collision"); c; c = c.next_sibling("collision")) {
         Collision row;
@@ -82,8 +89,7 @@ CollisionLog parse_collisions(std::string text, const std::string& name) {
             const auto a = c.attribute(attr);
             if (!a) {
                 if (required)
-                    throw Error(fmt::format("cannot parse {}: collision at {} has no attribute '{}'", name, row.where,
-                                            attr));
+                    throw Error(fmt::format("cannot find attribute '{}' of the collision at {}", attr, row.where));
                 return {};
             }
             return a.value();
@@ -92,8 +98,7 @@ CollisionLog parse_collisions(std::string text, const std::string& name) {
             const auto a = c.attribute(attr);
             if (!a) {
                 if (required)
-                    throw Error(fmt::format("cannot parse {}: collision at {} has no attribute '{}'", name, row.where,
-                                            attr));
+                    throw Error(fmt::format("cannot find attribute '{}' of the collision at {}", attr, row.where));
                 return nan;
             }
             const char* v = a.value();
@@ -133,8 +138,8 @@ std::vector<std::string> emergency_types(const std::vector<std::filesystem::path
         pugi::xml_document doc;
         const auto res = doc.load_buffer_inplace(text.data(), text.size(), pugi::parse_default, pugi::encoding_utf8);
         if (!res)
-            throw Error(fmt::format("cannot parse {}: malformed XML at byte offset {}: {}", display_name(f),
-                                    res.offset, res.description()));
+            throw Error(fmt::format("cannot parse XML of {} at byte offset {}: {}", display_name(f),
+                                    res.offset, lower_first(res.description())));
         for (const auto& x : doc.select_nodes("//vType[@vClass='emergency']")) {
             std::string id = x.node().attribute("id").value();
             if (!id.empty() && std::find(out.begin(), out.end(), id) == out.end()) out.push_back(id);

@@ -57,6 +57,11 @@ private:
     std::unordered_map<std::string, std::int32_t, StringHash, std::equal_to<>> m_index;
 };
 
+std::string lower_first(std::string s) {
+    if (!s.empty() && s[0] >= 'A' && s[0] <= 'Z') s[0] = static_cast<char>(s[0] - 'A' + 'a');
+    return s;
+}
+
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
 // NUL-terminated `s` equals the literal.
@@ -117,6 +122,19 @@ const char* last_timestep_start(const char* b, const char* e) {
         p = q;
     }
     return e;
+}
+
+// Digits after the decimal point of a plain decimal; -1 with an exponent.
+int decimals(const char* s) {
+    const char* dot = std::strchr(s, '.');
+    if (std::strpbrk(s, "eE")) return -1;
+    return dot ? static_cast<int>(std::strlen(dot + 1)) : 0;
+}
+
+double pow10_int(int d) {
+    double p = 1.0;
+    for (int i = 0; i < d; ++i) p *= 10.0;
+    return p;
 }
 
 const char* find(const char* b, const char* e, std::string_view what) {
@@ -257,8 +275,7 @@ struct FcdReader::Impl {
             while (p < e && is_space(*p)) ++p;
             if (p == e) return std::nullopt;
             if (*p != '<')
-                throw Error(fmt::format("cannot parse {}: malformed XML at {}: expected '<' before the root element",
-                                        name(), where_ptr(p)));
+                throw Error(fmt::format("cannot parse XML at {}: expected '<' before the root element", where_ptr(p)));
             if (e - p < 4) return std::nullopt;
             if (p[1] == '?') {
                 const char* q = find(p, e, "?>");
@@ -289,7 +306,7 @@ struct FcdReader::Impl {
                 if (n1 == e) return std::nullopt;
                 const std::string_view root(n0, static_cast<std::size_t>(n1 - n0));
                 if (root != "fcd-export")
-                    throw Error(fmt::format("cannot parse {}: wrong root element <{}> at {} (expected <fcd-export>)",
+                    throw Error(fmt::format("cannot read {} as FCD: wrong root element <{}> at {} (expected <fcd-export>)",
                                             name(), root, where_ptr(p)));
                 char quote = 0;
                 for (const char* q = n1; q < e; ++q) {
@@ -301,8 +318,8 @@ struct FcdReader::Impl {
                         self_closed = q[-1] == '/';
                         return static_cast<std::size_t>(q + 1 - b);
                     } else if (*q == '<') {
-                        throw Error(fmt::format("cannot parse {}: malformed XML at {}: unterminated start tag <fcd-export>",
-                                                name(), where_ptr(q)));
+                        throw Error(fmt::format("cannot parse XML at {}: unterminated start tag <fcd-export>",
+                                                where_ptr(q)));
                     }
                 }
                 return std::nullopt;
@@ -341,9 +358,9 @@ struct FcdReader::Impl {
         chunk_base = b;
         const auto res = doc.load_buffer_inplace(b, n, parse_flags, pugi::encoding_utf8);
         if (!res)
-            throw Error(fmt::format("cannot parse {}: malformed XML at {}: {}", name(),
+            throw Error(fmt::format("cannot parse XML at {}: {}",
                                     where_abs(offset_of(b) + static_cast<std::uint64_t>(res.offset)),
-                                    res.description()));
+                                    lower_first(res.description())));
         batch.clear();
         for (pugi::xml_node ts = doc.first_child(); ts; ts = ts.next_sibling()) {
             if (ts.type() != pugi::node_element) continue;
@@ -365,17 +382,20 @@ struct FcdReader::Impl {
                 note_ignored(ignored_attributes, std::string("timestep/") + a.name());
         }
         if (!time_text)
-            throw Error(fmt::format("cannot parse {}: timestep without attribute 'time' at {}", name(),
-                                    where_node(ts)));
+            throw Error(fmt::format("cannot find attribute 'time' of the timestep at {}", where_node(ts)));
         const double t = number(time_text, "time", ts, nullptr);
         if (have_time && !(t > last_time))
-            throw Error(fmt::format("cannot parse {}: time {} of the timestep at {} is not greater than the "
-                                    "previous time {}",
-                                    name(), time_text, where_node(ts), last_time_text));
-        if (summary.steps == 1) {
-            summary.step_length = t - last_time;
-        } else if (summary.steps > 1 && std::abs((t - last_time) - summary.step_length) > 1e-9) {
-            summary.uniform_steps = false;
+            throw Error(fmt::format("cannot accept the timestep t={} at {}: time does not increase (previous "
+                                    "timestep t={})",
+                                    time_text, where_node(ts), last_time_text));
+        if (summary.steps >= 1) {
+            // The difference rounded to the printed digits: "1000.40" - "1000.00"
+            // is 0.4, not 0.40000000000009095.
+            const int d = std::max(decimals(time_text), decimals(last_time_text.c_str()));
+            double diff = t - last_time;
+            if (d >= 0 && d <= 9) diff = std::round(diff * pow10_int(d)) / pow10_int(d);
+            if (summary.steps == 1) summary.step_length = diff;
+            else if (std::abs(diff - summary.step_length) > 1e-9) summary.uniform_steps = false;
         }
         if (summary.steps == 0) summary.first_time = t;
         summary.last_time = t;
@@ -460,11 +480,10 @@ struct FcdReader::Impl {
             note_ignored(ignored_attributes, an);
         }
         if (!id)
-            throw Error(fmt::format("cannot parse {}: vehicle without attribute 'id' at {}", name(), where_node(v)));
+            throw Error(fmt::format("cannot find attribute 'id' of the vehicle at {}", where_node(v)));
         for (const auto& [value, attr] : {std::pair{x, "x"}, std::pair{y, "y"}, std::pair{speed, "speed"}})
             if (!value)
-                throw Error(fmt::format("cannot parse {}: vehicle '{}' at {} has no attribute '{}'", name(), id,
-                                        where_node(v), attr));
+                throw Error(fmt::format("cannot find attribute '{}' of vehicle '{}' at {}", attr, id, where_node(v)));
 
         // Steps list mostly the same vehicles in the same order: try the
         // vehicle at this position of the previous step before hashing.
@@ -483,8 +502,8 @@ struct FcdReader::Impl {
         if (added) add_vehicle_slot(base);
         else if (types[vi].empty() && !base.empty()) types[vi] = base;
         if (seen_in_step[vi] == step_no)
-            throw Error(fmt::format("cannot parse {}: vehicle '{}' appears twice in the timestep t={} at {}", name(),
-                                    id, last_time_text, where_node(v)));
+            throw Error(fmt::format("cannot accept vehicle '{}' at {}: it appears twice in the timestep t={}", id,
+                                    where_node(v), last_time_text));
         seen_in_step[vi] = step_no;
 
         unsigned present = 0;
@@ -545,12 +564,12 @@ struct FcdReader::Impl {
 
     [[noreturn]] void truncated_error(std::uint64_t end_offset) {
         if (!have_time)
-            throw Error(fmt::format("cannot parse {}: truncated FCD before the first complete timestep "
-                                    "(the file ends at {} without </fcd-export>)",
+            throw Error(fmt::format("truncated FCD before the first complete timestep: {} ends at {} without "
+                                    "</fcd-export>",
                                     name(), where_abs(end_offset)));
-        throw Error(fmt::format("cannot parse {}: truncated FCD after the last complete timestep t={} (the file "
-                                "ends at {} without </fcd-export>); --allow-truncated keeps the complete timesteps",
-                                name(), last_time_text, where_abs(end_offset)));
+        throw Error(fmt::format("truncated FCD after the last complete timestep t={}: {} ends at {} without "
+                                "</fcd-export> (--allow-truncated keeps the complete timesteps)",
+                                last_time_text, name(), where_abs(end_offset)));
     }
 
     void run(FcdHandler& handler) {
@@ -558,13 +577,13 @@ struct FcdReader::Impl {
         read_done = true;
         buf.resize(std::max<std::size_t>(options.chunk_bytes, 4096));
         fill();
-        if (len == 0) throw Error(fmt::format("cannot parse {}: empty file", name()));
+        if (len == 0) throw Error(fmt::format("cannot read {} as FCD: empty file", name()));
 
         bool self_closed = false;
         std::optional<std::size_t> body;
         for (;;) {
             if (std::all_of(buf.data(), buf.data() + len, is_space) && input_eof)
-                throw Error(fmt::format("cannot parse {}: empty file (no XML element)", name()));
+                throw Error(fmt::format("cannot read {} as FCD: empty file (only white space)", name()));
             body = parse_prolog(self_closed);
             if (body) break;
             if (input_eof) {
@@ -577,8 +596,8 @@ struct FcdReader::Impl {
         if (self_closed) {
             fill();
             if (!std::all_of(buf.data(), buf.data() + len, is_space))
-                throw Error(fmt::format("cannot parse {}: malformed XML at {}: content after the root element",
-                                        name(), where_abs(buf_offset)));
+                throw Error(fmt::format("cannot parse XML at {}: content after the root element",
+                                        where_abs(buf_offset)));
             finish();
             return;
         }

@@ -151,6 +151,20 @@ struct ByteStream::Impl {
         std::size_t out = 0;
         while (out < n && !eof) {
             if (!gz) {
+                if (raw_pos == raw_len && !raw_eof && n - out >= raw.size()) {
+                    // Large reads go straight to the caller: one copy less.
+                    const auto got = fd.read(reinterpret_cast<unsigned char*>(dst + out), n - out);
+                    if (got == 0) {
+                        raw_eof = true;
+                        digest = sha.hex_digest();
+                        eof = true;
+                        break;
+                    }
+                    sha.update(std::span(reinterpret_cast<const std::byte*>(dst + out), got));
+                    bytes += got;
+                    out += got;
+                    continue;
+                }
                 if (raw_pos == raw_len && !fill_raw()) {
                     eof = true;
                     break;

@@ -3,7 +3,15 @@
 # sweeps. The only library that includes HDF5 (in h5.cpp alone).
 add_library(davn_pipeline STATIC
   config.cpp
+  dataset.cpp
   h5.cpp
+  replay.cpp
+  schema.cpp
+  sweep.cpp
+  trace_dump.cpp
+  trace_file.cpp
+  trace_ingest.cpp
+  validate.cpp
   routes.cpp
   traffic.cpp)
 target_include_directories(davn_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
