@@ -18,3 +18,11 @@ davn_add_test(test_traffic
 davn_add_test(test_sweep
   LIBS davn_pipeline nlohmann_json::nlohmann_json
   SOURCES sweep.cpp)
+
+davn_add_test(test_golden
+  LIBS davn_pipeline
+  SOURCES golden.cpp)
+
+davn_add_test(test_examples
+  LIBS davn_pipeline
+  SOURCES examples.cpp)

@@ -1,0 +1,79 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+"""Load a davn dataset (layout dataset-v1) with h5py and numpy.
+
+    /usr/bin/python3 examples/load_dataset.py out/report/datasets/KEY.h5
+
+Prints what the file holds and a per-UAV summary of each feature, and shows
+the two things every consumer needs: the feature axis is named by the
+`features` attribute, and means over zero served vehicles are NaN (mask on
+vehicles == 0).
+"""
+import sys
+import tomllib
+
+import h5py
+import numpy as np
+
+
+def text(value):
+    return value.decode() if isinstance(value, bytes) else str(value)
+
+
+def load(path):
+    """Returns a dict of numpy arrays and metadata from one dataset file."""
+    with h5py.File(path, "r") as f:
+        version = text(f.attrs["schema_version"])
+        if version != "dataset-v1":
+            raise ValueError(f"{path}: layout {version}, this loader reads dataset-v1")
+        obs = f["observations"]
+        data = {
+            "time": f["time"][...],                              # [T] s
+            "uav": f["uav"][...],                                # [U] UAV numbers 1..U
+            "observations": obs[...],                            # [T, U, F]
+            "features": [text(s) for s in obs.attrs["features"]],
+            "units": [text(s) for s in obs.attrs["units"]],
+            "collisions": f["collisions"][...],                  # [T] events beginning at t
+            "details": {name: f["details"][name][...] for name in f["details"]},
+            "config": tomllib.loads(text(f.attrs["config"])),   # every parameter used
+            "seed": int(f.attrs["seed"]),
+            "trace_content_hash": text(f.attrs["trace_content_hash"]),
+        }
+        if "per_vehicle" in f:
+            data["per_vehicle"] = {name: f["per_vehicle"][name][...] for name in f["per_vehicle"]}
+    return data
+
+
+def feature(data, name):
+    """One feature as a [T, U] array."""
+    return data["observations"][:, :, data["features"].index(name)]
+
+
+def main(argv):
+    if len(argv) != 2:
+        print(__doc__, file=sys.stderr)
+        return 2
+    d = load(argv[1])
+    T, U, F = d["observations"].shape
+    print(f"{argv[1]}: {T} steps of {d['config']['scenario']['step_s']} s, {U} UAVs, {F} features")
+    print(f"seed {d['seed']}, trace {d['trace_content_hash'][:16]}, "
+          f"{int(d['collisions'].sum())} collision events")
+    served = feature(d, "vehicles")
+    print(f"vehicles per step: {int(d['details']['vehicles'].min())}..{int(d['details']['vehicles'].max())}, "
+          f"uncovered on average {d['details']['uncovered_vehicles'].mean():.1f}")
+    print(f"{'feature':<20} {'unit':<5} " + " ".join(f"{'UAV ' + str(u):>12}" for u in d["uav"]))
+    for i, (name, unit) in enumerate(zip(d["features"], d["units"])):
+        with np.errstate(invalid="ignore"):
+            values = d["observations"][:, :, i]
+            counts = np.sum(~np.isnan(values), axis=0)
+            means = np.where(counts > 0, np.nansum(values, axis=0) / np.maximum(counts, 1), np.nan)
+        print(f"{name:<20} {unit:<5} " + " ".join(f"{m:12.5g}" for m in means))
+    # Means over no served vehicle are NaN by design: mask them, do not zero them.
+    delay = feature(d, "mean_delay")
+    assert np.array_equal(np.isnan(delay), served == 0), "NaN must mark exactly the steps with no vehicle"
+    print(f"steps x UAVs with no served vehicle (mean_delay NaN): {int((served == 0).sum())} of {T * U}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
