@@ -23,5 +23,6 @@ function(davn_add_test name)
 endfunction()
 
 add_subdirectory(common)
+add_subdirectory(ingest)
 add_subdirectory(models)
 add_subdirectory(pipeline)

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "ingest/fcd_reader.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace davn::test {
+
+// Gathers every batch into one set of columns.
+struct CollectAll final : ingest::FcdHandler {
+    ingest::FcdBatch all;
+    std::size_t batches = 0;
+    void on_batch(const ingest::FcdBatch& b) override {
+        ++batches;
+        auto cat = [](auto& dst, const auto& src) { dst.insert(dst.end(), src.begin(), src.end()); };
+        cat(all.time, b.time);
+        cat(all.count, b.count);
+        cat(all.vehicle, b.vehicle);
+        cat(all.lane, b.lane);
+        cat(all.leader, b.leader);
+        cat(all.x, b.x);
+        cat(all.y, b.y);
+        cat(all.speed, b.speed);
+        cat(all.angle, b.angle);
+        cat(all.pos, b.pos);
+        cat(all.acceleration, b.acceleration);
+        cat(all.leader_gap, b.leader_gap);
+        cat(all.leader_speed, b.leader_speed);
+    }
+};
+
+// A SplitMix64 stream: tests draw their own numbers (no std:: distributions).
+struct SplitMix {
+    std::uint64_t s;
+    std::uint64_t next() {
+        std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return z ^ (z >> 31);
+    }
+    std::uint64_t below(std::uint64_t n) { return next() % n; }
+};
+
+} // namespace davn::test
