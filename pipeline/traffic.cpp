@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <csignal>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -124,6 +125,9 @@ public:
             throw Error(fmt::format("cannot start '{}': {}", program.string(), std::strerror(errno)));
         }
         if (m_pid == 0) {
+            // Its own process group: a Ctrl-C reaches davn alone, which
+            // passes it on once (SUMO treats a second one as "stop now").
+            ::setpgid(0, 0);
             ::close(fds[0]);
             const int devnull = ::open("/dev/null", O_RDONLY);
             ::dup2(devnull, 0);
@@ -162,6 +166,8 @@ public:
     }
     Child(const Child&) = delete;
     Child& operator=(const Child&) = delete;
+
+    pid_t pid() const noexcept { return m_pid; }
 
     // Calls on_line for each line of output until the child closes it.
     template <typename F>
@@ -208,6 +214,44 @@ private:
     pid_t m_pid = -1;
     int m_fd = -1;
     bool m_waited = false;
+};
+
+// While SUMO runs, SIGINT, SIGTERM and SIGHUP are passed on to it, so a
+// scheduler's time-out still ends in a recorded (failed) run folder.
+volatile std::sig_atomic_t g_forward_pid = 0;
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void forward_signal(int sig) {
+    g_stop_signal = sig;
+    if (g_forward_pid > 0) {
+        ::kill(static_cast<pid_t>(g_forward_pid), sig);
+    }
+}
+
+class SignalForward {
+public:
+    explicit SignalForward(pid_t pid) {
+        g_stop_signal = 0;
+        g_forward_pid = pid;
+        struct sigaction sa {};
+        sa.sa_handler = forward_signal;
+        sigemptyset(&sa.sa_mask);
+        for (std::size_t i = 0; i < std::size(m_signals); ++i) {
+            ::sigaction(m_signals[i], &sa, &m_old[i]);
+        }
+    }
+    ~SignalForward() {
+        for (std::size_t i = 0; i < std::size(m_signals); ++i) {
+            ::sigaction(m_signals[i], &m_old[i], nullptr);
+        }
+        g_forward_pid = 0;
+    }
+    SignalForward(const SignalForward&) = delete;
+    SignalForward& operator=(const SignalForward&) = delete;
+
+private:
+    static constexpr int m_signals[] = {SIGINT, SIGTERM, SIGHUP};
+    struct sigaction m_old[3] {};
 };
 
 struct ChildOutput {
@@ -587,6 +631,12 @@ TrafficResult run_traffic(const TrafficOptions& o) {
             ? trim(split_lines(version_out.text).front())
             : std::string("unknown");
 
+    const auto nc_version_out = run_capture(netconvert, {"--version"}, dir);
+    const std::string netconvert_version =
+        nc_version_out.status == 0 && !nc_version_out.text.empty()
+            ? trim(split_lines(nc_version_out.text).front())
+            : std::string("unknown");
+
     TrafficResult result;
     result.counts = vehicle_quotas(vehicle_count(o.density_veh_per_km), o.aggressive_share,
                                    o.emergency_share);
@@ -596,6 +646,7 @@ TrafficResult run_traffic(const TrafficOptions& o) {
     manifest["status"] = "running";
     manifest["davn"] = {{"version", std::string(version())}, {"commit", std::string(git_commit())}};
     manifest["sumo"] = {{"version", sumo_version}, {"program", sumo.string()}};
+    manifest["netconvert"] = {{"version", netconvert_version}, {"program", netconvert.string()}};
     manifest["command_line"] = o.command_line;
     manifest["job"] = traffic_job_key(o, sumo_version, scenario_sha);
     manifest["scenario"] = {{"name", "ring"}, {"sha256", scenario_sha}};
@@ -648,6 +699,7 @@ TrafficResult run_traffic(const TrafficOptions& o) {
             }
             std::string console;
             Child child(sumo, {"-c", "run.sumocfg"}, dir);
+            SignalForward forward(child.pid());
             child.read_lines([&](std::string_view line) {
                 if (line.starts_with("Step #")) {
                     if (progress) {
@@ -685,7 +737,11 @@ TrafficResult run_traffic(const TrafficOptions& o) {
                 write_text(dir / "sumo-console.log", extra);
             }
 
-            if (sumo_status != 0) {
+            if (g_stop_signal != 0) {
+                failure = fmt::format("stopped by signal {} (SIG{}) while sumo ran",
+                                      static_cast<int>(g_stop_signal),
+                                      ::sigabbrev_np(g_stop_signal));
+            } else if (sumo_status != 0) {
                 failure = fmt::format("sumo exited with status {}", sumo_status);
             } else if (!fs::exists(dir / "fcd.xml.gz")) {
                 failure = "sumo wrote no fcd.xml.gz";

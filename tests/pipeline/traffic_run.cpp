@@ -238,6 +238,21 @@ TEST_CASE("a SUMO stopped early exits 0 but gives a failed run", "[pipeline][tra
     }
 }
 
+TEST_CASE("davn stopped by SIGTERM passes it on and records a failed run",
+          "[pipeline][traffic][failure]") {
+    TempDir tmp("davn-traffic");
+    // The fake sumo plays the scheduler: it sends SIGTERM to davn (its
+    // parent) and, like SUMO, exits 0 when davn passes the signal on.
+    const auto sumo = fake_sumo(tmp, "sumo-sched",
+                                "sleep 10 & s=$!\ntrap 'kill $s; exit 0' TERM\n"
+                                "kill -TERM $PPID\nwait $s\nexit 3\n");
+    const auto run = tmp / "run";
+    const auto r = run_davn({"traffic", "--density", "10", "--seed", "1", "--duration", "60",
+                             "-o", run.string()},
+                            {"DAVN_SUMO=" + sumo.string()});
+    check_failed_run(r, run, "stopped by signal 15 (SIGTERM) while sumo ran");
+}
+
 TEST_CASE("a SUMO that cannot load its net gives a failed run", "[pipeline][traffic][failure]") {
     TempDir tmp("davn-traffic");
     // netconvert builds the net, then the file is cut short: SUMO's XML
