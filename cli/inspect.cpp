@@ -10,7 +10,7 @@ namespace davn::cli {
 
 void add_inspect(CLI::App& app) {
     auto file = std::make_shared<std::string>();
-    auto* sub = app.add_subcommand("inspect", "Summarise a trace or dataset: dimensions, provenance, feature ranges");
+    auto* sub = app.add_subcommand("inspect", "summarise a trace or dataset: dimensions, provenance, feature ranges");
     sub->add_option("FILE", *file, "trace or dataset (.h5)")->required();
     sub->callback([file] { fmt::print("{}", pipeline::inspect_file(*file)); });
 }

@@ -47,7 +47,7 @@ std::string sumo_version_line() {
 
 void add_sweep(CLI::App& app) {
     auto a = std::make_shared<SweepArgs>();
-    auto* sub = app.add_subcommand("sweep", "Run a grid of traffic runs and replays, reusing every stored result");
+    auto* sub = app.add_subcommand("sweep", "run a grid of traffic runs and replays, reusing every stored result");
     sub->add_option("SWEEP", a->file, "sweep file (TOML), e.g. data/configs/default-sweep.toml")->required();
     sub->add_option("-j,--jobs", a->jobs, "jobs to run at once (default 1)")->check(CLI::Range(1u, 256u));
     sub->add_option("-o,--output", a->output, "output folder (default: the sweep's 'output', else out/NAME)");

@@ -11,7 +11,7 @@ namespace davn::cli {
 
 void add_validate(CLI::App& app) {
     auto file = std::make_shared<std::string>();
-    auto* sub = app.add_subcommand("validate", "Check a trace or dataset against the layout it declares");
+    auto* sub = app.add_subcommand("validate", "check a trace or dataset against the layout it declares");
     sub->add_option("FILE", *file, "trace (.h5) or dataset (.h5)")->required();
     sub->footer("Lists every violation and prints the canonical content hash (all datasets and attributes\n"
                 "except build provenance). Exit 1 if the file violates its layout.");
