@@ -16,9 +16,11 @@ namespace davn::models {
 namespace {
 
 // Vehicles are processed in blocks of fixed-size Eigen arrays: the compiler
-// sees the trip count, intermediates stay in L1, and Eigen's SSE2 exp/log
-// (deterministic polynomial kernels, no fast-math) do the transcendental work.
-constexpr Eigen::Index block = 64;
+// sees the trip count and unrolls, 8 independent packets per operation hide
+// the latency of the divisions and exp/log, and Eigen's SSE2 exp/log
+// (deterministic polynomial kernels, no fast-math) do the transcendental
+// work. 16 measured fastest here (32: +8 %, 64: +15 %, 4: +70 % time).
+constexpr Eigen::Index block = 16;
 using Blk = Eigen::Array<double, block, 1>;
 using BlkMap = Eigen::Map<Blk>;
 using CBlkMap = Eigen::Map<const Blk>;

@@ -221,7 +221,7 @@ TEST_CASE("step kernel against a naive scalar implementation", "[models][step]")
     StepResult out; // reused across all cases, as the replay does
     Params p;
     SECTION("defaults, many sizes (block tails, n growing and shrinking)") {
-        for (std::size_t n : {1u, 63u, 64u, 65u, 300u, 7u, 1000u, 129u}) compare(p, random_case(rng, n, 4), out);
+        for (std::size_t n : {1u, 15u, 16u, 17u, 63u, 64u, 65u, 300u, 7u, 1000u, 129u}) compare(p, random_case(rng, n, 4), out);
     }
     SECTION("interference none, non-preemptive") {
         p.channel.interference = Interference::none;
