@@ -24,21 +24,24 @@ const bool g_quiet = [] {
     return true;
 }();
 
-// The innermost description on HDF5's error stack, for messages.
+// What HDF5's error stack says: the outermost description and, when it
+// differs, the innermost one, which names the cause ("can't read data
+// (data error detected by Fletcher32 checksum)").
 std::string hdf5_reason() {
-    std::string reason;
+    std::pair<std::string, std::string> outer_inner;
     H5Ewalk2(
         H5E_DEFAULT, H5E_WALK_DOWNWARD,
         [](unsigned n, const H5E_error2_t* err, void* data) -> herr_t {
-            auto* out = static_cast<std::string*>(data);
-            if (n == 0 && err->desc != nullptr) {
-                *out = err->desc;
+            auto* out = static_cast<std::pair<std::string, std::string>*>(data);
+            if (err->desc != nullptr) {
+                (n == 0 ? out->first : out->second) = err->desc;
             }
             return 0;
         },
-        &reason);
+        &outer_inner);
     H5Eclear2(H5E_DEFAULT);
-    return reason;
+    const auto& [outer, inner] = outer_inner;
+    return inner.empty() || inner == outer ? outer : fmt::format("{} ({})", outer, inner);
 }
 
 [[noreturn]] void fail(const std::string& what) {
@@ -596,6 +599,23 @@ std::vector<std::byte> Dataset::read_bytes() const {
         check(H5Dread(id(), mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()), "cannot read " + where());
     }
     return bytes;
+}
+
+std::vector<Dataset::ChunkExtent> Dataset::chunk_extents() const {
+    Temp space(H5Dget_space(id()));
+    hsize_t n = 0;
+    check(H5Dget_num_chunks(id(), space, &n), "cannot count the chunks of " + where());
+    std::vector<ChunkExtent> out;
+    out.reserve(n);
+    for (hsize_t i = 0; i < n; ++i) {
+        unsigned mask = 0;
+        haddr_t addr = 0;
+        hsize_t size = 0;
+        check(H5Dget_chunk_info(id(), space, i, nullptr, &mask, &addr, &size),
+              fmt::format("cannot locate chunk {} of {}", i, where()));
+        out.push_back({addr, size});
+    }
+    return out;
 }
 
 void Dataset::make_scale(const std::string& name) {

@@ -146,6 +146,14 @@ public:
     // little-endian layout; strings as their UTF-8 bytes each followed by NUL.
     std::vector<std::byte> read_bytes() const;
 
+    // File offset and stored size of each chunk (chunked datasets), for
+    // tools that check or repair storage.
+    struct ChunkExtent {
+        std::uint64_t offset;
+        std::uint64_t size;
+    };
+    std::vector<ChunkExtent> chunk_extents() const;
+
     // Dimension scales (hdf5_hl).
     void make_scale(const std::string& name);
     void attach_scale(const Dataset& scale, unsigned dim);
