@@ -26,3 +26,7 @@ davn_add_test(test_golden
 davn_add_test(test_examples
   LIBS davn_pipeline
   SOURCES examples.cpp)
+
+davn_add_test(test_validate
+  LIBS davn_pipeline
+  SOURCES validate.cpp)
