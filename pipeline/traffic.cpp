@@ -468,6 +468,24 @@ std::optional<std::string> check_fcd(const ingest::FcdSummary& s, const TrafficO
     return std::nullopt;
 }
 
+fs::path require_sumo() {
+    const fs::path sumo = find_program("DAVN_SUMO", "sumo");
+    if (sumo.empty()) {
+        throw Error("cannot find 'sumo' (or the program named by DAVN_SUMO); install it with "
+                    "'apt-get install sumo sumo-tools' or 'make deps'");
+    }
+    return sumo;
+}
+
+// "Eclipse SUMO sumo Version 1.15.0": the first line `PROGRAM --version` prints.
+std::string first_line_of_version(const fs::path& program, const fs::path& cwd) {
+    const auto out = run_capture(program, {"--version"}, cwd);
+    if (out.status != 0 || out.text.empty()) {
+        return "unknown";
+    }
+    return trim(split_lines(out.text).front());
+}
+
 bool is_decimal_shape(std::string_view s) {
     return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
         return (c >= '0' && c <= '9') || c == '.';
@@ -546,6 +564,10 @@ void validate(const TrafficOptions& o) {
     }
 }
 
+std::string sumo_version() {
+    return first_line_of_version(require_sumo(), fs::temp_directory_path());
+}
+
 fs::path default_scenario_dir() {
     return fs::path(DAVN_SOURCE_SCENARIO_DIR);
 }
@@ -615,27 +637,15 @@ TrafficResult run_traffic(const TrafficOptions& o) {
     AtomicOutput out(o.run_dir, o.force, AtomicOutput::Kind::directory);
     const fs::path dir = out.temp_path();
 
-    const fs::path sumo = find_program("DAVN_SUMO", "sumo");
-    if (sumo.empty()) {
-        throw Error("cannot find 'sumo' (or the program named by DAVN_SUMO); install it with "
-                    "'apt-get install sumo sumo-tools' or 'make deps'");
-    }
+    const fs::path sumo = require_sumo();
     const fs::path netconvert = find_program("DAVN_NETCONVERT", "netconvert");
     if (netconvert.empty()) {
         throw Error("cannot find 'netconvert' (or the program named by DAVN_NETCONVERT); install "
                     "it with 'apt-get install sumo sumo-tools' or 'make deps'");
     }
-    const auto version_out = run_capture(sumo, {"--version"}, dir);
-    const std::string sumo_version =
-        version_out.status == 0 && !version_out.text.empty()
-            ? trim(split_lines(version_out.text).front())
-            : std::string("unknown");
+    const std::string sumo_version_text = first_line_of_version(sumo, dir);
 
-    const auto nc_version_out = run_capture(netconvert, {"--version"}, dir);
-    const std::string netconvert_version =
-        nc_version_out.status == 0 && !nc_version_out.text.empty()
-            ? trim(split_lines(nc_version_out.text).front())
-            : std::string("unknown");
+    const std::string netconvert_version = first_line_of_version(netconvert, dir);
 
     TrafficResult result;
     result.counts = vehicle_quotas(vehicle_count(o.density_veh_per_km), o.aggressive_share,
@@ -645,10 +655,10 @@ TrafficResult run_traffic(const TrafficOptions& o) {
     manifest["format"] = "davn-traffic-run/1";
     manifest["status"] = "running";
     manifest["davn"] = {{"version", std::string(version())}, {"commit", std::string(git_commit())}};
-    manifest["sumo"] = {{"version", sumo_version}, {"program", sumo.string()}};
+    manifest["sumo"] = {{"version", sumo_version_text}, {"program", sumo.string()}};
     manifest["netconvert"] = {{"version", netconvert_version}, {"program", netconvert.string()}};
     manifest["command_line"] = o.command_line;
-    manifest["job"] = traffic_job_key(o, sumo_version, scenario_sha);
+    manifest["job"] = traffic_job_key(o, sumo_version_text, scenario_sha);
     manifest["scenario"] = {{"name", "ring"}, {"sha256", scenario_sha}};
     manifest["parameters"] = {
         {"density_veh_per_km", o.density_veh_per_km},

@@ -52,6 +52,11 @@ void validate(const TrafficOptions& options);
 // force, davn::Error when SUMO or netconvert cannot be found.
 TrafficResult run_traffic(const TrafficOptions& options);
 
+// The first line of `sumo --version` for the sumo that run_traffic would
+// use (DAVN_SUMO or sumo on PATH): the version that enters job keys.
+// Throws davn::Error, saying how to install SUMO, when there is none.
+std::string sumo_version();
+
 // The scenario folder of the source tree (data/scenarios/ring).
 std::filesystem::path default_scenario_dir();
 

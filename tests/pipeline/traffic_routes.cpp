@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <set>
 
@@ -311,4 +312,18 @@ TEST_CASE("scan_fcd_summary sees a cut-off file", "[pipeline][traffic][ingest]")
     CHECK_THROWS_WITH(davn::ingest::scan_fcd_summary(tmp / "bad.xml"),
                       "cannot read the time of timestep 1 in '" + (tmp / "bad.xml").string() + "'");
     CHECK_THROWS_AS(davn::ingest::scan_fcd_summary(tmp / "missing.xml.gz"), davn::Error);
+}
+
+TEST_CASE("sumo_version names the installed SUMO", "[pipeline][traffic][sumo]") {
+    // The Debian 12 package prints "Eclipse SUMO sumo Version 1.15.0" first.
+    CHECK_THAT(sumo_version(), Catch::StartsWith("Eclipse SUMO sumo Version "));
+    const char* before = std::getenv("DAVN_SUMO");
+    const std::string saved = before != nullptr ? before : "";
+    ::setenv("DAVN_SUMO", "/nonexistent/sumo", 1);
+    CHECK_THROWS_WITH(sumo_version(), Catch::Contains("apt-get install sumo sumo-tools"));
+    if (before != nullptr) {
+        ::setenv("DAVN_SUMO", saved.c_str(), 1);
+    } else {
+        ::unsetenv("DAVN_SUMO");
+    }
 }
