@@ -3,3 +3,6 @@
 
 add_executable(bench_models models.cpp)
 target_link_libraries(bench_models PRIVATE davn_models)
+
+add_executable(bench_ingest ingest.cpp)
+target_link_libraries(bench_ingest PRIVATE davn_pipeline davn_ingest davn_flags)

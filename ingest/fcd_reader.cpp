@@ -356,7 +356,10 @@ struct FcdReader::Impl {
     void parse_chunk(char* b, std::size_t n, FcdHandler& handler) {
         if (n == 0) return;
         chunk_base = b;
-        const auto res = doc.load_buffer_inplace(b, n, parse_flags, pugi::encoding_utf8);
+        // Entity decoding costs time on every value; most FCD has no '&' at all.
+        const bool escapes = std::memchr(b, '&', n) != nullptr;
+        const auto res = doc.load_buffer_inplace(b, n, escapes ? parse_flags : parse_flags & ~pugi::parse_escapes,
+                                                 pugi::encoding_utf8);
         if (!res)
             throw Error(fmt::format("cannot parse XML at {}: {}",
                                     where_abs(offset_of(b) + static_cast<std::uint64_t>(res.offset)),
