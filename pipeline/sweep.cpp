@@ -130,6 +130,29 @@ std::string value_toml(const toml::node& n) {
 
 std::string short_key(const std::string& key) { return key.substr(0, 16); }
 
+json node_json(const toml::node& n) {
+    if (auto f = n.as_floating_point()) return f->get();
+    if (auto i = n.as_integer()) return i->get();
+    if (auto b = n.as_boolean()) return b->get();
+    if (auto s = n.as_string()) return s->get();
+    if (const auto* arr = n.as_array()) {
+        json out = json::array();
+        for (const auto& e : *arr) out.push_back(node_json(e));
+        return out;
+    }
+    return nullptr;
+}
+
+// A parameter of the index as a typed JSON value (its TOML text read back).
+json parameter_json(const std::string& text) {
+    try {
+        const auto doc = toml::parse("value = " + text);
+        return node_json(*doc.get("value"));
+    } catch (const toml::parse_error&) {
+        return text;
+    }
+}
+
 } // namespace
 
 SweepSpec load_sweep(const fs::path& path) {
@@ -314,7 +337,7 @@ std::string jobs_json(const SweepPlan& plan) {
         const auto& j = plan.jobs[i];
         json params = json::object();
         for (const auto& [k, v] : j.parameters) {
-            params[k] = v;
+            params[k] = parameter_json(v);
         }
         jobs.push_back({{"index", i},
                         {"kind", j.kind},
@@ -492,7 +515,7 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepPlan& plan, const fs::p
         const auto& run = plan.jobs[ingest.depends.front()];
         json params = json::object();
         for (const auto& [k, v] : j.parameters) {
-            params[k] = v;
+            params[k] = parameter_json(v);
         }
         datasets.push_back({{"dataset", fs::relative(j.output, out).string()},
                             {"key", j.key},

@@ -48,12 +48,13 @@ TEST_CASE("a sweep runs each stage once and reuses what is stored", "[pipeline][
         const auto file = out / d["dataset"].get<std::string>();
         files.push_back(file.string());
         CHECK(davn::pipeline::validate_file(file).violations.empty());
-        CHECK(d["parameters"]["density"] == "10");
+        CHECK(d["parameters"]["density"] == 10);
+        CHECK(d["parameters"]["duration_s"] == 20);
         CHECK(fs::exists(out / d["trace"].get<std::string>()));
         CHECK(fs::exists(out / d["run"].get<std::string>() / "manifest.json"));
     }
-    CHECK(index["datasets"][0]["parameters"]["uav.range_m"] == "400");
-    CHECK(index["datasets"][1]["parameters"]["uav.range_m"] == "450");
+    CHECK(index["datasets"][0]["parameters"]["uav.range_m"] == 400);
+    CHECK(index["datasets"][1]["parameters"]["uav.range_m"] == 450);
     // stdout lists the datasets, then the index.
     CHECK_THAT(r.out, Catch::Contains(files[0]) && Catch::Contains(files[1]) && Catch::EndsWith("index.json\n"));
     CHECK(read_json(out / "jobs.json")["jobs"].size() == 4);
