@@ -14,6 +14,7 @@
 #include <exception>
 #include <fcntl.h>
 #include <mutex>
+#include <pthread.h>
 #include <thread>
 #include <unistd.h>
 #include <vector>
@@ -277,7 +278,10 @@ ByteStream::ByteStream(const std::filesystem::path& path, bool prefetch)
         m_impl->prefetch = true;
         m_impl->blocks.assign(prefetch_blocks, std::vector<char>(prefetch_block));
         m_impl->block_len.assign(prefetch_blocks, 0);
-        m_impl->worker = std::thread([impl = m_impl.get()] { impl->run_worker(); });
+        m_impl->worker = std::thread([impl = m_impl.get()] {
+            pthread_setname_np(pthread_self(), "davn-read");
+            impl->run_worker();
+        });
     }
 }
 

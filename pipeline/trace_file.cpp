@@ -11,7 +11,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
 #include <map>
+#include <mutex>
+#include <thread>
 #include <unordered_set>
 
 namespace davn::pipeline {
@@ -70,6 +74,72 @@ struct TraceWriter::Impl {
     std::vector<std::uint64_t> offset{0};
     bool finished = false;
 
+    // Appending and hashing run on a second thread, one batch behind the
+    // parser: the batch is copied into one of two slots (their vectors keep
+    // their capacity). Only that thread touches HDF5 until finish() joins it.
+    std::thread worker;
+    std::mutex mutex;
+    std::condition_variable cv;
+    ingest::FcdBatch slot[2];
+    bool full[2] = {false, false};
+    int next_in = 0, next_out = 0;
+    bool closing = false;
+    std::exception_ptr failure;
+
+    void append(const ingest::FcdBatch& b) {
+        vehicle.add(b.vehicle);
+        x.add(b.x);
+        y.add(b.y);
+        speed.add(b.speed);
+        angle.add(b.angle);
+        pos.add(b.pos);
+        acceleration.add(b.acceleration);
+        lane.add(b.lane);
+        leader.add(b.leader);
+        leader_gap.add(b.leader_gap);
+        leader_speed.add(b.leader_speed);
+        time.insert(time.end(), b.time.begin(), b.time.end());
+        for (const auto n : b.count) offset.push_back(offset.back() + n);
+    }
+
+    void run() {
+        for (;;) {
+            {
+                std::unique_lock lock(mutex);
+                cv.wait(lock, [&] { return full[next_out] || closing; });
+                if (!full[next_out]) return;  // closing and drained
+            }
+            try {
+                append(slot[next_out]);
+            } catch (...) {
+                std::lock_guard lock(mutex);
+                failure = std::current_exception();
+                full[next_out] = false;
+                cv.notify_all();
+                return;
+            }
+            {
+                std::lock_guard lock(mutex);
+                full[next_out] = false;
+                next_out ^= 1;
+            }
+            cv.notify_all();
+        }
+    }
+
+    // Waits for the worker to drain and stop; rethrows its failure.
+    void join() {
+        if (worker.joinable()) {
+            {
+                std::lock_guard lock(mutex);
+                closing = true;
+            }
+            cv.notify_all();
+            worker.join();
+        }
+        if (failure) std::rethrow_exception(failure);
+    }
+
     template <typename T> Column<T> column(const char* p) {
         h5::DatasetOptions o;
         o.chunk = {storage.chunk};
@@ -99,25 +169,45 @@ TraceWriter::TraceWriter(const std::filesystem::path& path, TraceStorage storage
     m.leader = m.column<std::int32_t>("/records/leader");
     m.leader_gap = m.column<double>("/records/leader_gap");
     m.leader_speed = m.column<double>("/records/leader_speed");
+    m.worker = std::thread([impl = m_impl.get()] { impl->run(); });
 }
 
-TraceWriter::~TraceWriter() = default;
+TraceWriter::~TraceWriter() {
+    try {
+        m_impl->join();
+    } catch (...) {
+        // finish() surfaces errors; a writer dropped without it has failed already.
+    }
+}
 
 void TraceWriter::on_batch(const ingest::FcdBatch& b) {
     auto& m = *m_impl;
-    m.vehicle.add(b.vehicle);
-    m.x.add(b.x);
-    m.y.add(b.y);
-    m.speed.add(b.speed);
-    m.angle.add(b.angle);
-    m.pos.add(b.pos);
-    m.acceleration.add(b.acceleration);
-    m.lane.add(b.lane);
-    m.leader.add(b.leader);
-    m.leader_gap.add(b.leader_gap);
-    m.leader_speed.add(b.leader_speed);
-    m.time.insert(m.time.end(), b.time.begin(), b.time.end());
-    for (const auto n : b.count) m.offset.push_back(m.offset.back() + n);
+    const int i = m.next_in;
+    {
+        std::unique_lock lock(m.mutex);
+        m.cv.wait(lock, [&] { return !m.full[i] || m.failure; });
+        if (m.failure) std::rethrow_exception(m.failure);
+    }
+    auto& d = m.slot[i];
+    d.time.assign(b.time.begin(), b.time.end());
+    d.count.assign(b.count.begin(), b.count.end());
+    d.vehicle.assign(b.vehicle.begin(), b.vehicle.end());
+    d.lane.assign(b.lane.begin(), b.lane.end());
+    d.leader.assign(b.leader.begin(), b.leader.end());
+    d.x.assign(b.x.begin(), b.x.end());
+    d.y.assign(b.y.begin(), b.y.end());
+    d.speed.assign(b.speed.begin(), b.speed.end());
+    d.angle.assign(b.angle.begin(), b.angle.end());
+    d.pos.assign(b.pos.begin(), b.pos.end());
+    d.acceleration.assign(b.acceleration.begin(), b.acceleration.end());
+    d.leader_gap.assign(b.leader_gap.begin(), b.leader_gap.end());
+    d.leader_speed.assign(b.leader_speed.begin(), b.leader_speed.end());
+    {
+        std::lock_guard lock(m.mutex);
+        m.full[i] = true;
+    }
+    m.cv.notify_all();
+    m.next_in ^= 1;
 }
 
 std::string TraceWriter::finish(const ingest::FcdReader& reader, const ingest::CollisionLog* collisions,
@@ -125,6 +215,7 @@ std::string TraceWriter::finish(const ingest::FcdReader& reader, const ingest::C
     auto& m = *m_impl;
     if (m.finished) throw Error("TraceWriter::finish called twice");
     m.finished = true;
+    m.join();
     const auto& s = trace_schema();
     const auto& sum = reader.summary();
     auto& root = m.file.root();

@@ -251,7 +251,7 @@ TEST_CASE("bad input fails with exit 1 and leaves no output", "[ingest][trace][b
         auto m = read_file(run / "manifest.json");
         const auto at = m.find("\"status\": \"ok\"");
         REQUIRE(at != std::string::npos);
-        m.replace(at, 14, "\"status\": \"failed\"");
+        m = m.substr(0, at) + "\"status\": \"failed\"" + m.substr(at + 14);
         write_file(run / "manifest.json", m);
         const auto r = run_davn({"ingest", run.string(), "-o", out.string()});
         CHECK(r.status == 1);
