@@ -7,8 +7,8 @@
 //
 // Units: every member name that ends in a unit suffix holds that unit.
 // Inside the equations everything is SI (m, s, W, J, Hz, bit); the only
-// non-SI members are the config-boundary ones, converted once by
-// derive() in models/constants.hpp:
+// non-SI members are the config-boundary ones, converted where the models
+// read them (the step kernel converts once per step):
 //   _db          additive loss in decibels
 //   _dbm_per_hz  noise spectral density in dBm/Hz
 //   _kmh         speed in km/h
