@@ -6,4 +6,4 @@ add_library(davn_ingest STATIC
   collisions.cpp
   fcd_check.cpp)
 target_include_directories(davn_ingest PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(davn_ingest PUBLIC davn_common PRIVATE pugixml::pugixml ZLIB::ZLIB)
+target_link_libraries(davn_ingest PUBLIC davn_common PRIVATE pugixml::static ZLIB::ZLIB)

@@ -15,6 +15,7 @@
 #include <exception>
 #include <map>
 #include <mutex>
+#include <pthread.h>
 #include <thread>
 #include <unordered_set>
 
@@ -169,7 +170,10 @@ TraceWriter::TraceWriter(const std::filesystem::path& path, TraceStorage storage
     m.leader = m.column<std::int32_t>("/records/leader");
     m.leader_gap = m.column<double>("/records/leader_gap");
     m.leader_speed = m.column<double>("/records/leader_speed");
-    m.worker = std::thread([impl = m_impl.get()] { impl->run(); });
+    m.worker = std::thread([impl = m_impl.get()] {
+        pthread_setname_np(pthread_self(), "davn-write");
+        impl->run();
+    });
 }
 
 TraceWriter::~TraceWriter() {

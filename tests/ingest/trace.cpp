@@ -168,7 +168,10 @@ TEST_CASE("shuffling vehicles inside a timestep gives the same trace per vehicle
         const auto shuffled = shuffle_vehicles(fcd, seed);
         REQUIRE(shuffled != fcd);
         write_file(dir / "shuffled.xml", shuffled);
-        const auto out = dir / ("s" + std::to_string(seed) + ".h5");
+        std::string name = "s";  // built stepwise: GCC 12 warns falsely on "s" + ... + ".h5"
+        name += std::to_string(seed);
+        name += ".h5";
+        const auto out = dir / name;
         REQUIRE(run_davn({"ingest", (dir / "shuffled.xml").string(), "-o", out.string()}).status == 0);
         CHECK(tracks(out) == base);
     }
