@@ -46,7 +46,7 @@ TEST_CASE("SplitMix64 reproduces the reference stream", "[pipeline][traffic][rou
     CHECK(rng.next() == 0x6e789e6aa1b965f4ULL);
 }
 
-TEST_CASE("uniform01 maps the top 53 bits into [0, 1)", "[pipeline][traffic][routes]") {
+TEST_CASE("uniform01 maps the top 53 bits to 0 <= u < 1", "[pipeline][traffic][routes]") {
     detail::SplitMix64 a(42), b(42);
     for (int i = 0; i < 1000; ++i) {
         const double u = a.uniform01();

@@ -154,7 +154,7 @@ TEST_CASE("a short real run records a complete, checked run folder", "[pipeline]
     }
 }
 
-TEST_CASE("--warmup simulates first and records from the warm-up time on",
+TEST_CASE("a warm-up is simulated first and records from the warm-up time on",
           "[pipeline][traffic][sumo]") {
     TempDir tmp("davn-traffic");
     const auto run = tmp / "run";
