@@ -21,7 +21,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 struct Null final : davn::ingest::FcdHandler {
     std::uint64_t records = 0;
-    void on_batch(const davn::ingest::FcdBatch& b) override { records += b.records(); }
+    void on_batch(davn::ingest::FcdBatch& b) override { records += b.records(); }
 };
 
 } // namespace

@@ -14,7 +14,7 @@ namespace {
 
 struct Check final : davn::ingest::FcdHandler {
     std::uint64_t records = 0, steps = 0;
-    void on_batch(const davn::ingest::FcdBatch& b) override {
+    void on_batch(davn::ingest::FcdBatch& b) override {
         std::uint64_t n = 0;
         for (const auto c : b.count) n += c;
         const auto r = b.records();

@@ -12,8 +12,7 @@
 namespace davn::ingest {
 
 // One batch of complete timesteps as columns. The reader refills the same
-// object for every batch (the vectors keep their capacity), so a handler
-// must copy what it wants to keep.
+// object for every batch (the vectors keep their capacity).
 struct FcdBatch {
     // Per step of this batch.
     std::vector<double> time;
@@ -29,11 +28,13 @@ struct FcdBatch {
     void clear() noexcept;
 };
 
-// Receives the batches, in file order.
+// Receives the batches, in file order. A handler may keep a batch's memory
+// by swapping it with an FcdBatch of its own (no copy); the reader clears
+// whatever it gets back before refilling it.
 class FcdHandler {
 public:
     virtual ~FcdHandler() = default;
-    virtual void on_batch(const FcdBatch& batch) = 0;
+    virtual void on_batch(FcdBatch& batch) = 0;
 };
 
 struct FcdOptions {

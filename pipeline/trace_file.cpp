@@ -76,8 +76,8 @@ struct TraceWriter::Impl {
     bool finished = false;
 
     // Appending and hashing run on a second thread, one batch behind the
-    // parser: the batch is copied into one of two slots (their vectors keep
-    // their capacity). Only that thread touches HDF5 until finish() joins it.
+    // parser: the batch is swapped into one of two slots (no copy; the
+    // reader refills the slot's old vectors). Only that thread touches HDF5 until finish() joins it.
     std::thread worker;
     std::mutex mutex;
     std::condition_variable cv;
@@ -184,7 +184,7 @@ TraceWriter::~TraceWriter() {
     }
 }
 
-void TraceWriter::on_batch(const ingest::FcdBatch& b) {
+void TraceWriter::on_batch(ingest::FcdBatch& b) {
     auto& m = *m_impl;
     const int i = m.next_in;
     {
@@ -192,20 +192,7 @@ void TraceWriter::on_batch(const ingest::FcdBatch& b) {
         m.cv.wait(lock, [&] { return !m.full[i] || m.failure; });
         if (m.failure) std::rethrow_exception(m.failure);
     }
-    auto& d = m.slot[i];
-    d.time.assign(b.time.begin(), b.time.end());
-    d.count.assign(b.count.begin(), b.count.end());
-    d.vehicle.assign(b.vehicle.begin(), b.vehicle.end());
-    d.lane.assign(b.lane.begin(), b.lane.end());
-    d.leader.assign(b.leader.begin(), b.leader.end());
-    d.x.assign(b.x.begin(), b.x.end());
-    d.y.assign(b.y.begin(), b.y.end());
-    d.speed.assign(b.speed.begin(), b.speed.end());
-    d.angle.assign(b.angle.begin(), b.angle.end());
-    d.pos.assign(b.pos.begin(), b.pos.end());
-    d.acceleration.assign(b.acceleration.begin(), b.acceleration.end());
-    d.leader_gap.assign(b.leader_gap.begin(), b.leader_gap.end());
-    d.leader_speed.assign(b.leader_speed.begin(), b.leader_speed.end());
+    std::swap(m.slot[i], b);  // the reader gets the slot's old buffers back, capacity and all
     {
         std::lock_guard lock(m.mutex);
         m.full[i] = true;

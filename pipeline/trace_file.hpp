@@ -44,7 +44,7 @@ public:
     TraceWriter(const TraceWriter&) = delete;
     TraceWriter& operator=(const TraceWriter&) = delete;
 
-    void on_batch(const ingest::FcdBatch& batch) override;
+    void on_batch(ingest::FcdBatch& batch) override;  // takes the batch by swapping
 
     // Writes the steps, vehicles, lanes and collisions (collider and victim
     // must be vehicles of the FCD: davn::Error naming the collision's place

@@ -13,7 +13,7 @@ namespace davn::test {
 struct CollectAll final : ingest::FcdHandler {
     ingest::FcdBatch all;
     std::size_t batches = 0;
-    void on_batch(const ingest::FcdBatch& b) override {
+    void on_batch(ingest::FcdBatch& b) override {
         ++batches;
         auto cat = [](auto& dst, const auto& src) { dst.insert(dst.end(), src.begin(), src.end()); };
         cat(all.time, b.time);
