@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Figures for bench/bench-ingest:
-//   bench_ingest parse FCD                          FCD reader alone (null handler)
+//   bench_ingest parse FCD [CHUNK_KB]               FCD reader alone (null handler)
 //   bench_ingest ingest FCD OUT GZIP SHUFFLE CHUNK  whole ingest with a given record storage
 //   bench_ingest readback TRACE [STEPS]             the replay's 8 columns, in blocks of STEPS
 #include "ingest/fcd_reader.hpp"
@@ -29,8 +29,10 @@ struct Null final : davn::ingest::FcdHandler {
 int main(int argc, char** argv) try {
     const std::string mode = argc > 1 ? argv[1] : "";
     const auto t0 = std::chrono::steady_clock::now();
-    if (mode == "parse" && argc == 3) {
-        davn::ingest::FcdReader r(argv[2]);
+    if (mode == "parse" && (argc == 3 || argc == 4)) {
+        davn::ingest::FcdOptions o;
+        if (argc == 4) o.chunk_bytes = std::strtoull(argv[3], nullptr, 10) << 10;
+        davn::ingest::FcdReader r(argv[2], o);
         Null h;
         r.read(h);
         const double s = seconds_since(t0);
@@ -66,7 +68,7 @@ int main(int argc, char** argv) try {
                     static_cast<unsigned long long>(n), static_cast<unsigned long long>(block), s,
                     static_cast<double>(n) / 1e6 / s, check);
     } else {
-        std::fprintf(stderr, "usage: bench_ingest parse FCD | ingest FCD OUT GZIP SHUFFLE CHUNK | readback TRACE [STEPS]\n");
+        std::fprintf(stderr, "usage: bench_ingest parse FCD [CHUNK_KB] | ingest FCD OUT GZIP SHUFFLE CHUNK | readback TRACE [STEPS]\n");
         return 2;
     }
     return 0;

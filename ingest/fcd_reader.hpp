@@ -39,7 +39,8 @@ public:
 
 struct FcdOptions {
     bool allow_truncated = false;           // keep the complete timesteps of a cut file
-    std::size_t chunk_bytes = 4 << 20;      // XML parsed per chunk (grows for a bigger timestep)
+    std::size_t chunk_bytes = 512 << 10;    // XML parsed per chunk (grows for a bigger timestep);
+                                            // small enough for the DOM to stay in cache
     bool prefetch = true;                   // read/decompress/hash on a second thread
 };
 

@@ -22,7 +22,7 @@ struct IngestOptions {
     bool force = false;
     std::string manifest_sha256;
     TraceStorage storage;
-    std::size_t chunk_bytes = 4 << 20;  // XML per parsed chunk
+    std::size_t chunk_bytes = 512 << 10;  // XML per parsed chunk
 };
 
 struct IngestResult {
