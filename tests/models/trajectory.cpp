@@ -63,8 +63,8 @@ void check_horizontal(const Params& p, std::size_t steps) {
 } // namespace
 
 TEST_CASE("ellipse arc length table", "[models][trajectory]") {
-    // Perimeter of a = 637, b = 318.5 by the complete elliptic integral
-    // (Ramanujan II approximation, error ~1e-10 relative at this eccentricity): 3086.54 m
+    // Perimeter of a = 637, b = 318.5, 4 a E(e^2) = 3085.7708 m, here by
+    // Ramanujan's second approximation (error ~1e-10 relative at this eccentricity)
     const double a = 637.0, b = 318.5, h = (a - b) * (a - b) / ((a + b) * (a + b));
     const double ramanujan = std::numbers::pi * (a + b) * (1.0 + 3.0 * h / (10.0 + std::sqrt(4.0 - 3.0 * h)));
     const Ellipse e(0, 0, a, b, 0);
