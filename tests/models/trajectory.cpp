@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "models/energy.hpp"
+#include "models/rng.hpp"
 #include "models/trajectory.hpp"
 
 #include <catch2/catch.hpp>
@@ -111,6 +112,52 @@ TEST_CASE("vertical random walk (D6)", "[models][trajectory]") {
         }
         CHECK(ok);
     }
+}
+
+TEST_CASE("the walk stays put at the bounds and still uses the draw (D6)", "[models][trajectory]") {
+    const Params p;
+    constexpr std::size_t uav = 4 - 1, steps = 20000; // UAV 4 (1-based), seed 1
+    const auto tr = uav_trajectory(p, uav, 1, steps);
+    const double dz = 10.0 / 3.6 * 0.4; // D6: 1.111 m
+    // The highest and lowest levels of Z = [100, 150] around z0 = 125:
+    // floor(25 / dz) = 22, so 125 + 22 dz = 149.44 and 125 - 22 dz = 100.56.
+    const double top = 125.0 + 22.0 * dz, bottom = 125.0 - 22.0 * dz;
+
+    // (b) The walk re-done from the raw stream: xoshiro256** words of
+    // uav_stream(1, 3), mapped to [0,1) by hand as (x >> 11) * 2^-53 (D7),
+    // one draw at every t >= 1 whether or not the move is made.
+    auto rng = uav_stream(1, uav);
+    long level = 0;
+    std::size_t mismatches = 0, stays_top = 0, stays_bottom = 0, stays_elsewhere = 0;
+    for (std::size_t t = 0; t < steps; ++t) {
+        int heading = 0;
+        bool up = false;
+        if (t >= 1) {
+            const double u = static_cast<double>(rng.next() >> 11) / 9007199254740992.0; // 2^53
+            up = u < 0.5;
+            const long next = level + (up ? 1 : -1);
+            if (next >= -22 && next <= 22) {
+                level = next;
+                heading = up ? 1 : -1;
+            }
+        }
+        const double z = 125.0 + static_cast<double>(level) * dz;
+        if (std::abs(tr.z_m[t] - z) > 1e-9 || tr.heading[t] != heading) ++mismatches;
+        // (a) Every stay of the model is an up-draw at the top level or a
+        // down-draw at the bottom level.
+        if (t >= 1 && tr.heading[t] == 0) {
+            if (std::abs(tr.z_m[t] - top) < 1e-9 && up) ++stays_top;
+            else if (std::abs(tr.z_m[t] - bottom) < 1e-9 && !up) ++stays_bottom;
+            else ++stays_elsewhere;
+        }
+    }
+    INFO("stays at the top " << stays_top << ", at the bottom " << stays_bottom);
+    CHECK(mismatches == 0);
+    CHECK(stays_elsewhere == 0);
+    // An independent Python transcription of D6/D7 (report defaults, UAV 4,
+    // seed 1, 20 000 steps) counted 492 stays: 215 at the top, 277 at the bottom.
+    CHECK(stays_top == 215);
+    CHECK(stays_bottom == 277);
 }
 
 TEST_CASE("up-move share over 100 000 free steps is p_up (D6)", "[models][trajectory]") {
