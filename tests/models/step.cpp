@@ -25,6 +25,9 @@ struct Naive {
     std::vector<std::size_t> vehicles, in_range;
     std::vector<double> mean_delay, mean_energy, miss_share, d2d, s1, s2;
     std::size_t uncovered = 0;
+    // Every link [i * n + j], with the queue of UAV i as loaded by its served vehicles.
+    std::vector<double> link_sinr, link_rate, link_energy, link_w1, link_w2;
+    std::vector<int> link_in_range;
 };
 
 Naive naive(const Params& p, const std::vector<double>& vx, const std::vector<double>& vy,
@@ -41,6 +44,7 @@ Naive naive(const Params& p, const std::vector<double>& vx, const std::vector<do
     r.vehicles.assign(U, 0);
     r.in_range.assign(U, 0);
     std::vector<double> sinr_all(n * U), d_all(n * U);
+    r.link_in_range.assign(n * U, 0);
     for (std::size_t j = 0; j < n; ++j) {
         std::vector<double> g(U);
         for (std::size_t i = 0; i < U; ++i) {
@@ -53,6 +57,7 @@ Naive naive(const Params& p, const std::vector<double>& vx, const std::vector<do
             g[i] = std::pow(10.0, -pl / 10.0);
             d_all[i * n + j] = d;
             if (dh <= p.uav.range_m) ++r.in_range[i];
+            r.link_in_range[i * n + j] = dh <= p.uav.range_m;
         }
         double best = -1.0;
         for (std::size_t i = 0; i < U; ++i) {
@@ -95,6 +100,19 @@ Naive naive(const Params& p, const std::vector<double>& vx, const std::vector<do
             r.s2[i] = b2 + m2 / 2 / ((1 - r1) * (1 - r1 - r2));
         }
     }
+    const auto link_delay = [&](double d, double rate, double req_bytes, double sojourn) {
+        return d / light + 8.0 * req_bytes / rate + sojourn + d / light + S / rate;
+    };
+    for (auto* v : {&r.link_rate, &r.link_energy, &r.link_w1, &r.link_w2}) v->assign(n * U, 0.0);
+    r.link_sinr = sinr_all;
+    for (std::size_t i = 0; i < U; ++i)
+        for (std::size_t j = 0; j < n; ++j) {
+            const std::size_t l = i * n + j;
+            r.link_rate[l] = c.bandwidth_hz * std::log2(1.0 + sinr_all[l]);
+            r.link_energy[l] = S / r.link_rate[l] * pw;
+            r.link_w1[l] = link_delay(d_all[l], r.link_rate[l], q.safety_size_bytes, r.s1[i]);
+            r.link_w2[l] = link_delay(d_all[l], r.link_rate[l], q.state_size_bytes, r.s2[i]);
+        }
     r.mean_delay.assign(U, 0);
     r.miss_share.assign(U, 0);
     std::vector<double> esum(U, 0.0);
@@ -372,11 +390,22 @@ TEST_CASE("evaluate_links agrees with evaluate_step on the serving links", "[mod
             CHECK(l.delay2_s[i * n + j] == s.delay2_s[j]);
             CHECK(l.d2v_energy_j[i * n + j] == s.d2v_energy_j[j]);
         }
-        // Non-serving links also match the scalar formulas.
-        for (std::size_t i = 0; i < 4; ++i) {
-            const double dh = std::hypot(c.vx[0] - c.ux[i], c.vy[0] - c.uy[i]);
-            CHECK(l.in_range[i * n] == (dh <= 500.0));
-        }
+        // Every link, serving or not (out of range too), matches the scalar formulas.
+        const auto r = naive(p, c.vx, c.vy, c.ux, c.uy, c.uz, c.move);
+        std::size_t non_serving = 0;
+        for (std::size_t i = 0; i < 4; ++i)
+            for (std::size_t j = 0; j < n; ++j) {
+                const std::size_t at = i * n + j;
+                INFO("UAV " << i << ", vehicle " << j);
+                non_serving += s.serving[j] != static_cast<int>(i);
+                CHECK(l.in_range[at] == r.link_in_range[at]);
+                CHECK_THAT(l.sinr[at], WithinRel(r.link_sinr[at], 1e-11));
+                CHECK_THAT(l.rate_bps[at], WithinRel(r.link_rate[at], 1e-11));
+                CHECK_THAT(l.d2v_energy_j[at], WithinRel(r.link_energy[at], 1e-11));
+                CHECK_THAT(l.delay1_s[at], WithinRel(r.link_w1[at], 1e-11));
+                CHECK_THAT(l.delay2_s[at], WithinRel(r.link_w2[at], 1e-11));
+            }
+        CHECK(non_serving >= 3 * n); // each vehicle has at most one serving UAV
     }
 }
 
