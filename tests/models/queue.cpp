@@ -127,7 +127,8 @@ TEST_CASE("sojourn formulas against a discrete-event simulation (D21)", "[models
         {0.6 * 16.0 / 28.5, 0.6 * 12.5 / 28.5, 1.0 / 16.0},
     };
     // Simulated time fixes the number of independent busy cycles: at load
-    // 0.9 this gives well under 1 % standard error (about 1-6 M customers per row).
+    // 0.9 this gives well under 1 % standard error ((lambda1 + lambda2) * horizon
+    // = 2.0-6.4 M customers per row, 18.2 M in the last one).
     const double horizon = 4.0e6;
     for (const bool preemptive : {true, false}) {
         std::uint64_t seed = preemptive ? 100 : 200;
