@@ -24,8 +24,8 @@ namespace davn::ingest {
 namespace {
 
 constexpr std::size_t raw_block = 1 << 20;        // compressed/plain read() size
-constexpr std::size_t prefetch_block = 2 << 20;   // one hand-over block
-constexpr std::size_t prefetch_blocks = 4;        // blocks in flight
+constexpr std::size_t prefetch_block = 512 << 10; // one hand-over block
+constexpr std::size_t prefetch_blocks = 8;         // blocks in flight
 
 class Fd {
 public:
