@@ -126,7 +126,9 @@ Naive naive(const Params& p, const std::vector<double>& vx, const std::vector<do
         r.w1[j] = d / light + 8.0 * q.safety_size_bytes / r.rate[j] + r.s1[i] + d / light + S / r.rate[j];
         r.w2[j] = d / light + 8.0 * q.state_size_bytes / r.rate[j] + r.s2[i] + d / light + S / r.rate[j];
         r.mean[j] = (0.2 * r.w1[j] + 2.5 * r.w2[j]) / 2.7;
-        r.miss[j] = (0.2 * (r.w1[j] > 0.2) + 2.5 * (r.w2[j] > 0.2)) / 2.7;
+        // D23 with the report's per-vehicle rates lambda1 = 0.2, lambda2 = 2.5 (sum 2.7)
+        const double T = p.delay.deadline_s;
+        r.miss[j] = (0.2 * (r.w1[j] > T) + 2.5 * (r.w2[j] > T)) / 2.7;
         r.mean_delay[i] += r.mean[j];
         r.miss_share[i] += r.miss[j];
         esum[i] += r.energy[j];
@@ -266,6 +268,71 @@ TEST_CASE("step kernel against a naive scalar implementation", "[models][step]")
             validate(q);
             compare(q, random_case(rng, 150, u), out);
         }
+    }
+}
+
+namespace {
+
+// Two tight clusters: 20 vehicles within 15 m of UAV 0's ground point and 5
+// near UAV 1's, so the delays of one UAV's vehicles differ by far less than
+// the gap between their two classes.
+Case clustered_case(Xoshiro256ss& rng) {
+    Case c;
+    c.ux = {0, 637, 0, -637};
+    c.uy = {637, 0, -637, 0};
+    c.uz = {100, 110, 120, 130};
+    c.move = {0, 0, 0, 0};
+    for (std::size_t j = 0; j < 25; ++j) {
+        const std::size_t i = j < 20 ? 0 : 1;
+        c.vx.push_back(c.ux[i] - 15.0 + 30.0 * rng.next_double());
+        c.vy.push_back(c.uy[i] - 15.0 + 30.0 * rng.next_double());
+        c.risky.push_back(0.0);
+        c.blocking.push_back(0.0);
+    }
+    return c;
+}
+
+// Sets the deadline halfway between the lower class's largest delay and the
+// higher class's smallest over UAV 0's vehicles (delays from the naive
+// implementation), checks every vehicle and UAV against it, and that all of
+// UAV 0's vehicles miss exactly the expected share.
+void check_partial_miss(Params& p, const Case& c, bool state_misses, StepResult& out) {
+    const auto r = naive(p, c.vx, c.vy, c.ux, c.uy, c.uz, c.move);
+    REQUIRE(r.vehicles[0] == 20);
+    REQUIRE(std::isfinite(r.s2[0]));
+    double lower = 0.0, upper = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < c.vx.size(); ++j) {
+        if (r.serving[j] != 0) continue;
+        lower = std::max(lower, state_misses ? r.w1[j] : r.w2[j]);
+        upper = std::min(upper, state_misses ? r.w2[j] : r.w1[j]);
+    }
+    INFO("lower class up to " << lower << " s, higher class from " << upper << " s");
+    REQUIRE(lower < upper);
+    p.delay.deadline_s = 0.5 * (lower + upper);
+    compare(p, c, out);
+    // D23: (lambda1 [W1 > T] + lambda2 [W2 > T]) / (lambda1 + lambda2) with
+    // the report's lambda1 = 0.2, lambda2 = 2.5: 2.5 / 2.7 when only the state
+    // request misses, 0.2 / 2.7 when only the safety request does.
+    const double expected = state_misses ? 2.5 / 2.7 : 0.2 / 2.7;
+    for (std::size_t j = 0; j < c.vx.size(); ++j)
+        if (out.serving[j] == 0) CHECK_THAT(out.miss[j], WithinRel(expected, 1e-15));
+    CHECK_THAT(out.miss_share[0], WithinRel(expected, 1e-14));
+}
+
+} // namespace
+
+TEST_CASE("deadline between the two classes' delays: partial misses (D23)", "[models][step]") {
+    auto rng = uav_stream(31, 2);
+    StepResult out;
+    Params p;
+    SECTION("service rate mu = 250: W1 < T < W2, only the state request misses") {
+        // 20 vehicles: load 20 * 2.7 / 250 = 0.216, S2 - S1 ~ 0.6 ms >> the spread of W
+        p.queue.service = ServiceModel::rate;
+        check_partial_miss(p, clustered_case(rng), true, out);
+    }
+    SECTION("SoC service, microsecond deadline: W2 < T < W1, only the safety request misses") {
+        // W1 - W2 = (4096 - 256) / C + S1 - S2 ~ 3.5 us (C ~ 1.2 Gbit/s), spread ~ 0.03 us
+        check_partial_miss(p, clustered_case(rng), false, out);
     }
 }
 
