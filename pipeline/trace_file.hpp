@@ -124,8 +124,9 @@ public:
     const TraceCollisions& collisions() const noexcept;
 
     // Reads the records of steps [first, first + count) into `out`, reusing
-    // its buffers. Reading the whole trace in blocks of a few thousand
-    // records' worth of steps is the fast path.
+    // its buffers (no allocation once they are large enough). Blocks of 64
+    // to 1024 steps read the report's hour (8 columns, 2.7 M records) in
+    // 0.05-0.1 s; see bench/bench-ingest.
     void read_steps(std::uint64_t first, std::uint64_t count, TraceRecords& out,
                     unsigned columns = replay_columns) const;
 
