@@ -23,26 +23,6 @@ struct SweepArgs {
     bool quiet = false;
 };
 
-// The SUMO version that traffic jobs would run with (part of their keys).
-std::string sumo_version_line() {
-    const char* sumo = std::getenv("DAVN_SUMO");
-    const std::string cmd = fmt::format("{} --version 2>/dev/null", sumo != nullptr ? sumo : "sumo");
-    std::FILE* p = ::popen(cmd.c_str(), "r");
-    if (p == nullptr) {
-        return "unknown";
-    }
-    char buf[512] = {};
-    std::string line = std::fgets(buf, sizeof buf, p) != nullptr ? buf : "";
-    ::pclose(p);
-    while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) {
-        line.pop_back();
-    }
-    if (line.empty()) {
-        throw Error("cannot run 'sumo --version': install SUMO with 'apt-get install sumo sumo-tools' (or 'make deps')");
-    }
-    return line;
-}
-
 } // namespace
 
 void add_sweep(CLI::App& app) {
@@ -61,7 +41,7 @@ void add_sweep(CLI::App& app) {
         if (!a->output.empty()) {
             spec.output_dir = a->output;
         }
-        const auto plan = pipeline::plan_sweep(spec, sumo_version_line(),
+        const auto plan = pipeline::plan_sweep(spec, pipeline::sumo_version(),
                                                pipeline::scenario_hash(pipeline::default_scenario_dir()));
         if (a->list) {
             fmt::print("{}", pipeline::jobs_json(plan));
