@@ -497,8 +497,8 @@ bool is_decimal_shape(std::string_view s) {
 std::int64_t parse_seconds_ms(std::string_view text, std::string_view argument) {
     const std::string t = trim(text);
     const auto dot = t.find('.');
-    const bool ok_shape = is_decimal_shape(t) && t.find('.', dot == std::string::npos ? t.size() : dot + 1) == std::string::npos &&
-                          t != ".";
+    const bool ok_shape =
+        is_decimal_shape(t) && std::count(t.begin(), t.end(), '.') <= 1 && t != ".";
     if (!ok_shape) {
         throw UsageError(fmt::format("invalid {} '{}': expected seconds as a non-negative decimal",
                                      argument, text));
