@@ -28,8 +28,12 @@ namespace {
 // content hash need not read them back.
 template <typename T> class Column {
 public:
-    Column() = default;
-    Column(h5::Dataset ds, std::size_t chunk) : m_ds(std::move(ds)), m_chunk(chunk) { m_buf.reserve(chunk); }
+    // Opened in place: a moved-over Sha256 would leak its context.
+    void open(h5::Dataset ds, std::size_t chunk) {
+        m_ds = std::move(ds);
+        m_chunk = chunk;
+        m_buf.reserve(chunk);
+    }
 
     void add(std::span<const T> v) {
         if (v.empty()) return;
@@ -141,15 +145,14 @@ struct TraceWriter::Impl {
         if (failure) std::rethrow_exception(failure);
     }
 
-    template <typename T> Column<T> column(const char* p) {
+    template <typename T> void open(Column<T>& c, const char* p) {
         h5::DatasetOptions o;
         o.chunk = {storage.chunk};
         o.extensible = true;
         o.gzip_level = storage.gzip_level;
         o.shuffle = storage.shuffle;
         auto& root = file.root();
-        return Column<T>(create_described(root, trace_schema().dataset(p), {0}, o),
-                         static_cast<std::size_t>(storage.chunk));
+        c.open(create_described(root, trace_schema().dataset(p), {0}, o), static_cast<std::size_t>(storage.chunk));
     }
 };
 
@@ -159,17 +162,17 @@ TraceWriter::TraceWriter(const std::filesystem::path& path, TraceStorage storage
     m.storage = storage;
     m.file = h5::File::create(path);
     for (const auto& g : trace_schema().groups) m.file.root().create_group(g.substr(1));
-    m.vehicle = m.column<std::int32_t>("/records/vehicle");
-    m.x = m.column<double>("/records/x");
-    m.y = m.column<double>("/records/y");
-    m.speed = m.column<double>("/records/speed");
-    m.angle = m.column<double>("/records/angle");
-    m.pos = m.column<double>("/records/pos");
-    m.acceleration = m.column<double>("/records/acceleration");
-    m.lane = m.column<std::int32_t>("/records/lane");
-    m.leader = m.column<std::int32_t>("/records/leader");
-    m.leader_gap = m.column<double>("/records/leader_gap");
-    m.leader_speed = m.column<double>("/records/leader_speed");
+    m.open(m.vehicle, "/records/vehicle");
+    m.open(m.x, "/records/x");
+    m.open(m.y, "/records/y");
+    m.open(m.speed, "/records/speed");
+    m.open(m.angle, "/records/angle");
+    m.open(m.pos, "/records/pos");
+    m.open(m.acceleration, "/records/acceleration");
+    m.open(m.lane, "/records/lane");
+    m.open(m.leader, "/records/leader");
+    m.open(m.leader_gap, "/records/leader_gap");
+    m.open(m.leader_speed, "/records/leader_speed");
     m.worker = std::thread([impl = m_impl.get()] {
         pthread_setname_np(pthread_self(), "davn-write");
         impl->run();
