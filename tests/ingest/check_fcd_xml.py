@@ -7,7 +7,7 @@ import xml.etree.ElementTree as ET
 import h5py
 
 davn, run, work = sys.argv[1:4]
-out = os.path.join(work, "check.h5")
+out = os.path.join(work, "check-" + os.path.basename(os.path.normpath(run)) + ".h5")  # one per run: ctest -j
 subprocess.run([davn, "ingest", run, "-o", out, "--force"], check=True, stderr=subprocess.DEVNULL)
 fcd = os.path.join(run, "fcd.xml.gz")
 root = ET.parse(gzip.open(fcd) if os.path.exists(fcd) else os.path.join(run, "fcd.xml")).getroot()
