@@ -14,9 +14,19 @@
 
 namespace davn {
 
+// Owns the EVP context, so a moved-over Sha256 frees the one it replaces.
 struct Sha256::Impl {
     EVP_MD_CTX* ctx = nullptr;
     bool done = false;
+
+    Impl() = default;
+    ~Impl() {
+        if (ctx != nullptr) {
+            EVP_MD_CTX_free(ctx);
+        }
+    }
+    Impl(const Impl&) = delete;
+    Impl& operator=(const Impl&) = delete;
 };
 
 Sha256::Sha256() : m_impl(std::make_unique<Impl>()) {
@@ -26,11 +36,7 @@ Sha256::Sha256() : m_impl(std::make_unique<Impl>()) {
     }
 }
 
-Sha256::~Sha256() {
-    if (m_impl && m_impl->ctx != nullptr) {
-        EVP_MD_CTX_free(m_impl->ctx);
-    }
-}
+Sha256::~Sha256() = default;
 
 Sha256::Sha256(Sha256&&) noexcept = default;
 Sha256& Sha256::operator=(Sha256&&) noexcept = default;

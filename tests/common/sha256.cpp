@@ -29,3 +29,13 @@ TEST_CASE("sha256 of a missing file names it", "[common][sha256]") {
     CHECK_THROWS_WITH(davn::sha256_file("/nonexistent/x"),
                       Catch::StartsWith("cannot open '/nonexistent/x' to hash it"));
 }
+
+TEST_CASE("a moved-into sha256 continues the moved-from computation", "[common][sha256]") {
+    davn::Sha256 a;
+    a.update("ab");
+    davn::Sha256 b;
+    b.update("unrelated");
+    b = std::move(a);  // b's old context is released (LeakSanitizer checks it in the sanitize build)
+    b.update("c");
+    CHECK(b.hex_digest() == sha256_hex("abc"));
+}
