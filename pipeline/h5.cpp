@@ -187,6 +187,16 @@ std::string join_path(const std::string& where, const std::string& name) {
     return where.back() == '/' ? where + name : where + "/" + name;
 }
 
+// The pointer array HDF5 writes variable-length strings from.
+std::vector<const char*> c_strings(std::span<const std::string> values) {
+    std::vector<const char*> ptrs;
+    ptrs.reserve(values.size());
+    for (const auto& v : values) {
+        ptrs.push_back(v.c_str());
+    }
+    return ptrs;
+}
+
 // Reads any attribute or dataset of string type into `out`.
 template <typename Reader>
 std::vector<std::string> read_vlen_strings(std::size_t n, Reader&& reader) {
@@ -312,11 +322,7 @@ void Object::set_attr(const std::string& name, bool value) {
 }
 
 void Object::set_attr(const std::string& name, std::span<const std::string> values) {
-    std::vector<const char*> ptrs;
-    ptrs.reserve(values.size());
-    for (const auto& v : values) {
-        ptrs.push_back(v.c_str());
-    }
+    const auto ptrs = c_strings(values);
     write_attribute(id(), where(), name, Type::string, {values.size()}, ptrs.data());
 }
 
@@ -516,20 +522,12 @@ void Dataset::write_raw(Type t, const void* data, std::size_t n) {
 }
 
 void Dataset::append_strings(std::span<const std::string> values) {
-    std::vector<const char*> ptrs;
-    ptrs.reserve(values.size());
-    for (const auto& v : values) {
-        ptrs.push_back(v.c_str());
-    }
+    const auto ptrs = c_strings(values);
     append_raw(Type::string, ptrs.data(), ptrs.size());
 }
 
 void Dataset::write_strings(std::span<const std::string> values) {
-    std::vector<const char*> ptrs;
-    ptrs.reserve(values.size());
-    for (const auto& v : values) {
-        ptrs.push_back(v.c_str());
-    }
+    const auto ptrs = c_strings(values);
     write_raw(Type::string, ptrs.data(), ptrs.size());
 }
 
