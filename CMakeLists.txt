@@ -35,15 +35,6 @@ if(DAVN_SANITIZE)
   target_link_options(davn_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
-# Version and commit of this build, recorded as provenance in every output.
-execute_process(
-  COMMAND git -C ${CMAKE_CURRENT_SOURCE_DIR} describe --always --dirty --abbrev=12
-  OUTPUT_VARIABLE DAVN_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
-  ERROR_QUIET)
-if(NOT DAVN_GIT_COMMIT)
-  set(DAVN_GIT_COMMIT "unknown")
-endif()
-
 add_subdirectory(common)
 add_subdirectory(schemas)
 add_subdirectory(ingest)

@@ -25,7 +25,7 @@ endif
 
 export SUMO_HOME ?= /usr/share/sumo
 
-.PHONY: all deps configure build test dataset dataset-quick bench fuzz clean help
+.PHONY: all deps configure build davn test dataset dataset-quick bench fuzz clean help
 
 all: build
 
@@ -59,13 +59,17 @@ configure: deps $(BUILD)/CMakeCache.txt
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
+# Only the davn binary: what the dataset targets need.
+davn: configure
+	cmake --build $(BUILD) -j $(JOBS) --target davn
+
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 1500
 
-dataset: build
+dataset: davn
 	$(DAVN) sweep data/configs/default-sweep.toml -j $(JOBS)
 
-dataset-quick: build
+dataset-quick: davn
 	$(DAVN) sweep data/configs/quick-sweep.toml -j $(JOBS)
 
 bench: build

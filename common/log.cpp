@@ -55,7 +55,8 @@ void Progress::draw(bool final_line) {
     const double frac = m_total > 0 ? m_done / m_total : 1.0;
     const double rate = elapsed > 0 ? m_done / elapsed : 0.0;
     const double eta = rate > 0 ? (m_total - m_done) / rate : 0.0;
-    const auto numbers = fmt::format("{:.0f}/{:.0f} {} ({:.0f} {}/s, {} {:.0f} s)", m_done, m_total,
+    // Three significant digits, so a slow rate (0.12 jobs/s) does not print as 0.
+    const auto numbers = fmt::format("{:.0f}/{:.0f} {} ({:.3g} {}/s, {} {:.0f} s)", m_done, m_total,
                                      m_unit, rate, m_unit, final_line ? "took" : "ETA",
                                      final_line ? elapsed : eta);
     if (!m_tty) {
