@@ -43,6 +43,8 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         app.exit(e);
         return 2;  // CLI11's own codes (105-115) are usage errors to us
+    } catch (const davn::AlreadyReported& e) {
+        return e.code();
     } catch (const std::exception& e) {
         davn::log_line(fmt::format("davn: error: {}", e.what()));
         return davn::exit_code_for(e);

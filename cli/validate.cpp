@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "cli/commands.hpp"
+#include "cli/isolated.hpp"
 #include "common/error.hpp"
 #include "pipeline/validate.hpp"
 
@@ -15,7 +16,7 @@ void add_validate(CLI::App& app) {
     sub->add_option("FILE", *file, "trace (.h5) or dataset (.h5)")->required();
     sub->footer("Lists every violation and prints the canonical content hash (all datasets and attributes\n"
                 "except build provenance). Exit 1 if the file violates its layout.");
-    sub->callback([file] {
+    auto validate = [file] {
         const auto report = pipeline::validate_file(*file);
         for (const auto& v : report.violations) {
             fmt::print("{}: {}: {}\n", *file, v.where, v.what);
@@ -29,7 +30,8 @@ void add_validate(CLI::App& app) {
                                     report.violations.size(), report.violations.size() == 1 ? "" : "s"));
         }
         fmt::print("{}: ok ({})\n", *file, report.schema_version);
-    });
+    };
+    sub->callback([file, validate] { run_isolated(*file, validate); });
 }
 
 } // namespace davn::cli

@@ -169,3 +169,31 @@ TEST_CASE("validate detects corrupted chunk bytes through the checksums", "[pipe
     CHECK(cli.status == 1);
     CHECK_THAT(cli.out, Catch::Contains("ds.h5:/observations: can't read data (data error detected by Fletcher32 checksum)"));
 }
+
+TEST_CASE("validate reports a file with damaged metadata instead of crashing", "[pipeline][validate][errors]") {
+    // Flipping a byte every KiB through the second half of the file damages
+    // HDF5's own metadata too; the library may abort on that (it does here:
+    // free() of a bad pointer while listing links). davn must still exit 1
+    // with an error naming the file.
+    davn::test::TempDir dir;
+    write_dataset(dir / "ds.h5", 3000, {});
+    {
+        std::fstream f(dir / "ds.h5", std::ios::in | std::ios::out | std::ios::binary);
+        f.seekg(0, std::ios::end);
+        const auto size = static_cast<long>(f.tellg());
+        for (long at = size / 2; at < size - 4096; at += 1024) {
+            f.seekg(at);
+            char c = 0;
+            f.read(&c, 1);
+            c = static_cast<char>(~c);
+            f.seekp(at);
+            f.write(&c, 1);
+        }
+    }
+    for (const char* command : {"validate", "inspect"}) {
+        const auto cli = davn::test::run_davn({command, (dir / "ds.h5").string()});
+        INFO(command << ": " << cli.err);
+        CHECK(cli.status == 1);
+        CHECK_THAT(cli.err, Catch::Contains("davn: error: ") && Catch::Contains("ds.h5"));
+    }
+}
