@@ -26,8 +26,13 @@ int vehicle_count(double density_veh_per_km) {
 VehicleCounts vehicle_quotas(int total, double aggressive_share, double emergency_share) {
     VehicleCounts c;
     c.total = total;
-    c.aggressive = static_cast<int>(std::llround(aggressive_share * total));
-    c.emergency = static_cast<int>(std::llround(emergency_share * total));
+    // round(share * N) of the decimal share: 0.35 * 90 is 31.4999... in binary,
+    // so nudge by far less than any share's decimal step before rounding.
+    auto quota = [total](double share) {
+        return static_cast<int>(std::llround(share * total * (1.0 + 1e-12)));
+    };
+    c.aggressive = quota(aggressive_share);
+    c.emergency = quota(emergency_share);
     // Two shares that sum to at most 1 can still both round up past the total.
     if (c.aggressive > total) {
         c.aggressive = total;
@@ -60,9 +65,18 @@ RoutePlan plan_routes(const VehicleCounts& counts, std::uint64_t seed,
     RoutePlan plan;
     plan.counts = counts;
     plan.vehicles.reserve(kinds.size());
-    const double spacing = circumference / static_cast<double>(counts.total);
-    for (std::size_t k = 0; k < kinds.size(); ++k) {
-        double s = (static_cast<double>(k) + 0.5) * spacing;
+    // Vehicle k drives on lane k mod L as the (k div L)-th of that lane's
+    // n_l vehicles, which are spaced C / n_l apart (the gap across the start
+    // of the ring included); lane l is shifted by (l + 1/2) / L of its
+    // spacing. When L divides N this is slot k at (k + 1/2) C / N.
+    const auto L = static_cast<std::size_t>(lanes);
+    const auto N = kinds.size();
+    for (std::size_t k = 0; k < N; ++k) {
+        const std::size_t lane = k % L;
+        const std::size_t on_lane = N / L + (lane < N % L ? 1 : 0);
+        const double lane_spacing = circumference / static_cast<double>(on_lane);
+        double s = (static_cast<double>(k / L) + (static_cast<double>(lane) + 0.5) / static_cast<double>(L)) *
+                   lane_spacing;
         std::size_t edge = 0;
         while (edge + 1 < ring.size() && s >= ring[edge].length_m) {
             s -= ring[edge].length_m;
@@ -73,7 +87,7 @@ RoutePlan plan_routes(const VehicleCounts& counts, std::uint64_t seed,
         d.kind = kinds[k];
         d.edge = edge;
         d.pos_m = s;
-        d.lane = static_cast<int>(k % static_cast<std::size_t>(lanes));
+        d.lane = static_cast<int>(lane);
         plan.vehicles.push_back(std::move(d));
     }
     return plan;

@@ -559,6 +559,10 @@ void validate(const TrafficOptions& o) {
                                      "the 0.4 s step",
                                      seconds_text(o.warmup_ms)));
     }
+    // SUMO's --seed is an int: it ignores larger values and runs with its default seed.
+    if (o.seed > 2147483647u) {
+        throw UsageError(fmt::format("invalid --seed {}: SUMO takes seeds from 0 to 2147483647", o.seed));
+    }
     if (o.run_dir.empty()) {
         throw UsageError("missing -o RUN_DIR");
     }
@@ -594,9 +598,12 @@ std::string scenario_hash(const fs::path& scenario_dir) {
 std::string traffic_job_key(const TrafficOptions& o, std::string_view sumo_version,
                             std::string_view scenario_sha256) {
     // Shares and density in "%.17g" round-trip exactly; the string is the
-    // key's definition (docs/TRAFFIC.md).
+    // key's definition (docs/TRAFFIC.md). The version names the way davn
+    // turns these into SUMO inputs (routes, config): bump it when that
+    // changes, so sweeps do not reuse runs made the old way.
+    // v2: vehicles evenly spaced on each lane when the lanes do not divide N.
     const auto text = fmt::format(
-        "davn traffic job v1\nsumo {}\nscenario {}\ndensity {:.17g}\nseed {}\nduration_ms {}\n"
+        "davn traffic job v2\nsumo {}\nscenario {}\ndensity {:.17g}\nseed {}\nduration_ms {}\n"
         "warmup_ms {}\nstep_ms {}\naggressive {:.17g}\nemergency {:.17g}\n",
         sumo_version, scenario_sha256, o.density_veh_per_km, o.seed, o.duration_ms, o.warmup_ms,
         traffic_step_ms, o.aggressive_share, o.emergency_share);

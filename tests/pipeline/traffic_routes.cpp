@@ -85,6 +85,11 @@ TEST_CASE("quotas are exact and sum to the total", "[pipeline][traffic][routes]"
     CHECK(c3.aggressive == 2);
     CHECK(c3.emergency == 1);
     CHECK(c3.ordinary == 0);
+    // 0.35 * 90 = 31.5 -> 32, though the binary product is 31.4999...
+    CHECK(vehicle_quotas(90, 0.35, 0.0).aggressive == 32);
+    // 0.15 * 70 = 10.5 -> 11 and 0.03 * 50 = 1.5 -> 2: halves round up.
+    CHECK(vehicle_quotas(70, 0.15, 0.0).aggressive == 11);
+    CHECK(vehicle_quotas(50, 0.0, 0.03).emergency == 2);
     const auto all = vehicle_quotas(7, 1.0, 0.0);
     CHECK(all.aggressive == 7);
     CHECK(all.ordinary == 0);
@@ -94,7 +99,7 @@ TEST_CASE("plan_routes places the quotas on evenly spaced slots over ring and la
           "[pipeline][traffic][routes]") {
     const auto ring = test_ring();
     const double circumference = 2 * 2001.17;
-    const int n = GENERATE(1, 2, 40, 100, 300, 401);
+    const int n = GENERATE(1, 2, 4, 40, 100, 300, 401, 601);
     const auto counts = vehicle_quotas(n, 0.15, 0.03);
     const auto plan = plan_routes(counts, 7, ring, 3);
 
@@ -105,20 +110,34 @@ TEST_CASE("plan_routes places the quotas on evenly spaced slots over ring and la
 
     std::set<std::string> ids;
     std::map<int, int> per_lane;
+    std::map<int, std::vector<double>> positions;
     const double spacing = circumference / n;
     for (std::size_t k = 0; k < plan.vehicles.size(); ++k) {
         const auto& d = plan.vehicles[k];
         ids.insert(d.id);
         ++per_lane[d.lane];
+        positions[d.lane].push_back(ring_position(d, ring));
         CHECK(d.lane == static_cast<int>(k % 3));
         REQUIRE(d.edge < ring.size());
         CHECK(d.pos_m >= 0.0);
         CHECK(d.pos_m < ring[d.edge].length_m);
-        // Slot k at (k + 1/2) C / N along the ring.
-        CHECK_THAT(ring_position(d, ring),
-                   Catch::WithinAbs((static_cast<double>(k) + 0.5) * spacing, 1e-9));
+        if (n % 3 == 0) {
+            // With equal lanes, slot k at (k + 1/2) C / N along the ring.
+            CHECK_THAT(ring_position(d, ring),
+                       Catch::WithinAbs((static_cast<double>(k) + 0.5) * spacing, 1e-9));
+        }
     }
     CHECK(ids.size() == plan.vehicles.size());
+    // On each lane the gaps are all C / n_lane, the one across the ring's start included.
+    for (auto& [lane, pos] : positions) {
+        std::sort(pos.begin(), pos.end());
+        const double gap = circumference / static_cast<double>(pos.size());
+        for (std::size_t i = 0; i < pos.size(); ++i) {
+            const double next = i + 1 < pos.size() ? pos[i + 1] : pos.front() + circumference;
+            INFO("n " << n << " lane " << lane << " vehicle " << i);
+            CHECK_THAT(next - pos[i], Catch::WithinAbs(gap, 1e-9));
+        }
+    }
     // Lanes differ by at most one vehicle.
     int lo = n, hi = 0;
     for (int lane = 0; lane < 3; ++lane) {
@@ -158,9 +177,9 @@ TEST_CASE("routes_xml writes looping routes and every departure",
         CHECK_THAT(xml, Catch::Contains("<vehicle id=\"" + d.id + "\" type=\"" +
                                         std::string(vtype_id(d.kind)) + "\""));
     }
-    // Slot 3 of 4 on a 4002.34 m ring: (3 + 1/2) * 1000.585 = 3502.05 m, i.e.
-    // 1500.88 m into the second edge, lane 3 mod 3 = 0.
-    CHECK_THAT(xml, Catch::Contains(R"(route="loop_south" depart="0.00" departLane="0" departPos="1500.88")"));
+    // Vehicle 3 of 4 is the second of lane 0's two vehicles on a 4002.34 m ring:
+    // (1 + 0.5 / 3) * 2001.17 = 2334.70 m, i.e. 333.53 m into the second edge.
+    CHECK_THAT(xml, Catch::Contains(R"(route="loop_south" depart="0.00" departLane="0" departPos="333.53")"));
 }
 
 TEST_CASE("parse_seconds_ms reads decimals exactly", "[pipeline][traffic]") {

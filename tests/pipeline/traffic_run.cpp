@@ -304,6 +304,8 @@ TEST_CASE("davn traffic usage errors exit 2 naming the argument", "[pipeline][tr
          "invalid --warmup '-4': expected seconds as a non-negative decimal"},
         {{"--density", "10", "--seed", "1", "--warmup", "1"},
          "invalid --warmup 1.00 s: must be a non-negative multiple of the 0.4 s step"},
+        {{"--density", "10", "--seed", "2147483648"},
+         "invalid --seed 2147483648: SUMO takes seeds from 0 to 2147483647"},
         {{"--seed", "1"}, "--density"},
         {{"--density", "10"}, "--seed"},
         {{"--density", "ten", "--seed", "1"}, "--density"},
