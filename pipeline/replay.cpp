@@ -47,13 +47,13 @@ std::vector<std::int32_t> collision_events_per_step(std::size_t steps, std::span
     // Rows are in time order; a pair seen at the previous step continues its event.
     for (std::size_t k = 0; k < step.size(); ++k) {
         const auto s = step[k];
-        if (s < 0 || static_cast<std::size_t>(s) >= steps) {
+        if (s < -1 || s >= static_cast<std::int64_t>(steps)) {
             continue;  // a collision at a time no recorded step has
         }
         const auto key = std::make_pair(collider[k], victim[k]);
         const auto it = last_seen.find(key);
         const bool continues = it != last_seen.end() && (it->second == s || it->second == s - 1);
-        if (!continues) {
+        if (!continues && s >= 0) {
             ++events[static_cast<std::size_t>(s)];
         }
         last_seen[key] = s;
@@ -87,8 +87,18 @@ ReplayResult replay(const ReplayOptions& opt) {
     }
 
     const auto emergency = trace.emergency();
+    // A collision logged at the step just before the first recorded one (the
+    // end of a warm-up) is step -1, so that its event is not counted again at
+    // step 0; earlier ones are left out.
     const auto& c = trace.collisions();
-    const auto collisions = collision_events_per_step(T, c.step, c.collider, c.victim);
+    std::vector<std::int32_t> collision_step(c.step.begin(), c.step.end());
+    for (std::size_t k = 0; k < collision_step.size(); ++k) {
+        if (collision_step[k] < 0) {
+            const bool just_before = T > 0 && std::abs(c.time[k] - (times[0] - step_s)) < 1e-6;
+            collision_step[k] = just_before ? -1 : -2;
+        }
+    }
+    const auto collisions = collision_events_per_step(T, collision_step, c.collider, c.victim);
 
     // Trajectories of the whole trace, one independent stream per UAV (D7).
     const auto U = models::uav_count(params);

@@ -40,6 +40,8 @@ ReplayResult replay(const ReplayOptions& options);
 
 // D3: collision events per step from the collision rows' steps and pairs:
 // a (collider, victim) pair logged again on the next step is the same event.
+// Step -1 is the step just before the first (a row there counts nowhere but
+// continues into step 0); rows of other steps outside [0, steps) are left out.
 std::vector<std::int32_t> collision_events_per_step(std::size_t steps, std::span<const std::int32_t> step,
                                                     std::span<const std::int32_t> collider,
                                                     std::span<const std::int32_t> victim);

@@ -87,6 +87,16 @@ TEST_CASE("collision events: a pair logged on consecutive steps is one event", "
     CHECK(e == std::vector<std::int32_t>{0, 0, 0, 1, 2, 0, 0, 1});
 }
 
+TEST_CASE("collision events: one begun before the first step is not counted at step 0", "[pipeline][replay]") {
+    // (1,2) at steps -1 and 0 began before the trace (a warm-up); (3,4) at -2 is long over
+    // and (5,6) at -2 then 0 is a new event at 0.
+    const std::vector<std::int32_t> step{-2, -2, -1, 0, 0};
+    const std::vector<std::int32_t> collider{3, 5, 1, 1, 5};
+    const std::vector<std::int32_t> victim{4, 6, 2, 2, 6};
+    const auto e = davn::pipeline::collision_events_per_step(2, step, collider, victim);
+    CHECK(e == std::vector<std::int32_t>{1, 0});
+}
+
 TEST_CASE("replay writes a valid dataset whose content follows the trace", "[pipeline][replay]") {
     TempDir dir;
     const auto trace = make_trace(dir, {});
