@@ -78,7 +78,7 @@ bool parse_double(std::string_view s, double& out) {
 
 class Scanner {
 public:
-    Scanner(FcdSummary& summary, const std::filesystem::path& path)
+    Scanner(FcdScan& summary, const std::filesystem::path& path)
         : m_s(summary), m_path(path) {}
 
     // Handles every complete tag in `text`; returns how many bytes were used
@@ -138,14 +138,14 @@ private:
         }
     }
 
-    FcdSummary& m_s;
+    FcdScan& m_s;
     const std::filesystem::path& m_path;
 };
 
 } // namespace
 
-FcdSummary scan_fcd_summary(const std::filesystem::path& path) {
-    FcdSummary summary;
+FcdScan scan_fcd(const std::filesystem::path& path) {
+    FcdScan summary;
     gzFile gz = ::gzopen(path.c_str(), "rb");
     if (gz == nullptr) {
         throw Error(fmt::format("cannot open '{}': {}", path.string(), std::strerror(errno)));

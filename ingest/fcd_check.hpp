@@ -9,7 +9,7 @@ namespace davn::ingest {
 
 // What a quick pass over a SUMO FCD file (.xml or .xml.gz) finds: enough to
 // tell a complete run from a cut-off one without parsing the XML properly.
-struct FcdSummary {
+struct FcdScan {
     std::vector<std::int64_t> times_ms;     // each <timestep time=...>, in milliseconds
     std::vector<std::uint32_t> vehicles;    // <vehicle> records in that timestep
     bool closed = false;                    // </fcd-export> seen
@@ -23,6 +23,6 @@ struct FcdSummary {
 // Streams the file through zlib (which reads plain files too) and scans the
 // text for timestep, vehicle x/y and the closing tag. Throws davn::Error
 // when the file cannot be opened or a time attribute is not a decimal.
-FcdSummary scan_fcd_summary(const std::filesystem::path& path);
+FcdScan scan_fcd(const std::filesystem::path& path);
 
 } // namespace davn::ingest

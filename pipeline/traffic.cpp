@@ -426,7 +426,7 @@ json file_hashes(const fs::path& dir) {
 }
 
 // Why the recorded FCD is not the complete run, or nothing.
-std::optional<std::string> check_fcd(const ingest::FcdSummary& s, const TrafficOptions& o,
+std::optional<std::string> check_fcd(const ingest::FcdScan& s, const TrafficOptions& o,
                                      int vehicles) {
     if (!s.intact) {
         return "fcd.xml.gz is cut off (the gzip stream ends early)";
@@ -683,7 +683,7 @@ TrafficResult run_traffic(const TrafficOptions& o) {
 
     std::optional<std::string> failure;
     int sumo_status = -1;
-    std::optional<ingest::FcdSummary> summary;
+    std::optional<ingest::FcdScan> summary;
     try {
         fs::create_directory(dir / "scenario");
         for (const char* name : scenario_files) {
@@ -763,7 +763,7 @@ TrafficResult run_traffic(const TrafficOptions& o) {
             } else if (!fs::exists(dir / "fcd.xml.gz")) {
                 failure = "sumo wrote no fcd.xml.gz";
             } else {
-                summary = ingest::scan_fcd_summary(dir / "fcd.xml.gz");
+                summary = ingest::scan_fcd(dir / "fcd.xml.gz");
                 failure = check_fcd(*summary, o, result.counts.total);
             }
             // SUMO writes the collision file as it goes; a run cut short

@@ -288,9 +288,9 @@ TEST_CASE("load_run_manifest refuses folders whose run did not succeed", "[pipel
           "ok");
 }
 
-TEST_CASE("scan_fcd_summary reads the recorded fixture", "[pipeline][traffic][ingest]") {
+TEST_CASE("scan_fcd reads the recorded fixture", "[pipeline][traffic][ingest]") {
     const auto dir = davn::test::source_dir() / "data/fixtures/ring-small";
-    const auto s = davn::ingest::scan_fcd_summary(dir / "fcd.xml.gz");
+    const auto s = davn::ingest::scan_fcd(dir / "fcd.xml.gz");
     // The fixture: davn traffic --density 10 --seed 1 --duration 60: 40
     // vehicles (round(10 * 4.002)), 150 steps of 0.4 s from 0 to 59.6 s.
     CHECK(s.closed);
@@ -305,13 +305,13 @@ TEST_CASE("scan_fcd_summary reads the recorded fixture", "[pipeline][traffic][in
     CHECK_THAT(s.radius_max_m, Catch::WithinAbs(640.2, 0.1));
 }
 
-TEST_CASE("scan_fcd_summary sees a cut-off file", "[pipeline][traffic][ingest]") {
+TEST_CASE("scan_fcd sees a cut-off file", "[pipeline][traffic][ingest]") {
     davn::test::TempDir tmp("davn-fcdscan");
     const auto plain = tmp / "cut.xml";
     davn::test::write_file(plain, "<fcd-export>\n<timestep time=\"0.00\">\n"
                                   "<vehicle id=\"v0\" x=\"637.00\" y=\"0.00\"/>\n"
                                   "</timestep>\n<timestep time=\"0.40\">\n<vehicle id=\"v0\" x=");
-    auto s = davn::ingest::scan_fcd_summary(plain);
+    auto s = davn::ingest::scan_fcd(plain);
     CHECK_FALSE(s.closed);
     REQUIRE(s.times_ms.size() == 2);
     CHECK(s.times_ms[1] == 400);
@@ -322,15 +322,15 @@ TEST_CASE("scan_fcd_summary sees a cut-off file", "[pipeline][traffic][ingest]")
     const auto gz = davn::test::read_file(davn::test::source_dir() /
                                           "data/fixtures/ring-small/fcd.xml.gz");
     davn::test::write_file(tmp / "cut.xml.gz", gz.substr(0, gz.size() / 2));
-    s = davn::ingest::scan_fcd_summary(tmp / "cut.xml.gz");
+    s = davn::ingest::scan_fcd(tmp / "cut.xml.gz");
     CHECK_FALSE(s.intact);
     CHECK_FALSE(s.closed);
     CHECK(s.times_ms.size() < 150);
 
     davn::test::write_file(tmp / "bad.xml", "<fcd-export><timestep time=\"x1\">");
-    CHECK_THROWS_WITH(davn::ingest::scan_fcd_summary(tmp / "bad.xml"),
+    CHECK_THROWS_WITH(davn::ingest::scan_fcd(tmp / "bad.xml"),
                       "cannot read the time of timestep 1 in '" + (tmp / "bad.xml").string() + "'");
-    CHECK_THROWS_AS(davn::ingest::scan_fcd_summary(tmp / "missing.xml.gz"), davn::Error);
+    CHECK_THROWS_AS(davn::ingest::scan_fcd(tmp / "missing.xml.gz"), davn::Error);
 }
 
 TEST_CASE("sumo_version names the installed SUMO", "[pipeline][traffic][sumo]") {

@@ -109,7 +109,7 @@ TEST_CASE("a short real run records a complete, checked run folder", "[pipeline]
     CHECK(m["files"].size() == files);
 
     // The FCD, checked independently of davn's own check.
-    const auto s = davn::ingest::scan_fcd_summary(run / "fcd.xml.gz");
+    const auto s = davn::ingest::scan_fcd(run / "fcd.xml.gz");
     CHECK(s.closed);
     REQUIRE(s.times_ms.size() == 150);
     for (std::size_t i = 0; i < s.times_ms.size(); ++i) {
@@ -162,7 +162,7 @@ TEST_CASE("a warm-up is simulated first and records from the warm-up time on",
                              "--duration", "4", "-o", run.string()});
     INFO(r.err);
     REQUIRE(r.status == 0);
-    const auto s = davn::ingest::scan_fcd_summary(run / "fcd.xml.gz");
+    const auto s = davn::ingest::scan_fcd(run / "fcd.xml.gz");
     // 4 s / 0.4 s = 10 steps at simulation times 8.0 .. 11.6 s; round(5 * 4.002) = 20.
     REQUIRE(s.times_ms.size() == 10);
     CHECK(s.times_ms.front() == 8000);
@@ -217,7 +217,7 @@ TEST_CASE("a SUMO stopped early exits 0 but gives a failed run", "[pipeline][tra
                                  "-o", run.string()},
                                 {"DAVN_SUMO=" + sumo.string()});
         check_failed_run(r, run, "fcd.xml.gz ends at time 19.60 s, not at the last step 59.60 s");
-        const auto s = davn::ingest::scan_fcd_summary(fs::path(run.string() + ".failed") /
+        const auto s = davn::ingest::scan_fcd(fs::path(run.string() + ".failed") /
                                                       "fcd.xml.gz");
         CHECK(s.closed);
     }
@@ -235,6 +235,32 @@ TEST_CASE("a SUMO stopped early exits 0 but gives a failed run", "[pipeline][tra
         // its handler: then the status does).
         CHECK_THAT(r.err, Catch::Contains("fcd.xml.gz ends at time") ||
                               Catch::Contains("sumo exited with status 143"));
+    }
+}
+
+TEST_CASE("a complete-looking FCD with a wrong record gives a failed run", "[pipeline][traffic][failure]") {
+    // The real SUMO runs 8 s; then one thing of what it wrote is spoilt.
+    TempDir tmp("davn-traffic");
+    const auto run = tmp / "run";
+    auto spoilt = [&](const std::string& name, const std::string& edit) {
+        const auto sumo = fake_sumo(tmp, name, "sumo \"$@\" || exit $?\n" + edit + "\nexit 0\n");
+        return run_davn({"traffic", "--density", "10", "--seed", "1", "--duration", "8", "-o", run.string()},
+                        {"DAVN_SUMO=" + sumo.string()});
+    };
+    SECTION("a vehicle missing from one timestep") {
+        const auto r = spoilt("sumo-drop", "gzip -dc fcd.xml.gz | sed '/<timestep time=\"2.00\"/,/<\\/timestep>/{/id=\"v5\"/d}' "
+                                           "| gzip > f.gz && mv f.gz fcd.xml.gz");
+        check_failed_run(r, run, "holds 39 vehicles, not 40");
+    }
+    SECTION("positions off the ring") {
+        // Vehicle v0 put 2000 m east of the centre in every timestep.
+        const auto r = spoilt("sumo-shift", "gzip -dc fcd.xml.gz | sed 's/\\(id=\"v0\" x=\"\\)[^\"]*/\\12000.00/' "
+                                            "| gzip > f.gz && mv f.gz fcd.xml.gz");
+        check_failed_run(r, run, "outside the");
+    }
+    SECTION("a collision file left open") {
+        const auto r = spoilt("sumo-open", "printf '<collisions>\\n' > collisions.xml");
+        check_failed_run(r, run, "collisions.xml is missing or not closed");
     }
 }
 
