@@ -21,6 +21,9 @@ namespace davn::ingest {
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+// The largest timestep (or prolog) held at once: far above any real FCD
+// (300 vehicles take about 60 KB), low enough to bound memory on bad input.
+constexpr std::size_t max_buffer_bytes = std::size_t{64} << 20;
 
 // In-place, no conversions beyond entity escapes: values keep pointing into
 // our buffer, which gives every error its byte offset for free.
@@ -251,8 +254,14 @@ struct FcdReader::Impl {
         }
     }
 
+    // Grows the buffer for a timestep (or prolog) larger than it, up to a
+    // bound: memory stays bounded whatever the input.
     void grow() {
-        buf.resize(buf.size() * 2);
+        if (buf.size() >= max_buffer_bytes) {
+            throw Error(fmt::format("cannot read {} as FCD: no timestep boundary within {} MiB from {}", name(),
+                                    max_buffer_bytes >> 20, where_abs(buf_offset)));
+        }
+        buf.resize(std::min(buf.size() * 2, max_buffer_bytes));
         fill();
     }
 
@@ -597,10 +606,18 @@ struct FcdReader::Impl {
         }
         consume(*body);
         if (self_closed) {
-            fill();
-            if (!std::all_of(buf.data(), buf.data() + len, is_space))
-                throw Error(fmt::format("cannot parse XML at {}: content after the root element",
-                                        where_abs(buf_offset)));
+            // Only white space may follow, to the end of the input (read it
+            // all: the reading thread waits for its blocks to be taken).
+            for (;;) {
+                fill();
+                const char* b = buf.data();
+                const char* bad = std::find_if(b, b + len, [](char c) { return !is_space(c); });
+                if (bad != b + len)
+                    throw Error(fmt::format("cannot parse XML at {}: content after the root element",
+                                            where_abs(buf_offset + static_cast<std::uint64_t>(bad - b))));
+                if (input_eof) break;
+                consume(len);
+            }
             finish();
             return;
         }

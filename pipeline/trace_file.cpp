@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <condition_variable>
 #include <exception>
@@ -253,7 +254,15 @@ std::string TraceWriter::finish(const ingest::FcdReader& reader, const ingest::C
 
     TraceCollisions c;
     if (collisions) {
+        double previous = -std::numeric_limits<double>::infinity();
         for (const auto& row : collisions->rows) {
+            // SUMO logs collisions in time order; the layout relies on it.
+            if (row.time < previous) {
+                throw Error(fmt::format("cannot use the collision at {}: its time {} is before the previous "
+                                        "collision's {}",
+                                        row.where, row.time, previous));
+            }
+            previous = row.time;
             const auto ci = reader.find_vehicle(row.collider);
             const auto vi = reader.find_vehicle(row.victim);
             if (ci < 0 || vi < 0) {

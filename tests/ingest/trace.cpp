@@ -222,7 +222,7 @@ TEST_CASE("bad input fails with exit 1 and leaves no output", "[ingest][trace][b
         CHECK(r.err.find("davn: error: " + message + "\n") != std::string::npos);
         CHECK_FALSE(fs::exists(out));
         for (const auto& e : fs::directory_iterator(dir.path()))  // no temporary left behind either
-            CHECK(e.path().extension() != ".h5");
+            CHECK_THAT(e.path().filename().string(), !Catch::Contains(".tmp-"));
     };
     const std::string fcd = "<fcd-export>\n<timestep time=\"0.00\">\n"
                             "<vehicle id=\"a\" x=\"1\" y=\"1\" speed=\"1\"/>\n</timestep>\n</fcd-export>\n";
@@ -238,6 +238,23 @@ TEST_CASE("bad input fails with exit 1 and leaves no output", "[ingest][trace][b
                 "truncated FCD before the first complete timestep: cut.xml ends at cut.xml:4:7 without </fcd-export>");
     check_fails({(dir / "fcd.xml").string(), "--collisions", (dir / "col.xml").string()},
                 "cannot resolve victim 'zz' of the collision at col.xml:2:3: fcd.xml never lists that vehicle");
+    write_file(dir / "order.xml", "<collisions>\n  <collision time=\"0.40\" collider=\"a\" victim=\"a\"/>\n"
+                                  "  <collision time=\"0.00\" collider=\"a\" victim=\"a\"/>\n</collisions>\n");
+    check_fails({(dir / "fcd.xml").string(), "--collisions", (dir / "order.xml").string()},
+                "cannot use the collision at order.xml:3:3: its time 0 is before the previous collision's 0.4");
+    // More than white space after a self-closed root, past the first read buffer.
+    write_file(dir / "self.xml", "<fcd-export/>" + std::string(600 << 10, ' ') + "junk\n");
+    check_fails({(dir / "self.xml").string()},
+                "cannot parse XML at self.xml:1:614414: content after the root element");
+    // No timestep boundary at all: refused once the buffer bound is reached, not held whole.
+    {
+        std::string big = "<fcd-export>\n";
+        const std::string line = "<vehicle id=\"v\" x=\"1.00\" y=\"2.00\" speed=\"3.00\"/>\n";
+        while (big.size() < (70u << 20)) big += line;
+        write_file(dir / "flat.xml", big + "</fcd-export>\n");
+    }
+    check_fails({(dir / "flat.xml").string()},
+                "cannot read flat.xml as FCD: no timestep boundary within 64 MiB from flat.xml:1:13");
 
     SECTION("--allow-truncated keeps the complete timesteps and says so") {
         write_file(dir / "cut2.xml", fcd.substr(0, fcd.size() - 14));  // ends inside "</fcd-export>"
