@@ -10,6 +10,7 @@
 #include <cstring>
 #include <random>
 #include <system_error>
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace davn {
@@ -58,8 +59,32 @@ AtomicOutput::~AtomicOutput() {
     }
 }
 
+namespace {
+
+// Flushes a file or folder to the disk, so that after the rename the final
+// name never holds less than what was written, even across a power loss.
+void sync_path(const fs::path& p) {
+    const int fd = ::open(p.c_str(), O_RDONLY);
+    if (fd < 0) {
+        return;  // nothing to flush (or not ours to open): the rename still orders it
+    }
+    ::fsync(fd);
+    ::close(fd);
+}
+
+} // namespace
+
 void AtomicOutput::commit() {
     std::error_code ec;
+    if (m_kind == Kind::file) {
+        sync_path(m_temp);
+    } else {
+        for (const auto& e : fs::recursive_directory_iterator(m_temp, ec)) {
+            if (e.is_regular_file(ec)) {
+                sync_path(e.path());
+            }
+        }
+    }
     if (m_kind == Kind::directory && fs::exists(m_target, ec)) {
         // rename() cannot replace a non-empty folder; this path is only taken with --force.
         fs::remove_all(m_target, ec);
@@ -69,6 +94,7 @@ void AtomicOutput::commit() {
                                 m_target.string(), std::strerror(errno)));
     }
     m_done = true;
+    sync_path(m_target.parent_path().empty() ? fs::path(".") : m_target.parent_path());
 }
 
 void AtomicOutput::keep_as(const fs::path& other) {
