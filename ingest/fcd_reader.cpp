@@ -560,9 +560,11 @@ struct FcdReader::Impl {
             if (lgap) gap = number(lgap, "leaderGap", v, id);
             if (lspeed) lsp = number(lspeed, "leaderSpeed", v, id);
         } else if (!leader) {
-            // Without leaderID the numbers stand for themselves.
+            // Without leaderID the numbers stand for themselves, except SUMO's
+            // "no leader" pair -1, -1, which is never stored.
             if (lgap) gap = number(lgap, "leaderGap", v, id);
             if (lspeed) lsp = number(lspeed, "leaderSpeed", v, id);
+            if (gap == -1.0 && lsp == -1.0) gap = lsp = nan;
         } else {
             // leaderID="": no leader; SUMO's -1 placeholders must still be numbers.
             if (lgap) number(lgap, "leaderGap", v, id);

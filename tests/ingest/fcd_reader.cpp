@@ -124,6 +124,16 @@ TEST_CASE("FCD variants real runs write are accepted", "[ingest][fcd]") {
         CHECK(c.all.lane[0] == -1);
         CHECK(c.all.leader[0] == -1);
     }
+    SECTION("SUMO's no-leader pair without a leaderID is not stored either") {
+        const auto c = read_text(doc("<timestep time=\"1\">"
+                                     "<vehicle id=\"v\" x=\"0\" y=\"0\" speed=\"2\" leaderGap=\"-1\" leaderSpeed=\"-1\"/>"
+                                     "<vehicle id=\"w\" x=\"0\" y=\"0\" speed=\"2\" leaderGap=\"4.5\" leaderSpeed=\"1\"/>"
+                                     "</timestep>"));
+        CHECK(c.all.leader == std::vector<std::int32_t>{-1, -1});
+        CHECK(std::isnan(c.all.leader_gap[0]));
+        CHECK(std::isnan(c.all.leader_speed[0]));
+        CHECK(c.all.leader_gap[1] == 4.5);  // real numbers stand for themselves
+    }
     SECTION("empty self-closing timesteps and a varying vehicle count") {
         const auto c = read_text(doc("<timestep time=\"0.00\"/>\n"
                                      "<timestep time=\"0.10\"><vehicle id=\"a\" x=\"1\" y=\"1\" speed=\"0\"/>"
