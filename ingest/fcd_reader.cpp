@@ -735,7 +735,20 @@ FcdReader::FcdReader(Text text, FcdOptions options) : m_impl(std::make_unique<Im
 
 FcdReader::~FcdReader() = default;
 
-void FcdReader::read(FcdHandler& handler) { m_impl->run(handler); }
+void FcdReader::read(FcdHandler& handler) {
+    try {
+        m_impl->run(handler);
+    } catch (const Error&) {
+        // Corrupt gzip data often reaches the parser as garbage before zlib
+        // notices: if the rest of the stream does not decompress, say that.
+        if (m_impl->stream && m_impl->stream->gzip()) {
+            std::vector<char> sink(1 << 16);
+            while (m_impl->stream->read(sink.data(), sink.size()) > 0) {
+            }
+        }
+        throw;
+    }
+}
 const FcdSummary& FcdReader::summary() const noexcept { return m_impl->summary; }
 const std::vector<std::string>& FcdReader::vehicle_ids() const noexcept { return m_impl->vehicles.names(); }
 const std::vector<std::string>& FcdReader::vehicle_types() const noexcept { return m_impl->types; }

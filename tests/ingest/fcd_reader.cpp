@@ -307,6 +307,16 @@ TEST_CASE("every class of bad FCD gets a message naming its place", "[ingest][fc
         CHECK_THAT(msg, Catch::Matchers::StartsWith("cannot decompress bad.xml.gz: corrupt gzip data at compressed "
                                                     "byte offset "));
     }
+    SECTION("corrupt gzip data that first reaches the parser as garbage XML") {
+        // The SUMO fixture with byte 100000 flipped: inflate yields bad text
+        // (the parser fails at line 3024) long before the CRC at the end shows
+        // the fault; the message must name the gzip fault, not the XML.
+        auto gz = davn::test::read_file(davn::test::source_dir() / "data/fixtures/ring-small/fcd.xml.gz");
+        gz[100000] = static_cast<char>(gz[100000] ^ 0xff);
+        const auto msg = error_of(gz, "bad.xml.gz");
+        CHECK_THAT(msg, Catch::Matchers::StartsWith("cannot decompress bad.xml.gz: corrupt gzip data at compressed "
+                                                    "byte offset "));
+    }
     SECTION("a gzip file cut short is a cut FCD") {
         std::string body;
         for (int t = 0; t < 2000; ++t)
