@@ -76,8 +76,11 @@ bench: build
 	bench/run $(BUILD)
 
 FUZZ_SECONDS ?= 60
+# Only the fuzz targets: the fuzz build instruments the libraries, which
+# the other executables are not linked for.
 fuzz:
-	$(MAKE) config=fuzz build
+	$(MAKE) config=fuzz configure
+	cmake --build build/fuzz -j $(JOBS) --target fuzz_fcd
 	fuzz/run build/fuzz $(FUZZ_SECONDS)
 
 clean:
