@@ -64,6 +64,19 @@ bool has(const std::vector<Violation>& v, const std::string& where, const std::s
     return false;
 }
 
+// Inverts the byte at each offset of the file.
+void flip_bytes(const fs::path& path, const std::vector<std::streamoff>& offsets) {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    for (const auto at : offsets) {
+        f.seekg(at);
+        char c = 0;
+        f.read(&c, 1);
+        c = static_cast<char>(~c);
+        f.seekp(at);
+        f.write(&c, 1);
+    }
+}
+
 std::string listing(const std::vector<Violation>& v) {
     std::string s;
     for (const auto& e : v) {
@@ -155,16 +168,7 @@ TEST_CASE("validate detects corrupted chunk bytes through the checksums", "[pipe
     // Flip one byte in the middle of the second chunk of /observations.
     const auto chunks = h5::File::open(dir / "ds.h5").root().open_dataset("/observations").chunk_extents();
     REQUIRE(chunks.size() == 3);  // 3000 steps in chunks of 1024
-    {
-        std::fstream f(dir / "ds.h5", std::ios::in | std::ios::out | std::ios::binary);
-        const auto at = static_cast<std::streamoff>(chunks[1].offset + chunks[1].size / 2);
-        f.seekg(at);
-        char c = 0;
-        f.read(&c, 1);
-        c = static_cast<char>(~c);
-        f.seekp(at);
-        f.write(&c, 1);
-    }
+    flip_bytes(dir / "ds.h5", {static_cast<std::streamoff>(chunks[1].offset + chunks[1].size / 2)});
     const auto cli = davn::test::run_davn({"validate", (dir / "ds.h5").string()});
     CHECK(cli.status == 1);
     CHECK_THAT(cli.out, Catch::Contains("ds.h5:/observations: can't read data (data error detected by Fletcher32 checksum)"));
@@ -177,19 +181,12 @@ TEST_CASE("validate reports a file with damaged metadata instead of crashing", "
     // with an error naming the file.
     davn::test::TempDir dir;
     write_dataset(dir / "ds.h5", 3000, {});
-    {
-        std::fstream f(dir / "ds.h5", std::ios::in | std::ios::out | std::ios::binary);
-        f.seekg(0, std::ios::end);
-        const auto size = static_cast<long>(f.tellg());
-        for (long at = size / 2; at < size - 4096; at += 1024) {
-            f.seekg(at);
-            char c = 0;
-            f.read(&c, 1);
-            c = static_cast<char>(~c);
-            f.seekp(at);
-            f.write(&c, 1);
-        }
+    std::vector<std::streamoff> every_kib;
+    const auto size = static_cast<std::streamoff>(fs::file_size(dir / "ds.h5"));
+    for (auto at = size / 2; at < size - 4096; at += 1024) {
+        every_kib.push_back(at);
     }
+    flip_bytes(dir / "ds.h5", every_kib);
     for (const char* command : {"validate", "inspect"}) {
         const auto cli = davn::test::run_davn({command, (dir / "ds.h5").string()});
         INFO(command << ": " << cli.err);
