@@ -12,7 +12,7 @@ DEBIAN_PACKAGES := build-essential cmake pkg-config git \
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev catch2 \
   sumo sumo-tools \
   python3-h5py python3-numpy python3-matplotlib \
-  clang-14 libclang-rt-14-dev
+  clang-14 libclang-rt-14-dev time
 
 CMAKE_FLAGS_release  := -DCMAKE_BUILD_TYPE=Release
 CMAKE_FLAGS_debug    := -DCMAKE_BUILD_TYPE=Debug
