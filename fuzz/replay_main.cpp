@@ -2,6 +2,8 @@
 // Runs the fuzz target without libFuzzer (for CI with any compiler): every
 // file of a corpus folder, then N deterministic mutations of them.
 //   fuzz_fcd_replay CORPUS_DIR N SEED
+#include "common/random.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -17,13 +19,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 namespace {
 
 struct SplitMix {
-    std::uint64_t s;
-    std::uint64_t next() {
-        std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    }
+    davn::SplitMix64 g;
+    explicit SplitMix(std::uint64_t seed) : g(seed) {}
+    std::uint64_t next() { return g.next(); }
     std::size_t below(std::size_t n) { return n == 0 ? 0 : static_cast<std::size_t>(next() % n); }
 };
 

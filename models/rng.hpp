@@ -6,30 +6,15 @@
 // seed gives the same numbers with every compiler and standard library;
 // no std:: distribution is used anywhere.
 
+#include "common/random.hpp"
+
 #include <cstddef>
 #include <cstdint>
 
 namespace davn::models {
 
-// The splitmix64 output function (Steele, Lea, Flood 2014; Vigna's
-// splitmix64.c): a bijection on 64-bit words.
-constexpr std::uint64_t splitmix64_mix(std::uint64_t z) noexcept {
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-}
-
-class SplitMix64 {
-public:
-    explicit constexpr SplitMix64(std::uint64_t state) noexcept : m_state(state) {}
-    constexpr std::uint64_t next() noexcept {
-        m_state += 0x9E3779B97F4A7C15ull;
-        return splitmix64_mix(m_state);
-    }
-
-private:
-    std::uint64_t m_state;
-};
+using davn::splitmix64_mix;
+using davn::SplitMix64;
 
 // xoshiro256** 1.0 (Blackman, Vigna 2018), state filled with four
 // consecutive splitmix64 outputs as its authors recommend.
@@ -52,7 +37,7 @@ public:
     }
     // Uniform on [0,1): the top 53 bits, (x >> 11) * 2^-53.
     constexpr double next_double() noexcept {
-        return static_cast<double>(next() >> 11) * 0x1.0p-53;
+        return unit_interval(next());
     }
 
 private:

@@ -59,7 +59,7 @@ RoutePlan plan_routes(const VehicleCounts& counts, std::uint64_t seed,
     kinds.insert(kinds.end(), static_cast<std::size_t>(counts.aggressive), VehicleKind::aggressive);
     kinds.insert(kinds.end(), static_cast<std::size_t>(counts.emergency), VehicleKind::emergency);
     kinds.insert(kinds.end(), static_cast<std::size_t>(counts.ordinary), VehicleKind::ordinary);
-    detail::SplitMix64 rng(seed);
+    SplitMix64 rng(seed);
     detail::shuffle(kinds, rng);
 
     RoutePlan plan;
@@ -122,19 +122,8 @@ std::string routes_xml(const RoutePlan& plan, const std::vector<RingEdge>& ring,
 
 namespace detail {
 
-std::uint64_t SplitMix64::next() noexcept {
-    std::uint64_t z = (m_state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-}
-
-double SplitMix64::uniform01() noexcept {
-    return static_cast<double>(next() >> 11) * 0x1.0p-53;
-}
-
 std::size_t uniform_index(SplitMix64& rng, std::size_t n) noexcept {
-    const auto j = static_cast<std::size_t>(rng.uniform01() * static_cast<double>(n));
+    const auto j = static_cast<std::size_t>(unit_interval(rng.next()) * static_cast<double>(n));
     return j < n ? j : n - 1;
 }
 

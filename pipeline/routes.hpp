@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "common/random.hpp"
+
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -68,21 +70,9 @@ std::string routes_xml(const RoutePlan& plan, const std::vector<RingEdge>& ring,
 
 namespace detail {
 
-// SplitMix64 (Steele, Lea, Flood 2014): small, fast, and fully specified, so
-// the same seed gives the same stream on every platform.
-class SplitMix64 {
-public:
-    explicit SplitMix64(std::uint64_t seed) noexcept : m_state(seed) {}
-    std::uint64_t next() noexcept;
-    // The top 53 bits as a double in [0, 1): (x >> 11) * 2^-53.
-    double uniform01() noexcept;
-
-private:
-    std::uint64_t m_state;
-};
-
-// floor(u * n) for u = rng.uniform01(): an index in [0, n). The bias is at
-// most n / 2^53, irrelevant for the few thousand slots here.
+// floor(u * n) for u = unit_interval(rng.next()) (common/random.hpp): an
+// index in [0, n). The bias is at most n / 2^53, irrelevant for the few
+// thousand slots here.
 std::size_t uniform_index(SplitMix64& rng, std::size_t n) noexcept;
 
 // Fisher-Yates from the back: for i = n-1 .. 1, swap v[i] with v[j],

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "common/random.hpp"
+
 #include "ingest/fcd_reader.hpp"
 
 #include <cstdint>
@@ -32,15 +34,11 @@ struct CollectAll final : ingest::FcdHandler {
     }
 };
 
-// A SplitMix64 stream: tests draw their own numbers (no std:: distributions).
+// Tests draw their own numbers from davn's SplitMix64 (no std:: distributions).
 struct SplitMix {
-    std::uint64_t s;
-    std::uint64_t next() {
-        std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    }
+    davn::SplitMix64 g;
+    explicit SplitMix(std::uint64_t seed) : g(seed) {}
+    std::uint64_t next() { return g.next(); }
     std::uint64_t below(std::uint64_t n) { return next() % n; }
 };
 

@@ -41,21 +41,22 @@ int count_kind(const RoutePlan& p, VehicleKind k) {
 TEST_CASE("SplitMix64 reproduces the reference stream", "[pipeline][traffic][routes]") {
     // Reference values: Vigna's splitmix64.c started from x = 0 (the first two
     // outputs, recomputed by hand in Python with 64-bit masking).
-    detail::SplitMix64 rng(0);
+    davn::SplitMix64 rng(0);
     CHECK(rng.next() == 0xe220a8397b1dcdafULL);
     CHECK(rng.next() == 0x6e789e6aa1b965f4ULL);
 }
 
-TEST_CASE("uniform01 maps the top 53 bits to 0 <= u < 1", "[pipeline][traffic][routes]") {
-    detail::SplitMix64 a(42), b(42);
+TEST_CASE("unit_interval maps the top 53 bits to 0 <= u < 1", "[pipeline][traffic][routes]") {
+    davn::SplitMix64 a(42), b(42);
     for (int i = 0; i < 1000; ++i) {
-        const double u = a.uniform01();
+        const double u = davn::unit_interval(a.next());
         const auto x = b.next();
         CHECK(u >= 0.0);
         CHECK(u < 1.0);
         // (x >> 11) * 2^-53 by definition (D7's mapping).
         CHECK(u == static_cast<double>(x >> 11) / 9007199254740992.0);
     }
+    CHECK(davn::unit_interval(~std::uint64_t{0}) < 1.0);  // (2^53 - 1) / 2^53
 }
 
 TEST_CASE("vehicle_count is round(density * 4.002)", "[pipeline][traffic][routes]") {
