@@ -11,8 +11,10 @@ add_custom_target(davn_version_stamp
 add_library(davn_common STATIC
   error.cpp
   sha256.cpp
-  atomic_file.cpp
+  files.cpp
   log.cpp
+  process.cpp
+  text.cpp
   ${DAVN_VERSION_CPP})
 add_dependencies(davn_common davn_version_stamp)
 target_include_directories(davn_common PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "pipeline/traffic.hpp"
 
-#include "common/atomic_file.hpp"
+#include "common/files.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
 #include "common/sha256.hpp"

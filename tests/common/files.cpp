@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "common/atomic_file.hpp"
+#include "common/files.hpp"
 #include "common/error.hpp"
 #include "tests/support/run.hpp"
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "common/atomic_file.hpp"
+#include "common/files.hpp"
 
 #include "common/error.hpp"
 
@@ -8,6 +8,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <random>
 #include <system_error>
 #include <fcntl.h>
@@ -105,6 +107,34 @@ void AtomicOutput::keep_as(const fs::path& other) {
                                 std::strerror(errno)));
     }
     m_done = true;
+}
+
+std::string read_file(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        throw Error(fmt::format("cannot read '{}': {}", path.string(), std::strerror(errno)));
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) {
+        throw Error(fmt::format("cannot read '{}'", path.string()));
+    }
+    return text.str();
+}
+
+void write_file(const fs::path& path, std::string_view text) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    out.close();
+    if (!out) {
+        throw Error(fmt::format("cannot write '{}': {}", path.string(), std::strerror(errno)));
+    }
+}
+
+void write_file_atomically(const fs::path& path, std::string_view text, bool force) {
+    AtomicOutput out(path, force);
+    write_file(out.temp_path(), text);
+    out.commit();
 }
 
 } // namespace davn

@@ -2,7 +2,10 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <string_view>
 
+// Files: outputs written atomically, and whole-file reads and writes.
 namespace davn {
 
 // A file or folder written under a temporary sibling name and renamed to its
@@ -34,5 +37,16 @@ private:
     bool m_force;
     bool m_done = false;
 };
+
+// The whole content of a file; davn::Error naming it when it cannot be read.
+std::string read_file(const std::filesystem::path& path);
+
+// Writes `text` to `path` through an AtomicOutput (replacing an existing
+// file when `force`).
+void write_file_atomically(const std::filesystem::path& path, std::string_view text, bool force = true);
+
+// Writes `text` to `path` directly (for files inside a folder that is
+// itself an AtomicOutput); davn::Error naming it on failure.
+void write_file(const std::filesystem::path& path, std::string_view text);
 
 } // namespace davn

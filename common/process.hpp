@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Child processes: the one place that forks. Used by the traffic stage
+// (netconvert, SUMO), sweeps (davn jobs) and the isolated readers of
+// validate and inspect (a forked function).
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <sys/types.h>
+#include <utility>
+#include <vector>
+
+namespace davn {
+
+// How a child ended.
+struct ExitStatus {
+    int code = -1;   // exit code when it exited, else -1
+    int signal = 0;  // the signal that ended it, else 0
+
+    bool ok() const noexcept { return signal == 0 && code == 0; }
+    // As a shell reports it: the code, or 128 + the signal.
+    int shell_code() const noexcept { return signal != 0 ? 128 + signal : code; }
+    // "exit status 3", "signal 9 (SIGKILL)".
+    std::string text() const;
+};
+
+struct Command {
+    std::filesystem::path program;  // a path: find_program() looks names up
+    std::vector<std::string> args;  // without the program
+    std::filesystem::path cwd;      // empty: the current folder
+    // Set in the child; nullopt unsets the variable.
+    std::vector<std::pair<std::string, std::optional<std::string>>> env;
+    // Where stdout and stderr go: a file each (the same path: one file for
+    // both), or, with pipe_output, both into a pipe read with read_lines().
+    // Otherwise they are inherited. stdin is always /dev/null.
+    std::filesystem::path stdout_file, stderr_file;
+    bool pipe_output = false;
+    // Its own process group, so a Ctrl-C on the terminal reaches davn alone
+    // (which passes it on once: SUMO takes a second one as "stop now").
+    bool own_process_group = false;
+};
+
+class Process {
+public:
+    // Starts `command`; davn::Error when it cannot (a program that cannot be
+    // executed ends with exit code 127 and a line on its stderr).
+    static Process start(const Command& command);
+    // Runs `body` in a forked copy of this process; what it returns is the
+    // child's exit code. stdout and stderr are flushed before and after.
+    static Process fork(const std::function<int()>& body);
+
+    Process(Process&& other) noexcept;
+    Process& operator=(Process&& other) noexcept;
+    Process(const Process&) = delete;
+    Process& operator=(const Process&) = delete;
+    ~Process();  // waits for a child not waited for, without throwing
+
+    pid_t pid() const noexcept { return m_pid; }
+
+    // With pipe_output: calls on_line for each line until the child closes
+    // its output. Lines end at '\n' or '\r' (SUMO's progress lines).
+    void read_lines(const std::function<void(std::string_view)>& on_line);
+
+    ExitStatus wait();
+
+    // Waits for the first of `children` to end; returns its index, with its
+    // status in `status`. Every child must not have been waited for.
+    static std::size_t wait_any(std::span<Process* const> children, ExitStatus& status);
+
+private:
+    Process() = default;
+    void finish() noexcept;  // closes the pipe and reaps the child
+    pid_t m_pid = -1;
+    int m_fd = -1;
+    bool m_waited = false;
+};
+
+// Runs `command` to its end with its output captured (pipe_output).
+struct Captured {
+    ExitStatus status;
+    std::string output;  // stdout and stderr, lines joined with '\n', empty lines dropped
+};
+Captured capture(Command command);
+
+// While alive, SIGINT, SIGTERM and SIGHUP sent to davn are passed on to
+// `child`, so a scheduler's time-out still ends in a recorded result.
+class SignalForward {
+public:
+    explicit SignalForward(const Process& child);
+    ~SignalForward();
+    SignalForward(const SignalForward&) = delete;
+    SignalForward& operator=(const SignalForward&) = delete;
+
+    int received() const noexcept;  // the last signal passed on, 0 when none
+};
+
+// The program named by environment variable `override_env` (a path, or a
+// name looked up on PATH) when it is set, else `name` on PATH; empty when
+// there is none.
+std::filesystem::path find_program(std::string_view name, const char* override_env = nullptr);
+
+} // namespace davn

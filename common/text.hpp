@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Small text helpers shared by messages, command lines and file formats.
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace davn {
+
+std::string trim(std::string_view s);
+// Lines of `text` without their '\n'; a last line without one counts too.
+std::vector<std::string> split_lines(std::string_view text);
+
+// Messages start lower-case: "Error parsing ..." from a library becomes
+// "error parsing ...".
+std::string lower_first(std::string s);
+
+// Milliseconds as seconds in the shortest exact decimal: "3600", "60.4",
+// "0.25". The inverse of parse_seconds_ms.
+std::string seconds_text(std::int64_t ms);
+
+// "3600", "60.4", "0.4" -> milliseconds exactly. Anything else (negative,
+// not a decimal, finer than 1 ms, absurdly large) is davn::UsageError
+// "invalid WHAT 'TEXT': ...".
+std::int64_t parse_seconds_ms(std::string_view text, std::string_view what);
+
+// The candidate closest to `word` by edit distance, if it is close enough
+// to be a likely typo (at most a third of the word's length, at least 1);
+// empty otherwise. For "did you mean ...?".
+std::string nearest(std::string_view word, std::span<const std::string> candidates);
+
+} // namespace davn
