@@ -3,7 +3,8 @@
 #include "common/error.hpp"
 #include "common/log.hpp"
 #include "pipeline/sweep.hpp"
-#include "pipeline/traffic.hpp"
+#include "traffic/scenario.hpp"
+#include "traffic/sumo.hpp"
 
 #include <fmt/format.h>
 
@@ -41,8 +42,8 @@ void add_sweep(CLI::App& app) {
         if (!a->output.empty()) {
             spec.output_dir = a->output;
         }
-        const auto plan = pipeline::plan_sweep(spec, pipeline::sumo_version(),
-                                               pipeline::scenario_hash(pipeline::default_scenario_dir()));
+        const auto plan = pipeline::plan_sweep(spec, traffic::sumo_version(),
+                                               traffic::scenario_hash(traffic::default_scenario_dir()));
         if (a->list) {
             fmt::print("{}", pipeline::jobs_json(plan));
             return;

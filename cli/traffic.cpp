@@ -2,7 +2,8 @@
 #include "cli/commands.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
-#include "pipeline/traffic.hpp"
+#include "common/text.hpp"
+#include "traffic/run.hpp"
 
 #include <fmt/format.h>
 
@@ -16,12 +17,9 @@ namespace davn::cli {
 namespace {
 
 struct TrafficArgs {
-    double density = 0.0;
-    std::uint64_t seed = 0;
+    traffic::Parameters parameters;
     std::string duration = "3600";
     std::string warmup = "0";
-    double aggressive = 0.15;
-    double emergency = 0.03;
     bool force = false;
     std::string out;
     std::string scenario;
@@ -45,9 +43,9 @@ void add_traffic(CLI::App& app) {
     auto* sub = app.add_subcommand(
         "traffic", "run SUMO on the ring scenario for one density and seed; record the run "
                    "(fcd.xml.gz, collisions.xml, manifest.json) in RUN_DIR");
-    sub->add_option("--density", args->density, "vehicles per km of road, all lanes together")
+    sub->add_option("--density", args->parameters.density_veh_per_km, "vehicles per km of road, all lanes together")
         ->required();
-    sub->add_option("--seed", args->seed, "seed for SUMO and for the placement of vehicle kinds")
+    sub->add_option("--seed", args->parameters.seed, "seed for SUMO and for the placement of vehicle kinds")
         ->required();
     sub->add_option("--duration", args->duration,
                     "recorded seconds, a multiple of the 0.4 s step")
@@ -56,9 +54,9 @@ void add_traffic(CLI::App& app) {
                     "seconds simulated before recording starts (the FCD then begins at this "
                     "time), a multiple of 0.4")
         ->capture_default_str();
-    sub->add_option("--aggressive", args->aggressive, "share of aggressive drivers")
+    sub->add_option("--aggressive", args->parameters.aggressive_share, "share of aggressive drivers")
         ->capture_default_str();
-    sub->add_option("--emergency", args->emergency, "share of emergency vehicles")
+    sub->add_option("--emergency", args->parameters.emergency_share, "share of emergency vehicles")
         ->capture_default_str();
     sub->add_flag("--force", args->force, "replace an existing RUN_DIR");
     sub->add_option("--scenario", args->scenario,
@@ -66,18 +64,15 @@ void add_traffic(CLI::App& app) {
     sub->add_option("-o,--output", args->out, "the run folder to create")->required();
 
     sub->callback([args] {
-        pipeline::TrafficOptions o;
-        o.density_veh_per_km = args->density;
-        o.seed = args->seed;
-        o.duration_ms = pipeline::parse_seconds_ms(args->duration, "--duration");
-        o.warmup_ms = pipeline::parse_seconds_ms(args->warmup, "--warmup");
-        o.aggressive_share = args->aggressive;
-        o.emergency_share = args->emergency;
+        traffic::RunOptions o;
+        o.parameters = args->parameters;
+        o.parameters.duration_ms = parse_seconds_ms(args->duration, "--duration");
+        o.parameters.warmup_ms = parse_seconds_ms(args->warmup, "--warmup");
         o.force = args->force;
         o.run_dir = args->out;
         o.scenario_dir = args->scenario;
         o.command_line = command_line();
-        const auto r = pipeline::run_traffic(o);
+        const auto r = traffic::run_traffic(o);
         if (!r.ok) {
             log("davn traffic: the run failed: {}", r.failure);
             if (!r.log_tail.empty()) {

@@ -2,6 +2,7 @@
 #include "ingest/collisions.hpp"
 
 #include "common/error.hpp"
+#include "common/text.hpp"
 #include "ingest/source.hpp"
 
 #include <fmt/format.h>
@@ -34,25 +35,6 @@ std::string slurp(const std::filesystem::path& path, std::string* sha = nullptr)
     return text;
 }
 
-std::string lower_first(std::string s) {
-    if (!s.empty() && s[0] >= 'A' && s[0] <= 'Z') s[0] = static_cast<char>(s[0] - 'A' + 'a');
-    return s;
-}
-
-// line:column of byte `offset` of the original text.
-std::string place(const std::string& name, const std::string& original, std::size_t offset) {
-    std::size_t line = 1, col = 1;
-    for (std::size_t i = 0; i < offset && i < original.size(); ++i) {
-        if (original[i] == '\n') {
-            ++line;
-            col = 1;
-        } else if ((static_cast<unsigned char>(original[i]) & 0xC0) != 0x80) {
-            ++col;
-        }
-    }
-    return fmt::format("{}:{}:{}", name, line, col);
-}
-
 } // namespace
 
 CollisionLog parse_collisions(std::string text, const std::string& name) {
@@ -65,15 +47,15 @@ CollisionLog parse_collisions(std::string text, const std::string& name) {
     const auto res = doc.load_buffer_inplace(text.data(), text.size(), pugi::parse_escapes, pugi::encoding_utf8);
     auto at = [&](const char* p) {
         const auto off = (p >= text.data() && p <= text.data() + text.size()) ? static_cast<std::size_t>(p - text.data()) : 0;
-        return place(name, original, off);
+        return place_in_text(name, original, off);
     };
     if (!res) {
         // An element left open with nothing but white space after it: cut short.
         if (res.status == pugi::status_end_element_mismatch &&
             original.find_first_not_of(" \t\r\n", static_cast<std::size_t>(res.offset)) == std::string::npos)
             throw Error(fmt::format("truncated collision file: {} ends at {} inside an element", name,
-                                    place(name, original, text.size())));
-        throw Error(fmt::format("cannot parse XML at {}: {}", place(name, original, static_cast<std::size_t>(res.offset)),
+                                    place_in_text(name, original, text.size())));
+        throw Error(fmt::format("cannot parse XML at {}: {}", place_in_text(name, original, static_cast<std::size_t>(res.offset)),
                                 lower_first(res.description())));
     }
     const auto root = doc.document_element();
@@ -135,11 +117,13 @@ std::vector<std::string> emergency_types(const std::vector<std::filesystem::path
     std::vector<std::string> out;
     for (const auto& f : files) {
         auto text = slurp(f);
+        const std::string original = text;  // the parse overwrites `text`
         pugi::xml_document doc;
         const auto res = doc.load_buffer_inplace(text.data(), text.size(), pugi::parse_default, pugi::encoding_utf8);
         if (!res)
-            throw Error(fmt::format("cannot parse XML of {} at byte offset {}: {}", display_name(f),
-                                    res.offset, lower_first(res.description())));
+            throw Error(fmt::format("cannot parse XML at {}: {}",
+                                    place_in_text(display_name(f), original, static_cast<std::uint64_t>(res.offset)),
+                                    lower_first(res.description())));
         for (const auto& x : doc.select_nodes("//vType[@vClass='emergency']")) {
             std::string id = x.node().attribute("id").value();
             if (!id.empty() && std::find(out.begin(), out.end(), id) == out.end()) out.push_back(id);

@@ -3,6 +3,7 @@
 
 #include "common/error.hpp"
 #include "common/log.hpp"
+#include "common/text.hpp"
 #include "ingest/source.hpp"
 
 #include <fmt/format.h>
@@ -59,11 +60,6 @@ private:
     std::vector<std::string> m_names;
     std::unordered_map<std::string, std::int32_t, StringHash, std::equal_to<>> m_index;
 };
-
-std::string lower_first(std::string s) {
-    if (!s.empty() && s[0] >= 'A' && s[0] <= 'Z') s[0] = static_cast<char>(s[0] - 'A' + 'a');
-    return s;
-}
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
@@ -210,17 +206,7 @@ struct FcdReader::Impl {
     std::string name() const { return memory.data() ? std::string("<memory>") : display_name(path); }
 
     std::string where_abs(std::uint64_t offset) const {
-        if (!memory.data()) return where(path, offset);
-        Place p;
-        for (std::size_t i = 0; i < offset && i < memory.size(); ++i) {
-            if (memory[i] == '\n') {
-                ++p.line;
-                p.column = 1;
-            } else if ((static_cast<unsigned char>(memory[i]) & 0xC0) != 0x80) {
-                ++p.column;
-            }
-        }
-        return fmt::format("<memory>:{}:{}", p.line, p.column);
+        return memory.data() ? place_in_text("<memory>", memory, offset) : where(path, offset);
     }
 
     std::uint64_t offset_of(const char* p) const {

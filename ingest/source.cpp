@@ -309,6 +309,23 @@ std::uint64_t ByteStream::file_bytes() const noexcept {
     return m_impl->bytes;
 }
 
+void advance(Place& p, std::string_view bytes) noexcept {
+    for (const char c : bytes) {
+        if (c == '\n') {
+            ++p.line;
+            p.column = 1;
+        } else if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) {
+            ++p.column;
+        }
+    }
+}
+
+std::string place_in_text(std::string_view name, std::string_view text, std::uint64_t offset) {
+    Place p;
+    advance(p, text.substr(0, static_cast<std::size_t>(std::min<std::uint64_t>(offset, text.size()))));
+    return fmt::format("{}:{}:{}", name, p.line, p.column);
+}
+
 Place place_of(const std::filesystem::path& path, std::uint64_t offset) {
     Place p;
     try {
@@ -319,15 +336,7 @@ Place place_of(const std::filesystem::path& path, std::uint64_t offset) {
             const auto got = in.read(buf.data(), buf.size());
             if (got == 0) break;
             const auto k = static_cast<std::size_t>(std::min<std::uint64_t>(got, offset - pos));
-            const char* b = buf.data();
-            for (std::size_t i = 0; i < k; ++i) {
-                if (b[i] == '\n') {
-                    ++p.line;
-                    p.column = 1;
-                } else if ((static_cast<unsigned char>(b[i]) & 0xC0) != 0x80) {
-                    ++p.column;  // columns count characters, not UTF-8 continuation bytes
-                }
-            }
+            advance(p, std::string_view(buf.data(), k));
             pos += got;
         }
     } catch (const std::exception&) {

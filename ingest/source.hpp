@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
 
 namespace davn::ingest {
 
@@ -14,6 +15,13 @@ struct Place {
     std::uint64_t line = 1;
     std::uint64_t column = 1;
 };
+
+// Moves `p` over `bytes`: a new line at each '\n'; columns count
+// characters, not UTF-8 continuation bytes. The one line:column counter.
+void advance(Place& p, std::string_view bytes) noexcept;
+
+// "name:line:column" of byte `offset` of `text` (clamped to its end).
+std::string place_in_text(std::string_view name, std::string_view text, std::uint64_t offset);
 
 // "fcd.xml:1043:17": file name (not the full path) and 1-based line:column
 // of byte `offset` of the uncompressed XML. Re-reads the file up to the

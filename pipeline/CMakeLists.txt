@@ -12,15 +12,11 @@ add_library(davn_pipeline STATIC
   trace_file.cpp
   trace_ingest.cpp
   validate.cpp
-  routes.cpp
-  traffic.cpp)
+)
 target_include_directories(davn_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(davn_pipeline PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(davn_pipeline PRIVATE ${HDF5_DEFINITIONS})
-# Where `davn traffic` finds the ring scenario unless given --scenario.
-set_source_files_properties(traffic.cpp PROPERTIES COMPILE_DEFINITIONS
-  DAVN_SOURCE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios/ring")
 target_link_libraries(davn_pipeline
-  PUBLIC davn_ingest davn_models davn_schemas davn_common
+  PUBLIC davn_traffic davn_ingest davn_models davn_schemas davn_common
   PRIVATE ${HDF5_CXX_LIBRARIES} ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES}
           nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)

@@ -2,27 +2,25 @@
 #include "pipeline/sweep.hpp"
 
 #include "common/files.hpp"
+#include "common/process.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
 #include "common/sha256.hpp"
 #include "pipeline/config.hpp"
 #include "pipeline/dataset.hpp"
-#include "pipeline/traffic.hpp"
+#include "common/text.hpp"
+#include "traffic/run.hpp"
+#include "traffic/scenario.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
-#include <cerrno>
-#include <cstring>
-#include <fcntl.h>
 #include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
 #include <cmath>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace davn::pipeline {
 
@@ -89,16 +87,27 @@ std::vector<std::uint64_t> whole_numbers(const toml::table& t, const char* key, 
     return out;
 }
 
-std::vector<std::int64_t> seconds_ms(const toml::table& t, const char* key, const fs::path& file, double fallback) {
+// Seconds (a number or a list) as milliseconds, exactly.
+std::vector<std::int64_t> seconds_ms(const toml::table& t, const char* key, const fs::path& file,
+                                     std::int64_t fallback_ms) {
+    if (t.get(key) == nullptr) {
+        return {fallback_ms};
+    }
     std::vector<std::int64_t> out;
-    for (double v : numbers(t, key, file, {fallback})) {
-        out.push_back(parse_seconds_ms(number_text(v), fmt::format("{} in {}", key, file.string())));
+    for (double v : numbers(t, key, file, {})) {
+        const double ms = v * 1000.0;
+        const auto whole = static_cast<std::int64_t>(std::llround(ms));
+        const auto at = place(file, t.get(key)->source());
+        if (!std::isfinite(v) || v < 0) {
+            throw UsageError(fmt::format("invalid value {} for 'traffic.{}' at {}: must be seconds >= 0", v, key, at));
+        }
+        if (std::abs(ms - static_cast<double>(whole)) > 1e-6 * std::max(1.0, ms)) {
+            throw UsageError(
+                fmt::format("invalid value {} for 'traffic.{}' at {}: finer than a millisecond", v, key, at));
+        }
+        out.push_back(whole);
     }
     return out;
-}
-
-std::string seconds_text(std::int64_t ms) {
-    return ms % 1000 == 0 ? fmt::format("{}", ms / 1000) : fmt::format("{}.{:03}", ms / 1000, ms % 1000);
 }
 
 void check_keys(const toml::table& t, std::initializer_list<std::string_view> allowed, const std::string& prefix,
@@ -153,6 +162,27 @@ json parameter_json(const std::string& text) {
     }
 }
 
+// A traffic parameter outside what a run accepts, as the sweep file's key
+// and place: "invalid value 3600.1 s for 'traffic.duration' at s.toml:5:12: ...".
+UsageError traffic_problem(const SweepSpec& spec, const traffic::Problem& p) {
+    const auto key = [](std::string_view field) {
+        return field == "density" ? std::string("densities") : field == "seed" ? std::string("seeds")
+                                                                                : std::string(field);
+    };
+    const auto at = [&](std::string_view field) {
+        const auto it = spec.traffic_places.find(key(field));
+        return it != spec.traffic_places.end() ? it->second
+                                               : fmt::format("{} (the default)", spec.source.string());
+    };
+    if (p.other_field.empty()) {
+        return UsageError(
+            fmt::format("invalid value {} for 'traffic.{}' at {}: {}", p.value, key(p.field), at(p.field), p.rule));
+    }
+    return UsageError(fmt::format("invalid value {} for 'traffic.{}' at {} with 'traffic.{}' = {} at {}: {}", p.value,
+                                  key(p.field), at(p.field), key(p.other_field), p.other_value, at(p.other_field),
+                                  p.rule));
+}
+
 } // namespace
 
 SweepSpec load_sweep(const fs::path& path) {
@@ -180,11 +210,15 @@ SweepSpec load_sweep(const fs::path& path) {
     if (s.densities.empty()) {
         throw UsageError(fmt::format("missing 'traffic.densities' in {}", path.string()));
     }
+    const traffic::Parameters defaults;
     s.seeds = whole_numbers(tr, "seeds", path, {1});
-    s.durations_ms = seconds_ms(tr, "duration", path, 3600);
-    s.warmups_ms = seconds_ms(tr, "warmup", path, 0);
-    s.aggressive_shares = numbers(tr, "aggressive", path, {0.15});
-    s.emergency_shares = numbers(tr, "emergency", path, {0.03});
+    s.durations_ms = seconds_ms(tr, "duration", path, defaults.duration_ms);
+    s.warmups_ms = seconds_ms(tr, "warmup", path, defaults.warmup_ms);
+    s.aggressive_shares = numbers(tr, "aggressive", path, {defaults.aggressive_share});
+    s.emergency_shares = numbers(tr, "emergency", path, {defaults.emergency_share});
+    for (const auto& [k, node] : tr) {
+        s.traffic_places[std::string(k.str())] = place(path, node.source());
+    }
 
     const auto* replay = doc["replay"].as_table();
     const auto& rp = replay != nullptr ? *replay : empty;
@@ -255,15 +289,11 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
     for (auto warmup : spec.warmups_ms)
     for (double aggressive : spec.aggressive_shares)
     for (double emergency : spec.emergency_shares) {
-        TrafficOptions t;
-        t.density_veh_per_km = density;
-        t.seed = seed;
-        t.duration_ms = duration;
-        t.warmup_ms = warmup;
-        t.aggressive_share = aggressive;
-        t.emergency_share = emergency;
-        t.run_dir = out / "runs" / "pending";  // the real name comes from the key, which needs valid options
-        validate(t);
+        traffic::RunInputs inputs{{density, seed, duration, warmup, aggressive, emergency}, sumo_version,
+                                  scenario_sha256};
+        if (const auto problem = traffic::check(inputs.parameters)) {
+            throw traffic_problem(spec, *problem);
+        }
         const std::vector<std::pair<std::string, std::string>> traffic_params{
             {"density", number_text(density)},      {"traffic_seed", std::to_string(seed)},
             {"duration_s", seconds_text(duration)}, {"warmup_s", seconds_text(warmup)},
@@ -271,7 +301,7 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
 
         SweepJob run;
         run.kind = "traffic";
-        run.key = traffic_job_key(t, sumo_version, scenario_sha256);
+        run.key = traffic::job_key(inputs);
         run.output = out / "runs" / short_key(run.key);
         run.args = {"traffic", "--density", number_text(density), "--seed", std::to_string(seed),
                     "--duration", seconds_text(duration), "--warmup", seconds_text(warmup),
@@ -352,46 +382,13 @@ std::string jobs_json(const SweepPlan& plan) {
 
 namespace {
 
-void write_text_atomically(const fs::path& path, const std::string& text) {
-    AtomicOutput out(path, true);
-    {
-        std::ofstream f(out.temp_path(), std::ios::binary);
-        f << text;
-        if (!f.good()) {
-            throw Error(fmt::format("cannot write '{}'", out.temp_path().string()));
-        }
-    }
-    out.commit();
-}
-
 // Starts one job as a child process with its output in `log`.
-pid_t start_job(const fs::path& davn, const SweepJob& job, const fs::path& log) {
-    const pid_t pid = ::fork();
-    if (pid < 0) {
-        throw Error(fmt::format("cannot start job '{}': {}", job.label, std::strerror(errno)));
-    }
-    if (pid == 0) {
-        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        const int null = ::open("/dev/null", O_RDONLY);
-        if (fd >= 0) {
-            ::dup2(fd, 1);
-            ::dup2(fd, 2);
-        }
-        if (null >= 0) {
-            ::dup2(null, 0);
-        }
-        std::vector<std::string> args{davn.string()};
-        args.insert(args.end(), job.args.begin(), job.args.end());
-        std::vector<char*> argv;
-        for (auto& a : args) {
-            argv.push_back(a.data());
-        }
-        argv.push_back(nullptr);
-        ::execv(davn.c_str(), argv.data());
-        std::fprintf(stderr, "cannot run %s: %s\n", davn.c_str(), std::strerror(errno));
-        ::_exit(127);
-    }
-    return pid;
+Process start_job(const fs::path& davn, const SweepJob& job, const fs::path& log) {
+    Command c;
+    c.program = davn;
+    c.args = job.args;
+    c.stdout_file = c.stderr_file = log;
+    return Process::start(c);
 }
 
 std::string log_tail(const fs::path& log, std::size_t lines) {
@@ -415,13 +412,13 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepPlan& plan, const fs::p
     for (const char* d : {"runs", "traces", "configs", "datasets", "logs"}) {
         fs::create_directories(out / d);
     }
-    write_text_atomically(out / "jobs.json", jobs_json(plan));
+    write_file_atomically(out / "jobs.json", jobs_json(plan));
 
     for (const auto& job : plan.jobs) {
         for (const auto& [path, text] : job.inputs) {
             std::error_code ec;
             if (!fs::exists(path, ec) || sha256_file(path) != sha256_hex(text)) {
-                write_text_atomically(path, text);
+                write_file_atomically(path, text);
             }
         }
     }
@@ -443,7 +440,9 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepPlan& plan, const fs::p
         summary.reused, parallel);
 
     Progress progress(fmt::format("sweep {}", spec.name), static_cast<double>(to_run), "jobs");
-    std::map<pid_t, std::size_t> running;
+    // Running jobs: their processes and plan indices, in start order.
+    std::vector<Process> running;
+    std::vector<std::size_t> running_job;
     std::size_t finished = 0;
     auto log_path = [&](const SweepJob& j) { return out / "logs" / fmt::format("{}-{}.log", j.kind, short_key(j.key)); };
     while (true) {
@@ -465,35 +464,33 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepPlan& plan, const fs::p
                 continue;
             }
             if (ready) {
-                running[start_job(davn_binary, plan.jobs[i], log_path(plan.jobs[i]))] = i;
+                running.push_back(start_job(davn_binary, plan.jobs[i], log_path(plan.jobs[i])));
+                running_job.push_back(i);
                 state[i] = State::running;
             }
         }
         if (running.empty()) {
             break;
         }
-        int status = 0;
-        const pid_t pid = ::waitpid(-1, &status, 0);
-        if (pid < 0) {
-            if (errno == EINTR) continue;
-            throw Error(fmt::format("cannot wait for sweep jobs: {}", std::strerror(errno)));
+        std::vector<Process*> children;
+        for (auto& p : running) {
+            children.push_back(&p);
         }
-        const auto it = running.find(pid);
-        if (it == running.end()) {
-            continue;
-        }
-        const auto i = it->second;
-        running.erase(it);
+        ExitStatus status;
+        const auto which = Process::wait_any(children, status);
+        const auto i = running_job[which];
+        running.erase(running.begin() + static_cast<std::ptrdiff_t>(which));
+        running_job.erase(running_job.begin() + static_cast<std::ptrdiff_t>(which));
         const auto& job = plan.jobs[i];
         std::error_code ec;
-        if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(job.output, ec)) {
+        if (status.ok() && fs::exists(job.output, ec)) {
             state[i] = State::done;
             ++summary.ran;
         } else {
             state[i] = State::failed;
             ++summary.failed;
-            log("sweep: {} failed (exit {}); log {}:\n{}", job.label, WIFEXITED(status) ? WEXITSTATUS(status) : -1,
-                log_path(job).string(), log_tail(log_path(job), 5));
+            log("sweep: {} failed ({}); log {}:\n{}", job.label, status.text(), log_path(job).string(),
+                log_tail(log_path(job), 5));
         }
         ++finished;
         if (show_progress) {
@@ -525,7 +522,7 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepPlan& plan, const fs::p
                             {"parameters", params}});
         summary.datasets.push_back(j.output);
     }
-    write_text_atomically(out / "index.json",
+    write_file_atomically(out / "index.json",
                           json({{"sweep", spec.name}, {"datasets", datasets}}).dump(2) + "\n");
     return summary;
 }

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@ struct SweepSpec {
     std::vector<std::int64_t> warmups_ms;
     std::vector<double> aggressive_shares;
     std::vector<double> emergency_shares;
+    std::map<std::string, std::string> traffic_places;  // key -> "file:line:column" of its value
 
     // [replay]: the base config and the grid of keys given lists of values
     // (each value kept as TOML text, e.g. "500.0" or "[0.0, 90.0, 0.0, 90.0]").

@@ -6,10 +6,9 @@
 #include "common/log.hpp"
 #include "common/sha256.hpp"
 #include "ingest/collisions.hpp"
-#include "pipeline/traffic.hpp"
+#include "traffic/manifest.hpp"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -19,7 +18,7 @@ namespace davn::pipeline {
 namespace fs = std::filesystem;
 
 IngestOptions ingest_options_for_run(const fs::path& run_dir) {
-    const auto manifest = load_run_manifest(run_dir);  // refuses a run that is not "ok"
+    const auto manifest = traffic::read_manifest(run_dir);  // refuses a run that is not "ok"
     IngestOptions o;
     for (const char* name : {"fcd.xml.gz", "fcd.xml"}) {
         if (fs::exists(run_dir / name)) {
@@ -30,22 +29,10 @@ IngestOptions ingest_options_for_run(const fs::path& run_dir) {
     if (o.fcd.empty())
         throw Error(fmt::format("cannot ingest run '{}': it holds neither fcd.xml.gz nor fcd.xml", run_dir.string()));
     if (fs::exists(run_dir / "collisions.xml")) o.collisions = run_dir / "collisions.xml";
-    // Emergency vehicles are those whose vType has vClass="emergency".
-    // The run's route and type files: those its manifest lists, else those
-    // in the folder.
-    std::vector<fs::path> files;
-    auto wanted = [](const std::string& n) { return n.ends_with(".rou.xml") || n.ends_with(".add.xml"); };
-    if (manifest.contains("files") && manifest.at("files").is_object()) {
-        for (const auto& [name, digest] : manifest.at("files").items())
-            if (wanted(name)) files.push_back(run_dir / name);
-    } else {
-        for (const auto& e : fs::directory_iterator(run_dir))
-            if (e.is_regular_file() && wanted(e.path().filename().string())) files.push_back(e.path());
-    }
-    std::sort(files.begin(), files.end());
-    o.type_files = files;
-    if (manifest.contains("emergency_types") && manifest.at("emergency_types").is_array())
-        for (const auto& t : manifest.at("emergency_types")) o.emergency_types.push_back(t.get<std::string>());
+    // Emergency vehicles are those whose vType has vClass="emergency", in
+    // the route and type files the manifest lists.
+    for (const auto& [name, digest] : manifest.files)
+        if (name.ends_with(".rou.xml") || name.ends_with(".add.xml")) o.type_files.push_back(run_dir / name);
     o.manifest_sha256 = sha256_file(run_dir / "manifest.json");
     return o;
 }

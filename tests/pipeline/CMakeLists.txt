@@ -11,10 +11,6 @@ davn_add_test(test_replay
   LIBS davn_pipeline
   SOURCES replay.cpp)
 
-davn_add_test(test_traffic
-  LIBS davn_pipeline davn_ingest davn_common nlohmann_json::nlohmann_json
-  SOURCES traffic_routes.cpp traffic_run.cpp)
-
 davn_add_test(test_sweep
   LIBS davn_pipeline nlohmann_json::nlohmann_json
   SOURCES sweep.cpp)

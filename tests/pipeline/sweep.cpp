@@ -121,6 +121,17 @@ TEST_CASE("sweep file errors exit 2 and name the key", "[pipeline][sweep][errors
     check(sweep_text(R"("uav.range" = [1, 2])"), "unknown config key 'uav.range'");
     check(sweep_text(R"("uav.range_m" = ["far"])"), "wrong type for 'uav.range_m'");
     check(sweep_text(R"("uav.speeds_kmh" = [5, 10])"), "the key holds a list, so give a list of lists");
-    check("[traffic]\ndensities = [-5]\n", "density");
+    check("[traffic]\ndensities = [-5]\n", "invalid value -5 for 'traffic.densities' at " + (dir / "s.toml").string() +
+                                              ":2:13: must be a number above 0");
+    check("[traffic]\ndensities = [10]\nduration = 3600.1\n",
+          "invalid value 3600.1 s for 'traffic.duration' at " + (dir / "s.toml").string() +
+              ":3:12: must be a positive multiple of the 0.4 s step");
+    check("[traffic]\ndensities = [10]\nduration = 0.0001\n", "invalid value 0.0001 for 'traffic.duration' at " +
+                                                                   (dir / "s.toml").string() +
+                                                                   ":3:12: finer than a millisecond");
+    check("[traffic]\ndensities = [10]\naggressive = 0.9\nemergency = 0.2\n",
+          "invalid value 0.9 for 'traffic.aggressive' at " + (dir / "s.toml").string() +
+              ":3:14 with 'traffic.emergency' = 0.2 at " + (dir / "s.toml").string() +
+              ":4:13: the shares sum above 1");
     CHECK_FALSE(fs::exists(dir / "out"));
 }

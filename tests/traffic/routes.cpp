@@ -1,8 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "common/error.hpp"
+#include "common/sha256.hpp"
 #include "ingest/fcd_check.hpp"
-#include "pipeline/routes.hpp"
-#include "pipeline/traffic.hpp"
+#include "traffic/manifest.hpp"
+#include "traffic/routes.hpp"
+#include "traffic/run.hpp"
+#include "traffic/scenario.hpp"
+#include "traffic/sumo.hpp"
 #include "tests/support/run.hpp"
 
 #include <catch2/catch.hpp>
@@ -14,7 +18,7 @@
 #include <map>
 #include <set>
 
-using namespace davn::pipeline;
+using namespace davn::traffic;
 namespace fs = std::filesystem;
 
 namespace {
@@ -38,7 +42,7 @@ int count_kind(const RoutePlan& p, VehicleKind k) {
 
 } // namespace
 
-TEST_CASE("SplitMix64 reproduces the reference stream", "[pipeline][traffic][routes]") {
+TEST_CASE("SplitMix64 reproduces the reference stream", "[traffic][routes]") {
     // Reference values: Vigna's splitmix64.c started from x = 0 (the first two
     // outputs, recomputed by hand in Python with 64-bit masking).
     davn::SplitMix64 rng(0);
@@ -46,7 +50,7 @@ TEST_CASE("SplitMix64 reproduces the reference stream", "[pipeline][traffic][rou
     CHECK(rng.next() == 0x6e789e6aa1b965f4ULL);
 }
 
-TEST_CASE("unit_interval maps the top 53 bits to 0 <= u < 1", "[pipeline][traffic][routes]") {
+TEST_CASE("unit_interval maps the top 53 bits to 0 <= u < 1", "[traffic][routes]") {
     davn::SplitMix64 a(42), b(42);
     for (int i = 0; i < 1000; ++i) {
         const double u = davn::unit_interval(a.next());
@@ -59,7 +63,7 @@ TEST_CASE("unit_interval maps the top 53 bits to 0 <= u < 1", "[pipeline][traffi
     CHECK(davn::unit_interval(~std::uint64_t{0}) < 1.0);  // (2^53 - 1) / 2^53
 }
 
-TEST_CASE("vehicle_count is round(density * 4.002)", "[pipeline][traffic][routes]") {
+TEST_CASE("vehicle_count is round(density * 4.002)", "[traffic][routes]") {
     // Hand calculations: 75 * 4.002 = 300.15, 25 * 4.002 = 100.05,
     // 10 * 4.002 = 40.02, 100 * 4.002 = 400.2, 0.125 * 4.002 = 0.50025.
     CHECK(vehicle_count(75) == 300);
@@ -70,7 +74,7 @@ TEST_CASE("vehicle_count is round(density * 4.002)", "[pipeline][traffic][routes
     CHECK(vehicle_count(0.1) == 0);  // 0.4002
 }
 
-TEST_CASE("quotas are exact and sum to the total", "[pipeline][traffic][routes]") {
+TEST_CASE("quotas are exact and sum to the total", "[traffic][routes]") {
     // Hand calculations: 0.15 * 300 = 45, 0.03 * 300 = 9; 0.15 * 40 = 6,
     // 0.03 * 40 = 1.2 -> 1; 0.15 * 100 = 15, 0.03 * 100 = 3.
     const auto c300 = vehicle_quotas(300, 0.15, 0.03);
@@ -97,7 +101,7 @@ TEST_CASE("quotas are exact and sum to the total", "[pipeline][traffic][routes]"
 }
 
 TEST_CASE("plan_routes places the quotas on evenly spaced slots over ring and lanes",
-          "[pipeline][traffic][routes]") {
+          "[traffic][routes]") {
     const auto ring = test_ring();
     const double circumference = 2 * 2001.17;
     const int n = GENERATE(1, 2, 4, 40, 100, 300, 401, 601);
@@ -149,7 +153,7 @@ TEST_CASE("plan_routes places the quotas on evenly spaced slots over ring and la
 }
 
 TEST_CASE("plan_routes is deterministic per seed and differs across seeds",
-          "[pipeline][traffic][routes]") {
+          "[traffic][routes]") {
     const auto ring = test_ring();
     const auto counts = vehicle_quotas(300, 0.15, 0.03);
     auto kinds = [&](std::uint64_t seed) {
@@ -168,7 +172,7 @@ TEST_CASE("plan_routes is deterministic per seed and differs across seeds",
 }
 
 TEST_CASE("routes_xml writes looping routes and every departure",
-          "[pipeline][traffic][routes]") {
+          "[traffic][routes]") {
     const auto ring = test_ring();
     const auto plan = plan_routes(vehicle_quotas(4, 0.25, 0.25), 3, ring, 3);
     const auto xml = routes_xml(plan, ring, 12);
@@ -183,30 +187,11 @@ TEST_CASE("routes_xml writes looping routes and every departure",
     CHECK_THAT(xml, Catch::Contains(R"(route="loop_south" depart="0.00" departLane="0" departPos="333.53")"));
 }
 
-TEST_CASE("parse_seconds_ms reads decimals exactly", "[pipeline][traffic]") {
-    CHECK(parse_seconds_ms("3600", "--duration") == 3'600'000);
-    CHECK(parse_seconds_ms("60.4", "--duration") == 60'400);
-    CHECK(parse_seconds_ms("0.4", "--duration") == 400);
-    CHECK(parse_seconds_ms("3600.000", "--duration") == 3'600'000);
-    CHECK(parse_seconds_ms("0", "--warmup") == 0);
-    CHECK_THROWS_MATCHES(parse_seconds_ms("-4", "--warmup"), davn::UsageError,
-                         Catch::Message("invalid --warmup '-4': expected seconds as a "
-                                        "non-negative decimal"));
-    CHECK_THROWS_MATCHES(parse_seconds_ms("1e3", "--duration"), davn::UsageError,
-                         Catch::Message("invalid --duration '1e3': expected seconds as a "
-                                        "non-negative decimal"));
-    CHECK_THROWS_MATCHES(parse_seconds_ms("0.0004", "--duration"), davn::UsageError,
-                         Catch::Message("invalid --duration '0.0004': finer than a millisecond"));
-    CHECK_THROWS_AS(parse_seconds_ms("1.2.3", "--duration"), davn::UsageError);
-    CHECK_THROWS_AS(parse_seconds_ms("", "--duration"), davn::UsageError);
-}
-
-TEST_CASE("validate names the bad argument", "[pipeline][traffic]") {
-    TrafficOptions o;
+TEST_CASE("validate names the bad argument", "[traffic]") {
+    Parameters o;
     o.density_veh_per_km = 10;
-    o.run_dir = "/tmp/never-written";
     CHECK_NOTHROW(validate(o));
-    auto expect = [](TrafficOptions bad, const std::string& message) {
+    auto expect = [](Parameters bad, const std::string& message) {
         CHECK_THROWS_MATCHES(validate(bad), davn::UsageError, Catch::Message(message));
     };
     auto b = o;
@@ -227,16 +212,19 @@ TEST_CASE("validate names the bad argument", "[pipeline][traffic]") {
     expect(b, "invalid --aggressive 0.8 with --emergency 0.3: the shares sum above 1");
     b = o;
     b.duration_ms = 3'600'100;
-    expect(b, "invalid --duration 3600.10 s: must be a positive multiple of the 0.4 s step");
+    expect(b, "invalid --duration 3600.1 s: must be a positive multiple of the 0.4 s step");
     b = o;
     b.duration_ms = 0;
-    expect(b, "invalid --duration 0.00 s: must be a positive multiple of the 0.4 s step");
+    expect(b, "invalid --duration 0 s: must be a positive multiple of the 0.4 s step");
     b = o;
     b.warmup_ms = 100;
-    expect(b, "invalid --warmup 0.10 s: must be a non-negative multiple of the 0.4 s step");
+    expect(b, "invalid --warmup 0.1 s: must be a non-negative multiple of the 0.4 s step");
+    b = o;
+    b.seed = 2147483648u;
+    expect(b, "invalid --seed 2147483648: SUMO takes seeds from 0 to 2147483647");
 }
 
-TEST_CASE("scenario_hash follows the scenario files", "[pipeline][traffic]") {
+TEST_CASE("scenario_hash follows the scenario files", "[traffic]") {
     davn::test::TempDir tmp("davn-scenario");
     const auto src = default_scenario_dir();
     for (const char* f : {"ring.nod.xml", "ring.edg.xml", "vtypes.add.xml"}) {
@@ -252,44 +240,73 @@ TEST_CASE("scenario_hash follows the scenario files", "[pipeline][traffic]") {
     CHECK_THROWS_AS(scenario_hash(tmp.path()), davn::Error);
 }
 
-TEST_CASE("traffic_job_key changes with every input", "[pipeline][traffic]") {
-    TrafficOptions o;
-    o.density_veh_per_km = 75;
-    o.seed = 1;
-    const auto k = traffic_job_key(o, "SUMO 1.15.0", "abc");
-    CHECK(k == traffic_job_key(o, "SUMO 1.15.0", "abc"));
-    CHECK(k != traffic_job_key(o, "SUMO 1.16.0", "abc"));
-    CHECK(k != traffic_job_key(o, "SUMO 1.15.0", "abd"));
-    auto o2 = o;
-    o2.seed = 2;
-    CHECK(k != traffic_job_key(o2, "SUMO 1.15.0", "abc"));
-    o2 = o;
-    o2.warmup_ms = 400;
-    CHECK(k != traffic_job_key(o2, "SUMO 1.15.0", "abc"));
-    o2 = o;
-    o2.run_dir = "/elsewhere";  // where a run goes is not one of its inputs
-    CHECK(k == traffic_job_key(o2, "SUMO 1.15.0", "abc"));
+TEST_CASE("job_key changes with every input", "[traffic]") {
+    RunInputs in{{75, 1}, "SUMO 1.15.0", "abc"};
+    const auto k = job_key(in);
+    CHECK(k.size() == 64);
+    CHECK(k == job_key(in));
+    auto other = in;
+    other.sumo_version = "SUMO 1.16.0";
+    CHECK(k != job_key(other));
+    other = in;
+    other.scenario_sha256 = "abd";
+    CHECK(k != job_key(other));
+    other = in;
+    other.parameters.seed = 2;
+    CHECK(k != job_key(other));
+    other = in;
+    other.parameters.warmup_ms = 400;
+    CHECK(k != job_key(other));
+    other = in;
+    other.parameters.aggressive_share = 0.2;
+    CHECK(k != job_key(other));
+    // The definition in docs/TRAFFIC.md, written out.
+    CHECK(k == davn::sha256_hex("davn traffic job v2\nsumo SUMO 1.15.0\nscenario abc\ndensity 75\nseed 1\n"
+                                "duration_ms 3600000\nwarmup_ms 0\nstep_ms 400\naggressive 0.14999999999999999\n"
+                                "emergency 0.029999999999999999\n"));
 }
 
-TEST_CASE("load_run_manifest refuses folders whose run did not succeed", "[pipeline][traffic]") {
+TEST_CASE("read_manifest refuses folders whose run did not succeed", "[traffic]") {
     davn::test::TempDir tmp("davn-manifest");
-    CHECK_THROWS_MATCHES(load_run_manifest(tmp.path()), davn::Error,
+    CHECK_THROWS_MATCHES(read_manifest(tmp.path()), davn::Error,
                          Catch::Message("cannot use run folder '" + tmp.path().string() +
                                         "': it has no manifest.json"));
     davn::test::write_file(tmp / "manifest.json", R"({"status": "failed"})");
-    CHECK_THROWS_MATCHES(load_run_manifest(tmp.path()), davn::Error,
+    CHECK_THROWS_MATCHES(read_manifest(tmp.path()), davn::Error,
                          Catch::Message("cannot use run folder '" + tmp.path().string() +
                                         "': its manifest says status 'failed', not 'ok'"));
     davn::test::write_file(tmp / "manifest.json", R"({"status": )");
-    CHECK_THROWS_WITH(load_run_manifest(tmp.path()), Catch::StartsWith("cannot parse '"));
-    davn::test::write_file(tmp / "manifest.json", R"({"status": "ok", "seed": 3})");
-    CHECK(load_run_manifest(tmp.path())["seed"] == 3);
-    // The recorded fixture is a good run.
-    CHECK(load_run_manifest(davn::test::source_dir() / "data/fixtures/ring-small")["status"] ==
-          "ok");
+    CHECK_THROWS_WITH(read_manifest(tmp.path()), Catch::StartsWith("cannot parse '"));
+    davn::test::write_file(tmp / "manifest.json", R"({"status": "ok", "format": "other/2"})");
+    CHECK_THROWS_WITH(read_manifest(tmp.path()), Catch::EndsWith("its manifest has format 'other/2', not "
+                                                                 "'davn-traffic-run/1'"));
+    davn::test::write_file(tmp / "manifest.json", R"({"status": "ok", "format": "davn-traffic-run/1"})");
+    CHECK_THROWS_WITH(read_manifest(tmp.path()), Catch::StartsWith("cannot read '"));
+    // The recorded fixture is a good run: davn traffic --density 10 --seed 1 --duration 60.
+    const auto m = read_manifest(davn::test::source_dir() / "data/fixtures/ring-small");
+    CHECK(m.status == "ok");
+    CHECK(m.inputs.parameters.density_veh_per_km == 10.0);
+    CHECK(m.inputs.parameters.seed == 1);
+    CHECK(m.inputs.parameters.duration_ms == 60'000);
+    CHECK(m.inputs.sumo_version == "Eclipse SUMO sumo Version 1.15.0");
+    CHECK(m.files.count("fcd.xml.gz") == 1);
 }
 
-TEST_CASE("scan_fcd reads the recorded fixture", "[pipeline][traffic][ingest]") {
+TEST_CASE("a manifest reads back as written", "[traffic]") {
+    davn::test::TempDir tmp("davn-manifest");
+    Manifest m;
+    m.status = "ok";
+    m.inputs = {{25, 5, 60'000, 800, 0.2, 0.05}, "SUMO x", "s"};
+    m.job = job_key(m.inputs);
+    m.vehicles = {100, 75, 20, 5};
+    m.recording = Recording{150, 800, 60'400, 15000, 123, 633.8, 640.2};
+    m.files = {{"fcd.xml.gz", "h"}};
+    m.wall_time_s = 1.235;  // stored to the millisecond
+    davn::test::write_file(tmp / "manifest.json", manifest_text(m));
+    CHECK(manifest_text(read_manifest(tmp.path())) == manifest_text(m));
+}
+
+TEST_CASE("scan_fcd reads the recorded fixture", "[traffic][ingest]") {
     const auto dir = davn::test::source_dir() / "data/fixtures/ring-small";
     const auto s = davn::ingest::scan_fcd(dir / "fcd.xml.gz");
     // The fixture: davn traffic --density 10 --seed 1 --duration 60: 40
@@ -306,7 +323,7 @@ TEST_CASE("scan_fcd reads the recorded fixture", "[pipeline][traffic][ingest]") 
     CHECK_THAT(s.radius_max_m, Catch::WithinAbs(640.2, 0.1));
 }
 
-TEST_CASE("scan_fcd sees a cut-off file", "[pipeline][traffic][ingest]") {
+TEST_CASE("scan_fcd sees a cut-off file", "[traffic][ingest]") {
     davn::test::TempDir tmp("davn-fcdscan");
     const auto plain = tmp / "cut.xml";
     davn::test::write_file(plain, "<fcd-export>\n<timestep time=\"0.00\">\n"
@@ -334,7 +351,7 @@ TEST_CASE("scan_fcd sees a cut-off file", "[pipeline][traffic][ingest]") {
     CHECK_THROWS_AS(davn::ingest::scan_fcd(tmp / "missing.xml.gz"), davn::Error);
 }
 
-TEST_CASE("sumo_version names the installed SUMO", "[pipeline][traffic][sumo]") {
+TEST_CASE("sumo_version names the installed SUMO", "[traffic][sumo]") {
     // The Debian 12 package prints "Eclipse SUMO sumo Version 1.15.0" first.
     CHECK_THAT(sumo_version(), Catch::StartsWith("Eclipse SUMO sumo Version "));
     const char* before = std::getenv("DAVN_SUMO");

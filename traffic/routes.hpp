@@ -2,6 +2,7 @@
 #pragma once
 
 #include "common/random.hpp"
+#include "traffic/scenario.hpp"
 
 #include <cstdint>
 #include <string>
@@ -12,7 +13,7 @@
 // where each one starts, and the SUMO routes file that says so. Pure
 // functions; the only randomness is the seeded shuffle of kinds over the
 // start slots.
-namespace davn::pipeline {
+namespace davn::traffic {
 
 enum class VehicleKind { ordinary, aggressive, emergency };
 
@@ -26,19 +27,13 @@ struct VehicleCounts {
     int emergency = 0;
 };
 
-// round(density * 4.002): vehicles per km of road times the ring's length in
-// km (D2), rounded half away from zero.
+// round(density * ring_length_km): vehicles per km of road times the ring's
+// length (D2), rounded half away from zero.
 int vehicle_count(double density_veh_per_km);
 
 // Exact quotas: aggressive = round(aggressive_share * total), emergency =
 // round(emergency_share * total) but at most what is left, ordinary = rest.
 VehicleCounts vehicle_quotas(int total, double aggressive_share, double emergency_share);
-
-// One edge of the ring in driving order, with its lane length from the net.
-struct RingEdge {
-    std::string id;
-    double length_m = 0.0;
-};
 
 struct Departure {
     std::string id;        // "v0", "v1", ... in slot order
@@ -87,4 +82,4 @@ void shuffle(std::vector<T>& v, SplitMix64& rng) {
 
 } // namespace detail
 
-} // namespace davn::pipeline
+} // namespace davn::traffic

@@ -58,7 +58,7 @@ void check_failed_run(const davn::test::RunResult& r, const fs::path& run,
 
 } // namespace
 
-TEST_CASE("a short real run records a complete, checked run folder", "[pipeline][traffic][sumo]") {
+TEST_CASE("a short real run records a complete, checked run folder", "[traffic][sumo]") {
     TempDir tmp("davn-traffic");
     const auto run = tmp / "run";
     // 60 simulated seconds at 10 veh/km: 40 vehicles, 150 steps, under a second.
@@ -155,7 +155,7 @@ TEST_CASE("a short real run records a complete, checked run folder", "[pipeline]
 }
 
 TEST_CASE("a warm-up is simulated first and records from the warm-up time on",
-          "[pipeline][traffic][sumo]") {
+          "[traffic][sumo]") {
     TempDir tmp("davn-traffic");
     const auto run = tmp / "run";
     const auto r = run_davn({"traffic", "--density", "5", "--seed", "1", "--warmup", "8",
@@ -171,7 +171,7 @@ TEST_CASE("a warm-up is simulated first and records from the warm-up time on",
     CHECK(manifest_of(run)["parameters"]["warmup_ms"] == 8000);
 }
 
-TEST_CASE("a SUMO that aborts mid-run gives a failed run", "[pipeline][traffic][failure]") {
+TEST_CASE("a SUMO that aborts mid-run gives a failed run", "[traffic][failure]") {
     TempDir tmp("davn-traffic");
     // What an assertion does: a gzip stream cut inside a record, the
     // collision file without its root's end, exit status 134.
@@ -192,7 +192,7 @@ TEST_CASE("a SUMO that aborts mid-run gives a failed run", "[pipeline][traffic][
 }
 
 TEST_CASE("a SUMO that exits 0 with a truncated gzip stream gives a failed run",
-          "[pipeline][traffic][failure]") {
+          "[traffic][failure]") {
     TempDir tmp("davn-traffic");
     const auto gz = read_file(davn::test::source_dir() / "data/fixtures/ring-small/fcd.xml.gz");
     write_file(tmp / "half.gz", gz.substr(0, gz.size() / 2));
@@ -207,7 +207,7 @@ TEST_CASE("a SUMO that exits 0 with a truncated gzip stream gives a failed run",
     check_failed_run(r, run, "fcd.xml.gz is cut off");
 }
 
-TEST_CASE("a SUMO stopped early exits 0 but gives a failed run", "[pipeline][traffic][failure]") {
+TEST_CASE("a SUMO stopped early exits 0 but gives a failed run", "[traffic][failure]") {
     TempDir tmp("davn-traffic");
     const auto run = tmp / "run";
     SECTION("stopped at 20 s of 60 (what SIGTERM leaves: closed files, exit 0)") {
@@ -216,7 +216,7 @@ TEST_CASE("a SUMO stopped early exits 0 but gives a failed run", "[pipeline][tra
         const auto r = run_davn({"traffic", "--density", "10", "--seed", "1", "--duration", "60",
                                  "-o", run.string()},
                                 {"DAVN_SUMO=" + sumo.string()});
-        check_failed_run(r, run, "fcd.xml.gz ends at time 19.60 s, not at the last step 59.60 s");
+        check_failed_run(r, run, "fcd.xml.gz ends at time 19.6 s, not at the last step 59.6 s");
         const auto s = davn::ingest::scan_fcd(fs::path(run.string() + ".failed") /
                                                       "fcd.xml.gz");
         CHECK(s.closed);
@@ -238,7 +238,7 @@ TEST_CASE("a SUMO stopped early exits 0 but gives a failed run", "[pipeline][tra
     }
 }
 
-TEST_CASE("a complete-looking FCD with a wrong record gives a failed run", "[pipeline][traffic][failure]") {
+TEST_CASE("a complete-looking FCD with a wrong record gives a failed run", "[traffic][failure]") {
     // The real SUMO runs 8 s; then one thing of what it wrote is spoilt.
     TempDir tmp("davn-traffic");
     const auto run = tmp / "run";
@@ -265,7 +265,7 @@ TEST_CASE("a complete-looking FCD with a wrong record gives a failed run", "[pip
 }
 
 TEST_CASE("davn stopped by SIGTERM passes it on and records a failed run",
-          "[pipeline][traffic][failure]") {
+          "[traffic][failure]") {
     TempDir tmp("davn-traffic");
     // The fake sumo plays the scheduler: it sends SIGTERM to davn (its
     // parent) and, like SUMO, exits 0 when davn passes the signal on.
@@ -279,22 +279,34 @@ TEST_CASE("davn stopped by SIGTERM passes it on and records a failed run",
     check_failed_run(r, run, "stopped by signal 15 (SIGTERM) while sumo ran");
 }
 
-TEST_CASE("a SUMO that cannot load its net gives a failed run", "[pipeline][traffic][failure]") {
+TEST_CASE("a SUMO that cannot load its net gives a failed run", "[traffic][failure]") {
     TempDir tmp("davn-traffic");
-    // netconvert builds the net, then the file is cut short: SUMO's XML
-    // parser refuses it at load time.
+    // netconvert builds the net, then an edge is made to start at a junction
+    // the net lacks: well-formed XML that SUMO refuses at load time.
     const auto netconvert = script(tmp, "netconvert-broken",
+                                   "netconvert \"$@\" || exit $?\n"
+                                   "sed -i 's/from=\"east\"/from=\"nowhere\"/' ring.net.xml\n");
+    const auto run = tmp / "run";
+    const auto r = run_davn({"traffic", "--density", "10", "--seed", "1", "--duration", "60",
+                             "-o", run.string()},
+                            {"DAVN_NETCONVERT=" + netconvert.string()});
+    check_failed_run(r, run, "sumo exited with status 1");
+    CHECK_THAT(r.err, Catch::Contains("Error: Unknown from-node 'nowhere'"));
+}
+
+TEST_CASE("a net cut short is refused at the place it ends", "[traffic][failure]") {
+    TempDir tmp("davn-traffic");
+    const auto netconvert = script(tmp, "netconvert-cut",
                                    "netconvert \"$@\" || exit $?\n"
                                    "truncate -s -400 ring.net.xml\n");
     const auto run = tmp / "run";
     const auto r = run_davn({"traffic", "--density", "10", "--seed", "1", "--duration", "60",
                              "-o", run.string()},
                             {"DAVN_NETCONVERT=" + netconvert.string()});
-    check_failed_run(r, run, "sumo exited with status 1");
-    CHECK_THAT(r.err, Catch::Contains("Error"));
+    check_failed_run(r, run, "cannot parse XML at ring.net.xml:");
 }
 
-TEST_CASE("a missing sumo is named with how to install it", "[pipeline][traffic][failure]") {
+TEST_CASE("a missing sumo is named with how to install it", "[traffic][failure]") {
     TempDir tmp("davn-traffic");
     const auto run = tmp / "run";
     const auto r = run_davn({"traffic", "--density", "10", "--seed", "1", "-o", run.string()},
@@ -306,7 +318,7 @@ TEST_CASE("a missing sumo is named with how to install it", "[pipeline][traffic]
     CHECK_FALSE(fs::exists(tmp / "run.failed"));
 }
 
-TEST_CASE("davn traffic usage errors exit 2 naming the argument", "[pipeline][traffic][cli]") {
+TEST_CASE("davn traffic usage errors exit 2 naming the argument", "[traffic][cli]") {
     TempDir tmp("davn-traffic");
     const auto out = (tmp / "run").string();
     struct Case {
@@ -323,13 +335,13 @@ TEST_CASE("davn traffic usage errors exit 2 naming the argument", "[pipeline][tr
         {{"--density", "10", "--seed", "1", "--aggressive", "0.9", "--emergency", "0.2"},
          "invalid --aggressive 0.9 with --emergency 0.2: the shares sum above 1"},
         {{"--density", "10", "--seed", "1", "--duration", "3600.1"},
-         "invalid --duration 3600.10 s: must be a positive multiple of the 0.4 s step"},
+         "invalid --duration 3600.1 s: must be a positive multiple of the 0.4 s step"},
         {{"--density", "10", "--seed", "1", "--duration", "abc"},
          "invalid --duration 'abc': expected seconds as a non-negative decimal"},
         {{"--density", "10", "--seed", "1", "--warmup", "-4"},
          "invalid --warmup '-4': expected seconds as a non-negative decimal"},
         {{"--density", "10", "--seed", "1", "--warmup", "1"},
-         "invalid --warmup 1.00 s: must be a non-negative multiple of the 0.4 s step"},
+         "invalid --warmup 1 s: must be a non-negative multiple of the 0.4 s step"},
         {{"--density", "10", "--seed", "2147483648"},
          "invalid --seed 2147483648: SUMO takes seeds from 0 to 2147483647"},
         {{"--seed", "1"}, "--density"},

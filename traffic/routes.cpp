@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "pipeline/routes.hpp"
+#include "traffic/routes.hpp"
 
 #include "common/error.hpp"
 
@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-namespace davn::pipeline {
+namespace davn::traffic {
 
 std::string_view vtype_id(VehicleKind kind) noexcept {
     switch (kind) {
@@ -19,8 +19,7 @@ std::string_view vtype_id(VehicleKind kind) noexcept {
 }
 
 int vehicle_count(double density_veh_per_km) {
-    // 4.002 km: the ring's circumference, 2 pi 637 m, as the report rounds it.
-    return static_cast<int>(std::llround(density_veh_per_km * 4.002));
+    return static_cast<int>(std::llround(density_veh_per_km * ring_length_km));
 }
 
 VehicleCounts vehicle_quotas(int total, double aggressive_share, double emergency_share) {
@@ -129,4 +128,4 @@ std::size_t uniform_index(SplitMix64& rng, std::size_t n) noexcept {
 
 } // namespace detail
 
-} // namespace davn::pipeline
+} // namespace davn::traffic

@@ -1,0 +1,16 @@
+# SPDX-License-Identifier: MIT
+# The traffic stage: SUMO runs of the ring scenario, their routes, the run
+# check and the manifest.
+add_library(davn_traffic STATIC
+  scenario.cpp
+  routes.cpp
+  sumo.cpp
+  run.cpp
+  manifest.cpp)
+target_include_directories(davn_traffic PUBLIC ${PROJECT_SOURCE_DIR})
+# Where `davn traffic` finds the ring scenario unless given --scenario.
+set_source_files_properties(scenario.cpp PROPERTIES COMPILE_DEFINITIONS
+  DAVN_SOURCE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios/ring")
+target_link_libraries(davn_traffic
+  PUBLIC davn_ingest davn_common
+  PRIVATE nlohmann_json::nlohmann_json)

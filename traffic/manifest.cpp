@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: MIT
+#include "traffic/manifest.hpp"
+
+#include "common/error.hpp"
+#include "common/files.hpp"
+#include "traffic/scenario.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+namespace davn::traffic {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+std::string manifest_text(const Manifest& m) {
+    const auto& p = m.inputs.parameters;
+    json j;
+    j["format"] = manifest_format;
+    j["status"] = m.status;
+    if (!m.failure.empty()) {
+        j["failure"] = m.failure;
+    }
+    j["davn"] = {{"version", m.davn_version}, {"commit", m.davn_commit}};
+    j["sumo"] = {{"version", m.inputs.sumo_version}, {"program", m.sumo_program}, {"exit_status", m.sumo_exit_status}};
+    j["netconvert"] = {{"version", m.netconvert_version}, {"program", m.netconvert_program}};
+    j["command_line"] = m.command_line;
+    j["job"] = m.job;
+    j["scenario"] = {{"name", "ring"}, {"sha256", m.inputs.scenario_sha256}};
+    j["parameters"] = {
+        {"density_veh_per_km", p.density_veh_per_km},
+        {"seed", p.seed},
+        {"duration_ms", p.duration_ms},
+        {"warmup_ms", p.warmup_ms},
+        {"step_ms", step_ms},
+        {"aggressive_share", p.aggressive_share},
+        {"emergency_share", p.emergency_share},
+    };
+    j["vehicles"] = {{"total", m.vehicles.total},
+                     {"ordinary", m.vehicles.ordinary},
+                     {"aggressive", m.vehicles.aggressive},
+                     {"emergency", m.vehicles.emergency}};
+    if (const auto& r = m.recording) {
+        j["recording"] = {
+            {"timesteps", r->timesteps},
+            {"first_time_ms", r->first_time_ms ? json(*r->first_time_ms) : json(nullptr)},
+            {"last_time_ms", r->last_time_ms ? json(*r->last_time_ms) : json(nullptr)},
+            {"records", r->records},
+            {"fcd_decompressed_bytes", r->fcd_decompressed_bytes},
+            {"radius_min_m", r->radius_min_m},
+            {"radius_max_m", r->radius_max_m},
+        };
+    }
+    j["collision_records"] = m.collision_records;
+    j["wall_time_s"] = std::round(m.wall_time_s * 1000.0) / 1000.0;
+    j["files"] = m.files;
+    return j.dump(2) + "\n";
+}
+
+Manifest read_manifest(const fs::path& run_dir) {
+    const fs::path path = run_dir / "manifest.json";
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) {
+        throw Error(fmt::format("cannot use run folder '{}': it has no manifest.json", run_dir.string()));
+    }
+    json j;
+    try {
+        j = json::parse(read_file(path));
+    } catch (const json::exception& e) {
+        throw Error(fmt::format("cannot parse '{}': {}", path.string(), e.what()));
+    }
+    const auto text = [&](const json& o, const char* key) {
+        return o.is_object() && o.contains(key) && o[key].is_string() ? o[key].get<std::string>() : std::string();
+    };
+    Manifest m;
+    m.status = j.is_object() && j.contains("status") && j["status"].is_string() ? text(j, "status") : "(none)";
+    if (m.status != "ok") {
+        throw Error(fmt::format("cannot use run folder '{}': its manifest says status '{}', not 'ok'",
+                                run_dir.string(), m.status));
+    }
+    if (text(j, "format") != manifest_format) {
+        throw Error(fmt::format("cannot use run folder '{}': its manifest has format '{}', not '{}'",
+                                run_dir.string(), text(j, "format"), manifest_format));
+    }
+    try {
+        const auto& pj = j.at("parameters");
+        auto& p = m.inputs.parameters;
+        p.density_veh_per_km = pj.at("density_veh_per_km").get<double>();
+        p.seed = pj.at("seed").get<std::uint64_t>();
+        p.duration_ms = pj.at("duration_ms").get<std::int64_t>();
+        p.warmup_ms = pj.at("warmup_ms").get<std::int64_t>();
+        p.aggressive_share = pj.at("aggressive_share").get<double>();
+        p.emergency_share = pj.at("emergency_share").get<double>();
+        m.inputs.sumo_version = j.at("sumo").at("version").get<std::string>();
+        m.sumo_program = text(j.at("sumo"), "program");
+        m.sumo_exit_status = j.at("sumo").value("exit_status", -1);
+        m.inputs.scenario_sha256 = j.at("scenario").at("sha256").get<std::string>();
+        m.job = j.at("job").get<std::string>();
+        m.davn_version = text(j.value("davn", json::object()), "version");
+        m.davn_commit = text(j.value("davn", json::object()), "commit");
+        m.netconvert_version = text(j.value("netconvert", json::object()), "version");
+        m.netconvert_program = text(j.value("netconvert", json::object()), "program");
+        m.command_line = j.value("command_line", std::vector<std::string>{});
+        const auto v = j.value("vehicles", json::object());
+        m.vehicles = {v.value("total", 0), v.value("ordinary", 0), v.value("aggressive", 0), v.value("emergency", 0)};
+        if (j.contains("recording") && j["recording"].is_object()) {
+            const auto& r = j["recording"];
+            Recording rec;
+            rec.timesteps = r.value("timesteps", std::uint64_t{0});
+            if (r.contains("first_time_ms") && r["first_time_ms"].is_number()) rec.first_time_ms = r["first_time_ms"];
+            if (r.contains("last_time_ms") && r["last_time_ms"].is_number()) rec.last_time_ms = r["last_time_ms"];
+            rec.records = r.value("records", std::uint64_t{0});
+            rec.fcd_decompressed_bytes = r.value("fcd_decompressed_bytes", std::uint64_t{0});
+            rec.radius_min_m = r.value("radius_min_m", 0.0);
+            rec.radius_max_m = r.value("radius_max_m", 0.0);
+            m.recording = rec;
+        }
+        m.collision_records = j.value("collision_records", std::uint64_t{0});
+        m.wall_time_s = j.value("wall_time_s", 0.0);
+        m.files = j.value("files", std::map<std::string, std::string>{});
+    } catch (const json::exception& e) {
+        throw Error(fmt::format("cannot read '{}': {}", path.string(), e.what()));
+    }
+    return m;
+}
+
+} // namespace davn::traffic

@@ -1,0 +1,406 @@
+// SPDX-License-Identifier: MIT
+#include "traffic/run.hpp"
+
+#include "common/error.hpp"
+#include "common/files.hpp"
+#include "common/log.hpp"
+#include "common/process.hpp"
+#include "common/sha256.hpp"
+#include "common/text.hpp"
+#include "common/version.hpp"
+#include "ingest/collisions.hpp"
+#include "ingest/fcd_check.hpp"
+#include "traffic/manifest.hpp"
+#include "traffic/scenario.hpp"
+#include "traffic/sumo.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <set>
+
+namespace davn::traffic {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string share_text(double v) { return fmt::format("{}", v); }
+
+// The exact SUMO configuration of a run (its run.sumocfg).
+std::string sumo_config(const Parameters& p) {
+    return fmt::format(
+        R"(<?xml version="1.0" encoding="UTF-8"?>
+<!-- Written by davn traffic: the exact SUMO configuration of this run. -->
+<configuration>
+    <input>
+        <net-file value="ring.net.xml"/>
+        <route-files value="routes.rou.xml"/>
+        <additional-files value="scenario/vtypes.add.xml"/>
+    </input>
+    <time>
+        <begin value="0"/>
+        <end value="{end}"/>
+        <step-length value="{step}"/>
+    </time>
+    <processing>
+        <step-method.ballistic value="true"/>
+        <time-to-teleport value="-1"/>
+        <collision.action value="warn"/>
+        <collision.mingap-factor value="0"/>
+    </processing>
+    <random_number>
+        <seed value="{seed}"/>
+    </random_number>
+    <output>
+        <fcd-output value="fcd.xml.gz"/>
+        <fcd-output.max-leader-distance value="100"/>
+        <fcd-output.acceleration value="true"/>
+        <device.fcd.begin value="{begin}"/>
+        <collision-output value="collisions.xml"/>
+    </output>
+    <report>
+        <log value="sumo.log"/>
+        <step-log.period value="25"/>
+    </report>
+</configuration>
+)",
+        fmt::arg("end", seconds_text(p.warmup_ms + p.duration_ms)), fmt::arg("step", seconds_text(step_ms)),
+        fmt::arg("seed", p.seed), fmt::arg("begin", seconds_text(p.warmup_ms)));
+}
+
+// Every regular file under `dir` except the manifest, by relative path.
+std::map<std::string, std::string> file_hashes(const fs::path& dir) {
+    std::map<std::string, std::string> files;
+    for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+        if (!entry.is_regular_file()) {
+            continue;
+        }
+        const auto rel = fs::relative(entry.path(), dir).generic_string();
+        if (rel != "manifest.json") {
+            files[rel] = sha256_file(entry.path());
+        }
+    }
+    return files;
+}
+
+std::vector<std::string> last_lines(const fs::path& file, std::size_t n) {
+    std::error_code ec;
+    if (!fs::exists(file, ec)) {
+        return {};
+    }
+    auto lines = split_lines(read_file(file));
+    std::erase_if(lines, [](const std::string& l) { return trim(l).empty(); });
+    if (lines.size() > n) {
+        lines.erase(lines.begin(), lines.end() - static_cast<std::ptrdiff_t>(n));
+    }
+    return lines;
+}
+
+// Why the recorded FCD is not the complete run, or nothing.
+std::optional<std::string> check_fcd(const ingest::FcdScan& s, const Parameters& p, int vehicles) {
+    if (!s.intact) {
+        return "fcd.xml.gz is cut off (the gzip stream ends early)";
+    }
+    if (!s.closed) {
+        return "fcd.xml.gz is not closed (no </fcd-export>)";
+    }
+    const auto expected_steps = static_cast<std::size_t>(p.duration_ms / step_ms);
+    const std::int64_t last_ms = p.warmup_ms + p.duration_ms - step_ms;
+    if (s.times_ms.empty()) {
+        return "fcd.xml.gz holds no timestep";
+    }
+    if (s.times_ms.back() != last_ms) {
+        return fmt::format("fcd.xml.gz ends at time {} s, not at the last step {} s", seconds_text(s.times_ms.back()),
+                           seconds_text(last_ms));
+    }
+    if (s.times_ms.size() != expected_steps) {
+        return fmt::format("fcd.xml.gz holds {} timesteps, not {}", s.times_ms.size(), expected_steps);
+    }
+    for (std::size_t i = 0; i < s.times_ms.size(); ++i) {
+        const std::int64_t want = p.warmup_ms + static_cast<std::int64_t>(i) * step_ms;
+        if (s.times_ms[i] != want) {
+            return fmt::format("timestep {} of fcd.xml.gz is at {} s, not {} s", i + 1, seconds_text(s.times_ms[i]),
+                               seconds_text(want));
+        }
+        if (s.vehicles[i] != static_cast<std::uint32_t>(vehicles)) {
+            return fmt::format("timestep {} s of fcd.xml.gz holds {} vehicles, not {}", seconds_text(s.times_ms[i]),
+                               s.vehicles[i], vehicles);
+        }
+    }
+    if (s.radius_min_m < ring_radius_m - ring_half_width_m || s.radius_max_m > ring_radius_m + ring_half_width_m) {
+        return fmt::format("fcd.xml.gz has positions {:.2f} to {:.2f} m from (0,0), outside the ring's band {:.1f} to "
+                           "{:.1f} m",
+                           s.radius_min_m, s.radius_max_m, ring_radius_m - ring_half_width_m,
+                           ring_radius_m + ring_half_width_m);
+    }
+    return std::nullopt;
+}
+
+// Why collisions.xml is not a complete collision output, or nothing; the
+// number of its records in `count`.
+std::optional<std::string> check_collisions(const fs::path& file, std::uint64_t& count) {
+    std::error_code ec;
+    if (!fs::exists(file, ec)) {
+        return "collisions.xml is missing or not closed (SUMO wrote none)";
+    }
+    try {
+        count = ingest::read_collisions(file).rows.size();
+    } catch (const Error& e) {
+        return fmt::format("collisions.xml is missing or not closed ({})", e.what());
+    }
+    return std::nullopt;
+}
+
+// SUMO's console, minus what its own log (sumo.log) repeats: what the log
+// lacks, such as a crash before the log was opened.
+std::string console_extra(const std::string& console, const fs::path& dir) {
+    std::error_code ec;
+    const auto logged = fs::exists(dir / "sumo.log", ec) ? split_lines(read_file(dir / "sumo.log"))
+                                                          : std::vector<std::string>{};
+    const std::set<std::string> seen(logged.begin(), logged.end());
+    std::string extra;
+    for (const auto& line : split_lines(console)) {
+        if (!seen.contains(line)) {
+            extra += line;
+            extra += '\n';
+        }
+    }
+    return extra;
+}
+
+} // namespace
+
+std::string job_key(const RunInputs& in) {
+    // Shares and density in "%.17g" round-trip exactly; the string is the
+    // key's definition (docs/TRAFFIC.md). The version names the way davn
+    // turns these into SUMO inputs (routes, config): bump it when that
+    // changes, so sweeps do not reuse runs made the old way.
+    // v2: vehicles evenly spaced on each lane when the lanes do not divide N.
+    const auto& p = in.parameters;
+    const auto text = fmt::format(
+        "davn traffic job v2\nsumo {}\nscenario {}\ndensity {:.17g}\nseed {}\nduration_ms {}\n"
+        "warmup_ms {}\nstep_ms {}\naggressive {:.17g}\nemergency {:.17g}\n",
+        in.sumo_version, in.scenario_sha256, p.density_veh_per_km, p.seed, p.duration_ms, p.warmup_ms, step_ms,
+        p.aggressive_share, p.emergency_share);
+    return sha256_hex(text);
+}
+
+std::optional<Problem> check(const Parameters& p) {
+    if (!(p.density_veh_per_km > 0.0) || !std::isfinite(p.density_veh_per_km)) {
+        return Problem{"density", share_text(p.density_veh_per_km), "must be a number above 0"};
+    }
+    if (vehicle_count(p.density_veh_per_km) < 1) {
+        return Problem{"density", share_text(p.density_veh_per_km),
+                       fmt::format("gives no vehicle on the {} km ring", ring_length_km)};
+    }
+    if (!(p.aggressive_share >= 0.0 && p.aggressive_share <= 1.0)) {
+        return Problem{"aggressive", share_text(p.aggressive_share), "must lie in [0, 1]"};
+    }
+    if (!(p.emergency_share >= 0.0 && p.emergency_share <= 1.0)) {
+        return Problem{"emergency", share_text(p.emergency_share), "must lie in [0, 1]"};
+    }
+    if (p.aggressive_share + p.emergency_share > 1.0) {
+        return Problem{"aggressive", share_text(p.aggressive_share), "the shares sum above 1", "emergency",
+                       share_text(p.emergency_share)};
+    }
+    const auto step = seconds_text(step_ms);
+    if (p.duration_ms <= 0 || p.duration_ms % step_ms != 0) {
+        return Problem{"duration", seconds_text(p.duration_ms) + " s",
+                       fmt::format("must be a positive multiple of the {} s step", step)};
+    }
+    if (p.warmup_ms < 0 || p.warmup_ms % step_ms != 0) {
+        return Problem{"warmup", seconds_text(p.warmup_ms) + " s",
+                       fmt::format("must be a non-negative multiple of the {} s step", step)};
+    }
+    // SUMO's --seed is an int: it ignores larger values and runs with its default seed.
+    if (p.seed > 2147483647u) {
+        return Problem{"seed", std::to_string(p.seed), "SUMO takes seeds from 0 to 2147483647"};
+    }
+    return std::nullopt;
+}
+
+void validate(const Parameters& p) {
+    if (const auto problem = check(p)) {
+        const auto& q = *problem;
+        throw UsageError(q.other_field.empty()
+                             ? fmt::format("invalid --{} {}: {}", q.field, q.value, q.rule)
+                             : fmt::format("invalid --{} {} with --{} {}: {}", q.field, q.value, q.other_field,
+                                           q.other_value, q.rule));
+    }
+}
+
+RunResult run_traffic(const RunOptions& o) {
+    const auto& p = o.parameters;
+    validate(p);
+    if (o.run_dir.empty()) {
+        throw UsageError("missing -o RUN_DIR");
+    }
+    const auto wall_start = std::chrono::steady_clock::now();
+
+    const fs::path scenario = o.scenario_dir.empty() ? default_scenario_dir() : o.scenario_dir;
+    Manifest manifest;
+    manifest.inputs.parameters = p;
+    manifest.inputs.scenario_sha256 = scenario_hash(scenario);
+
+    AtomicOutput out(o.run_dir, o.force, AtomicOutput::Kind::directory);
+    const fs::path dir = out.temp_path();
+
+    const fs::path sumo = require_sumo();
+    const fs::path netconvert = require_netconvert();
+    manifest.inputs.sumo_version = program_version(sumo);
+    manifest.davn_version = version();
+    manifest.davn_commit = git_commit();
+    manifest.sumo_program = sumo.string();
+    manifest.netconvert_program = netconvert.string();
+    manifest.netconvert_version = program_version(netconvert);
+    manifest.command_line = o.command_line;
+    manifest.job = job_key(manifest.inputs);
+
+    RunResult result;
+    result.counts = vehicle_quotas(vehicle_count(p.density_veh_per_km), p.aggressive_share, p.emergency_share);
+    manifest.vehicles = result.counts;
+
+    // Without SUMO_HOME, SUMO warns that it cannot validate its XML.
+    std::vector<std::pair<std::string, std::optional<std::string>>> env;
+    std::error_code ec;
+    if (std::getenv("SUMO_HOME") == nullptr && fs::is_directory("/usr/share/sumo", ec)) {
+        env.emplace_back("SUMO_HOME", "/usr/share/sumo");
+    }
+
+    std::optional<std::string> failure;
+    try {
+        fs::create_directory(dir / "scenario");
+        for (const char* name : scenario_files) {
+            fs::copy_file(scenario / name, dir / "scenario" / name);
+        }
+
+        Command nc;
+        nc.program = netconvert;
+        nc.args = netconvert_options();
+        nc.cwd = dir;
+        nc.env = env;
+        const auto built = capture(nc);
+        write_file(dir / "netconvert.log", built.output);
+        if (!built.status.ok()) {
+            failure = fmt::format("netconvert exited with status {}", built.status.shell_code());
+        }
+
+        if (!failure) {
+            const auto ring = ring_from_net(dir / "ring.net.xml");
+            double circumference = 0.0;
+            for (const auto& e : ring) {
+                circumference += e.length_m;
+            }
+            const double end_s = static_cast<double>(p.warmup_ms + p.duration_ms) / 1000.0;
+            const int repeat = static_cast<int>(std::ceil(end_s * max_vehicle_speed_mps / circumference)) + 1;
+            const auto plan = plan_routes(result.counts, p.seed, ring, ring_lanes);
+            write_file(dir / "routes.rou.xml", routes_xml(plan, ring, repeat));
+            write_file(dir / "run.sumocfg", sumo_config(p));
+
+            std::optional<Progress> progress;
+            if (o.show_progress) {
+                progress.emplace("sumo", end_s, "s");
+            }
+            Command run;
+            run.program = sumo;
+            run.args = {"-c", "run.sumocfg"};
+            run.cwd = dir;
+            run.env = env;
+            run.pipe_output = true;
+            run.own_process_group = true;
+            auto child = Process::start(run);
+            std::string console;
+            int stop_signal = 0;
+            {
+                SignalForward forward(child);
+                child.read_lines([&](std::string_view line) {
+                    if (line.starts_with("Step #")) {
+                        if (progress) {
+                            progress->update(std::atof(std::string(line.substr(6, 16)).c_str()));
+                        }
+                        return;
+                    }
+                    if (!trim(line).empty()) {
+                        console.append(line);
+                        console.push_back('\n');
+                    }
+                });
+                const auto status = child.wait();
+                manifest.sumo_exit_status = status.shell_code();
+                stop_signal = forward.received();
+            }
+            if (progress) {
+                progress->finish();
+            }
+            if (const auto extra = console_extra(console, dir); !extra.empty()) {
+                write_file(dir / "sumo-console.log", extra);
+            }
+
+            if (stop_signal != 0) {
+                failure = fmt::format("stopped by {} while sumo ran", ExitStatus{-1, stop_signal}.text());
+            } else if (manifest.sumo_exit_status != 0) {
+                failure = fmt::format("sumo exited with status {}", manifest.sumo_exit_status);
+            } else if (!fs::exists(dir / "fcd.xml.gz", ec)) {
+                failure = "sumo wrote no fcd.xml.gz";
+            } else {
+                const auto scan = ingest::scan_fcd(dir / "fcd.xml.gz");
+                Recording r;
+                r.timesteps = scan.times_ms.size();
+                if (!scan.times_ms.empty()) {
+                    r.first_time_ms = scan.times_ms.front();
+                    r.last_time_ms = scan.times_ms.back();
+                }
+                r.records = scan.records;
+                r.fcd_decompressed_bytes = scan.bytes;
+                r.radius_min_m = scan.radius_min_m;
+                r.radius_max_m = scan.radius_max_m;
+                manifest.recording = r;
+                failure = check_fcd(scan, p, result.counts.total);
+            }
+            // SUMO writes the collision file as it goes; a run cut short
+            // may leave it without its root's end tag.
+            const auto collisions = check_collisions(dir / "collisions.xml", result.collisions);
+            if (!failure) {
+                failure = collisions;
+            }
+        }
+    } catch (const Error& e) {
+        failure = e.what();
+    } catch (const fs::filesystem_error& e) {
+        failure = e.what();
+    }
+
+    manifest.collision_records = result.collisions;
+    result.ok = !failure.has_value();
+    manifest.status = result.ok ? "ok" : "failed";
+    if (failure) {
+        manifest.failure = result.failure = *failure;
+    }
+    result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    manifest.wall_time_s = result.wall_time_s;
+    manifest.files = file_hashes(dir);
+    write_file(dir / "manifest.json", manifest_text(manifest));
+
+    if (result.ok) {
+        out.commit();
+        result.run_dir = o.run_dir;
+    } else {
+        for (const char* log : {"sumo.log", "sumo-console.log", "netconvert.log"}) {
+            result.log_tail = last_lines(dir / log, 15);
+            if (!result.log_tail.empty()) {
+                break;
+            }
+        }
+        fs::path failed = o.run_dir;
+        failed += ".failed";
+        out.keep_as(failed);
+        result.run_dir = failed;
+    }
+    return result;
+}
+
+} // namespace davn::traffic
