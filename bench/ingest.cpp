@@ -4,8 +4,9 @@
 //   bench_ingest ingest FCD OUT GZIP SHUFFLE CHUNK  whole ingest with a given record storage
 //   bench_ingest readback TRACE [STEPS]             the replay's 8 columns, in blocks of STEPS
 #include "ingest/fcd_reader.hpp"
-#include "pipeline/trace_file.hpp"
-#include "pipeline/trace_ingest.hpp"
+#include "formats/trace.hpp"
+#include "pipeline/ingest.hpp"
+#include "pipeline/replay.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -54,12 +55,13 @@ int main(int argc, char** argv) try {
                     static_cast<double>(std::filesystem::file_size(o.output)) / 1e6);
     } else if (mode == "readback" && argc >= 3) {
         const std::uint64_t block = argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 256;
-        davn::pipeline::TraceReader r(argv[2]);
-        davn::pipeline::TraceRecords rec;
+        davn::formats::TraceReader r(argv[2]);
+        davn::formats::TraceRecords rec;
+        const auto columns = davn::pipeline::replay_columns(true);
         std::uint64_t n = 0;
         double check = 0.0;
         for (std::uint64_t s = 0; s < r.step_count(); s += block) {
-            r.read_steps(s, std::min(block, r.step_count() - s), rec);
+            r.read_steps(s, std::min(block, r.step_count() - s), rec, columns);
             n += rec.records();
             if (!rec.x.empty()) check += rec.x.front();
         }

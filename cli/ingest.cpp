@@ -2,7 +2,7 @@
 #include "cli/commands.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
-#include "pipeline/trace_ingest.hpp"
+#include "pipeline/ingest.hpp"
 
 #include <fmt/format.h>
 

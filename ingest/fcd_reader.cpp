@@ -144,19 +144,9 @@ const char* find(const char* b, const char* e, std::string_view what) {
 } // namespace
 
 void FcdBatch::clear() noexcept {
+    RecordColumns::clear();
     time.clear();
     count.clear();
-    vehicle.clear();
-    lane.clear();
-    leader.clear();
-    x.clear();
-    y.clear();
-    speed.clear();
-    angle.clear();
-    pos.clear();
-    acceleration.clear();
-    leader_gap.clear();
-    leader_speed.clear();
 }
 
 std::vector<std::string> attribute_names(unsigned present) {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "ingest/records.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -13,18 +15,12 @@ namespace davn::ingest {
 
 // One batch of complete timesteps as columns. The reader refills the same
 // object for every batch (the vectors keep their capacity).
-struct FcdBatch {
-    // Per step of this batch.
+struct FcdBatch : RecordColumns {
+    // Per step of this batch; its records follow in file order within each step.
     std::vector<double> time;
     std::vector<std::uint32_t> count;  // records of each step
-    // Per record, in file order within each step.
-    std::vector<std::int32_t> vehicle;  // index into FcdReader::vehicle_ids()
-    std::vector<std::int32_t> lane;     // index into FcdReader::lane_ids(), -1 when absent
-    std::vector<std::int32_t> leader;   // vehicle index, -1 for no leader
-    std::vector<double> x, y, speed, angle, pos, acceleration, leader_gap, leader_speed;
 
     std::size_t steps() const noexcept { return time.size(); }
-    std::size_t records() const noexcept { return vehicle.size(); }
     void clear() noexcept;
 };
 

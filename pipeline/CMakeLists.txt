@@ -1,22 +1,13 @@
 # SPDX-License-Identifier: MIT
-# Wires the stages together: traffic runs, trace files, replay, datasets,
-# sweeps. The only library that includes HDF5 (in h5.cpp alone).
+# Wires the stages together: ingest of a run into a trace, replay into a
+# dataset, the replay config, validation and sweeps.
 add_library(davn_pipeline STATIC
   config.cpp
-  dataset.cpp
-  h5.cpp
+  ingest.cpp
   replay.cpp
-  schema.cpp
   sweep.cpp
-  trace_dump.cpp
-  trace_file.cpp
-  trace_ingest.cpp
-  validate.cpp
-)
+  validate.cpp)
 target_include_directories(davn_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
-target_include_directories(davn_pipeline PRIVATE ${HDF5_INCLUDE_DIRS})
-target_compile_definitions(davn_pipeline PRIVATE ${HDF5_DEFINITIONS})
 target_link_libraries(davn_pipeline
-  PUBLIC davn_traffic davn_ingest davn_models davn_schemas davn_common
-  PRIVATE ${HDF5_CXX_LIBRARIES} ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES}
-          nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+  PUBLIC davn_formats davn_traffic davn_ingest davn_models davn_common
+  PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)

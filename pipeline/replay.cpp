@@ -7,9 +7,8 @@
 #include "models/safety.hpp"
 #include "models/step.hpp"
 #include "models/trajectory.hpp"
-#include "pipeline/dataset.hpp"
-#include "pipeline/h5.hpp"
-#include "pipeline/trace_file.hpp"
+#include "formats/dataset.hpp"
+#include "formats/trace.hpp"
 
 #include <fmt/format.h>
 
@@ -24,18 +23,6 @@ namespace {
 // Steps read from the trace at a time: the record buffers are sized for one
 // such block and reused, so memory stays flat over an hour of traffic.
 constexpr std::uint64_t block_steps = 512;
-
-std::vector<std::string> trace_sources(const h5::Group& root) {
-    std::vector<std::string> out;
-    out.push_back(fmt::format("{} {}", root.attr_string("fcd_file"), root.attr_string("fcd_sha256")));
-    if (!root.attr_string("collisions_file").empty()) {
-        out.push_back(fmt::format("{} {}", root.attr_string("collisions_file"), root.attr_string("collisions_sha256")));
-    }
-    if (!root.attr_string("manifest_sha256").empty()) {
-        out.push_back(fmt::format("manifest.json {}", root.attr_string("manifest_sha256")));
-    }
-    return out;
-}
 
 } // namespace
 
@@ -61,36 +48,41 @@ std::vector<std::int32_t> collision_events_per_step(std::size_t steps, std::span
     return events;
 }
 
+ingest::RecordSelection replay_columns(bool has_leader) {
+    ingest::RecordSelection c{};
+    c.vehicle = c.x = c.y = true;
+    c.speed = c.leader = c.leader_gap = c.leader_speed = has_leader;
+    return c;
+}
+
 ReplayResult replay(const ReplayOptions& opt) {
     const auto& params = opt.config.params;
     models::validate(params);
 
-    const TraceReader trace(opt.trace);
-    const auto& root = trace.file().root();
+    const formats::TraceReader trace(opt.trace);
+    const auto& info = trace.info();
+    const auto& tables = trace.tables();
     const auto trace_name = opt.trace.filename().string();
     const std::uint64_t T = trace.step_count();
-    const auto times = trace.times();
-    const auto offsets = trace.offsets();
+    const auto& times = tables.time;
     const double step_s = params.scenario.step_s;
     if (T >= 2) {
-        const bool uniform = root.attr_int("uniform_steps") != 0;
-        if (std::abs(trace.step_length() - step_s) > 1e-9 || !uniform) {
+        if (std::abs(info.step_length - step_s) > 1e-9 || !info.uniform_steps) {
             throw Error(fmt::format("cannot replay '{}': its step is {} s{}, the configured period "
                                     "scenario.step_s is {} s",
-                                    trace_name, trace.step_length(), uniform ? "" : " (not uniform)", step_s));
+                                    trace_name, info.step_length, info.uniform_steps ? "" : " (not uniform)", step_s));
         }
     }
-    const auto present = root.attr_strings("fcd_attributes");
-    const bool has_leader = std::find(present.begin(), present.end(), "leader") != present.end();
+    const bool has_leader = info.has_leader();
     if (!has_leader) {
         warn("trace '{}' has no leader attributes: risky and blocking times are NaN", trace_name);
     }
 
-    const auto emergency = trace.emergency();
+    const auto& emergency = tables.vehicle_emergency;
     // A collision logged at the step just before the first recorded one (the
     // end of a warm-up) is step -1, so that its event is not counted again at
     // step 0; earlier ones are left out.
-    const auto& c = trace.collisions();
+    const auto& c = tables.collisions;
     std::vector<std::int32_t> collision_step(c.step.begin(), c.step.end());
     for (std::size_t k = 0; k < collision_step.size(); ++k) {
         if (collision_step[k] < 0) {
@@ -108,23 +100,23 @@ ReplayResult replay(const ReplayOptions& opt) {
         traj.push_back(models::uav_trajectory(params, i, opt.config.seed, T));
     }
 
-    DatasetProvenance prov;
-    prov.config_text = normalised_text(opt.config);
+    formats::DatasetInfo prov;
+    prov.config = normalised_text(opt.config);
     prov.seed = opt.config.seed;
-    prov.trace_content_hash = trace.content_hash();
-    prov.trace_sources = trace_sources(root);
-    prov.trace_truncated = trace.truncated();
-    prov.sumo_version = root.attr_string("sumo_version");
-    prov.step_length_s = step_s;
+    prov.trace_content_hash = info.content_hash;
+    prov.trace_sources = info.source_lines();
+    prov.trace_truncated = info.truncated;
+    prov.sumo_version = info.source.sumo_version;
+    prov.step_length = step_s;
     prov.leader_attributes = has_leader;
+    prov.traffic = info.traffic;
 
     AtomicOutput out(opt.output, opt.force);
-    DatasetWriter writer(out.temp_path(), prov, U, opt.per_vehicle);
+    formats::DatasetWriter writer(out.temp_path(), prov, {U, opt.per_vehicle, opt.on_chunk});
 
     // Buffers reused for every block and step.
-    const unsigned columns = col_vehicle | col_x | col_y |
-                             (has_leader ? col_speed | col_leader | col_leader_gap | col_leader_speed : 0u);
-    TraceRecords rec;
+    const auto columns = replay_columns(has_leader);
+    formats::TraceRecords rec;
     std::vector<std::uint32_t> step_vehicle;
     std::vector<std::int64_t> step_leader;
     std::vector<std::uint8_t> step_emergency;
@@ -183,7 +175,7 @@ ReplayResult replay(const ReplayOptions& opt) {
                 in.blocking_time_s = blocking;
             }
             models::evaluate_step(params, in, result);
-            const UavStep us{ux, uy, uz, uheading};
+            const formats::UavStep us{ux, uy, uz, uheading};
             writer.add_step(times[t], us, result, collisions[t], static_cast<std::uint32_t>(n), step_vehicle,
                             has_leader ? std::span<const double>(risky) : std::span<const double>(),
                             has_leader ? std::span<const double>(blocking) : std::span<const double>());

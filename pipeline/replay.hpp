@@ -4,15 +4,17 @@
 // Deterministic replay of a trace against the UAVs (report Algorithm 2):
 // every step, the UAV positions from the trajectory models, coverage and
 // serving UAV, the per-UAV observation and the step's collisions, written
-// as a dataset (schemas/dataset-v1.json).
+// as a dataset (formats/dataset.hpp).
 //
 // The output depends on the trace content, the effective config and the
 // seed only (and on the build, recorded as provenance).
 
+#include "ingest/records.hpp"
 #include "pipeline/config.hpp"
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -26,6 +28,8 @@ struct ReplayOptions {
     bool per_vehicle = false;
     bool force = false;   // replace an existing output
     bool progress = true; // progress on stderr
+    // Called after each chunk of steps reaches the file (see DatasetWriterOptions).
+    std::function<void(std::uint64_t steps)> on_chunk;
 };
 
 struct ReplayResult {
@@ -33,6 +37,10 @@ struct ReplayResult {
     std::uint64_t records = 0;
     std::uint64_t collisions = 0;  // events (D3)
 };
+
+// The trace columns a replay reads: positions, and with leader attributes
+// what the safety states need (D24-D26).
+ingest::RecordSelection replay_columns(bool has_leader);
 
 // Writes options.output atomically (temporary sibling, renamed when
 // complete). Throws davn::Error for a trace that cannot be replayed.

@@ -7,7 +7,9 @@
 #include "common/log.hpp"
 #include "common/sha256.hpp"
 #include "pipeline/config.hpp"
-#include "pipeline/dataset.hpp"
+#include "formats/dataset.hpp"
+#include "formats/trace.hpp"
+#include "models/version.hpp"
 #include "common/text.hpp"
 #include "traffic/run.hpp"
 #include "traffic/scenario.hpp"
@@ -29,8 +31,7 @@ using json = nlohmann::json;
 
 namespace {
 
-// Version of the ingest step's output for the same run: part of trace keys.
-constexpr const char* trace_layout = "trace-v1";
+
 
 std::string place(const fs::path& file, const toml::source_region& r) {
     return r.begin.line == 0 ? file.string() : fmt::format("{}:{}:{}", file.string(), r.begin.line, r.begin.column);
@@ -314,7 +315,7 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
 
         SweepJob ingest;
         ingest.kind = "ingest";
-        ingest.key = sha256_hex(fmt::format("ingest\n{}\n{}\n", trace_layout, run.key));
+        ingest.key = sha256_hex(fmt::format("ingest\n{}\n{}\n", formats::trace_layout, run.key));
         ingest.output = out / "traces" / (short_key(ingest.key) + ".h5");
         ingest.args = {"ingest", run.output.string(), "-o", ingest.output.string()};
         ingest.depends = {run_index};
@@ -335,8 +336,8 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
                 const auto text = normalised_text(c);
                 SweepJob r;
                 r.kind = "replay";
-                r.key = sha256_hex(fmt::format("replay\nmodel {}\n{}\ntrace {}\nper_vehicle {}\n{}", model_version,
-                                               dataset_schema_version, ingest.key, spec.per_vehicle, text));
+                r.key = sha256_hex(fmt::format("replay\nmodel {}\n{}\ntrace {}\nper_vehicle {}\n{}", models::model_version,
+                                               formats::dataset_layout, ingest.key, spec.per_vehicle, text));
                 const auto config_file = out / "configs" / (short_key(r.key) + ".toml");
                 r.output = out / "datasets" / (short_key(r.key) + ".h5");
                 r.args = {"replay", ingest.output.string(), "--config", config_file.string(), "-o",

@@ -3,10 +3,6 @@ davn_add_test(test_ingest_reader
   LIBS davn_ingest ZLIB::ZLIB
   SOURCES fcd_reader.cpp collisions.cpp)
 
-davn_add_test(test_ingest_trace
-  LIBS davn_pipeline ZLIB::ZLIB
-  SOURCES trace.cpp)
-
 # The trace against Python's own XML parser (Debian's python3-h5py).
 if(EXISTS /usr/bin/python3)
   foreach(run ring-small ring-collision)

@@ -1,8 +1,4 @@
 # SPDX-License-Identifier: MIT
-davn_add_test(test_h5
-  LIBS davn_pipeline
-  SOURCES h5.cpp)
-
 davn_add_test(test_config
   LIBS davn_pipeline
   SOURCES config.cpp)

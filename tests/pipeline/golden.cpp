@@ -3,7 +3,7 @@
 // replay) must give the approved dataset dump. After a deliberate model or
 // layout change, regenerate with DAVN_UPDATE_GOLDEN=1, review the diff of
 // tests/pipeline/golden/, and bump model_version when values changed.
-#include "pipeline/trace_dump.hpp"
+#include "formats/dump.hpp"
 #include "tests/support/run.hpp"
 
 #include <catch2/catch.hpp>
@@ -46,14 +46,14 @@ TEST_CASE("the fixture run replays to the approved dataset", "[pipeline][golden]
     r = run_davn({"replay", (dir / "trace.h5").string(), "-o", (dir / "ds.h5").string(), "-q", "--per-vehicle"});
     INFO(r.err);
     REQUIRE(r.status == 0);
-    check_golden(davn::pipeline::dump_h5(dir / "ds.h5"),
+    check_golden(davn::formats::dump_h5(dir / "ds.h5"),
                  davn::test::source_dir() / "tests/pipeline/golden/ring-collision.dataset.dump");
 
     SECTION("and the road-following variant to its own") {
         r = run_davn({"replay", (dir / "trace.h5").string(), "-o", (dir / "tan.h5").string(), "-q", "--config",
                       (davn::test::source_dir() / "data/configs/tangential.toml").string()});
         REQUIRE(r.status == 0);
-        check_golden(davn::pipeline::dump_h5(dir / "tan.h5"),
+        check_golden(davn::formats::dump_h5(dir / "tan.h5"),
                      davn::test::source_dir() / "tests/pipeline/golden/ring-collision.tangential.dump");
     }
 }

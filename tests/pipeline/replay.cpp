@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 // davn replay end to end through the CLI: a small FCD written here is
 // ingested and replayed, so each case controls exactly what the trace holds.
+#include "common/process.hpp"
 #include "common/sha256.hpp"
 #include "pipeline/replay.hpp"
-#include "pipeline/h5.hpp"
+#include "formats/dataset.hpp"
+#include "formats/trace.hpp"
 #include "pipeline/validate.hpp"
 #include "tests/support/run.hpp"
 
@@ -11,13 +13,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <csignal>
 #include <chrono>
 #include <numeric>
 #include <cmath>
 #include <thread>
 
 namespace fs = std::filesystem;
-namespace h5 = davn::pipeline::h5;
 using davn::test::run_davn;
 using davn::test::TempDir;
 
@@ -108,22 +110,22 @@ TEST_CASE("replay writes a valid dataset whose content follows the trace", "[pip
     CHECK(report.violations.empty());
     CHECK(report.schema_version == "dataset-v1");
 
-    const auto f = h5::File::open(out);
-    const auto& root = f.root();
-    CHECK(root.open_dataset("/observations").dims() == std::vector<std::uint64_t>{50, 4, 9});
+    const davn::formats::DatasetReader dataset(out);
+    const auto c = dataset.read();
+    CHECK(dataset.steps() == 50);
+    CHECK(c.observations.size() == 50 * 4 * 9);
     // Collision rows at 4.0 and 4.4 s are one event beginning at step 10; 8.0 s is another at step 20.
-    const auto c = root.open_dataset("/collisions").read<std::int32_t>();
-    CHECK(c[10] == 1);
-    CHECK(c[11] == 0);
-    CHECK(c[20] == 1);
-    CHECK(std::accumulate(c.begin(), c.end(), 0) == 2);
+    CHECK(c.collisions[10] == 1);
+    CHECK(c.collisions[11] == 0);
+    CHECK(c.collisions[20] == 1);
+    CHECK(std::accumulate(c.collisions.begin(), c.collisions.end(), 0) == 2);
     // Every vehicle of every step is either served or uncovered.
-    const auto vehicles = root.open_dataset("/details/vehicles").read<std::int32_t>();
-    CHECK(std::all_of(vehicles.begin(), vehicles.end(), [](auto v) { return v == 30; }));
-    CHECK(root.attr_string("trace_content_hash") == h5::File::open(trace).root().attr_string("content_hash"));
-    CHECK_FALSE(root.attr_string("config").empty());
-    CHECK(root.attr_string("config_sha256") == davn::sha256_hex(root.attr_string("config")));
-    CHECK(root.attr_int("leader_attributes") == 1);
+    CHECK(std::all_of(c.vehicles.begin(), c.vehicles.end(), [](auto v) { return v == 30; }));
+    const auto& info = dataset.info();
+    CHECK(info.trace_content_hash == davn::formats::TraceReader(trace).info().content_hash);
+    CHECK_FALSE(info.config.empty());
+    CHECK(info.config_sha256 == davn::sha256_hex(info.config));
+    CHECK(info.leader_attributes);
 }
 
 TEST_CASE("replay of the same inputs gives the same bytes", "[pipeline][replay][determinism]") {
@@ -138,7 +140,7 @@ TEST_CASE("replay of the same inputs gives the same bytes", "[pipeline][replay][
     SECTION("another seed changes the UAV heights and the content hash") {
         REQUIRE(run_davn({"replay", trace.string(), "-o", (dir / "c.h5").string(), "-q", "--per-vehicle", "--seed", "2"})
                     .status == 0);
-        CHECK(davn::pipeline::canonical_hash(dir / "c.h5") != davn::pipeline::canonical_hash(dir / "a.h5"));
+        CHECK(davn::formats::canonical_hash(dir / "c.h5") != davn::formats::canonical_hash(dir / "a.h5"));
     }
 }
 
@@ -150,7 +152,7 @@ TEST_CASE("replay without leader attributes gives NaN risky and blocking times a
     const auto r = run_davn({"replay", trace.string(), "-o", (dir / "ds.h5").string()});
     REQUIRE(r.status == 0);
     CHECK_THAT(r.err, Catch::Contains("warning: trace 'trace.h5' has no leader attributes: risky and blocking times are NaN"));
-    const auto o = h5::File::open(dir / "ds.h5").root().open_dataset("/observations").read<double>();
+    const auto o = davn::formats::DatasetReader(dir / "ds.h5").read().observations;
     for (std::size_t k = 0; k < o.size(); k += 9) {
         CHECK(std::isnan(o[k + 7]));
         CHECK(std::isnan(o[k + 8]));
@@ -161,11 +163,11 @@ TEST_CASE("replay finds risky and blocking vehicles from the leader columns", "[
     TempDir dir;
     const auto trace = make_trace(dir, {});
     REQUIRE(run_davn({"replay", trace.string(), "-o", (dir / "ds.h5").string(), "-q", "--per-vehicle"}).status == 0);
-    const auto f = h5::File::open(dir / "ds.h5");
-    const auto vehicle = f.root().open_dataset("/per_vehicle/vehicle").read<std::int32_t>();
-    const auto risky = f.root().open_dataset("/per_vehicle/risky_time").read<double>();
-    const auto blocking = f.root().open_dataset("/per_vehicle/blocking_time").read<double>();
-    const auto ids = h5::File::open(trace).root().open_dataset("/vehicles/id").read_strings();
+    const auto c = davn::formats::DatasetReader(dir / "ds.h5").read(true);
+    const auto& vehicle = c.pv_vehicle;
+    const auto& risky = c.pv_risky_time;
+    const auto& blocking = c.pv_blocking_time;
+    const auto ids = davn::formats::TraceReader(trace).tables().vehicle_id;
     // v1 drives 30 m/s, 10 m behind a 25 m/s leader: TTC 2 s < 3 s, risky every step (D24),
     // so at step t its episode is (t + 1) * 0.4 s long (D26). The ambulance v0 follows
     // v1 at 2 pi 637 / 30 - 5 = 128 m, beyond 25 m: nobody blocks it (D25).
@@ -221,6 +223,30 @@ TEST_CASE("replay usage errors exit 2 and keep an existing output", "[pipeline][
     CHECK(davn::pipeline::validate_file(dir / "ds.h5").violations.empty());
 }
 
+namespace {
+
+// Replays in a child process that kills itself (SIGKILL: no clean-up of any
+// kind) once the writer reports two chunks of steps on disk.
+davn::ExitStatus replay_killed_after_two_chunks(const fs::path& trace, const fs::path& out, bool force) {
+    auto child = davn::Process::fork([&] {
+        davn::pipeline::ReplayOptions o;
+        o.trace = trace;
+        o.output = out;
+        o.force = force;
+        o.config.seed = 5;
+        o.progress = false;
+        int chunks = 0;
+        o.on_chunk = [&](std::uint64_t) {
+            if (++chunks == 2) std::raise(SIGKILL);
+        };
+        davn::pipeline::replay(o);
+        return 0;
+    });
+    return child.wait();
+}
+
+} // namespace
+
 TEST_CASE("a replay killed while writing leaves nothing under the final name", "[pipeline][replay][atomic]") {
     TempDir dir;
     FcdShape shape;
@@ -228,16 +254,53 @@ TEST_CASE("a replay killed while writing leaves nothing under the final name", "
     shape.vehicles = 5;
     const auto trace = make_trace(dir, shape);
     const auto out = dir / "ds.h5";
-    const auto r = run_davn({"replay", trace.string(), "-o", out.string(), "-q"}, {"DAVN_TEST_KILL_AFTER_CHUNKS=2"});
-    CHECK(r.status == 128 + 9);  // SIGKILL, after two chunks were written
+    CHECK(replay_killed_after_two_chunks(trace, out, false).signal == SIGKILL);
     CHECK_FALSE(fs::exists(out));
 
     SECTION("and never damages an existing file") {
         REQUIRE(run_davn({"replay", trace.string(), "-o", out.string(), "-q"}).status == 0);
         const auto before = davn::sha256_file(out);
-        const auto k = run_davn({"replay", trace.string(), "-o", out.string(), "-q", "--force", "--seed", "5"},
-                                {"DAVN_TEST_KILL_AFTER_CHUNKS=2"});
-        CHECK(k.status == 128 + 9);
+        CHECK(replay_killed_after_two_chunks(trace, out, true).signal == SIGKILL);
         CHECK(davn::sha256_file(out) == before);
     }
+}
+
+TEST_CASE("a dataset knows the traffic it was made from", "[pipeline][replay][provenance]") {
+    // The fixture run: davn traffic --density 10 --seed 1 --aggressive 1 --emergency 0
+    // --warmup 1808 --duration 40 (its manifest.json).
+    TempDir dir;
+    const auto run = davn::test::source_dir() / "data/fixtures/ring-collision";
+    REQUIRE(run_davn({"ingest", run.string(), "-o", (dir / "t.h5").string()}).status == 0);
+    REQUIRE(run_davn({"replay", (dir / "t.h5").string(), "-o", (dir / "d.h5").string(), "-q"}).status == 0);
+    const davn::formats::TraceReader trace(dir / "t.h5");
+    const davn::formats::DatasetReader dataset(dir / "d.h5");
+    for (const auto& traffic : {trace.info().traffic, dataset.info().traffic}) {
+        REQUIRE(traffic.has_value());
+        CHECK(traffic->parameters.density_veh_per_km == 10.0);
+        CHECK(traffic->parameters.seed == 1);
+        CHECK(traffic->parameters.aggressive_share == 1.0);
+        CHECK(traffic->parameters.emergency_share == 0.0);
+        CHECK(traffic->parameters.warmup_ms == 1'808'000);
+        CHECK(traffic->parameters.duration_ms == 40'000);
+        CHECK(traffic->sumo_version == "Eclipse SUMO sumo Version 1.15.0");
+        CHECK(traffic->scenario_sha256.size() == 64);
+    }
+    // FCD recorded elsewhere has no traffic run to tell of.
+    const auto fcd = make_trace(dir, {}, "plain.h5");
+    CHECK_FALSE(davn::formats::TraceReader(fcd).info().traffic.has_value());
+}
+
+TEST_CASE("replay says what it was given when that is not a trace", "[pipeline][replay][errors]") {
+    TempDir dir;
+    const auto trace = make_trace(dir, {});
+    REQUIRE(run_davn({"replay", trace.string(), "-o", (dir / "d.h5").string(), "-q"}).status == 0);
+    auto r = run_davn({"replay", (dir / "d.h5").string(), "-o", (dir / "e.h5").string(), "-q"});
+    CHECK(r.status == 1);
+    CHECK_THAT(r.err, Catch::Contains("is a dataset (dataset-v1), not a trace: replay takes a trace made by 'davn "
+                                      "ingest'"));
+    r = run_davn({"replay", (dir / "fcd.xml").string(), "-o", (dir / "e.h5").string(), "-q"});
+    CHECK(r.status == 1);
+    CHECK_THAT(r.err, Catch::Contains("is not a trace but SUMO FCD XML: make a trace of it first with 'davn ingest " +
+                                      (dir / "fcd.xml").string() + " -o TRACE.h5'"));
+    CHECK_FALSE(fs::exists(dir / "e.h5"));
 }

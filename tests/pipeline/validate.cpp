@@ -3,8 +3,8 @@
 // listed with its place, and the command exits 1.
 #include "models/step.hpp"
 #include "pipeline/config.hpp"
-#include "pipeline/dataset.hpp"
-#include "pipeline/h5.hpp"
+#include "formats/dataset.hpp"
+#include "formats/h5.hpp"
 #include "pipeline/validate.hpp"
 #include "tests/support/run.hpp"
 
@@ -13,7 +13,7 @@
 #include <fstream>
 
 namespace fs = std::filesystem;
-namespace h5 = davn::pipeline::h5;
+namespace h5 = davn::formats::h5;
 using davn::pipeline::Violation;
 
 namespace {
@@ -28,10 +28,10 @@ struct Planted {
 
 void write_dataset(const fs::path& path, int steps, const Planted& bad_at_3) {
     davn::pipeline::Config config;
-    davn::pipeline::DatasetProvenance prov;
-    prov.config_text = davn::pipeline::normalised_text(config);
+    davn::formats::DatasetInfo prov;
+    prov.config = davn::pipeline::normalised_text(config);
     prov.trace_content_hash = "0";
-    davn::pipeline::DatasetWriter w(path, prov, 4, false);
+    davn::formats::DatasetWriter w(path, prov, {4, false, {}});
     davn::models::StepResult r;
     auto fill = [](auto& v, auto x) { v.assign(4, x); };
     fill(r.vehicles, 2u);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "pipeline/trace_ingest.hpp"
+#include "pipeline/ingest.hpp"
 
 #include "common/files.hpp"
 #include "common/error.hpp"
@@ -9,13 +9,44 @@
 #include "traffic/manifest.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
+#include <iterator>
+#include <set>
 
 namespace davn::pipeline {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+bool looks_like_emergency(std::string type) {
+    std::transform(type.begin(), type.end(), type.begin(), [](unsigned char c) { return std::tolower(c); });
+    for (const char* word : {"emergency", "ambulance", "police", "fire", "rescue"}) {
+        if (type.find(word) != std::string::npos) return true;
+    }
+    return false;
+}
+
+// Blocking (D25) needs emergency vehicles: say so when none were named.
+void warn_no_emergency_types(const ingest::FcdReader& reader) {
+    std::set<std::string> present(reader.vehicle_types().begin(), reader.vehicle_types().end());
+    present.erase("");
+    std::vector<std::string> suspects;
+    std::copy_if(present.begin(), present.end(), std::back_inserter(suspects), looks_like_emergency);
+    warn("no emergency vehicle types given (--emergency-type): blocking times will be 0 in datasets made from this "
+         "trace; the FCD's vehicle types are {}{}",
+         present.empty() ? std::string("none") : fmt::format("{}", fmt::join(present, ", ")),
+         suspects.empty() ? std::string()
+                          : fmt::format("; {} look{} like emergency vehicles (--emergency-type {})",
+                                        fmt::join(suspects, ", "), suspects.size() == 1 ? "s" : "",
+                                        fmt::join(suspects, " --emergency-type ")));
+}
+
+} // namespace
 
 IngestOptions ingest_options_for_run(const fs::path& run_dir) {
     const auto manifest = traffic::read_manifest(run_dir);  // refuses a run that is not "ok"
@@ -34,6 +65,7 @@ IngestOptions ingest_options_for_run(const fs::path& run_dir) {
     for (const auto& [name, digest] : manifest.files)
         if (name.ends_with(".rou.xml") || name.ends_with(".add.xml")) o.type_files.push_back(run_dir / name);
     o.manifest_sha256 = sha256_file(run_dir / "manifest.json");
+    o.traffic = manifest.inputs;
     return o;
 }
 
@@ -52,14 +84,15 @@ IngestResult ingest_trace(const IngestOptions& options) {
     fo.allow_truncated = options.allow_truncated;
     fo.chunk_bytes = options.chunk_bytes;
     ingest::FcdReader reader(options.fcd, fo);
-    TraceWriter writer(out.temp_path(), options.storage);
+    formats::TraceWriter writer(out.temp_path(), options.storage);
     reader.read(writer);
-    TraceSources sources;
-    sources.emergency_types = types;
-    sources.manifest_sha256 = options.manifest_sha256;
     IngestResult r;
-    r.content_hash = writer.finish(reader, collisions ? &*collisions : nullptr, sources);
+    r.content_hash = writer.finish(reader, collisions ? &*collisions : nullptr, types, options.manifest_sha256,
+                                   options.traffic);
     out.commit();
+    if (types.empty()) {
+        warn_no_emergency_types(reader);
+    }
     r.summary = reader.summary();
     r.vehicles = reader.vehicle_ids().size();
     r.lanes = reader.lane_ids().size();

@@ -2,7 +2,8 @@
 #pragma once
 
 // Thin RAII wrappers over the HDF5 C API: one checked call each, errors as
-// davn::Error naming the file and object. The only place that includes HDF5.
+// davn::Error naming the file and object. The only place that includes HDF5;
+// nothing outside formats/ uses it.
 //
 // Every file is written so that the same content gives the same bytes:
 // object time tracking is off for the file, its groups and datasets, and the
@@ -10,6 +11,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <span>
@@ -17,7 +19,7 @@
 #include <string_view>
 #include <vector>
 
-namespace davn::pipeline::h5 {
+namespace davn::formats::h5 {
 
 using Id = std::int64_t;  // hid_t
 
@@ -92,6 +94,18 @@ public:
     std::vector<std::string> attr_strings(const std::string& name) const;
     double attr_double(const std::string& name) const;
     std::int64_t attr_int(const std::string& name) const;
+
+    // Typed reads for attribute tables: the attribute must have exactly that
+    // type (davn::Error naming it otherwise).
+    void read_attr(const std::string& name, std::string& out) const;
+    void read_attr(const std::string& name, std::vector<std::string>& out) const;
+    void read_attr(const std::string& name, double& out) const;
+    void read_attr(const std::string& name, std::int64_t& out) const;
+    void read_attr(const std::string& name, std::uint64_t& out) const;
+    void read_attr(const std::string& name, bool& out) const;
+    void set_attr(const std::string& name, const std::vector<std::string>& values) {
+        set_attr(name, std::span<const std::string>(values));
+    }
 
 protected:
     Object() = default;
@@ -205,6 +219,9 @@ private:
     explicit Group(detail::Handle h) : Object(std::move(h)) {}
 };
 
+// True when `path` is an HDF5 file (by its signature).
+bool is_hdf5(const std::filesystem::path& path);
+
 class File {
 public:
     // Creates (truncates) `path` for writing.
@@ -224,6 +241,11 @@ private:
     detail::Handle m_file;
     Group m_root;
 };
+
+// Calls on_group(path, group) and on_dataset(path, dataset) for every
+// object below `root`, depth first in name order: the one tree walk.
+void visit(const Group& root, const std::function<void(const std::string&, const Group&)>& on_group,
+           const std::function<void(const std::string&, const Dataset&)>& on_dataset);
 
 // Every dataset path below `root`, depth first in name order.
 std::vector<std::string> dataset_paths(const Group& root);
@@ -246,4 +268,4 @@ std::string content_hash(const File& file, std::span<const std::string> excluded
 std::string content_hash(const File& file, std::span<const std::string> excluded_root_attributes,
                          const std::map<std::string, std::string>& known_data);
 
-} // namespace davn::pipeline::h5
+} // namespace davn::formats::h5

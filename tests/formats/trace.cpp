@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
-#include "pipeline/trace_file.hpp"
+#include "formats/trace.hpp"
 
 #include "common/error.hpp"
-#include "pipeline/h5.hpp"
-#include "pipeline/schema.hpp"
-#include "pipeline/trace_dump.hpp"
-#include "pipeline/trace_ingest.hpp"
+#include "formats/h5.hpp"
+#include "formats/layout.hpp"
+#include "formats/dump.hpp"
+#include "pipeline/ingest.hpp"
 #include "tests/ingest/support.hpp"
 #include "tests/support/run.hpp"
 
@@ -43,7 +43,7 @@ std::string gunzip(const fs::path& path) {
 
 // Compares `actual` with the approved dump; DAVN_UPDATE_GOLDEN=1 rewrites it.
 void check_golden(const std::string& actual, const std::string& name) {
-    const auto path = davn::test::source_dir() / "tests" / "ingest" / "golden" / name;
+    const auto path = davn::test::source_dir() / "tests" / "formats" / "golden" / name;
     if (const char* u = std::getenv("DAVN_UPDATE_GOLDEN"); u && std::string(u) == "1") {
         fs::create_directories(path.parent_path());
         write_file(path, actual);
@@ -73,16 +73,16 @@ void check_golden(const std::string& actual, const std::string& name) {
 // Every record of every vehicle, by id: (time, x, y, speed, lane, leader, gap, leader speed).
 using Track = std::vector<std::tuple<double, double, double, double, std::string, std::string, double, double>>;
 std::map<std::string, Track> tracks(const fs::path& trace) {
-    davn::pipeline::TraceReader r(trace);
-    davn::pipeline::TraceRecords rec;
-    r.read_steps(0, r.step_count(), rec, davn::pipeline::all_columns);
+    davn::formats::TraceReader r(trace);
+    davn::formats::TraceRecords rec;
+    r.read_steps(0, r.step_count(), rec);
     std::map<std::string, Track> out;
     for (std::size_t s = 0; s < rec.steps(); ++s) {
         for (auto i = rec.offset[s]; i < rec.offset[s + 1]; ++i) {
-            const auto& id = r.vehicle_ids()[rec.vehicle[i]];
-            out[id].emplace_back(r.times()[s], rec.x[i], rec.y[i], rec.speed[i],
-                                 rec.lane[i] < 0 ? "" : r.lane_ids()[rec.lane[i]],
-                                 rec.leader[i] < 0 ? "" : r.vehicle_ids()[rec.leader[i]],
+            const auto& id = r.tables().vehicle_id[rec.vehicle[i]];
+            out[id].emplace_back(r.tables().time[s], rec.x[i], rec.y[i], rec.speed[i],
+                                 rec.lane[i] < 0 ? "" : r.tables().lane_id[rec.lane[i]],
+                                 rec.leader[i] < 0 ? "" : r.tables().vehicle_id[rec.leader[i]],
                                  std::isnan(rec.leader_gap[i]) ? -999.0 : rec.leader_gap[i],
                                  std::isnan(rec.leader_speed[i]) ? -999.0 : rec.leader_speed[i]);
         }
@@ -122,7 +122,7 @@ TEST_CASE("ingesting the SUMO fixtures gives the approved traces", "[ingest][tra
         const auto r = run_davn({"ingest", fixture(name).string(), "-o", out.string()});
         INFO(r.err);
         REQUIRE(r.status == 0);
-        check_golden(davn::pipeline::dump_h5(out), name + ".dump");
+        check_golden(davn::formats::dump_h5(out), name + ".dump");
     }
 }
 
@@ -132,11 +132,11 @@ TEST_CASE("a trace conforms to its layout and carries its content hash", "[inges
     davn::pipeline::IngestOptions o = davn::pipeline::ingest_options_for_run(fixture("ring-collision"));
     o.output = out;
     const auto res = davn::pipeline::ingest_trace(o);
-    const auto file = davn::pipeline::h5::File::open(out);
-    CHECK(davn::pipeline::check_against_schema(file).empty());
-    const auto& schema = davn::pipeline::schema(davn::pipeline::trace_schema_version);
+    const auto file = davn::formats::h5::File::open(out);
+    CHECK(davn::formats::check_layout(file).empty());
+    const auto& schema = davn::formats::layout(davn::formats::trace_layout);
     // The hash computed while writing equals the one computed from the finished file.
-    CHECK(file.root().attr_string("content_hash") == davn::pipeline::h5::content_hash(file, schema.provenance_attributes));
+    CHECK(file.root().attr_string("content_hash") == davn::formats::h5::content_hash(file, schema.provenance_attributes));
     CHECK(res.content_hash == file.root().attr_string("content_hash"));
     // Storage choices do not change the content hash.
     davn::pipeline::IngestOptions z = o;
@@ -181,23 +181,26 @@ TEST_CASE("the trace reader streams steps into reused buffers", "[ingest][trace]
     TempDir dir;
     const auto out = dir / "trace.h5";
     REQUIRE(run_davn({"ingest", fixture("ring-collision").string(), "-o", out.string()}).status == 0);
-    davn::pipeline::TraceReader r(out);
+    davn::formats::TraceReader r(out);
     CHECK(r.step_count() == 100);    // the fixture manifest's timesteps
     CHECK(r.record_count() == 4000);  // and records
-    CHECK_THAT(r.step_length(), Catch::Matchers::WithinAbs(0.4, 1e-12));
-    CHECK(r.collisions().size() == 4);  // <collision> rows of its collisions.xml
-    for (std::size_t k = 0; k < r.collisions().size(); ++k) {
-        REQUIRE(r.collisions().step[k] >= 0);
-        CHECK(r.times()[static_cast<std::size_t>(r.collisions().step[k])] == r.collisions().time[k]);
+    CHECK_THAT(r.info().step_length, Catch::Matchers::WithinAbs(0.4, 1e-12));
+    CHECK(r.tables().collisions.size() == 4);  // <collision> rows of its collisions.xml
+    for (std::size_t k = 0; k < r.tables().collisions.size(); ++k) {
+        REQUIRE(r.tables().collisions.step[k] >= 0);
+        CHECK(r.tables().time[static_cast<std::size_t>(r.tables().collisions.step[k])] == r.tables().collisions.time[k]);
     }
-    davn::pipeline::TraceRecords whole, part;
-    r.read_steps(0, r.step_count(), whole);
-    CHECK(whole.angle.empty());  // not among the replay columns
+    davn::formats::TraceRecords whole, part;
+    davn::ingest::RecordSelection some{};
+    some.x = some.leader = true;
+    r.read_steps(0, r.step_count(), whole, some);
+    CHECK(whole.angle.empty());  // not asked for
+    CHECK(whole.x.size() == 4000);
     std::vector<double> x;
     std::vector<std::int32_t> leader;
     for (std::uint64_t s = 0; s < r.step_count(); s += 7) {
         const auto n = std::min<std::uint64_t>(7, r.step_count() - s);
-        r.read_steps(s, n, part);
+        r.read_steps(s, n, part, some);
         CHECK(part.steps() == n);
         CHECK(part.first_step == s);
         x.insert(x.end(), part.x.begin(), part.x.end());
@@ -261,8 +264,8 @@ TEST_CASE("bad input fails with exit 1 and leaves no output", "[ingest][trace][b
         const auto r = run_davn({"ingest", (dir / "cut2.xml").string(), "--allow-truncated", "-o", out.string()});
         INFO(r.err);
         REQUIRE(r.status == 0);
-        davn::pipeline::TraceReader t(out);
-        CHECK(t.truncated());
+        davn::formats::TraceReader t(out);
+        CHECK(t.info().truncated);
         CHECK(t.step_count() == 1);
     }
     SECTION("a run whose manifest does not say ok is refused") {
@@ -277,4 +280,25 @@ TEST_CASE("bad input fails with exit 1 and leaves no output", "[ingest][trace][b
         CHECK(r.status == 1);
         CHECK_FALSE(fs::exists(out));
     }
+}
+
+TEST_CASE("ingest without emergency types warns that blocking will be zero", "[ingest][trace]") {
+    TempDir dir;
+    write_file(dir / "fcd.xml", "<fcd-export>\n<timestep time=\"0.00\">\n"
+                                "<vehicle id=\"a\" x=\"1\" y=\"1\" speed=\"1\" type=\"car\"/>\n"
+                                "<vehicle id=\"b\" x=\"2\" y=\"1\" speed=\"1\" type=\"Ambulance@a\"/>\n"
+                                "</timestep>\n</fcd-export>\n");
+    auto r = run_davn({"ingest", (dir / "fcd.xml").string(), "-o", (dir / "a.h5").string()});
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, Catch::Contains("warning: no emergency vehicle types given (--emergency-type): blocking times "
+                                      "will be 0 in datasets made from this trace; the FCD's vehicle types are "
+                                      "Ambulance, car; Ambulance looks like emergency vehicles "
+                                      "(--emergency-type Ambulance)"));
+    r = run_davn({"ingest", (dir / "fcd.xml").string(), "--emergency-type", "Ambulance", "-o", (dir / "b.h5").string()});
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, !Catch::Contains("warning"));
+    // A run folder brings its types (vClass="emergency" in its vType file): no warning.
+    r = run_davn({"ingest", fixture("ring-small").string(), "-o", (dir / "c.h5").string()});
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, !Catch::Contains("warning"));
 }

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "pipeline/schema.hpp"
+#include "formats/layout.hpp"
 
 #include "common/error.hpp"
 #include "schemas/embedded.hpp"
@@ -10,9 +10,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <memory>
 
-namespace davn::pipeline {
+namespace davn::formats {
 
 namespace {
 
@@ -32,8 +33,8 @@ AttributeSpec parse_attribute(const json& j) {
     return a;
 }
 
-Schema parse_schema(std::string_view name, const char* text) {
-    Schema s;
+Layout parse_layout(std::string_view name, const char* text) {
+    Layout s;
     try {
         const auto j = json::parse(text);
         s.version = j.at("schema_version").get<std::string>();
@@ -92,14 +93,14 @@ Schema parse_schema(std::string_view name, const char* text) {
     return s;
 }
 
-const std::vector<Schema>& all_schemas() {
-    static const std::vector<Schema> schemas = [] {
-        std::vector<Schema> out;
+const std::vector<Layout>& all_layouts() {
+    static const std::vector<Layout> schemas = [] {
+        std::vector<Layout> out;
         for (const auto* e = schemas::embedded_schemas(); e->name != nullptr; ++e) {
             if (std::string_view(e->name).find("-v") == std::string_view::npos) {
                 continue;  // not a layout (e.g. a placeholder)
             }
-            out.push_back(parse_schema(e->name, e->text));
+            out.push_back(parse_layout(e->name, e->text));
         }
         return out;
     }();
@@ -234,28 +235,28 @@ void check_values(const h5::File& file, const DatasetSpec& spec, const h5::Datas
 
 } // namespace
 
-const DatasetSpec& Schema::dataset(std::string_view path) const {
+const DatasetSpec& Layout::dataset(std::string_view path) const {
     for (const auto& d : datasets) {
         if (d.path == path) {
             return d;
         }
     }
-    throw Error(fmt::format("schema {} describes no dataset '{}'", version, path));
+    throw Error(fmt::format("layout {} describes no dataset '{}'", version, path));
 }
 
-const Schema& schema(std::string_view version) {
-    for (const auto& s : all_schemas()) {
+const Layout& layout(std::string_view version) {
+    for (const auto& s : all_layouts()) {
         if (s.version == version) {
             return s;
         }
     }
     throw Error(fmt::format("unknown schema_version '{}' (this build knows {})", version,
-                            fmt::join(schema_versions(), ", ")));
+                            fmt::join(layout_versions(), ", ")));
 }
 
-std::vector<std::string> schema_versions() {
+std::vector<std::string> layout_versions() {
     std::vector<std::string> out;
-    for (const auto& s : all_schemas()) {
+    for (const auto& s : all_layouts()) {
         out.push_back(s.version);
     }
     return out;
@@ -273,7 +274,7 @@ h5::Dataset create_described(h5::Group& root, const DatasetSpec& spec, std::vect
     return ds;
 }
 
-std::vector<Violation> check_against_schema(const h5::File& file) {
+std::vector<Violation> check_layout(const h5::File& file) {
     std::vector<Violation> out;
     const auto& root = file.root();
     if (!root.has_attr("schema_version")) {
@@ -287,9 +288,9 @@ std::vector<Violation> check_against_schema(const h5::File& file) {
         out.push_back({"/@schema_version", e.what()});
         return out;
     }
-    const Schema* s = nullptr;
+    const Layout* s = nullptr;
     try {
-        s = &schema(version);
+        s = &layout(version);
     } catch (const Error& e) {
         out.push_back({"/@schema_version", e.what()});
         return out;
@@ -351,4 +352,142 @@ std::vector<Violation> check_against_schema(const h5::File& file) {
     return out;
 }
 
-} // namespace davn::pipeline
+void check_table(const Layout& l, const Table& table) {
+    std::vector<std::string> problems;
+    for (const auto& c : table.columns) {
+        const auto it = std::find_if(l.datasets.begin(), l.datasets.end(), [&](const auto& d) { return d.path == c.path; });
+        if (it == l.datasets.end()) {
+            problems.push_back(fmt::format("{} is in the table but not described", c.path));
+            continue;
+        }
+        const bool boolean_as_bytes = c.type == h5::Type::uint8 && it->dtype == h5::Type::boolean;
+        if (it->dtype != c.type && !boolean_as_bytes) {
+            problems.push_back(fmt::format("{} is {} in the table but {} in the description", c.path,
+                                           h5::type_name(c.type), h5::type_name(it->dtype)));
+        }
+    }
+    for (const auto& d : l.datasets) {
+        if (std::none_of(table.columns.begin(), table.columns.end(), [&](const auto& c) { return c.path == d.path; })) {
+            problems.push_back(fmt::format("{} is described but not in the table", d.path));
+        }
+    }
+    for (const auto& a : table.attributes) {
+        const auto it =
+            std::find_if(l.attributes.begin(), l.attributes.end(), [&](const auto& d) { return d.name == a.name; });
+        if (it == l.attributes.end()) {
+            problems.push_back(fmt::format("@{} is in the table but not described", a.name));
+        } else if (it->type != a.type || it->required != a.required) {
+            problems.push_back(fmt::format("@{} is {}{} in the table but {}{} in the description", a.name, a.type,
+                                           a.required ? "" : " (optional)", it->type,
+                                           it->required ? "" : " (optional)"));
+        }
+    }
+    for (const auto& d : l.attributes) {
+        if (std::none_of(table.attributes.begin(), table.attributes.end(),
+                         [&](const auto& a) { return a.name == d.name; })) {
+            problems.push_back(fmt::format("@{} is described but not in the table", d.name));
+        }
+    }
+    if (!problems.empty()) {
+        throw Error(fmt::format("the C++ table of {} disagrees with schemas/{}.json: {}", l.version, l.version,
+                                fmt::join(problems, "; ")));
+    }
+}
+
+namespace {
+
+// What a file that is not of the wanted layout looks like, for the message.
+std::string what_it_is(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    char head[512] = {};
+    in.read(head, sizeof head);
+    const std::string_view text(head, static_cast<std::size_t>(in.gcount()));
+    if (text.size() >= 2 && static_cast<unsigned char>(text[0]) == 0x1f && static_cast<unsigned char>(text[1]) == 0x8b) {
+        return "gzip";
+    }
+    if (text.find("<fcd-export") != std::string_view::npos) {
+        return "fcd";
+    }
+    if (text.find("<?xml") != std::string_view::npos || text.find('<') == 0) {
+        return "xml";
+    }
+    return "other";
+}
+
+} // namespace
+
+h5::File open_layout(const std::filesystem::path& path, std::string_view version) {
+    const auto name = path.string();
+    const auto kind = std::string_view(version).substr(0, version.find("-v"));  // "trace", "dataset"
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) {
+        throw Error(fmt::format("cannot open '{}': no such file", name));
+    }
+    if (!h5::is_hdf5(path)) {
+        const auto what = what_it_is(path);
+        if (kind == "trace" && (what == "fcd" || what == "gzip")) {
+            throw Error(fmt::format("'{}' is not a trace but {}: make a trace of it first with "
+                                    "'davn ingest {} -o TRACE.h5'",
+                                    name, what == "fcd" ? "SUMO FCD XML" : "gzip data (compressed FCD?)", name));
+        }
+        throw Error(fmt::format("cannot read '{}' as a {}: it is not an HDF5 file{}", name, kind,
+                                what == "xml" ? " but XML" : ""));
+    }
+    auto file = h5::File::open(path);
+    const auto& root = file.root();
+    std::string declared;
+    if (root.has_attr("schema_version")) {
+        root.read_attr("schema_version", declared);
+    }
+    if (declared == version) {
+        return file;
+    }
+    if (declared.empty()) {
+        throw Error(fmt::format("cannot read '{}' as a {}: it is HDF5 but declares no davn layout", name, kind));
+    }
+    if (declared.starts_with("dataset-") && kind == "trace") {
+        throw Error(fmt::format("'{}' is a dataset ({}), not a trace: replay takes a trace made by 'davn ingest'",
+                                name, declared));
+    }
+    if (declared.starts_with("trace-") && kind == "dataset") {
+        throw Error(fmt::format("'{}' is a trace ({}), not a dataset: make a dataset of it with 'davn replay'", name,
+                                declared));
+    }
+    throw Error(fmt::format("cannot read '{}' as a {}: its layout is {}, this build reads {}", name, kind, declared,
+                            version));
+}
+
+std::string canonical_hash(const h5::File& file) {
+    std::vector<std::string> provenance;
+    if (file.root().has_attr("schema_version")) {
+        try {
+            provenance = layout(file.root().attr_string("schema_version")).provenance_attributes;
+        } catch (const Error&) {
+            // an unknown layout: hash every attribute
+        }
+    }
+    return h5::content_hash(file, provenance);
+}
+
+std::string canonical_hash(const std::filesystem::path& path) { return canonical_hash(h5::File::open(path)); }
+
+LayoutCheck check_file(const std::filesystem::path& path) {
+    const auto file = h5::File::open(path);
+    LayoutCheck r;
+    r.violations = check_layout(file);
+    if (file.root().has_attr("schema_version")) {
+        try {
+            r.schema_version = file.root().attr_string("schema_version");
+        } catch (const Error&) {
+            // reported by check_layout
+        }
+    }
+    try {
+        r.content_hash = canonical_hash(file);
+    } catch (const Error& e) {
+        r.violations.push_back({"/", fmt::format("cannot read all content: {}", e.what())});
+    }
+    return r;
+}
+
+} // namespace davn::formats

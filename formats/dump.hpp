@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-namespace davn::pipeline {
+namespace davn::formats {
 
 // A text dump of every group, attribute and dataset of an HDF5 file, for
 // golden tests and review: depth first in name order; datasets of at most
@@ -15,4 +15,9 @@ namespace davn::pipeline {
 // prints as "<build>" so the dump does not change with every commit.
 std::string dump_h5(const std::filesystem::path& path, std::size_t full_limit = 200);
 
-} // namespace davn::pipeline
+// `davn inspect`: a readable summary of a trace or dataset: its attributes,
+// datasets with their shapes, and for a dataset each feature's min, mean
+// and max per UAV.
+std::string inspect_text(const std::filesystem::path& path);
+
+} // namespace davn::formats

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "pipeline/h5.hpp"
+#include "formats/h5.hpp"
 
 #include "common/error.hpp"
 #include "common/sha256.hpp"
@@ -11,7 +11,7 @@
 #include <cmath>
 #include <thread>
 
-namespace h5 = davn::pipeline::h5;
+namespace h5 = davn::formats::h5;
 using davn::test::TempDir;
 
 namespace {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "pipeline/h5.hpp"
+#include "formats/h5.hpp"
 
 #include "common/error.hpp"
 #include "common/sha256.hpp"
@@ -12,17 +12,19 @@
 #include <algorithm>
 #include <cstring>
 #include <functional>
+#include <mutex>
 #include <numeric>
 
-namespace davn::pipeline::h5 {
+namespace davn::formats::h5 {
 
 namespace {
 
-// HDF5 prints its error stack to stderr by default; we report errors ourselves.
-const bool g_quiet = [] {
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-    return true;
-}();
+// HDF5 prints its error stack to stderr by default; we report errors
+// ourselves. Every file is opened or created through File, which calls this.
+void quiet() {
+    static std::once_flag once;
+    std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+}
 
 // What HDF5's error stack says: the outermost description and, when it
 // differs, the innermost one, which names the cause ("can't read data
@@ -435,6 +437,48 @@ std::int64_t Object::attr_int(const std::string& name) const {
     return v.integers.front();
 }
 
+void Object::read_attr(const std::string& name, std::string& out) const { out = attr_string(name); }
+
+void Object::read_attr(const std::string& name, std::vector<std::string>& out) const {
+    const auto v = attr(name);
+    if (v.type != Type::string || v.dims.size() != 1) {
+        throw Error(fmt::format("attribute '{}' of {} is not a list of strings", name, where()));
+    }
+    out = v.strings;
+}
+
+void Object::read_attr(const std::string& name, double& out) const {
+    const auto v = attr(name);
+    if ((v.type != Type::float64 && v.type != Type::float32) || !v.dims.empty()) {
+        throw Error(fmt::format("attribute '{}' of {} is not a number", name, where()));
+    }
+    out = v.numbers.front();
+}
+
+void Object::read_attr(const std::string& name, std::int64_t& out) const {
+    const auto v = attr(name);
+    if ((v.type != Type::int64 && v.type != Type::int32) || !v.dims.empty()) {
+        throw Error(fmt::format("attribute '{}' of {} is not a signed integer", name, where()));
+    }
+    out = v.integers.front();
+}
+
+void Object::read_attr(const std::string& name, std::uint64_t& out) const {
+    const auto v = attr(name);
+    if (v.type != Type::uint64 || !v.dims.empty()) {
+        throw Error(fmt::format("attribute '{}' of {} is not an unsigned integer", name, where()));
+    }
+    out = static_cast<std::uint64_t>(v.integers.front());
+}
+
+void Object::read_attr(const std::string& name, bool& out) const {
+    const auto v = attr(name);
+    if (v.type != Type::boolean || !v.dims.empty()) {
+        throw Error(fmt::format("attribute '{}' of {} is not a boolean", name, where()));
+    }
+    out = v.integers.front() != 0;
+}
+
 // --- datasets -----------------------------------------------------------------
 
 Type Dataset::type() const {
@@ -741,6 +785,7 @@ std::vector<Group::Member> Group::members() const {
 // --- files --------------------------------------------------------------------
 
 File File::create(const std::filesystem::path& path) {
+    quiet();
     Temp fcpl(H5Pcreate(H5P_FILE_CREATE));
     H5Pset_obj_track_times(fcpl, false);
     Temp fapl(H5Pcreate(H5P_FILE_ACCESS));
@@ -756,7 +801,15 @@ File File::create(const std::filesystem::path& path) {
     return f;
 }
 
+bool is_hdf5(const std::filesystem::path& path) {
+    quiet();
+    const bool yes = H5Fis_hdf5(path.c_str()) > 0;
+    H5Eclear2(H5E_DEFAULT);
+    return yes;
+}
+
 File File::open(const std::filesystem::path& path) {
+    quiet();
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) {
         throw Error(fmt::format("cannot open '{}': no such file", path.string()));
@@ -787,21 +840,6 @@ void File::close() {
 // --- whole-file views ---------------------------------------------------------
 
 namespace {
-
-void walk(const Group& g, const std::string& path,
-          const std::function<void(const std::string&, const Group*, const Dataset*)>& visit) {
-    for (const auto& m : g.members()) {
-        const auto p = (path == "/" ? "/" : path + "/") + m.name;
-        if (m.is_group) {
-            const auto child = g.open_group(m.name);
-            visit(p, &child, nullptr);
-            walk(child, p, visit);
-        } else {
-            const auto ds = g.open_dataset(m.name);
-            visit(p, nullptr, &ds);
-        }
-    }
-}
 
 std::string shape_text(const std::vector<std::uint64_t>& dims) {
     if (dims.empty()) {
@@ -838,13 +876,26 @@ void hash_attributes(Sha256& h, const Object& obj, const std::string& path,
 
 } // namespace
 
+void visit(const Group& root, const std::function<void(const std::string&, const Group&)>& on_group,
+           const std::function<void(const std::string&, const Dataset&)>& on_dataset) {
+    const std::function<void(const Group&, const std::string&)> walk = [&](const Group& g, const std::string& path) {
+        for (const auto& m : g.members()) {
+            const auto p = (path == "/" ? "/" : path + "/") + m.name;
+            if (m.is_group) {
+                const auto child = g.open_group(m.name);
+                on_group(p, child);
+                walk(child, p);
+            } else {
+                on_dataset(p, g.open_dataset(m.name));
+            }
+        }
+    };
+    walk(root, "/");
+}
+
 std::vector<std::string> dataset_paths(const Group& root) {
     std::vector<std::string> out;
-    walk(root, "/", [&](const std::string& p, const Group*, const Dataset* ds) {
-        if (ds != nullptr) {
-            out.push_back(p);
-        }
-    });
+    visit(root, [](const std::string&, const Group&) {}, [&](const std::string& p, const Dataset&) { out.push_back(p); });
     return out;
 }
 
@@ -857,25 +908,26 @@ std::string content_hash(const File& file, std::span<const std::string> excluded
     Sha256 h;
     h.update("group /\n");
     hash_attributes(h, file.root(), "/", excluded_root_attributes);
-    walk(file.root(), "/", [&](const std::string& p, const Group* g, const Dataset* ds) {
-        if (g != nullptr) {
+    visit(
+        file.root(),
+        [&](const std::string& p, const Group& g) {
             h.update(fmt::format("group {}\n", p));
-            hash_attributes(h, *g, p, {});
-        } else {
+            hash_attributes(h, g, p, {});
+        },
+        [&](const std::string& p, const Dataset& ds) {
             std::string digest;
             if (const auto it = known_data.find(p); it != known_data.end()) {
                 digest = it->second;
             } else {
-                const auto bytes = ds->read_bytes();
+                const auto bytes = ds.read_bytes();
                 Sha256 dh;
                 dh.update(std::span(bytes));
                 digest = dh.hex_digest();
             }
-            h.update(fmt::format("dataset {} {} {} {}\n", p, type_name(ds->type()), shape_text(ds->dims()), digest));
-            hash_attributes(h, *ds, p, {});
-        }
-    });
+            h.update(fmt::format("dataset {} {} {} {}\n", p, type_name(ds.type()), shape_text(ds.dims()), digest));
+            hash_attributes(h, ds, p, {});
+        });
     return h.hex_digest();
 }
 
-} // namespace davn::pipeline::h5
+} // namespace davn::formats::h5

@@ -1,0 +1,341 @@
+// SPDX-License-Identifier: MIT
+#include "formats/dataset.hpp"
+
+#include "common/error.hpp"
+#include "common/sha256.hpp"
+#include "common/version.hpp"
+#include "formats/h5.hpp"
+#include "formats/layout.hpp"
+#include "formats/trace.hpp"
+#include "models/version.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <cmath>
+
+namespace davn::formats {
+
+namespace {
+
+// Steps per chunk of every time-indexed dataset, and records per chunk of
+// /per_vehicle: large enough for few HDF5 calls, small enough to read a
+// slice of an hour without inflating all of it.
+constexpr std::uint64_t chunk_steps = 1024;
+constexpr std::uint64_t chunk_records = 65536;
+
+// The layout, checked against this file's table once.
+const Layout& dataset_description() {
+    static const Layout& l = []() -> const Layout& {
+        const auto& d = layout(dataset_layout);
+        const auto table = dataset_table();
+        check_table(d, table);
+        return d;
+    }();
+    return l;
+}
+
+bool per_vehicle_column(Axes a) { return a == Axes::n || a == Axes::t_plus_1; }
+bool fixed_axis(Axes a) { return a == Axes::u || a == Axes::f; }
+
+// A dataset fed value by value and written in whole rows.
+template <typename T> struct ColumnWriter {
+    h5::Dataset ds;
+    std::vector<T> buf;
+    bool boolean = false;
+
+    void flush() {
+        if (buf.empty()) {
+            return;
+        }
+        if constexpr (std::is_same_v<T, std::uint8_t>) {
+            if (boolean) {
+                ds.append_bools(buf);
+                buf.clear();
+                return;
+            }
+        }
+        ds.append(std::span<const T>(buf));
+        buf.clear();  // keeps the capacity: the next chunk reuses the memory
+    }
+};
+template <> void ColumnWriter<std::string>::flush() {}  // /feature is written whole, never appended
+
+template <class T> using DatasetOf = h5::Dataset;
+
+} // namespace
+
+std::span<const std::string> feature_names() {
+    static const std::array<std::string, feature_count> names{
+        "x", "y", "z", "heading", "vehicles", "mean_delay", "mean_energy", "mean_risky_time", "mean_blocking_time"};
+    return names;
+}
+
+Table dataset_table() {
+    Table out;
+    DatasetColumns c;
+    for_each_dataset_column(
+        [&]<class T>(const DatasetColumn& col, const std::vector<T>&) {
+            out.columns.push_back({col.path, column_type<T>()});
+        },
+        c);
+    DatasetInfo info;
+    for_each_dataset_attribute(
+        [&]<class T>(const char* name, const T&) { out.attributes.push_back({name, attribute_type<T>()}); }, info);
+    detail::append_traffic_attributes(out);
+    return out;
+}
+
+// --- writing -----------------------------------------------------------------
+
+struct DatasetWriter::Impl {
+    h5::File file;
+    DatasetWriterOptions options;
+    std::uint64_t steps = 0;
+    std::uint64_t records = 0;
+    DatasetColumnsOf<ColumnWriter> columns;
+
+    void flush_steps() {
+        for_each_dataset_column(
+            [](const DatasetColumn& c, auto& w) {
+                if (!per_vehicle_column(c.axes) && !fixed_axis(c.axes)) w.flush();
+            },
+            columns);
+        if (options.on_chunk) {
+            options.on_chunk(steps);
+        }
+    }
+
+    void flush_records() {
+        for_each_dataset_column(
+            [](const DatasetColumn& c, auto& w) {
+                if (per_vehicle_column(c.axes)) w.flush();
+            },
+            columns);
+    }
+};
+
+DatasetWriter::DatasetWriter(const std::filesystem::path& path, DatasetInfo prov, DatasetWriterOptions options)
+    : m_impl(std::make_unique<Impl>()) {
+    auto& m = *m_impl;
+    const auto& d = dataset_description();
+    m.options = std::move(options);
+    const std::uint64_t U = m.options.uav_count;
+    const std::uint64_t F = feature_count;
+    m.file = h5::File::create(path);
+    auto& root = m.file.root();
+
+    prov.schema_version = d.version;
+    prov.davn_version = version();
+    prov.davn_commit = git_commit();
+    prov.model_version = models::model_version;
+    prov.config_sha256 = sha256_hex(prov.config);
+    prov.uav_count = static_cast<std::int64_t>(U);
+    prov.per_vehicle = m.options.per_vehicle;
+    for_each_dataset_attribute([&](const char* name, const auto& value) { root.set_attr(name, value); }, prov);
+    if (prov.traffic) {
+        for_each_traffic_attribute([&](const char* name, const auto& value) { root.set_attr(name, value); },
+                                   *prov.traffic);
+    }
+
+    root.create_group("details");
+    bool per_vehicle_group = false;
+    for_each_dataset_column(
+        [&]<class T>(const DatasetColumn& c, ColumnWriter<T>& w) {
+            if (per_vehicle_column(c.axes)) {
+                if (!m.options.per_vehicle) {
+                    return;
+                }
+                if (!per_vehicle_group) {
+                    root.create_group("per_vehicle");
+                    per_vehicle_group = true;
+                }
+            }
+            const auto& spec = d.dataset(c.path);
+            w.boolean = spec.dtype == h5::Type::boolean;
+            if constexpr (std::is_same_v<T, std::string>) {
+                w.ds = create_described(root, spec, {F}, {});
+                w.ds.write_strings(feature_names());
+                return;
+            } else if (c.axes == Axes::u) {
+                std::vector<T> numbers(U);
+                for (std::uint64_t i = 0; i < U; ++i) numbers[i] = static_cast<T>(i + 1);
+                w.ds = create_described(root, spec, {U}, {});
+                w.ds.write(std::span<const T>(numbers));
+                return;
+            }
+            h5::DatasetOptions o;
+            o.extensible = true;
+            o.gzip_level = 4;
+            o.shuffle = true;
+            o.fletcher32 = true;
+            std::vector<std::uint64_t> dims{0};
+            o.chunk = {per_vehicle_column(c.axes) ? chunk_records : chunk_steps};
+            if (c.axes == Axes::t_u || c.axes == Axes::t_u_f) {
+                dims.push_back(U);
+                o.chunk.push_back(U);
+            }
+            if (c.axes == Axes::t_u_f) {
+                dims.push_back(F);
+                o.chunk.push_back(F);
+            }
+            w.ds = create_described(root, spec, std::move(dims), o);
+            if (c.axes == Axes::t_u_f) {
+                w.ds.set_attr("features", feature_names());
+            }
+        },
+        m.columns);
+    if (m.options.per_vehicle) {
+        m.columns.pv_offset.buf.push_back(0);
+    }
+}
+
+DatasetWriter::~DatasetWriter() = default;
+
+void DatasetWriter::add_step(double time_s, const UavStep& uavs, const models::StepResult& r, std::int32_t collisions,
+                             std::uint32_t vehicles, std::span<const std::uint32_t> vehicle,
+                             std::span<const double> risky_time_s, std::span<const double> blocking_time_s) {
+    auto& m = *m_impl;
+    auto& c = m.columns;
+    const auto U = m.options.uav_count;
+    if (uavs.x_m.size() != U || r.vehicles.size() != U) {
+        throw Error(fmt::format("dataset step {}: {} UAVs given, {} expected", m.steps, r.vehicles.size(), U));
+    }
+    c.time.buf.push_back(time_s);
+    c.collisions.buf.push_back(collisions);
+    c.vehicles.buf.push_back(static_cast<std::int32_t>(vehicles));
+    c.uncovered_vehicles.buf.push_back(static_cast<std::int32_t>(r.uncovered));
+    for (std::size_t i = 0; i < U; ++i) {
+        // D27, in the order of feature_names().
+        const std::array<double, feature_count> o{uavs.x_m[i],
+                                                  uavs.y_m[i],
+                                                  uavs.z_m[i],
+                                                  static_cast<double>(uavs.heading[i]),
+                                                  static_cast<double>(r.vehicles[i]),
+                                                  r.mean_delay_s[i],
+                                                  r.mean_energy_j[i],
+                                                  r.mean_risky_time_s[i],
+                                                  r.mean_blocking_time_s[i]};
+        c.observations.buf.insert(c.observations.buf.end(), o.begin(), o.end());
+        c.vehicles_in_range.buf.push_back(static_cast<std::int32_t>(r.in_range[i]));
+        c.energy_d2v_mean.buf.push_back(r.d2v_energy_mean_j[i]);
+        c.energy_d2v_sum.buf.push_back(r.d2v_energy_sum_j[i]);
+        c.energy_d2d.buf.push_back(r.d2d_energy_sum_j[i]);
+        c.energy_move.buf.push_back(r.move_energy_j[i]);
+        c.delay_safety_mean.buf.push_back(r.mean_delay1_s[i]);
+        c.delay_state_mean.buf.push_back(r.mean_delay2_s[i]);
+        c.deadline_miss_share.buf.push_back(r.miss_share[i]);
+        c.queue_sojourn_safety.buf.push_back(r.sojourn1_s[i]);
+        c.queue_sojourn_state.buf.push_back(r.sojourn2_s[i]);
+        c.queue_unstable.buf.push_back(r.unstable[i]);
+    }
+    ++m.steps;
+    if (m.steps % chunk_steps == 0) {
+        m.flush_steps();
+    }
+
+    if (m.options.per_vehicle) {
+        const auto n = vehicle.size();
+        m.records += n;
+        c.pv_offset.buf.push_back(m.records);
+        for (std::size_t j = 0; j < n; ++j) {
+            c.pv_vehicle.buf.push_back(static_cast<std::int32_t>(vehicle[j]));
+            c.pv_serving_uav.buf.push_back(r.serving[j]);
+            c.pv_sinr.buf.push_back(r.sinr[j]);
+            c.pv_rate.buf.push_back(r.rate_bps[j]);
+            c.pv_delay.buf.push_back(r.delay_s[j]);
+            c.pv_risky_time.buf.push_back(risky_time_s.empty() ? std::nan("") : risky_time_s[j]);
+            c.pv_blocking_time.buf.push_back(blocking_time_s.empty() ? std::nan("") : blocking_time_s[j]);
+        }
+        if (c.pv_vehicle.buf.size() >= chunk_records) {
+            m.flush_records();
+        }
+    }
+}
+
+void DatasetWriter::finish() {
+    auto& m = *m_impl;
+    if (m.steps % chunk_steps != 0) {
+        m.flush_steps();
+    }
+    if (m.options.per_vehicle) {
+        m.flush_records();
+    }
+    auto& c = m.columns;
+    c.time.ds.make_scale("time");
+    c.uav.ds.make_scale("uav");
+    c.feature.ds.make_scale("feature");
+    // Time first on every time-indexed dataset, then the other axes.
+    for_each_dataset_column(
+        [&](const DatasetColumn& col, auto& w) {
+            if ((col.axes == Axes::t && &w.ds != &c.time.ds) || col.axes == Axes::t_u_f) w.ds.attach_scale(c.time.ds, 0);
+        },
+        c);
+    for_each_dataset_column(
+        [&](const DatasetColumn& col, auto& w) {
+            if (col.axes == Axes::t_u_f) {
+                w.ds.attach_scale(c.uav.ds, 1);
+                w.ds.attach_scale(c.feature.ds, 2);
+            } else if (col.axes == Axes::t_u) {
+                w.ds.attach_scale(c.time.ds, 0);
+                w.ds.attach_scale(c.uav.ds, 1);
+            }
+        },
+        c);
+    // Release every handle before the file closes, so close() sees no open objects.
+    m.columns = {};
+    m.file.close();
+}
+
+// --- reading -----------------------------------------------------------------
+
+struct DatasetReader::Impl {
+    h5::File file;
+    DatasetInfo info;
+};
+
+DatasetReader::DatasetReader(const std::filesystem::path& path) : m_impl(std::make_unique<Impl>()) {
+    auto& m = *m_impl;
+    dataset_description();
+    m.file = open_layout(path, dataset_layout);
+    const auto& root = m.file.root();
+    for_each_dataset_attribute([&](const char* name, auto& value) { root.read_attr(name, value); }, m.info);
+    if (root.has_attr("traffic_seed")) {
+        traffic::RunInputs in;
+        for_each_traffic_attribute([&](const char* name, auto& value) { root.read_attr(name, value); }, in);
+        m.info.traffic = in;
+    }
+}
+
+DatasetReader::~DatasetReader() = default;
+DatasetReader::DatasetReader(DatasetReader&&) noexcept = default;
+DatasetReader& DatasetReader::operator=(DatasetReader&&) noexcept = default;
+
+const DatasetInfo& DatasetReader::info() const noexcept { return m_impl->info; }
+
+std::uint64_t DatasetReader::steps() const { return m_impl->file.root().open_dataset("/time").size(); }
+
+std::vector<std::string> DatasetReader::observation_features() const {
+    return m_impl->file.root().open_dataset("/observations").attr_strings("features");
+}
+
+DatasetColumns DatasetReader::read(bool per_vehicle) const {
+    const auto& root = m_impl->file.root();
+    DatasetColumns out;
+    for_each_dataset_column(
+        [&]<class T>(const DatasetColumn& c, std::vector<T>& values) {
+            if (per_vehicle_column(c.axes) && !(per_vehicle && root.exists(c.path))) {
+                return;
+            }
+            const auto ds = root.open_dataset(c.path);
+            if constexpr (std::is_same_v<T, std::string>) {
+                values = ds.read_strings();
+            } else {
+                values = ds.read<T>();
+            }
+        },
+        out);
+    return out;
+}
+
+} // namespace davn::formats

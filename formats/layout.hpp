@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// File layouts as described in schemas/*.json (compiled into the binary).
+// Writers take dtypes, units and long names from here, each layout's C++
+// column table is checked against it, and the validator checks files
+// against the same description, so code, description and files never drift.
+// A released layout is never edited: a new layout is a new file (NAME-vN+1).
+
+#include "formats/h5.hpp"
+
+#include <filesystem>
+#include <map>
+#include <span>
+#include <type_traits>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace davn::formats {
+
+struct ValueChecks {
+    std::optional<double> min;
+    std::optional<double> max;
+    std::vector<double> allowed;
+    bool finite = false;         // no NaN or infinity
+    bool increasing = false;     // strictly, along the flattened data
+    bool nondecreasing = false;
+    std::string index_into;      // values index the first dimension of that dataset
+    bool allow_minus_one = false;  // with index_into: -1 means "none"
+};
+
+struct AttributeSpec {
+    std::string name;
+    std::string type;  // string, string[], float64, float64[], int64, uint64, bool
+    bool required = true;
+    std::string units;
+    std::string description;
+};
+
+struct DatasetSpec {
+    std::string path;
+    h5::Type dtype = h5::Type::float64;
+    std::vector<std::string> shape;  // dimension names, "NAME+1", or integers
+    std::string units;               // empty when `units_list` is used
+    std::vector<std::string> units_list;  // per element of the last dimension
+    std::string long_name;
+    std::string description;
+    bool required = true;
+    ValueChecks checks;
+    std::vector<AttributeSpec> attributes;  // beyond units and long_name
+};
+
+struct Layout {
+    std::string version;  // "trace-v1": the value of the root attribute schema_version
+    std::string title;
+    std::string description;
+    std::map<std::string, std::string> dimensions;  // name -> meaning
+    // Root attributes that record the build rather than the content; the
+    // canonical content hash leaves them out.
+    std::vector<std::string> provenance_attributes;
+    std::vector<AttributeSpec> attributes;          // root attributes
+    std::vector<std::string> groups;
+    std::vector<DatasetSpec> datasets;
+
+    const DatasetSpec& dataset(std::string_view path) const;  // throws if not described
+};
+
+// The layout of that version, e.g. "dataset-v1"; davn::Error if unknown.
+const Layout& layout(std::string_view version);
+std::vector<std::string> layout_versions();
+
+// Creates the dataset `spec.path` with its dtype, `dims` and storage options,
+// and sets its units and long_name from the description.
+h5::Dataset create_described(h5::Group& root, const DatasetSpec& spec, std::vector<std::uint64_t> dims,
+                             const h5::DatasetOptions& options);
+
+struct Violation {
+    std::string where;  // "/records/x" or "/@schema_version"
+    std::string what;
+};
+
+// Checks `file` against the layout its root attribute schema_version names:
+// required groups, datasets, attributes, dtypes, shapes and value checks.
+// Returns every violation found (empty when the file conforms).
+std::vector<Violation> check_layout(const h5::File& file);
+
+// What the layout check of a whole file finds.
+struct LayoutCheck {
+    std::string schema_version;  // empty if the file declares none
+    std::vector<Violation> violations;
+    std::string content_hash;    // canonical, empty if the file cannot be read
+};
+// check_layout() and canonical_hash() of the file at `path`; davn::Error
+// only when it cannot be opened as HDF5 at all.
+LayoutCheck check_file(const std::filesystem::path& path);
+
+// One dataset of a layout's C++ column table: its path and the element type
+// of the vector that holds it (std::uint8_t stands for bool and uint8).
+struct ColumnDecl {
+    std::string path;
+    h5::Type type;
+};
+template <typename T> constexpr h5::Type column_type() {
+    if constexpr (std::is_same_v<T, std::string>) {
+        return h5::Type::string;
+    } else {
+        return h5::type_of<T>();
+    }
+}
+
+// One root attribute of a layout's C++ attribute table.
+struct AttributeDecl {
+    std::string name;
+    std::string type;  // as in the description: string, string[], float64, int64, uint64, bool
+    bool required = true;
+};
+template <typename T> constexpr const char* attribute_type() {
+    if constexpr (std::is_same_v<T, std::string>) return "string";
+    else if constexpr (std::is_same_v<T, std::vector<std::string>>) return "string[]";
+    else if constexpr (std::is_same_v<T, double>) return "float64";
+    else if constexpr (std::is_same_v<T, std::int64_t>) return "int64";
+    else if constexpr (std::is_same_v<T, std::uint64_t>) return "uint64";
+    else if constexpr (std::is_same_v<T, bool>) return "bool";
+}
+
+// A layout's C++ tables, checked against its description by check_table.
+struct Table {
+    std::vector<ColumnDecl> columns;
+    std::vector<AttributeDecl> attributes;
+};
+
+// Checks a layout's C++ tables against its description: the same dataset
+// paths with matching dtypes, the same root attributes with matching types
+// and required-ness. davn::Error listing every difference (a bug in davn,
+// caught by the readers and writers at their first use and by a test).
+void check_table(const Layout& layout, const Table& table);
+
+// Opens `path` for reading as a file of layout `version` ("trace-v1"). A
+// file of another kind is davn::Error saying what it is and what to do: a
+// dataset given where a trace is expected, SUMO FCD XML not yet ingested, a
+// file that is not HDF5.
+h5::File open_layout(const std::filesystem::path& path, std::string_view version);
+
+// The canonical content hash of a file of any layout: every group, dataset
+// and attribute except the layout's provenance attributes (h5::content_hash).
+std::string canonical_hash(const h5::File& file);
+std::string canonical_hash(const std::filesystem::path& path);
+
+} // namespace davn::formats

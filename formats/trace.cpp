@@ -1,0 +1,433 @@
+// SPDX-License-Identifier: MIT
+#include "formats/trace.hpp"
+
+#include "common/error.hpp"
+#include "common/sha256.hpp"
+#include "common/version.hpp"
+#include "formats/h5.hpp"
+#include "formats/layout.hpp"
+#include "ingest/collisions.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <pthread.h>
+#include <thread>
+#include <unordered_set>
+
+namespace davn::formats {
+
+namespace {
+
+std::string record_path(const char* name) { return fmt::format("/records/{}", name); }
+
+// The layout, checked against this file's tables once.
+const Layout& trace_description() {
+    static const Layout& l = [] () -> const Layout& {
+        const auto& d = layout(trace_layout);
+        const auto table = trace_table();
+        check_table(d, table);
+        return d;
+    }();
+    return l;
+}
+
+// One extensible column: values are gathered into whole chunks before they
+// reach HDF5 (no partial-chunk rewrites), and hashed on the way so the
+// content hash need not read them back.
+template <typename T> class ColumnWriter {
+public:
+    // Opened in place: a moved-over Sha256 would leak its context.
+    void open(h5::Dataset ds, std::size_t chunk) {
+        m_ds = std::move(ds);
+        m_chunk = chunk;
+        m_buf.reserve(chunk);
+    }
+
+    void add(std::span<const T> v) {
+        if (v.empty()) return;
+        m_sha.update(std::as_bytes(v));
+        std::size_t i = 0;
+        while (i < v.size()) {
+            const auto k = std::min(m_chunk - m_buf.size(), v.size() - i);
+            m_buf.insert(m_buf.end(), v.begin() + static_cast<std::ptrdiff_t>(i),
+                         v.begin() + static_cast<std::ptrdiff_t>(i + k));
+            i += k;
+            if (m_buf.size() == m_chunk) {
+                m_ds.append(std::span<const T>(m_buf));
+                m_buf.clear();
+            }
+        }
+    }
+
+    // Flushes the last partial chunk; returns the sha256 of all values.
+    std::string finish() {
+        if (!m_buf.empty()) m_ds.append(std::span<const T>(m_buf));
+        m_buf.clear();
+        return m_sha.hex_digest();
+    }
+
+private:
+    h5::Dataset m_ds;
+    std::size_t m_chunk = 0;
+    std::vector<T> m_buf;
+    Sha256 m_sha;
+};
+
+template <class T> using DatasetOf = h5::Dataset;
+
+// A whole small table column.
+template <class T> void write_whole(h5::Group& root, const DatasetSpec& spec, const std::vector<T>& v) {
+    auto ds = create_described(root, spec, {v.size()}, {});
+    if constexpr (std::is_same_v<T, std::string>) {
+        ds.write_strings(v);
+    } else if constexpr (std::is_same_v<T, std::uint8_t>) {
+        spec.dtype == h5::Type::boolean ? ds.write_bools(v) : ds.write(std::span<const T>(v));
+    } else {
+        ds.write(std::span<const T>(v));
+    }
+}
+
+template <class T> void read_whole(const h5::Group& root, const std::string& path, std::vector<T>& out) {
+    const auto ds = root.open_dataset(path);
+    if constexpr (std::is_same_v<T, std::string>) {
+        out = ds.read_strings();
+    } else {
+        out = ds.read<T>();
+    }
+}
+
+} // namespace
+
+bool TraceInfo::has_leader() const {
+    return std::find(fcd_attributes.begin(), fcd_attributes.end(), "leader") != fcd_attributes.end();
+}
+
+std::vector<std::string> TraceInfo::source_lines() const {
+    std::vector<std::string> out;
+    out.push_back(fmt::format("{} {}", source.fcd_file, source.fcd_sha256));
+    if (!source.collisions_file.empty()) {
+        out.push_back(fmt::format("{} {}", source.collisions_file, source.collisions_sha256));
+    }
+    if (!source.manifest_sha256.empty()) {
+        out.push_back(fmt::format("manifest.json {}", source.manifest_sha256));
+    }
+    return out;
+}
+
+Table trace_table() {
+    Table out;
+    ingest::RecordColumns records;
+    for_each_record_column(
+        [&]<class T>(const char* name, const std::vector<T>&) {
+            out.columns.push_back({record_path(name), column_type<T>()});
+        },
+        records);
+    TraceTables tables;
+    for_each_table_column(
+        [&]<class T>(const char* path, const std::vector<T>&) { out.columns.push_back({path, column_type<T>()}); },
+        tables);
+    TraceInfo info;
+    for_each_trace_attribute([&]<class T>(const char* name, const T&) { out.attributes.push_back({name, attribute_type<T>()}); },
+                             info);
+    out.attributes.push_back({"content_hash", attribute_type<std::string>()});
+    detail::append_traffic_attributes(out);
+    return out;
+}
+
+void detail::append_traffic_attributes(Table& table) {
+    traffic::RunInputs in;
+    for_each_traffic_attribute(
+        [&]<class T>(const char* name, const T&) { table.attributes.push_back({name, attribute_type<T>(), false}); }, in);
+}
+
+// --- writing -----------------------------------------------------------------
+
+struct TraceWriter::Impl {
+    TraceStorage storage;
+    h5::File file;
+    ingest::RecordColumnsOf<ColumnWriter> records;
+    std::vector<double> time;
+    std::vector<std::uint64_t> offset{0};
+    bool finished = false;
+
+    // Appending and hashing run on a second thread, one batch behind the
+    // parser: the batch is swapped into one of two slots (no copy; the
+    // reader refills the slot's old vectors). Only that thread touches HDF5
+    // until finish() joins it.
+    std::thread worker;
+    std::mutex mutex;
+    std::condition_variable cv;
+    ingest::FcdBatch slot[2];
+    bool full[2] = {false, false};
+    int next_in = 0, next_out = 0;
+    bool closing = false;
+    std::exception_ptr failure;
+
+    void append(const ingest::FcdBatch& b) {
+        for_each_record_column([](const char*, auto& column, const auto& values) { column.add(values); }, records, b);
+        time.insert(time.end(), b.time.begin(), b.time.end());
+        for (const auto n : b.count) offset.push_back(offset.back() + n);
+    }
+
+    void run() {
+        for (;;) {
+            {
+                std::unique_lock lock(mutex);
+                cv.wait(lock, [&] { return full[next_out] || closing; });
+                if (!full[next_out]) return;  // closing and drained
+            }
+            try {
+                append(slot[next_out]);
+            } catch (...) {
+                std::lock_guard lock(mutex);
+                failure = std::current_exception();
+                full[next_out] = false;
+                cv.notify_all();
+                return;
+            }
+            {
+                std::lock_guard lock(mutex);
+                full[next_out] = false;
+                next_out ^= 1;
+            }
+            cv.notify_all();
+        }
+    }
+
+    // Waits for the worker to drain and stop; rethrows its failure.
+    void join() {
+        if (worker.joinable()) {
+            {
+                std::lock_guard lock(mutex);
+                closing = true;
+            }
+            cv.notify_all();
+            worker.join();
+        }
+        if (failure) std::rethrow_exception(failure);
+    }
+};
+
+TraceWriter::TraceWriter(const std::filesystem::path& path, TraceStorage storage) : m_impl(std::make_unique<Impl>()) {
+    auto& m = *m_impl;
+    const auto& d = trace_description();
+    m.storage = storage;
+    m.file = h5::File::create(path);
+    for (const auto& g : d.groups) m.file.root().create_group(g.substr(1));
+    h5::DatasetOptions o;
+    o.chunk = {storage.chunk};
+    o.extensible = true;
+    o.gzip_level = storage.gzip_level;
+    o.shuffle = storage.shuffle;
+    for_each_record_column(
+        [&](const char* name, auto& column) {
+            column.open(create_described(m.file.root(), d.dataset(record_path(name)), {0}, o),
+                        static_cast<std::size_t>(storage.chunk));
+        },
+        m.records);
+    m.worker = std::thread([impl = m_impl.get()] {
+        pthread_setname_np(pthread_self(), "davn-write");
+        impl->run();
+    });
+}
+
+TraceWriter::~TraceWriter() {
+    try {
+        m_impl->join();
+    } catch (...) {
+        // finish() surfaces errors; a writer dropped without it has failed already.
+    }
+}
+
+void TraceWriter::on_batch(ingest::FcdBatch& b) {
+    auto& m = *m_impl;
+    const int i = m.next_in;
+    {
+        std::unique_lock lock(m.mutex);
+        m.cv.wait(lock, [&] { return !m.full[i] || m.failure; });
+        if (m.failure) std::rethrow_exception(m.failure);
+    }
+    std::swap(m.slot[i], b);  // the reader gets the slot's old buffers back, capacity and all
+    {
+        std::lock_guard lock(m.mutex);
+        m.full[i] = true;
+    }
+    m.cv.notify_all();
+    m.next_in ^= 1;
+}
+
+std::string TraceWriter::finish(const ingest::FcdReader& reader, const ingest::CollisionLog* collisions,
+                                std::vector<std::string> emergency_types, std::string manifest_sha256,
+                                const std::optional<traffic::RunInputs>& traffic) {
+    auto& m = *m_impl;
+    if (m.finished) throw Error("TraceWriter::finish called twice");
+    m.finished = true;
+    m.join();
+    const auto& d = trace_description();
+    const auto& sum = reader.summary();
+    auto& root = m.file.root();
+
+    std::map<std::string, std::string> known;
+    for_each_record_column([&](const char* name, auto& column) { known[record_path(name)] = column.finish(); },
+                           m.records);
+
+    std::sort(emergency_types.begin(), emergency_types.end());
+    emergency_types.erase(std::unique(emergency_types.begin(), emergency_types.end()), emergency_types.end());
+
+    TraceTables t;
+    t.time = std::move(m.time);
+    t.offset = std::move(m.offset);
+    t.vehicle_id = reader.vehicle_ids();
+    t.vehicle_type = reader.vehicle_types();
+    const std::unordered_set<std::string> etypes(emergency_types.begin(), emergency_types.end());
+    for (const auto& type : t.vehicle_type) t.vehicle_emergency.push_back(etypes.count(type) ? 1 : 0);
+    t.lane_id = reader.lane_ids();
+    if (collisions) {
+        auto& c = t.collisions;
+        double previous = -std::numeric_limits<double>::infinity();
+        for (const auto& row : collisions->rows) {
+            // SUMO logs collisions in time order; the layout relies on it.
+            if (row.time < previous) {
+                throw Error(fmt::format("cannot use the collision at {}: its time {} is before the previous "
+                                        "collision's {}",
+                                        row.where, row.time, previous));
+            }
+            previous = row.time;
+            const auto ci = reader.find_vehicle(row.collider);
+            const auto vi = reader.find_vehicle(row.victim);
+            if (ci < 0 || vi < 0) {
+                const bool col = ci < 0;
+                throw Error(fmt::format("cannot resolve {} '{}' of the collision at {}: {} never lists that vehicle",
+                                        col ? "collider" : "victim", col ? row.collider : row.victim, row.where,
+                                        sum.file_name));
+            }
+            // The step of that time; times are printed with the same digits in both files.
+            const auto it = std::lower_bound(t.time.begin(), t.time.end(), row.time - 1e-9);
+            const bool hit = it != t.time.end() && std::abs(*it - row.time) <= 1e-9;
+            c.time.push_back(row.time);
+            c.step.push_back(hit ? static_cast<std::int32_t>(it - t.time.begin()) : -1);
+            c.collider.push_back(ci);
+            c.victim.push_back(vi);
+            c.type.push_back(row.type);
+            c.lane.push_back(row.lane);
+            c.pos.push_back(row.pos);
+            c.collider_speed.push_back(row.collider_speed);
+            c.victim_speed.push_back(row.victim_speed);
+        }
+    }
+    // Small tables: written whole, contiguous.
+    for_each_table_column([&](const char* path, const auto& values) { write_whole(root, d.dataset(path), values); },
+                          t);
+
+    TraceInfo info;
+    info.schema_version = d.version;
+    info.davn_version = version();
+    info.davn_commit = git_commit();
+    info.source = {sum.file_name,
+                   sum.sha256,
+                   sum.file_bytes,
+                   sum.xml_bytes,
+                   collisions ? collisions->file_name : std::string(),
+                   collisions ? collisions->sha256 : std::string(),
+                   std::move(manifest_sha256),
+                   sum.sumo_version};
+    info.step_length = sum.step_length;
+    info.uniform_steps = sum.uniform_steps;
+    info.time_first = sum.first_time;
+    info.time_last = sum.last_time;
+    info.step_count = t.time.size();
+    info.record_count = t.offset.back();
+    info.vehicle_count = t.vehicle_id.size();
+    info.lane_count = t.lane_id.size();
+    info.collision_count = t.collisions.size();
+    info.truncated = sum.truncated;
+    info.fcd_attributes = ingest::attribute_names(sum.present);
+    info.ignored_attributes = sum.ignored_attributes;
+    info.emergency_types = std::move(emergency_types);
+    for_each_trace_attribute([&](const char* name, const auto& value) { root.set_attr(name, value); }, info);
+    if (traffic) {
+        for_each_traffic_attribute([&](const char* name, const auto& value) { root.set_attr(name, value); }, *traffic);
+    }
+
+    const auto hash = h5::content_hash(m.file, d.provenance_attributes, known);
+    root.set_attr("content_hash", hash);
+    m.file.close();
+    return hash;
+}
+
+// --- reading -----------------------------------------------------------------
+
+struct TraceReader::Impl {
+    h5::File file;
+    TraceInfo info;
+    TraceTables tables;
+    ingest::RecordColumnsOf<DatasetOf> records;
+};
+
+TraceReader::TraceReader(const std::filesystem::path& path) : m_impl(std::make_unique<Impl>()) {
+    auto& m = *m_impl;
+    trace_description();
+    m.file = open_layout(path, trace_layout);
+    const auto& root = m.file.root();
+    for_each_trace_attribute([&](const char* name, auto& value) { root.read_attr(name, value); }, m.info);
+    root.read_attr("content_hash", m.info.content_hash);
+    if (root.has_attr("traffic_seed")) {
+        traffic::RunInputs in;
+        for_each_traffic_attribute([&](const char* name, auto& value) { root.read_attr(name, value); }, in);
+        m.info.traffic = in;
+    }
+    for_each_table_column([&](const char* p, auto& values) { read_whole(root, p, values); }, m.tables);
+    for_each_record_column([&](const char* name, h5::Dataset& ds) { ds = root.open_dataset(record_path(name)); },
+                           m.records);
+    const auto& t = m.tables;
+    if (t.offset.size() != t.time.size() + 1)
+        throw Error(fmt::format("cannot read '{}': /steps/offset has {} entries for {} steps", path.string(),
+                                t.offset.size(), t.time.size()));
+    const auto records = t.offset.back();
+    for_each_record_column(
+        [&](const char* name, const h5::Dataset& ds) {
+            if (ds.size() != records)
+                throw Error(fmt::format("cannot read '{}': {} has {} rows, /steps/offset ends at {}", path.string(),
+                                        record_path(name), ds.size(), records));
+        },
+        m.records);
+}
+
+TraceReader::~TraceReader() = default;
+TraceReader::TraceReader(TraceReader&&) noexcept = default;
+TraceReader& TraceReader::operator=(TraceReader&&) noexcept = default;
+
+const TraceInfo& TraceReader::info() const noexcept { return m_impl->info; }
+const TraceTables& TraceReader::tables() const noexcept { return m_impl->tables; }
+std::uint64_t TraceReader::step_count() const noexcept { return m_impl->tables.time.size(); }
+std::uint64_t TraceReader::record_count() const noexcept { return m_impl->tables.offset.back(); }
+
+void TraceReader::read_steps(std::uint64_t first, std::uint64_t count, TraceRecords& out,
+                             const ingest::RecordSelection& columns) const {
+    const auto& m = *m_impl;
+    const auto& offset = m.tables.offset;
+    const std::uint64_t steps = m.tables.time.size();
+    if (first > steps || count > steps - first)
+        throw Error(fmt::format("cannot read steps {}..{} of a trace with {} steps", first, first + count, steps));
+    out.first_step = first;
+    const std::uint64_t r0 = offset[first];
+    const std::uint64_t r1 = offset[first + count];
+    out.offset.resize(static_cast<std::size_t>(count + 1));
+    for (std::uint64_t i = 0; i <= count; ++i) out.offset[i] = offset[first + i] - r0;
+    const auto n = r1 - r0;
+    for_each_record_column(
+        [&](const char*, bool wanted, const h5::Dataset& ds, auto& buf) {
+            if (wanted && n > 0) ds.read_rows(r0, n, buf);
+            else buf.clear();
+        },
+        columns, m.records, out);
+}
+
+} // namespace davn::formats
