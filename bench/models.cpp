@@ -7,6 +7,7 @@
 #include "models/rng.hpp"
 #include "models/safety.hpp"
 #include "models/step.hpp"
+#include "traffic/scenario.hpp"
 #include "models/trajectory.hpp"
 
 #include <algorithm>
@@ -46,7 +47,7 @@ int main() {
     auto rng = uav_stream(12345, 99);
     for (std::size_t j = 0; j < n; ++j) {
         phase[j] = rng.next_double() * 2.0 * std::numbers::pi;
-        radius[j] = p.scenario.ring_radius_m + 3.2 * std::floor(rng.next_double() * 3.0);
+        radius[j] = davn::traffic::ring_radius_m + davn::traffic::lane_width_m * std::floor(rng.next_double() * 3.0);
         speed[j] = 20.0 + 10.0 * rng.next_double();
     }
     for (std::size_t t = 0; t < steps; ++t)

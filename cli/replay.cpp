@@ -34,6 +34,7 @@ pipeline::Config effective_config(const std::string& file, const std::vector<std
     if (seed) {
         config.seed = *seed;
     }
+    pipeline::validate(config);
     return config;
 }
 

@@ -38,6 +38,9 @@ def load(path):
             "config": tomllib.loads(text(f.attrs["config"])),   # every parameter used
             "seed": int(f.attrs["seed"]),
             "trace_content_hash": text(f.attrs["trace_content_hash"]),
+            # The traffic run the trace came from (absent for FCD recorded elsewhere).
+            "traffic": {k[len("traffic_"):]: (text(v) if isinstance(v, (bytes, str)) else v.item())
+                        for k, v in f.attrs.items() if k.startswith("traffic_")},
         }
         if "per_vehicle" in f:
             data["per_vehicle"] = {name: f["per_vehicle"][name][...] for name in f["per_vehicle"]}
@@ -56,6 +59,10 @@ def main(argv):
     d = load(argv[1])
     T, U, F = d["observations"].shape
     print(f"{argv[1]}: {T} steps of {d['config']['scenario']['step_s']} s, {U} UAVs, {F} features")
+    if d["traffic"]:
+        t = d["traffic"]
+        print(f"traffic: {t['density_veh_per_km']:g} veh/km, seed {t['seed']}, "
+              f"{t['aggressive_share']:g} aggressive, {t['emergency_share']:g} emergency")
     print(f"seed {d['seed']}, trace {d['trace_content_hash'][:16]}, "
           f"{int(d['collisions'].sum())} collision events")
     served = feature(d, "vehicles")

@@ -47,11 +47,15 @@ def trace_step(path, step):
         return f["records/x"][lo:hi], f["records/y"][lo:hi], kind, lo, hi
 
 
+# The road of data/scenarios/ring (D1): the middle of the carriageway.
+RING_RADIUS_M = 637.0
+
+
 def plot_scenario(d, args, path):
     cfg = d["config"]
     step = args.step
     fig, ax = plt.subplots(figsize=(8, 8))
-    r = cfg["scenario"]["ring_radius_m"]
+    r = RING_RADIUS_M
     phi = np.linspace(0, 2 * np.pi, 600)
     for offset in (-5.0, 5.0):  # the carriageway's edges, 3 lanes of about 3.2 m
         ax.plot((r + offset) * np.cos(phi), (r + offset) * np.sin(phi), color="0.6", lw=0.8)

@@ -10,8 +10,20 @@
 namespace davn::models {
 namespace {
 
-[[noreturn]] void fail(std::string_view key, double value, std::string_view rule) {
-    throw UsageError(fmt::format("invalid value {} for '{}': {}", value, key, rule));
+std::string value_head(std::string_view key, double value) {
+    return fmt::format("invalid value {} for '{}'", value, key);
+}
+
+[[noreturn]] void fail(std::string_view key, double value, std::string rule) {
+    throw ParamError({std::string(key), value_head(key, value), std::move(rule)});
+}
+
+// A rule over two keys: `first` breaks `rule` against `second`, which breaks
+// `other_rule` against `first`.
+[[noreturn]] void fail2(std::string_view first, double first_value, std::string rule, std::string_view second,
+                        double second_value, std::string other_rule) {
+    throw ParamError({std::string(first), value_head(first, first_value), std::move(rule)},
+                     ParamError::Side{std::string(second), value_head(second, second_value), std::move(other_rule)});
 }
 
 void finite(std::string_view key, double v) {
@@ -33,33 +45,28 @@ void unit_interval(std::string_view key, double v) {
 template <class Check>
 void each(std::string_view key, const std::vector<double>& v, std::size_t n, Check check) {
     if (v.size() != n)
-        throw UsageError(fmt::format(
-            "invalid length {} of '{}': must equal the UAV count {} (the length of 'uav.speeds_kmh')",
-            v.size(), key, n));
+        throw ParamError(
+            {std::string(key), fmt::format("invalid length {} of '{}'", v.size(), key),
+             fmt::format("must equal the UAV count {} (the length of 'uav.speeds_kmh')", n)},
+            ParamError::Side{"uav.speeds_kmh", fmt::format("invalid length {} of 'uav.speeds_kmh'", n),
+                             fmt::format("'{}' has {} entries: every per-UAV list needs one entry per UAV", key,
+                                         v.size())});
     for (std::size_t i = 0; i < v.size(); ++i) check(fmt::format("{}[{}]", key, i), v[i]);
 }
 
 } // namespace
 
+ParamError::ParamError(Side side, std::optional<Side> other)
+    : UsageError(fmt::format("{}: {}", side.head, side.rule)), m_side(std::move(side)), m_other(std::move(other)) {}
+
 std::size_t uav_count(const Params& p) noexcept { return p.uav.speeds_kmh.size(); }
 
 void validate(const Params& p) {
-    const auto& sc = p.scenario;
-    positive("scenario.ring_radius_m", sc.ring_radius_m);
-    if (sc.lanes < 1) fail("scenario.lanes", sc.lanes, "must be >= 1");
-    positive("scenario.speed_limit_kmh", sc.speed_limit_kmh);
-    positive("scenario.step_s", sc.step_s);
-    unit_interval("scenario.aggressive_share", sc.aggressive_share);
-    unit_interval("scenario.emergency_share", sc.emergency_share);
-    if (sc.aggressive_share + sc.emergency_share > 1.0)
-        fail("scenario.emergency_share", sc.emergency_share,
-             "'scenario.aggressive_share' + 'scenario.emergency_share' must be <= 1");
-    for (std::size_t i = 0; i < sc.densities_veh_per_km.size(); ++i)
-        positive(fmt::format("scenario.densities_veh_per_km[{}]", i), sc.densities_veh_per_km[i]);
+    positive("scenario.step_s", p.scenario.step_s);
 
     const auto& u = p.uav;
     const std::size_t n = u.speeds_kmh.size();
-    if (n == 0) throw UsageError("invalid length 0 of 'uav.speeds_kmh': at least one UAV is needed");
+    if (n == 0) throw ParamError({"uav.speeds_kmh", "invalid length 0 of 'uav.speeds_kmh'", "at least one UAV is needed"});
     for (std::size_t i = 0; i < n; ++i) non_negative(fmt::format("uav.speeds_kmh[{}]", i), u.speeds_kmh[i]);
     positive("uav.range_m", u.range_m);
     positive("uav.tx_power_w", u.tx_power_w);
@@ -74,10 +81,17 @@ void validate(const Params& p) {
     positive("trajectory.z_min_m", t.z_min_m); // z > 0 keeps every link distance > 0
     positive("trajectory.z_max_m", t.z_max_m);
     if (t.z_max_m < t.z_min_m)
-        fail("trajectory.z_max_m", t.z_max_m, "must be >= 'trajectory.z_min_m'");
+        fail2("trajectory.z_max_m", t.z_max_m, fmt::format("must be >= 'trajectory.z_min_m' ({})", t.z_min_m),
+              "trajectory.z_min_m", t.z_min_m, fmt::format("must be <= 'trajectory.z_max_m' ({})", t.z_max_m));
     finite("trajectory.z0_m", t.z0_m);
-    if (t.z0_m < t.z_min_m || t.z0_m > t.z_max_m)
-        fail("trajectory.z0_m", t.z0_m, "must lie in ['trajectory.z_min_m', 'trajectory.z_max_m']");
+    const auto z0_rule = fmt::format("must lie in ['trajectory.z_min_m', 'trajectory.z_max_m'] = [{}, {}]", t.z_min_m,
+                                     t.z_max_m);
+    if (t.z0_m < t.z_min_m)
+        fail2("trajectory.z0_m", t.z0_m, z0_rule, "trajectory.z_min_m", t.z_min_m,
+              fmt::format("must be <= 'trajectory.z0_m' ({})", t.z0_m));
+    if (t.z0_m > t.z_max_m)
+        fail2("trajectory.z0_m", t.z0_m, z0_rule, "trajectory.z_max_m", t.z_max_m,
+              fmt::format("must be >= 'trajectory.z0_m' ({})", t.z0_m));
     non_negative("trajectory.vertical_speed_kmh", t.vertical_speed_kmh);
     unit_interval("trajectory.p_up", t.p_up);
 
@@ -107,8 +121,9 @@ void validate(const Params& p) {
     non_negative("queue.safety_rate_per_vehicle_hz", q.safety_rate_per_vehicle_hz);
     non_negative("queue.state_rate_per_vehicle_hz", q.state_rate_per_vehicle_hz);
     if (q.safety_rate_per_vehicle_hz + q.state_rate_per_vehicle_hz <= 0.0)
-        fail("queue.state_rate_per_vehicle_hz", q.state_rate_per_vehicle_hz,
-             "'queue.safety_rate_per_vehicle_hz' + 'queue.state_rate_per_vehicle_hz' must be > 0");
+        fail2("queue.state_rate_per_vehicle_hz", q.state_rate_per_vehicle_hz,
+              "must be > 0 when 'queue.safety_rate_per_vehicle_hz' is 0", "queue.safety_rate_per_vehicle_hz",
+              q.safety_rate_per_vehicle_hz, "must be > 0 when 'queue.state_rate_per_vehicle_hz' is 0");
     positive("queue.safety_size_bytes", q.safety_size_bytes);
     positive("queue.state_size_bytes", q.state_size_bytes);
     if (q.soc_cores < 1) fail("queue.soc_cores", q.soc_cores, "must be >= 1");

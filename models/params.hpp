@@ -17,7 +17,11 @@
 // length is the UAV count.
 
 #include <cstddef>
+#include "common/error.hpp"
+
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -41,16 +45,11 @@ enum class ServiceModel {
     rate, // E[B1] = E[B2] = 1 / service_rate_hz (the report's mu = 250)
 };
 
-// D1, D2 (report §3.1): the road and the traffic mix, for scenario
-// generation and sweeps; the replay itself only uses step_s.
+// D2: the trace's sampling period, SUMO's step. Everything else about the
+// traffic (the road, the mix of vehicles, the density) is the traffic
+// stage's (traffic/, davn traffic), recorded in the trace it made.
 struct ScenarioParams {
-    double ring_radius_m = 637.0;     // D1, circumference 4002 m
-    int lanes = 3;                    // D1
-    double speed_limit_kmh = 100.0;   // D1
-    double step_s = 0.4;              // D2, SUMO step = sampling period
-    double aggressive_share = 0.15;   // D2, share of aggressive vehicles
-    double emergency_share = 0.03;    // D2, share of emergency vehicles
-    std::vector<double> densities_veh_per_km = {10, 25, 50, 75, 100}; // D2 sweep, all lanes
+    double step_s = 0.4;
 };
 
 // D4-D8, D13, D17: the UAVs themselves.
@@ -142,8 +141,27 @@ struct Params {
 // first).
 std::size_t uav_count(const Params& p) noexcept;
 
-// Checks ranges and consistency; throws davn::UsageError naming the config
-// key, e.g. "invalid value -3 for 'uav.range_m': must be > 0".
+// A parameter outside what the models accept: "invalid value -3 for
+// 'uav.range_m': must be > 0". A rule over two keys names the other key too,
+// with the same problem said from its side, so that a config can blame the
+// key its user set.
+class ParamError : public UsageError {
+public:
+    struct Side {
+        std::string key;   // "trajectory.z_min_m"
+        std::string head;  // "invalid value 200 for 'trajectory.z_min_m'"
+        std::string rule;  // "must be <= 'trajectory.z_max_m' (150)"
+    };
+    explicit ParamError(Side side, std::optional<Side> other = std::nullopt);
+    const Side& side() const noexcept { return m_side; }
+    const std::optional<Side>& other() const noexcept { return m_other; }
+
+private:
+    Side m_side;
+    std::optional<Side> m_other;
+};
+
+// Checks ranges and consistency; throws ParamError naming the key.
 void validate(const Params& p);
 
 // Names used in config files and datasets, and their inverse (parse_* throw

@@ -2,6 +2,8 @@
 #include "pipeline/config.hpp"
 
 #include "common/error.hpp"
+#include "common/files.hpp"
+#include "common/text.hpp"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -10,8 +12,6 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <fstream>
-#include <sstream>
 
 namespace davn::pipeline {
 
@@ -61,13 +61,7 @@ const std::vector<Field>& fields() {
     static const std::vector<Field> all = [] {
         std::vector<Field> f;
         // clang-format off
-        f.push_back(number("scenario.ring_radius_m", [](Config& c) -> double& { return c.params.scenario.ring_radius_m; }));
-        f.push_back(integer("scenario.lanes", [](Config& c) -> int& { return c.params.scenario.lanes; }));
-        f.push_back(number("scenario.speed_limit_kmh", [](Config& c) -> double& { return c.params.scenario.speed_limit_kmh; }));
         f.push_back(number("scenario.step_s", [](Config& c) -> double& { return c.params.scenario.step_s; }));
-        f.push_back(number("scenario.aggressive_share", [](Config& c) -> double& { return c.params.scenario.aggressive_share; }));
-        f.push_back(number("scenario.emergency_share", [](Config& c) -> double& { return c.params.scenario.emergency_share; }));
-        f.push_back(numbers("scenario.densities_veh_per_km", [](Config& c) -> std::vector<double>& { return c.params.scenario.densities_veh_per_km; }));
 
         f.push_back(numbers("uav.speeds_kmh", [](Config& c) -> std::vector<double>& { return c.params.uav.speeds_kmh; }));
         f.push_back(number("uav.range_m", [](Config& c) -> double& { return c.params.uav.range_m; }));
@@ -140,6 +134,44 @@ const Field* find_field(std::string_view key) {
         }
     }
     return nullptr;
+}
+
+// Keys that describe the traffic, not the replay: where they belong instead.
+struct TrafficKey {
+    const char* key;
+    const char* home;
+};
+constexpr TrafficKey traffic_keys[] = {
+    {"scenario.aggressive_share", "'davn traffic --aggressive' or a sweep's [traffic] aggressive"},
+    {"scenario.emergency_share", "'davn traffic --emergency' or a sweep's [traffic] emergency"},
+    {"scenario.densities_veh_per_km", "'davn traffic --density' or a sweep's [traffic] densities"},
+    {"scenario.ring_radius_m", "the scenario files (data/scenarios/ring, 'davn traffic --scenario')"},
+    {"scenario.lanes", "the scenario files (data/scenarios/ring, 'davn traffic --scenario')"},
+    {"scenario.speed_limit_kmh", "the scenario files (data/scenarios/ring, 'davn traffic --scenario')"},
+};
+
+// The key as the config knows it; UsageError naming `where` for a key of the
+// traffic stage or an unknown one (with the nearest known key).
+const Field& require_field(std::string_view key, const std::string& where) {
+    if (const auto* f = find_field(key)) {
+        return *f;
+    }
+    for (const auto& t : traffic_keys) {
+        if (key == t.key) {
+            throw UsageError(fmt::format("'{}' at {} is a traffic parameter, not a replay one: it belongs to {}; a "
+                                         "dataset takes it from its trace",
+                                         key, where, t.home));
+        }
+    }
+    const auto keys = config_keys();
+    const auto near = nearest(key, keys);
+    throw UsageError(fmt::format("unknown config key '{}' at {}{}", key, where,
+                                 near.empty() ? std::string() : fmt::format("; did you mean '{}'?", near)));
+}
+
+void note_set(Config& c, std::string_view key, std::string where) {
+    std::erase_if(c.set_at, [&](const auto& e) { return e.first == key; });
+    c.set_at.emplace_back(std::string(key), std::move(where));
 }
 
 std::string where_text(std::string_view source, const toml::source_region& r) {
@@ -220,17 +252,16 @@ void apply_table(Config& c, const toml::table& t, const std::string& prefix, std
         const auto key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
         if (key == "seed") {
             set_seed(c, node, source);
+            note_set(c, key, where_text(source, node.source()));
             continue;
         }
         if (const auto* sub = node.as_table()) {
             apply_table(c, *sub, key, source);
             continue;
         }
-        const auto* f = find_field(key);
-        if (f == nullptr) {
-            throw UsageError(fmt::format("unknown config key '{}' at {}", key, where_text(source, k.source())));
-        }
-        set_node(c, *f, node, source);
+        const auto& f = require_field(key, where_text(source, k.source()));
+        set_node(c, f, node, source);
+        note_set(c, key, where_text(source, node.source()));
     }
 }
 
@@ -247,7 +278,7 @@ toml::table parse_toml(std::string_view text, std::string_view source) {
 Config parse_config(std::string_view toml_text, std::string_view source_name) {
     Config c;
     apply_table(c, parse_toml(toml_text, source_name), "", source_name);
-    models::validate(c.params);
+    validate(c);
     return c;
 }
 
@@ -256,27 +287,44 @@ Config load_config(const std::filesystem::path& path) {
     if (!std::filesystem::is_regular_file(path, ec)) {
         throw UsageError(fmt::format("cannot read config '{}': no such file", path.string()));
     }
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    if (!in.good() && !in.eof()) {
-        throw UsageError(fmt::format("cannot read config '{}'", path.string()));
-    }
-    return parse_config(s.str(), path.string());
+    return parse_config(read_file(path), path.string());
 }
 
 void apply_value_text(Config& config, std::string_view key, std::string_view toml_value, std::string_view source) {
-    if (key != "seed" && find_field(key) == nullptr) {
-        throw UsageError(fmt::format("unknown config key '{}' in {}", key, source));
-    }
+    const std::string where(source);
+    const Field* f = key == "seed" ? nullptr : &require_field(key, where);
     const auto doc = parse_toml(fmt::format("value = {}", toml_value), source);
     const auto* node = doc.get("value");
-    if (key == "seed") {
+    if (f == nullptr) {
         set_seed(config, *node, source);
     } else {
-        set_node(config, *find_field(key), *node, source);
+        set_node(config, *f, *node, source);
     }
-    models::validate(config.params);
+    note_set(config, key, where);
+}
+
+void validate(const Config& config) {
+    try {
+        models::validate(config.params);
+    } catch (const models::ParamError& e) {
+        // The side to tell: the key the user set last of the two (a rule over
+        // one key has one side).
+        const auto set_index = [&](std::string key) -> std::ptrdiff_t {
+            key = key.substr(0, key.find('['));  // "uav.speeds_kmh[2]" is set as "uav.speeds_kmh"
+            for (std::size_t i = 0; i < config.set_at.size(); ++i) {
+                if (config.set_at[i].first == key) return static_cast<std::ptrdiff_t>(i);
+            }
+            return -1;
+        };
+        auto side = e.side();
+        if (e.other() && set_index(e.other()->key) > set_index(side.key)) {
+            side = *e.other();
+        }
+        const auto at = set_index(side.key);
+        throw UsageError(at < 0 ? fmt::format("{}: {}", side.head, side.rule)
+                                : fmt::format("{} at {}: {}", side.head, config.set_at[static_cast<std::size_t>(at)].second,
+                                              side.rule));
+    }
 }
 
 void apply_override(Config& config, std::string_view assignment) {
@@ -286,7 +334,7 @@ void apply_override(Config& config, std::string_view assignment) {
     }
     const auto key = assignment.substr(0, eq);
     auto value = std::string(assignment.substr(eq + 1));
-    const auto source = fmt::format("--set {}", assignment);
+    const auto source = fmt::format("--set {}", assignment);  // the place named in messages
     // A bare word ("nonpreemptive") is a string; anything TOML can read is taken as TOML.
     try {
         (void)toml::parse(fmt::format("value = {}", value));

@@ -57,7 +57,7 @@ ingest::RecordSelection replay_columns(bool has_leader) {
 
 ReplayResult replay(const ReplayOptions& opt) {
     const auto& params = opt.config.params;
-    models::validate(params);
+    validate(opt.config);
 
     const formats::TraceReader trace(opt.trace);
     const auto& info = trace.info();

@@ -241,7 +241,7 @@ SweepSpec load_sweep(const fs::path& path) {
                 throw UsageError(fmt::format("'replay.grid.\"{}\"' at {} needs a non-empty list of values", key, where));
             }
             const bool list_valued = value_text(base, key).starts_with('[');
-            SweepSpec::Axis axis{key, {}};
+            SweepSpec::Axis axis{key, {}, fmt::format("{} (replay.grid)", where)};
             for (const auto& v : *list) {
                 if (list_valued && !v.is_array()) {
                     throw UsageError(fmt::format(
@@ -249,7 +249,7 @@ SweepSpec load_sweep(const fs::path& path) {
                 }
                 const auto text = value_toml(v);
                 Config probe = base;
-                apply_value_text(probe, key, text, fmt::format("{} (replay.grid)", where));
+                apply_value_text(probe, key, text, axis.where);  // the key and the value's type
                 axis.values.push_back(text);
             }
             s.grid.push_back(std::move(axis));
@@ -328,11 +328,13 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
             for (const auto& dataset_seed : seeds) {
                 Config c = base;
                 for (const auto& [k, v] : variant) {
-                    apply_value_text(c, k, v, spec.source.string());
+                    const auto axis = std::find_if(spec.grid.begin(), spec.grid.end(), [&](const auto& a) { return a.key == k; });
+                    apply_value_text(c, k, v, axis->where);
                 }
                 if (dataset_seed) {
                     c.seed = *dataset_seed;
                 }
+                validate(c);  // the combination, once every grid value is in
                 const auto text = normalised_text(c);
                 SweepJob r;
                 r.kind = "replay";

@@ -36,6 +36,7 @@ struct SweepSpec {
     struct Axis {
         std::string key;
         std::vector<std::string> values;
+        std::string where;  // "sweep.toml:12:1", for messages
     };
     std::vector<Axis> grid;
     std::vector<std::uint64_t> dataset_seeds;  // empty: the config's seed

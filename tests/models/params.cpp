@@ -38,12 +38,25 @@ TEST_CASE("validation names the offending key", "[models][params]") {
         p.trajectory.z0_m = 99;
         CHECK_THROWS_MATCHES(validate(p), davn::UsageError,
                              Catch::Message("invalid value 99 for 'trajectory.z0_m': must lie in "
-                                            "['trajectory.z_min_m', 'trajectory.z_max_m']"));
+                                            "['trajectory.z_min_m', 'trajectory.z_max_m'] = [100, 150]"));
     }
     SECTION("probability") {
         p.trajectory.p_up = 1.5;
         CHECK_THROWS_MATCHES(validate(p), davn::UsageError,
                              Catch::Message("invalid value 1.5 for 'trajectory.p_up': must be in [0, 1]"));
+    }
+    SECTION("a rule over two keys says it from both sides") {
+        p.trajectory.z_min_m = 200;
+        try {
+            validate(p);
+            FAIL("no error");
+        } catch (const ParamError& e) {
+            CHECK(e.side().key == "trajectory.z_max_m");
+            CHECK(std::string(e.what()) == "invalid value 150 for 'trajectory.z_max_m': must be >= 'trajectory.z_min_m' (200)");
+            REQUIRE(e.other().has_value());
+            CHECK(e.other()->key == "trajectory.z_min_m");
+            CHECK(e.other()->rule == "must be <= 'trajectory.z_max_m' (150)");
+        }
     }
     SECTION("no UAV") {
         p.uav.speeds_kmh.clear();

@@ -51,12 +51,27 @@ TEST_CASE("an integer is accepted where a float is expected", "[pipeline][config
 
 TEST_CASE("config errors name the key and place", "[pipeline][config][errors]") {
     using Catch::Matchers::Equals;
-    SECTION("unknown key") {
-        CHECK_THROWS_WITH(parse_config("[uav]\nrange = 4\n", "t.toml"), Equals("unknown config key 'uav.range' at t.toml:2:1"));
+    SECTION("unknown key, with the nearest known one") {
+        CHECK_THROWS_WITH(parse_config("[uav]\nrange = 4\n", "t.toml"),
+                          Equals("unknown config key 'uav.range' at t.toml:2:1; did you mean 'uav.range_m'?"));
+        CHECK_THROWS_WITH(parse_config("[uav]\ncolour = 4\n", "t.toml"),
+                          Equals("unknown config key 'uav.colour' at t.toml:2:1"));
+    }
+    SECTION("a traffic key says where it belongs") {
+        CHECK_THROWS_WITH(parse_config("[scenario]\naggressive_share = 0.3\n", "t.toml"),
+                          Equals("'scenario.aggressive_share' at t.toml:2:1 is a traffic parameter, not a replay one: "
+                                 "it belongs to 'davn traffic --aggressive' or a sweep's [traffic] aggressive; a "
+                                 "dataset takes it from its trace"));
+        Config c;
+        CHECK_THROWS_WITH(apply_override(c, "scenario.densities_veh_per_km=[10]"),
+                          Catch::StartsWith("'scenario.densities_veh_per_km' at --set scenario.densities_veh_per_km=[10] "
+                                            "is a traffic parameter, not a replay one: it belongs to 'davn traffic "
+                                            "--density'"));
+        CHECK_THROWS_AS(apply_override(c, "scenario.lanes=2"), davn::UsageError);
     }
     SECTION("unknown table") {
         CHECK_THROWS_WITH(parse_config("[uavs]\nrange_m = 4\n", "t.toml"),
-                          Equals("unknown config key 'uavs.range_m' at t.toml:2:1"));
+                          Equals("unknown config key 'uavs.range_m' at t.toml:2:1; did you mean 'uav.range_m'?"));
     }
     SECTION("wrong type") {
         CHECK_THROWS_WITH(parse_config("[uav]\nrange_m = \"far\"\n", "t.toml"),
@@ -75,7 +90,8 @@ TEST_CASE("config errors name the key and place", "[pipeline][config][errors]") 
                           Equals("invalid value 'some' for 'channel.interference': must be \"all\" or \"none\""));
     }
     SECTION("out-of-range value") {
-        CHECK_THROWS_WITH(parse_config("[uav]\nrange_m = -3\n", "t.toml"), Catch::Contains("'uav.range_m'"));
+        CHECK_THROWS_WITH(parse_config("[uav]\nrange_m = -3\n", "t.toml"),
+                          Equals("invalid value -3 for 'uav.range_m' at t.toml:2:11: must be > 0"));
     }
     SECTION("syntax error") {
         CHECK_THROWS_WITH(parse_config("[uav\n", "t.toml"), Catch::StartsWith("cannot parse t.toml:1:"));
@@ -89,11 +105,56 @@ TEST_CASE("config errors name the key and place", "[pipeline][config][errors]") 
     SECTION("bad override") {
         Config c;
         CHECK_THROWS_WITH(apply_override(c, "uav.range_m"), Equals("invalid --set 'uav.range_m': expected key=value"));
-        CHECK_THROWS_WITH(apply_override(c, "uav.nope=1"), Equals("unknown config key 'uav.nope' in --set uav.nope=1"));
+        CHECK_THROWS_WITH(apply_override(c, "uav.nope=1"), Equals("unknown config key 'uav.nope' at --set uav.nope=1"));
         CHECK_THROWS_WITH(apply_override(c, "uav.range_m=far"),
                           Catch::StartsWith("wrong type for 'uav.range_m' at --set uav.range_m=far"));
     }
     SECTION("every error is a usage error (exit 2)") {
         CHECK_THROWS_AS(parse_config("[uav]\nrange = 4\n", "t.toml"), davn::UsageError);
+    }
+}
+
+TEST_CASE("overrides are validated together, once", "[pipeline][config]") {
+    using Catch::Matchers::Equals;
+    SECTION("several per-UAV lists change the UAV count") {
+        Config c;
+        for (const char* s : {"uav.speeds_kmh=[0, 0]", "trajectory.center_x_m=[637, -637]", "trajectory.center_y_m=[0, 0]",
+                              "trajectory.semi_axis_a_m=[1, 1]", "trajectory.semi_axis_b_m=[1, 1]",
+                              "trajectory.rotation_deg=[0, 0]"})
+            apply_override(c, s);
+        CHECK_NOTHROW(davn::pipeline::validate(c));
+        CHECK(davn::models::uav_count(c.params) == 2);
+    }
+    SECTION("a list left at the old count is named, with the key the user set") {
+        Config c;
+        apply_override(c, "uav.speeds_kmh=[5, 10]");
+        CHECK_THROWS_WITH(davn::pipeline::validate(c),
+                          Equals("invalid length 2 of 'uav.speeds_kmh' at --set uav.speeds_kmh=[5, 10]: "
+                                 "'trajectory.center_x_m' has 4 entries: every per-UAV list needs one entry per UAV"));
+        c = Config{};
+        apply_override(c, "trajectory.center_x_m=[1, 2]");
+        CHECK_THROWS_WITH(davn::pipeline::validate(c),
+                          Equals("invalid length 2 of 'trajectory.center_x_m' at --set trajectory.center_x_m=[1, 2]: "
+                                 "must equal the UAV count 4 (the length of 'uav.speeds_kmh')"));
+    }
+    SECTION("a rule over two keys blames the one the user set") {
+        Config c;
+        apply_override(c, "trajectory.z_min_m=200");
+        CHECK_THROWS_WITH(davn::pipeline::validate(c),
+                          Equals("invalid value 200 for 'trajectory.z_min_m' at --set trajectory.z_min_m=200: must be "
+                                 "<= 'trajectory.z_max_m' (150)"));
+        c = Config{};
+        apply_override(c, "trajectory.z_max_m=90");
+        CHECK_THROWS_WITH(davn::pipeline::validate(c),
+                          Equals("invalid value 90 for 'trajectory.z_max_m' at --set trajectory.z_max_m=90: must be >= "
+                                 "'trajectory.z_min_m' (100)"));
+        c = Config{};
+        apply_override(c, "trajectory.z0_m=160");
+        CHECK_THROWS_WITH(davn::pipeline::validate(c),
+                          Equals("invalid value 160 for 'trajectory.z0_m' at --set trajectory.z0_m=160: must lie in "
+                                 "['trajectory.z_min_m', 'trajectory.z_max_m'] = [100, 150]"));
+        CHECK_THROWS_WITH(parse_config("[trajectory]\nz_max_m = 120\n", "t.toml"),
+                          Equals("invalid value 120 for 'trajectory.z_max_m' at t.toml:2:11: must be >= "
+                                 "'trajectory.z0_m' (125)"));
     }
 }

@@ -304,3 +304,15 @@ TEST_CASE("replay says what it was given when that is not a trace", "[pipeline][
                                       (dir / "fcd.xml").string() + " -o TRACE.h5'"));
     CHECK_FALSE(fs::exists(dir / "e.h5"));
 }
+
+TEST_CASE("a traffic key given to replay is a usage error naming where it belongs", "[pipeline][replay][errors]") {
+    TempDir dir;
+    const auto trace = make_trace(dir, {});
+    const auto r = run_davn({"replay", trace.string(), "--set", "scenario.aggressive_share=0.3", "-o",
+                             (dir / "d.h5").string()});
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::Contains("davn: error: 'scenario.aggressive_share' at --set "
+                                      "scenario.aggressive_share=0.3 is a traffic parameter, not a replay one: it "
+                                      "belongs to 'davn traffic --aggressive' or a sweep's [traffic] aggressive"));
+    CHECK_FALSE(fs::exists(dir / "d.h5"));
+}

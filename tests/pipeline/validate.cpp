@@ -30,7 +30,7 @@ void write_dataset(const fs::path& path, int steps, const Planted& bad_at_3) {
     davn::pipeline::Config config;
     davn::formats::DatasetInfo prov;
     prov.config = davn::pipeline::normalised_text(config);
-    prov.trace_content_hash = "0";
+    prov.trace_content_hash = std::string(64, '0');  // no trace: a placeholder hash
     davn::formats::DatasetWriter w(path, prov, {4, false, {}});
     davn::models::StepResult r;
     auto fill = [](auto& v, auto x) { v.assign(4, x); };
