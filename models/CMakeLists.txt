@@ -5,7 +5,6 @@ add_library(davn_models STATIC
   channel.cpp
   energy.cpp
   queue.cpp
-  delay.cpp
   safety.cpp
   trajectory.cpp
   step.cpp)

@@ -2,16 +2,17 @@
 #pragma once
 
 // UAV energy, report §2 (eq. energyconsumption), §2.2, D14-D18. Energies in
-// J, powers in W, speeds in m/s.
+// J, powers in W, speeds in m/s. Message energy is defined for one link
+// (double) and for the step kernel's blocks (see models/channel.hpp).
 
 #include "models/params.hpp"
 
-#include <span>
+#include <cstdint>
 
 namespace davn::models {
 
-// D14/D15: energy to send `bits` at `rate_bps` with transmit power p: (bits / C) p.
-double message_energy_j(double bits, double rate_bps, double tx_power_w) noexcept;
+// D14, D15: energy to send for tx_s seconds with transmit power p, (8 S / C) p.
+template <class T> T message_energy_j(const T& tx_s, double tx_power_w) { return tx_s * tx_power_w; }
 
 // D16: rotary-wing propulsion power P(V) for level flight at speed V
 // (Zeng, Xu, Zhang 2019, eq. 12). P(0) = p0 + p1.
@@ -22,20 +23,15 @@ double propulsion_power_w(double v_mps, const EnergyParams& e) noexcept;
 double move_energy_j(double v_mps, double z_prev_m, double z_m, double step_s,
                      const EnergyParams& e, double weight_n) noexcept;
 
-// D15: sum over m != i of E_D2D_im, for every UAV i (positions in m, one
-// entry per UAV; out has one entry per UAV).
-void d2d_energy_sums(std::span<const double> x, std::span<const double> y,
-                     std::span<const double> z, const Params& p, std::span<double> out);
+// D18: the mean D2V message energy over the served vehicles from their sum,
+// 0 when none is served (not NaN: the observation is a sum of terms).
+inline double d2v_energy_mean_j(double d2v_sum_j, std::uint32_t served) noexcept {
+    return served > 0 ? d2v_sum_j / static_cast<double>(served) : 0.0;
+}
 
-// D18: the per-UAV energy observation and its three terms.
-struct EnergyTerms {
-    double d2v_mean_j = 0; // mean over served vehicles of E_D2V (0 when none)
-    double d2v_sum_j = 0;  // sum over served vehicles of E_D2V
-    double d2d_sum_j = 0;  // sum over the other UAVs of E_D2D
-    double move_j = 0;     // E_move for this step
-    double mean_energy_j = 0; // d2v_mean + d2d_sum + move
-};
-EnergyTerms energy_terms(std::span<const double> d2v_energy_served_j, double d2d_sum_j,
-                         double move_j) noexcept;
+// D18: the energy observation, mean D2V + D2D sum + move.
+inline double mean_energy_j(double d2v_mean_j, double d2d_sum_j, double move_j) noexcept {
+    return d2v_mean_j + d2d_sum_j + move_j;
+}
 
 } // namespace davn::models

@@ -3,6 +3,8 @@
 
 #include "common/error.hpp"
 #include "models/channel.hpp"
+#include "models/delay.hpp"
+#include "models/energy.hpp"
 #include "models/queue.hpp"
 
 #include <Eigen/Core>
@@ -29,54 +31,9 @@ constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr double pi = std::numbers::pi;
 
-// Everything the kernel needs from Params, in SI and pre-multiplied.
-struct Derived {
-    std::size_t uavs = 0;
-    double range_m = 0;
-    double los_a = 0, los_b = 0;
-    double eta_nlos_db = 0, eta_diff_db = 0;
-    double rx_k = 0;     // p (c / (4 pi f))^2: received power = rx_k / d^2 * 10^(-extra/10)
-    double d2d_rx_k = 0; // p (c / (4 pi f))^2 10^(-eta_D2D/10)
-    double noise_w = 0;
-    bool interference = true;
-    double bandwidth_hz = 0;
-    double tx_power_w = 0;
-    double message_bits = 0; // 8 S: D2V/D2D message and the response of D22
-    double c = 0;
-    double req1_bits = 0, req2_bits = 0;
-    double l1 = 0, l2 = 0; // per-vehicle arrival rates (D19)
-    double deadline_s = 0;
-};
-
-Derived derive(const Params& p) {
-    const auto& c = p.channel;
-    Derived d;
-    d.uavs = uav_count(p);
-    d.range_m = p.uav.range_m;
-    d.los_a = c.los_a;
-    d.los_b = c.los_b;
-    d.eta_nlos_db = c.eta_nlos_db;
-    d.eta_diff_db = c.eta_los_db - c.eta_nlos_db;
-    const double k = c.speed_of_light_mps / (4.0 * pi * c.carrier_frequency_hz);
-    d.rx_k = p.uav.tx_power_w * k * k;
-    d.d2d_rx_k = d.rx_k * std::pow(10.0, -c.eta_d2d_db / 10.0);
-    d.noise_w = noise_power_w(c);
-    d.interference = c.interference == Interference::all;
-    d.bandwidth_hz = c.bandwidth_hz;
-    d.tx_power_w = p.uav.tx_power_w;
-    d.message_bits = 8.0 * c.message_size_bytes;
-    d.c = c.speed_of_light_mps;
-    d.req1_bits = 8.0 * p.queue.safety_size_bytes;
-    d.req2_bits = 8.0 * p.queue.state_size_bytes;
-    d.l1 = p.queue.safety_rate_per_vehicle_hz;
-    d.l2 = p.queue.state_rate_per_vehicle_hz;
-    d.deadline_s = p.delay.deadline_s;
-    return d;
-}
-
 // atan2(z, d_hor) in degrees for z > 0, d_hor >= 0: reduce to t in [0, 1],
 // then Cephes' atan (rational minimax on |x| <= 0.66, relative error ~1e-17).
-Blk elevation_deg(const Blk& dh, double z) {
+Blk atan2_deg(double z, const Blk& dh) {
     constexpr double P0 = -8.750608600031904122785e-1, P1 = -1.615753718733365076637e1,
                      P2 = -7.500855792314704667340e1, P3 = -1.228866684490136173410e2,
                      P4 = -6.485021904942025371773e1;
@@ -94,6 +51,45 @@ Blk elevation_deg(const Blk& dh, double z) {
     const Blk den = ((((x2 + Q0) * x2 + Q1) * x2 + Q2) * x2 + Q3) * x2 + Q4;
     const Blk at = y0 + (x + x * x2 * num / den);
     return (dh <= z).select(pi / 2.0 - at, at) * (180.0 / pi);
+}
+
+} // namespace
+
+// The equations' elementwise functions on whole blocks: Eigen's SSE2
+// exp and log (deterministic polynomial kernels, no fast-math) and the
+// atan above.
+template <> struct Ops<Blk> {
+    static Blk exp(const Blk& x) { return x.exp(); }
+    static Blk log2(const Blk& x) { return x.log() * (1.0 / std::numbers::ln2); }
+    static Blk atan2_deg(double y, const Blk& x) { return davn::models::atan2_deg(y, x); }
+    static Blk above(const Blk& x, double limit) { return (x > limit).cast<double>(); }
+};
+
+namespace {
+
+// Everything the kernel needs from Params, in SI and pre-multiplied.
+struct Derived {
+    ChannelConstants ch;
+    std::size_t uavs = 0;
+    double range_m = 0;
+    double message_bits = 0; // 8 S: D2V/D2D message and the response of D22
+    double req1_bits = 0, req2_bits = 0;
+    double l1 = 0, l2 = 0; // per-vehicle arrival rates (D19)
+    double deadline_s = 0;
+};
+
+Derived derive(const Params& p) {
+    Derived d;
+    d.ch = channel_constants(p);
+    d.uavs = uav_count(p);
+    d.range_m = p.uav.range_m;
+    d.message_bits = 8.0 * p.channel.message_size_bytes;
+    d.req1_bits = 8.0 * p.queue.safety_size_bytes;
+    d.req2_bits = 8.0 * p.queue.state_size_bytes;
+    d.l1 = p.queue.safety_rate_per_vehicle_hz;
+    d.l2 = p.queue.state_rate_per_vehicle_hz;
+    d.deadline_s = p.delay.deadline_s;
+    return d;
 }
 
 void check_sizes(const Params& p, const StepInput& in) {
@@ -145,18 +141,18 @@ void links_pass(const Derived& k, const StepInput& in, detail::StepScratch& s) {
             const Blk dh2 = (vx - in.uav_x_m[i]).square() + (vy - in.uav_y_m[i]).square();
             dh = dh2.sqrt();
             d2 = dh2 + z * z;
-            const Blk theta = elevation_deg(dh, z);
-            const Blk plos = 1.0 / (1.0 + k.los_a * (-k.los_b * (theta - k.los_a)).exp());
-            rx = (k.rx_k / d2) * (-(std::numbers::ln10 / 10.0) * (k.eta_nlos_db + plos * k.eta_diff_db)).exp();
+            const Blk theta = elevation_deg<Blk>(dh, z);
+            const Blk plos = los_probability(theta, k.ch);
+            rx = d2v_received_power_w<Blk>(d2, plos, k.ch);
         }
         Blk best = Blk::Constant(-inf), best_index = Blk::Constant(-1.0);
         for (std::size_t i = 0; i < U; ++i) {
             Blk interference = Blk::Zero();
-            if (k.interference)
+            if (k.ch.interference)
                 for (std::size_t o = 0; o < U; ++o)
                     if (o != i) interference += CBlkMap(s.rx.data() + o * np + b);
             BlkMap sinr(s.sinr.data() + i * np + b);
-            sinr = CBlkMap(s.rx.data() + i * np + b) / (interference + k.noise_w);
+            sinr = models::sinr<Blk>(CBlkMap(s.rx.data() + i * np + b), interference, k.ch.noise_w);
             // Evaluated once: a lazy expression would see `best` after its update.
             const Eigen::Array<bool, block, 1> take = (CBlkMap(s.d_hor.data() + i * np + b) <= k.range_m) && (sinr > best);
             best = take.select(sinr, best);
@@ -173,14 +169,14 @@ struct LinkBlock {
     Blk rate, energy, w1, w2;
 };
 void link_block(const Derived& k, const Blk& sinr, const Blk& d2, const Blk& s1, const Blk& s2, LinkBlock& o) {
-    o.rate = k.bandwidth_hz * ((1.0 + sinr).log() * (1.0 / std::numbers::ln2));
-    const Blk per_bit = 1.0 / o.rate; // one division for the four transmission times
+    o.rate = shannon_rate_bps(sinr, k.ch.bandwidth_hz);
+    // transmission_s of the link's four messages, with one division.
+    const Blk per_bit = 1.0 / o.rate;
     const Blk message = k.message_bits * per_bit;
-    o.energy = message * k.tx_power_w;
-    const Blk prop = d2.sqrt() * (1.0 / k.c);
-    const Blk response = prop + message;
-    o.w1 = ((prop + k.req1_bits * per_bit) + s1) + response;
-    o.w2 = ((prop + k.req2_bits * per_bit) + s2) + response;
+    o.energy = message_energy_j(message, k.ch.tx_power_w);
+    const Blk prop = propagation_s<Blk>(d2.sqrt(), k.ch);
+    o.w1 = request_delay_s<Blk>(prop, k.req1_bits * per_bit, s1, message);
+    o.w2 = request_delay_s<Blk>(prop, k.req2_bits * per_bit, s2, message);
 }
 
 void queues(const Params& p, std::span<const std::uint32_t> vehicles, std::vector<Sojourn>& q) {
@@ -203,18 +199,18 @@ void d2d_sums(const Derived& k, const StepInput& in, std::span<double> out) {
         for (std::size_t b = 0; b < U; ++b) {
             const double dx = in.uav_x_m[a] - in.uav_x_m[b], dy = in.uav_y_m[a] - in.uav_y_m[b],
                          dz = in.uav_z_m[a] - in.uav_z_m[b];
-            r[a * U + b] = a == b ? 0.0 : k.d2d_rx_k / (dx * dx + dy * dy + dz * dz);
+            r[a * U + b] = a == b ? 0.0 : d2d_received_power_w(dx * dx + dy * dy + dz * dz, k.ch);
         }
     for (std::size_t i = 0; i < U; ++i) {
         double sum = 0.0;
         for (std::size_t m = 0; m < U; ++m) {
             if (m == i) continue;
             double interference = 0.0;
-            if (k.interference)
+            if (k.ch.interference)
                 for (std::size_t o = 0; o < U; ++o)
                     if (o != i && o != m) interference += r[o * U + m];
-            const double rate = k.bandwidth_hz * std::log2(1.0 + r[i * U + m] / (interference + k.noise_w));
-            sum += k.message_bits / rate * k.tx_power_w;
+            const double rate = shannon_rate_bps(sinr(r[i * U + m], interference, k.ch.noise_w), k.ch.bandwidth_hz);
+            sum += message_energy_j(transmission_s(k.message_bits, rate), k.ch.tx_power_w);
         }
         out[i] = sum;
     }
@@ -268,12 +264,8 @@ void evaluate_step(const Params& p, const StepInput& in, StepResult& out) {
         }
         const CBlkMap sinr(s.best.data() + b);
         link_block(k, sinr, d2, s1, s2, o);
-        Blk acc = Blk::Zero();
-        if (k.l1 > 0.0) acc += k.l1 * o.w1;
-        if (k.l2 > 0.0) acc += k.l2 * o.w2;
-        const Blk mean = acc / (k.l1 + k.l2);
-        const Blk miss = (k.l1 * (o.w1 > k.deadline_s).cast<double>() +
-                          k.l2 * (o.w2 > k.deadline_s).cast<double>()) / (k.l1 + k.l2);
+        const Blk mean = arrival_weighted_mean(o.w1, o.w2, k.l1, k.l2);
+        const Blk miss = deadline_miss_share(o.w1, o.w2, k.l1, k.l2, k.deadline_s);
         for (std::size_t j = 0; j < m; ++j) {
             const bool served = out.serving[b + j] >= 0;
             out.sinr[b + j] = served ? sinr[j] : nan;
@@ -322,9 +314,9 @@ void evaluate_step(const Params& p, const StepInput& in, StepResult& out) {
         out.miss_share[i] = any ? out.miss_share[i] / v : nan;
         out.mean_risky_time_s[i] = any && risky ? out.mean_risky_time_s[i] / v : nan;
         out.mean_blocking_time_s[i] = any && blocking ? out.mean_blocking_time_s[i] / v : nan;
-        out.d2v_energy_mean_j[i] = any ? out.d2v_energy_sum_j[i] / v : 0.0;
+        out.d2v_energy_mean_j[i] = d2v_energy_mean_j(out.d2v_energy_sum_j[i], out.vehicles[i]);
         out.move_energy_j[i] = in.move_energy_j[i];
-        out.mean_energy_j[i] = out.d2v_energy_mean_j[i] + out.d2d_energy_sum_j[i] + out.move_energy_j[i];
+        out.mean_energy_j[i] = mean_energy_j(out.d2v_energy_mean_j[i], out.d2d_energy_sum_j[i], out.move_energy_j[i]);
         out.sojourn1_s[i] = q[i].s1_s;
         out.sojourn2_s[i] = q[i].s2_s;
         out.load[i] = q[i].load;

@@ -50,8 +50,8 @@ TEST_CASE("propulsion power against Zeng, Xu, Zhang 2019", "[models][energy]") {
 
 TEST_CASE("message and move energy (D14, D17)", "[models][energy]") {
     const EnergyParams e;
-    // D14: 4096 bit at 1.2428e9 bit/s with 0.28 W: 9.228e-7 J (hand calculation)
-    CHECK_THAT(message_energy_j(4096.0, 1242788433.7935147, 0.28), WithinRel(9.228280283388528e-07, 1e-12));
+    // D14: 4096 bit at 1.2428e9 bit/s (3.2958e-6 s) with 0.28 W: 9.228e-7 J (hand calculation)
+    CHECK_THAT(message_energy_j(4096.0 / 1242788433.7935147, 0.28), WithinRel(9.228280283388528e-07, 1e-12));
     // D17: level step = P(v) * 0.4 s; a climb of 1.111 m adds 20 N * 1.111 m; descent adds nothing.
     const double v = 20.0 / 3.6, dz = 10.0 / 3.6 * 0.4;
     CHECK_THAT(move_energy_j(v, 125.0, 125.0, 0.4, e, 20.0), WithinRel(propulsion_power_w(v, e) * 0.4, 1e-15));
@@ -65,13 +65,10 @@ TEST_CASE("message and move energy (D14, D17)", "[models][energy]") {
 }
 
 TEST_CASE("mean energy terms (D18)", "[models][energy]") {
-    const std::vector<double> d2v = {1e-6, 3e-6};
-    const auto t = energy_terms(d2v, 5e-6, 50.0);
-    CHECK_THAT(t.d2v_sum_j, WithinRel(4e-6, 1e-15));
-    CHECK_THAT(t.d2v_mean_j, WithinRel(2e-6, 1e-15));
-    CHECK_THAT(t.mean_energy_j, WithinRel(2e-6 + 5e-6 + 50.0, 1e-15));
+    // Two served vehicles spending 1e-6 and 3e-6 J: mean 2e-6 J.
+    CHECK_THAT(d2v_energy_mean_j(4e-6, 2), WithinRel(2e-6, 1e-15));
+    CHECK_THAT(mean_energy_j(2e-6, 5e-6, 50.0), WithinRel(2e-6 + 5e-6 + 50.0, 1e-15));
     // No served vehicle: the first term is 0, not NaN.
-    const auto none = energy_terms({}, 5e-6, 50.0);
-    CHECK(none.d2v_mean_j == 0.0);
-    CHECK_THAT(none.mean_energy_j, WithinRel(5e-6 + 50.0, 1e-15));
+    CHECK(d2v_energy_mean_j(0.0, 0) == 0.0);
+    CHECK_THAT(mean_energy_j(d2v_energy_mean_j(0.0, 0), 5e-6, 50.0), WithinRel(5e-6 + 50.0, 1e-15));
 }
