@@ -2,7 +2,6 @@
 #include "cli/isolated.hpp"
 
 #include "common/error.hpp"
-#include "common/log.hpp"
 #include "common/process.hpp"
 
 #include <fmt/format.h>
@@ -10,23 +9,31 @@
 namespace davn::cli {
 
 void run_isolated(const std::filesystem::path& file, const std::function<void()>& work) {
-    auto child = Process::fork([&] {
-        try {
-            work();
-        } catch (const std::exception& e) {
-            log_line(fmt::format("davn: error: {}", e.what()));
-            return exit_code_for(e);
-        }
-        return 0;
-    });
-    const auto status = child.wait();
-    if (status.signal != 0) {
-        throw Error(fmt::format("cannot read '{}': its HDF5 structure is corrupt (the HDF5 library stopped with {})",
+    ExitStatus status;
+    // The child's outcome: "0", or its exit code and message on two lines.
+    const auto outcome = run_forked(
+        [&] {
+            try {
+                work();
+                return std::string("0");
+            } catch (const std::exception& e) {
+                return fmt::format("{}\n{}", exit_code_for(e), e.what());
+            }
+        },
+        status);
+    if (!outcome) {
+        throw Error(fmt::format("cannot read '{}': its HDF5 structure is corrupt (the reader ended with {})",
                                 file.string(), status.text()));
     }
-    if (status.code != 0) {
-        throw AlreadyReported(status.code);  // the child has said why
+    if (*outcome == "0") {
+        return;
     }
+    const auto nl = outcome->find('\n');
+    const auto message = outcome->substr(nl + 1);
+    if (outcome->substr(0, nl) == "2") {
+        throw UsageError(message);
+    }
+    throw Error(message);
 }
 
 } // namespace davn::cli

@@ -2,6 +2,7 @@
 #include "cli/commands.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
+#include "common/text.hpp"
 #include "common/version.hpp"
 
 #include <fmt/format.h>
@@ -16,7 +17,6 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version",
                          fmt::format("davn {} (commit {})", davn::version(), davn::git_commit()));
     app.require_subcommand(1);
-    app.failure_message(CLI::FailureMessage::help);
 
     davn::cli::add_traffic(app);
     davn::cli::add_ingest(app);
@@ -27,9 +27,11 @@ int main(int argc, char** argv) {
 
     // CLI11 reports a mistyped subcommand as "a subcommand is required";
     // name the word instead.
+    std::string sub;
     if (argc >= 2 && argv[1][0] != '-') {
         try {
             app.get_subcommand(argv[1]);
+            sub = argv[1];
         } catch (const CLI::OptionNotFound&) {
             davn::log_line(fmt::format("davn: error: unknown subcommand '{}'; see 'davn --help'", argv[1]));
             return 2;
@@ -41,10 +43,10 @@ int main(int argc, char** argv) {
     } catch (const CLI::Success& e) {
         return app.exit(e);  // --help, --version
     } catch (const CLI::ParseError& e) {
-        app.exit(e);
-        return 2;  // CLI11's own codes (105-115) are usage errors to us
-    } catch (const davn::AlreadyReported& e) {
-        return e.code();
+        // Every usage error in the one form; CLI11's own codes (105-115) are exit 2 to us.
+        davn::log_line(fmt::format("davn: error: {}; see 'davn {}--help'", davn::lower_first(e.what()),
+                                   sub.empty() ? "" : sub + " "));
+        return 2;
     } catch (const std::exception& e) {
         davn::log_line(fmt::format("davn: error: {}", e.what()));
         return davn::exit_code_for(e);

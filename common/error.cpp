@@ -4,9 +4,6 @@
 namespace davn {
 
 int exit_code_for(const std::exception& e) noexcept {
-    if (const auto* r = dynamic_cast<const AlreadyReported*>(&e)) {
-        return r->code();
-    }
     if (dynamic_cast<const UsageError*>(&e) != nullptr) {
         return 2;
     }

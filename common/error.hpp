@@ -19,17 +19,6 @@ public:
     using Error::Error;
 };
 
-// An error whose message has already been printed (by a child process):
-// main exits with `code` and prints nothing more.
-class AlreadyReported : public Error {
-public:
-    explicit AlreadyReported(int code) : Error("already reported"), m_code(code) {}
-    int code() const noexcept { return m_code; }
-
-private:
-    int m_code;
-};
-
 // Exit status for an exception caught in main.
 int exit_code_for(const std::exception& e) noexcept;
 

@@ -239,6 +239,58 @@ std::size_t Process::wait_any(std::span<Process* const> children, ExitStatus& st
     }
 }
 
+std::optional<std::string> run_forked(const std::function<std::string()>& body, ExitStatus& status) {
+    int fds[2] = {-1, -1};
+    if (::pipe2(fds, O_CLOEXEC) != 0) {
+        throw Error(fmt::format("cannot start a child process: {}", std::strerror(errno)));
+    }
+    std::fflush(stdout);
+    std::fflush(stderr);
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+        ::close(fds[0]);
+        ::close(fds[1]);
+        throw Error(fmt::format("cannot start a child process: {}", std::strerror(errno)));
+    }
+    if (pid == 0) {
+        ::close(fds[0]);
+        // A leading mark tells a returned text from a child that died mid-way.
+        std::string text(1, 'R');
+        try {
+            text += body();
+        } catch (...) {
+            ::_exit(1);  // the body handles its own errors: this is a failure to return
+        }
+        std::fflush(stdout);
+        std::fflush(stderr);
+        for (std::size_t done = 0; done < text.size();) {
+            const auto n = ::write(fds[1], text.data() + done, text.size() - done);
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) ::_exit(1);
+            done += static_cast<std::size_t>(n);
+        }
+        ::_exit(0);  // no exit handlers: the library state may be damaged
+    }
+    ::close(fds[1]);
+    std::string got;
+    char buf[4096];
+    for (;;) {
+        const auto n = ::read(fds[0], buf, sizeof buf);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;
+        got.append(buf, static_cast<std::size_t>(n));
+    }
+    ::close(fds[0]);
+    int st = 0;
+    while (::waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+    }
+    status = decode(st);
+    if (!status.ok() || got.empty() || got.front() != 'R') {
+        return std::nullopt;
+    }
+    return got.substr(1);
+}
+
 Captured capture(Command command) {
     command.pipe_output = true;
     auto p = Process::start(command);

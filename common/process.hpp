@@ -81,6 +81,12 @@ private:
     bool m_waited = false;
 };
 
+// Runs `body` in a forked copy of this process and hands back the text it
+// returns. nullopt when the child ended without returning it (it crashed, a
+// sanitizer or a library stopped it): `status` says how it ended. For work
+// on input that may crash a library, such as a damaged HDF5 file.
+std::optional<std::string> run_forked(const std::function<std::string()>& body, ExitStatus& status);
+
 // Runs `command` to its end with its output captured (pipe_output).
 struct Captured {
     ExitStatus status;

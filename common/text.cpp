@@ -36,7 +36,9 @@ std::vector<std::string> split_lines(std::string_view text) {
 }
 
 std::string lower_first(std::string s) {
-    if (!s.empty() && s[0] >= 'A' && s[0] <= 'Z') {
+    // "TRACE is required" names a placeholder: leave words in capitals alone.
+    const bool capitals = s.size() > 1 && s[1] >= 'A' && s[1] <= 'Z';
+    if (!s.empty() && s[0] >= 'A' && s[0] <= 'Z' && !capitals) {
         s[0] = static_cast<char>(s[0] - 'A' + 'a');
     }
     return s;

@@ -16,7 +16,7 @@ std::string trim(std::string_view s);
 std::vector<std::string> split_lines(std::string_view text);
 
 // Messages start lower-case: "Error parsing ..." from a library becomes
-// "error parsing ...".
+// "error parsing ..."; a word in capitals ("TRACE is required") stays.
 std::string lower_first(std::string s);
 
 // Milliseconds as seconds in the shortest exact decimal: "3600", "60.4",

@@ -28,3 +28,24 @@ TEST_CASE("usage errors exit 2", "[cli]") {
     }
     SECTION("unknown option") { CHECK(run_davn({"--no-such-option"}).status == 2); }
 }
+
+TEST_CASE("every command-line error has the one davn: error: form", "[cli]") {
+    struct Row {
+        std::vector<std::string> args;
+        std::string message;
+    };
+    const Row rows[] = {
+        {{"sweep", "s.toml", "-j", "0"}, "davn: error: --jobs: Value 0 not in range 1 to 256; see 'davn sweep --help'\n"},
+        {{"replay", "t.h5"}, "davn: error: --output is required; see 'davn replay --help'\n"},
+        {{"replay", "-o", "d.h5"}, "davn: error: TRACE is required; see 'davn replay --help'\n"},
+        {{"traffic", "--density", "abc", "--seed", "1", "-o", "x"},
+         "davn: error: could not convert: --density = abc; see 'davn traffic --help'\n"},
+        {{"frobnicate"}, "davn: error: unknown subcommand 'frobnicate'; see 'davn --help'\n"},
+    };
+    for (const auto& row : rows) {
+        const auto r = run_davn(row.args);
+        INFO(row.args.front());
+        CHECK(r.status == 2);
+        CHECK(r.err == row.message);  // one line, no help text after it
+    }
+}

@@ -122,3 +122,23 @@ TEST_CASE("programs are found on PATH or through an override variable", "[common
     CHECK(davn::find_program("sh", "DAVN_TEST_PROGRAM").empty());
     ::unsetenv("DAVN_TEST_PROGRAM");
 }
+
+TEST_CASE("run_forked hands back what the child returns, or says how it died", "[common][process]") {
+    davn::ExitStatus st;
+    CHECK(davn::run_forked([] { return std::string("done\nwith lines"); }, st) == "done\nwith lines");
+    CHECK(st.ok());
+    CHECK(davn::run_forked([] { return std::string(); }, st) == "");
+    // A crash, a library's exit() and an escaping exception all return nothing.
+    CHECK_FALSE(davn::run_forked(
+                    []() -> std::string {
+                        std::signal(SIGSEGV, SIG_DFL);  // not the test framework's handler
+                        std::raise(SIGSEGV);
+                        return "never";
+                    },
+                    st)
+                    .has_value());
+    CHECK(st.signal == SIGSEGV);
+    CHECK_FALSE(davn::run_forked([]() -> std::string { std::exit(1); }, st).has_value());
+    CHECK(st.code == 1);
+    CHECK_FALSE(davn::run_forked([]() -> std::string { throw std::runtime_error("x"); }, st).has_value());
+}

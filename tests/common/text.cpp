@@ -44,4 +44,5 @@ TEST_CASE("small text helpers", "[common][text]") {
     CHECK(davn::split_lines("a\n\nb") == std::vector<std::string>{"a", "", "b"});
     CHECK(davn::lower_first("Error parsing") == "error parsing");
     CHECK(davn::lower_first("") == "");
+    CHECK(davn::lower_first("TRACE is required") == "TRACE is required");
 }
