@@ -24,14 +24,9 @@ namespace {
 constexpr std::uint64_t chunk_steps = 1024;
 constexpr std::uint64_t chunk_records = 65536;
 
-// The layout, checked against this file's table once.
+// The layout, its tables checked against it at the first use.
 const Layout& dataset_description() {
-    static const Layout& l = []() -> const Layout& {
-        const auto& d = layout(dataset_layout);
-        const auto table = dataset_table();
-        check_table(d, table);
-        return d;
-    }();
+    static const Layout& l = checked_layout(dataset_layout, dataset_table());
     return l;
 }
 

@@ -17,6 +17,22 @@ namespace {
 
 std::string num(double v) { return fmt::format("{}", v); }
 
+// Count, NaN count, min, max and sum of numbers, NaN left out of the rest.
+struct Stats {
+    std::size_t n = 0, nan = 0;
+    double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity(), sum = 0.0;
+    void add(double v) {
+        if (std::isnan(v)) {
+            ++nan;
+            return;
+        }
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+        sum += v;
+        ++n;
+    }
+};
+
 std::string quoted(const std::string& s) {
     std::string out = "\"";
     for (const char c : s) {
@@ -84,19 +100,10 @@ template <typename T> void values(std::string& out, const std::vector<T>& v, std
         return;
     }
     if constexpr (!std::is_same_v<T, std::string>) {
-        double lo = std::numeric_limits<double>::infinity(), hi = -lo, sum = 0.0;
-        std::size_t nans = 0;
-        for (const auto& x : v) {
-            const auto d = static_cast<double>(x);
-            if (std::isnan(d)) {
-                ++nans;
-                continue;
-            }
-            lo = std::min(lo, d);
-            hi = std::max(hi, d);
-            sum += d;
-        }
-        out += fmt::format("  count {} nan {} min {} max {} sum {}\n", v.size(), nans, num(lo), num(hi), num(sum));
+        Stats st;
+        for (const auto& x : v) st.add(static_cast<double>(x));
+        out += fmt::format("  count {} nan {} min {} max {} sum {}\n", v.size(), st.nan, num(st.lo), num(st.hi),
+                           num(st.sum));
     } else {
         out += fmt::format("  count {}\n", v.size());
     }
@@ -169,22 +176,12 @@ std::string inspect_text(const std::filesystem::path& path) {
     out += fmt::format("  {:<4} {:<20} {:>14} {:>14} {:>14} {:>8}\n", "uav", "feature", "min", "mean", "max", "NaN");
     for (std::size_t i = 0; i < U; ++i) {
         for (std::size_t f = 0; f < feature_count; ++f) {
-            double lo = std::numeric_limits<double>::infinity(), hi = -lo, sum = 0;
-            std::size_t n = 0, nan = 0;
-            for (std::size_t t = 0; t < T; ++t) {
-                const double v = c.observations[(t * U + i) * feature_count + f];
-                if (std::isnan(v)) {
-                    ++nan;
-                    continue;
-                }
-                lo = std::min(lo, v);
-                hi = std::max(hi, v);
-                sum += v;
-                ++n;
-            }
+            Stats st;
+            for (std::size_t t = 0; t < T; ++t) st.add(c.observations[(t * U + i) * feature_count + f]);
+            const bool any = st.n > 0;
             out += fmt::format("  {:<4} {:<20} {:>14.6g} {:>14.6g} {:>14.6g} {:>8}\n", i + 1,
-                               fmt::format("{} [{}]", names[f], f < units.size() ? units[f] : "?"), n ? lo : NAN,
-                               n ? sum / static_cast<double>(n) : NAN, n ? hi : NAN, nan);
+                               fmt::format("{} [{}]", names[f], f < units.size() ? units[f] : "?"), any ? st.lo : NAN,
+                               any ? st.sum / static_cast<double>(st.n) : NAN, any ? st.hi : NAN, st.nan);
         }
     }
     long long total = 0;

@@ -394,6 +394,12 @@ void check_table(const Layout& l, const Table& table) {
     }
 }
 
+const Layout& checked_layout(std::string_view version, const Table& table) {
+    const auto& l = layout(version);
+    check_table(l, table);
+    return l;
+}
+
 namespace {
 
 // What a file that is not of the wanted layout looks like, for the message.

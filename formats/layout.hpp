@@ -137,6 +137,9 @@ struct Table {
 // caught by the readers and writers at their first use and by a test).
 void check_table(const Layout& layout, const Table& table);
 
+// layout(version), after check_table(its description, table).
+const Layout& checked_layout(std::string_view version, const Table& table);
+
 // Opens `path` for reading as a file of layout `version` ("trace-v1"). A
 // file of another kind is davn::Error saying what it is and what to do: a
 // dataset given where a trace is expected, SUMO FCD XML not yet ingested, a

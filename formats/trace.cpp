@@ -27,14 +27,9 @@ namespace {
 
 std::string record_path(const char* name) { return fmt::format("/records/{}", name); }
 
-// The layout, checked against this file's tables once.
+// The layout, its tables checked against it at the first use.
 const Layout& trace_description() {
-    static const Layout& l = [] () -> const Layout& {
-        const auto& d = layout(trace_layout);
-        const auto table = trace_table();
-        check_table(d, table);
-        return d;
-    }();
+    static const Layout& l = checked_layout(trace_layout, trace_table());
     return l;
 }
 
