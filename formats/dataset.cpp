@@ -4,6 +4,7 @@
 #include "common/error.hpp"
 #include "common/sha256.hpp"
 #include "common/version.hpp"
+#include "formats/detail.hpp"
 #include "formats/h5.hpp"
 #include "formats/layout.hpp"
 #include "formats/trace.hpp"
@@ -128,10 +129,7 @@ DatasetWriter::DatasetWriter(const std::filesystem::path& path, DatasetInfo prov
     prov.uav_count = static_cast<std::int64_t>(U);
     prov.per_vehicle = m.options.per_vehicle;
     for_each_dataset_attribute([&](const char* name, const auto& value) { root.set_attr(name, value); }, prov);
-    if (prov.traffic) {
-        for_each_traffic_attribute([&](const char* name, const auto& value) { root.set_attr(name, value); },
-                                   *prov.traffic);
-    }
+    detail::write_traffic_attributes(root, prov.traffic);
 
     root.create_group("details");
     bool per_vehicle_group = false;
@@ -295,11 +293,7 @@ DatasetReader::DatasetReader(const std::filesystem::path& path) : m_impl(std::ma
     m.file = open_layout(path, dataset_layout);
     const auto& root = m.file.root();
     for_each_dataset_attribute([&](const char* name, auto& value) { root.read_attr(name, value); }, m.info);
-    if (root.has_attr("traffic_seed")) {
-        traffic::RunInputs in;
-        for_each_traffic_attribute([&](const char* name, auto& value) { root.read_attr(name, value); }, in);
-        m.info.traffic = in;
-    }
+    m.info.traffic = detail::read_traffic_attributes(root);
 }
 
 DatasetReader::~DatasetReader() = default;

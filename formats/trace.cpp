@@ -4,6 +4,7 @@
 #include "common/error.hpp"
 #include "common/sha256.hpp"
 #include "common/version.hpp"
+#include "formats/detail.hpp"
 #include "formats/h5.hpp"
 #include "formats/layout.hpp"
 #include "ingest/collisions.hpp"
@@ -140,6 +141,21 @@ void detail::append_traffic_attributes(Table& table) {
     traffic::RunInputs in;
     for_each_traffic_attribute(
         [&]<class T>(const char* name, const T&) { table.attributes.push_back({name, attribute_type<T>(), false}); }, in);
+}
+
+void detail::write_traffic_attributes(h5::Object& root, const std::optional<traffic::RunInputs>& traffic) {
+    if (traffic) {
+        for_each_traffic_attribute([&](const char* name, const auto& value) { root.set_attr(name, value); }, *traffic);
+    }
+}
+
+std::optional<traffic::RunInputs> detail::read_traffic_attributes(const h5::Object& root) {
+    if (!root.has_attr("traffic_seed")) {
+        return std::nullopt;
+    }
+    traffic::RunInputs in;
+    for_each_traffic_attribute([&](const char* name, auto& value) { root.read_attr(name, value); }, in);
+    return in;
 }
 
 // --- writing -----------------------------------------------------------------
@@ -347,9 +363,7 @@ std::string TraceWriter::finish(const ingest::FcdReader& reader, const ingest::C
     info.ignored_attributes = sum.ignored_attributes;
     info.emergency_types = std::move(emergency_types);
     for_each_trace_attribute([&](const char* name, const auto& value) { root.set_attr(name, value); }, info);
-    if (traffic) {
-        for_each_traffic_attribute([&](const char* name, const auto& value) { root.set_attr(name, value); }, *traffic);
-    }
+    detail::write_traffic_attributes(root, traffic);
 
     const auto hash = h5::content_hash(m.file, d.provenance_attributes, known);
     root.set_attr("content_hash", hash);
@@ -373,11 +387,7 @@ TraceReader::TraceReader(const std::filesystem::path& path) : m_impl(std::make_u
     const auto& root = m.file.root();
     for_each_trace_attribute([&](const char* name, auto& value) { root.read_attr(name, value); }, m.info);
     root.read_attr("content_hash", m.info.content_hash);
-    if (root.has_attr("traffic_seed")) {
-        traffic::RunInputs in;
-        for_each_traffic_attribute([&](const char* name, auto& value) { root.read_attr(name, value); }, in);
-        m.info.traffic = in;
-    }
+    m.info.traffic = detail::read_traffic_attributes(root);
     for_each_table_column([&](const char* p, auto& values) { read_whole(root, p, values); }, m.tables);
     for_each_record_column([&](const char* name, h5::Dataset& ds) { ds = root.open_dataset(record_path(name)); },
                            m.records);

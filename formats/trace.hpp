@@ -216,9 +216,5 @@ private:
 struct Table;
 Table trace_table();
 
-namespace detail {
-// Adds the traffic_* attributes (optional in both layouts) to a table.
-void append_traffic_attributes(Table& table);
-} // namespace detail
 
 } // namespace davn::formats

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -216,6 +217,19 @@ void d2d_sums(const Derived& k, const StepInput& in, std::span<double> out) {
     }
 }
 
+// D8: each vehicle's serving UAV from the links pass (-1 when in no UAV's
+// range) and the number each UAV serves.
+void assign_serving(const detail::StepScratch& s, std::size_t n, std::size_t U, std::vector<std::int32_t>& serving,
+                    std::vector<std::uint32_t>& vehicles) {
+    fit(serving, n);
+    fit(vehicles, U);
+    std::fill(vehicles.begin(), vehicles.end(), 0u);
+    for (std::size_t j = 0; j < n; ++j) {
+        serving[j] = static_cast<std::int32_t>(s.best_index[j]);
+        if (serving[j] >= 0) ++vehicles[static_cast<std::size_t>(serving[j])];
+    }
+}
+
 } // namespace
 
 void evaluate_step(const Params& p, const StepInput& in, StepResult& out) {
@@ -224,20 +238,12 @@ void evaluate_step(const Params& p, const StepInput& in, StepResult& out) {
     const std::size_t n = in.vehicle_x_m.size(), np = padded(n), U = k.uavs;
     auto& s = out.scratch;
     links_pass(k, in, s);
-
-    fit(out.vehicles, U);
+    assign_serving(s, n, U, out.serving, out.vehicles);
+    out.uncovered = static_cast<std::uint32_t>(std::count(out.serving.begin(), out.serving.end(), -1));
     fit(out.in_range, U);
-    std::fill(out.vehicles.begin(), out.vehicles.end(), 0u);
     std::fill(out.in_range.begin(), out.in_range.end(), 0u);
-    fit(out.serving, n);
-    out.uncovered = 0;
-    for (std::size_t j = 0; j < n; ++j) {
-        const auto b = static_cast<std::int32_t>(s.best_index[j]);
-        out.serving[j] = b;
-        if (b >= 0) ++out.vehicles[b];
-        else ++out.uncovered;
+    for (std::size_t j = 0; j < n; ++j)
         for (std::size_t i = 0; i < U; ++i) out.in_range[i] += s.d_hor[i * np + j] <= k.range_m;
-    }
     auto& q = s.queues;
     queues(p, out.vehicles, q);
 
@@ -330,14 +336,7 @@ void evaluate_links(const Params& p, const StepInput& in, LinkResult& out) {
     const std::size_t n = in.vehicle_x_m.size(), np = padded(n), U = k.uavs;
     auto& s = out.scratch;
     links_pass(k, in, s);
-    fit(out.serving, n);
-    fit(out.vehicles, U);
-    std::fill(out.vehicles.begin(), out.vehicles.end(), 0u);
-    for (std::size_t j = 0; j < n; ++j) {
-        const auto b = static_cast<std::int32_t>(s.best_index[j]);
-        out.serving[j] = b;
-        if (b >= 0) ++out.vehicles[b];
-    }
+    assign_serving(s, n, U, out.serving, out.vehicles);
     auto& q = s.queues;
     queues(p, out.vehicles, q);
     for (auto* v : {&out.sinr, &out.rate_bps, &out.d2v_energy_j, &out.delay1_s, &out.delay2_s}) fit(*v, U * n);
