@@ -106,19 +106,16 @@ bool fast_decimal(const char* s, double& out) {
     return true;
 }
 
-// Start of the last "<timestep" in [b, e), or e.
+// Start of the last "<timestep" in [b, e), or e. A plain backward scan: it
+// stops within the last timestep of a chunk, and it stays linear under the
+// sanitizers (whose memrchr checks the whole region at every call).
 const char* last_timestep_start(const char* b, const char* e) {
     static constexpr char tag[] = "<timestep";
     constexpr std::size_t n = sizeof(tag) - 1;
-    const char* p = e;
-    while (p > b) {
-        const void* hit = memrchr(b, '<', static_cast<std::size_t>(p - b));
-        if (!hit) return e;
-        const char* q = static_cast<const char*>(hit);
-        if (static_cast<std::size_t>(e - q) > n && std::memcmp(q, tag, n) == 0 &&
+    for (const char* q = e; q-- > b;) {
+        if (*q == '<' && static_cast<std::size_t>(e - q) > n && std::memcmp(q, tag, n) == 0 &&
             (is_space(q[n]) || q[n] == '>' || q[n] == '/'))
             return q;
-        p = q;
     }
     return e;
 }
