@@ -17,8 +17,9 @@ hour_run() {
 hour_trace() {
   local build=$1 trace="$1/bench-data/trace-75-1.h5" run
   run=$(hour_run "$build")
-  if [ ! -f "$trace" ]; then
-    "$build/davn" ingest "$run" -o "$trace" 2>"$build/bench-data/ingest.log"
+  # Made again by a newer davn: the layout may have changed.
+  if [ ! -f "$trace" ] || [ "$build/davn" -nt "$trace" ]; then
+    "$build/davn" ingest "$run" -o "$trace" --force 2>"$build/bench-data/ingest.log"
   fi
   echo "$trace"
 }

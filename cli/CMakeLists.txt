@@ -2,7 +2,6 @@
 # The davn executable: one source file per subcommand.
 add_executable(davn
   main.cpp
-  isolated.cpp
   traffic.cpp
   ingest.cpp
   replay.cpp

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <map>
 #include <cmath>
 
 namespace davn::formats {
@@ -34,16 +35,20 @@ const Layout& dataset_description() {
 bool per_vehicle_column(Axes a) { return a == Axes::n || a == Axes::t_plus_1; }
 bool fixed_axis(Axes a) { return a == Axes::u || a == Axes::f; }
 
-// A dataset fed value by value and written in whole rows.
+// A dataset fed value by value and written in whole rows, hashed on the way
+// so its digest (h5::digest_attribute) and the file's content hash need not
+// read it back.
 template <typename T> struct ColumnWriter {
     h5::Dataset ds;
     std::vector<T> buf;
     bool boolean = false;
+    Sha256 sha;
 
     void flush() {
         if (buf.empty()) {
             return;
         }
+        sha.update(std::as_bytes(std::span<const T>(buf)));
         if constexpr (std::is_same_v<T, std::uint8_t>) {
             if (boolean) {
                 ds.append_bools(buf);
@@ -54,10 +59,28 @@ template <typename T> struct ColumnWriter {
         ds.append(std::span<const T>(buf));
         buf.clear();  // keeps the capacity: the next chunk reuses the memory
     }
+    // Stores the digest of all values; returns it.
+    std::string finish() {
+        auto digest = sha.hex_digest();
+        ds.set_attr(h5::digest_attribute, digest);
+        return digest;
+    }
 };
 template <> void ColumnWriter<std::string>::flush() {}  // /feature is written whole, never appended
 
-template <class T> using DatasetOf = h5::Dataset;
+// sha256 of values as h5::Dataset::read_bytes gives them.
+template <class T> std::string digest(const std::vector<T>& values) {
+    Sha256 h;
+    if constexpr (std::is_same_v<T, std::string>) {
+        for (const auto& s : values) {
+            h.update(s);
+            h.update(std::string_view("\0", 1));
+        }
+    } else {
+        h.update(std::as_bytes(std::span<const T>(values)));
+    }
+    return h.hex_digest();
+}
 
 } // namespace
 
@@ -78,6 +101,7 @@ Table dataset_table() {
     DatasetInfo info;
     for_each_dataset_attribute(
         [&]<class T>(const char* name, const T&) { out.attributes.push_back({name, attribute_type<T>()}); }, info);
+    out.attributes.push_back({"content_hash", attribute_type<std::string>()});
     detail::append_traffic_attributes(out);
     return out;
 }
@@ -149,17 +173,22 @@ DatasetWriter::DatasetWriter(const std::filesystem::path& path, DatasetInfo prov
             if constexpr (std::is_same_v<T, std::string>) {
                 w.ds = create_described(root, spec, {F}, {});
                 w.ds.write_strings(feature_names());
+                for (const auto& name : feature_names()) {
+                    w.sha.update(name);
+                    w.sha.update(std::string_view("\0", 1));  // as h5::Dataset::read_bytes gives strings
+                }
                 return;
             } else if (c.axes == Axes::u) {
                 std::vector<T> numbers(U);
                 for (std::uint64_t i = 0; i < U; ++i) numbers[i] = static_cast<T>(i + 1);
                 w.ds = create_described(root, spec, {U}, {});
                 w.ds.write(std::span<const T>(numbers));
+                w.sha.update(std::as_bytes(std::span<const T>(numbers)));
                 return;
             }
             h5::DatasetOptions o;
             o.extensible = true;
-            o.gzip_level = 4;
+            o.gzip_level = 1;
             o.shuffle = true;
             o.fletcher32 = true;
             std::vector<std::uint64_t> dims{0};
@@ -275,8 +304,17 @@ void DatasetWriter::finish() {
             }
         },
         c);
+    // Every column's digest, then the content hash from them.
+    std::map<std::string, std::string> known;
+    for_each_dataset_column(
+        [&](const DatasetColumn& col, auto& w) {
+            if (w.ds.valid()) known[col.path] = w.finish();
+        },
+        c);
     // Release every handle before the file closes, so close() sees no open objects.
     m.columns = {};
+    const auto& d = dataset_description();
+    m.file.root().set_attr("content_hash", h5::content_hash(m.file, d.provenance_attributes, known));
     m.file.close();
 }
 
@@ -293,7 +331,9 @@ DatasetReader::DatasetReader(const std::filesystem::path& path) : m_impl(std::ma
     m.file = open_layout(path, dataset_layout);
     const auto& root = m.file.root();
     for_each_dataset_attribute([&](const char* name, auto& value) { root.read_attr(name, value); }, m.info);
+    root.read_attr("content_hash", m.info.content_hash);
     m.info.traffic = detail::read_traffic_attributes(root);
+    verify_content_hash(m.file, m.info.content_hash);
 }
 
 DatasetReader::~DatasetReader() = default;
@@ -321,6 +361,12 @@ DatasetColumns DatasetReader::read(bool per_vehicle) const {
                 values = ds.read_strings();
             } else {
                 values = ds.read<T>();
+            }
+            // The values against the digest the writer stored (and opening proved).
+            if (digest(values) != ds.attr_string(h5::digest_attribute)) {
+                throw Error(fmt::format("cannot read {}: its values do not match their stored sha256: the file was "
+                                        "damaged or changed after it was written",
+                                        ds.where()));
             }
         },
         out);

@@ -29,6 +29,7 @@ std::span<const std::string> feature_names();
 struct DatasetInfo {
     std::string schema_version;
     std::string davn_version, davn_commit;
+    std::string content_hash;   // stored at writing; not one of for_each_dataset_attribute's
     std::int64_t model_version = 0;
     std::string config;         // the effective config, normalised TOML
     std::string config_sha256;

@@ -789,16 +789,14 @@ File File::create(const std::filesystem::path& path) {
     Temp fcpl(H5Pcreate(H5P_FILE_CREATE));
     H5Pset_obj_track_times(fcpl, false);
     Temp fapl(H5Pcreate(H5P_FILE_ACCESS));
-    // Fixed bounds: the file format does not follow the library's defaults.
-    check(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_V110), "cannot set library version bounds");
-    File f;
-    f.m_path = path;
-    f.m_file = detail::Handle(
-        check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl, fapl), fmt::format("cannot create '{}'", path.string())),
-        path.string());
-    f.m_root = Group(detail::Handle(check(H5Gopen2(f.m_file.id(), "/", H5P_DEFAULT), "cannot open /"),
-                                    path.string() + ":/"));
-    return f;
+    // Fixed bounds, so the format does not follow the library's defaults; and
+    // 1.10's format, whose metadata (superblock, object headers, chunk
+    // indexes) all carry checksums: damage to them is an error, not a wrong
+    // read.
+    check(H5Pset_libver_bounds(fapl, H5F_LIBVER_V110, H5F_LIBVER_V110), "cannot set library version bounds");
+    return from_id(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl, fapl),
+                         fmt::format("cannot create '{}'", path.string())),
+                   path);
 }
 
 bool is_hdf5(const std::filesystem::path& path) {
@@ -808,25 +806,32 @@ bool is_hdf5(const std::filesystem::path& path) {
     return yes;
 }
 
-File File::open(const std::filesystem::path& path) {
+File File::open_with(const std::filesystem::path& path, unsigned flags) {
     quiet();
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) {
         throw Error(fmt::format("cannot open '{}': no such file", path.string()));
     }
-    if (H5Fis_hdf5(path.c_str()) <= 0) {
-        H5Eclear2(H5E_DEFAULT);
+    if (!is_hdf5(path)) {
         throw Error(fmt::format("cannot open '{}': not an HDF5 file", path.string()));
     }
+    return from_id(check(H5Fopen(path.c_str(), flags, H5P_DEFAULT), fmt::format("cannot open '{}'", path.string())),
+                   path);
+}
+
+File File::from_id(Id id, const std::filesystem::path& path) {
     File f;
     f.m_path = path;
-    f.m_file = detail::Handle(
-        check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), fmt::format("cannot open '{}'", path.string())),
-        path.string());
-    f.m_root = Group(detail::Handle(check(H5Gopen2(f.m_file.id(), "/", H5P_DEFAULT), "cannot open /"),
+    f.m_file = detail::Handle(id, path.string());
+    f.m_root = Group(detail::Handle(check(H5Gopen2(f.m_file.id(), "/", H5P_DEFAULT),
+                                          fmt::format("cannot open {}:/", path.string())),
                                     path.string() + ":/"));
     return f;
 }
+
+File File::open(const std::filesystem::path& path) { return open_with(path, H5F_ACC_RDONLY); }
+
+File File::open_for_update(const std::filesystem::path& path) { return open_with(path, H5F_ACC_RDWR); }
 
 void File::close() {
     if (!m_file.valid()) {
@@ -851,7 +856,9 @@ std::string shape_text(const std::vector<std::uint64_t>& dims) {
 void hash_attributes(Sha256& h, const Object& obj, const std::string& path,
                      std::span<const std::string> excluded) {
     for (const auto& name : obj.attr_names()) {
-        if (name == "DIMENSION_LIST" || name == "REFERENCE_LIST") {
+        // Bookkeeping, not content: dimension scales' references, and a
+        // dataset's stored digest of its own values.
+        if (name == "DIMENSION_LIST" || name == "REFERENCE_LIST" || name == digest_attribute) {
             continue;
         }
         if (std::find(excluded.begin(), excluded.end(), name) != excluded.end()) {

@@ -77,6 +77,7 @@ class Object {
 public:
     const std::string& where() const noexcept { return m_h.where(); }
     Id id() const noexcept { return m_h.id(); }
+    bool valid() const noexcept { return m_h.valid(); }
 
     void set_attr(const std::string& name, std::string_view value);
     void set_attr(const std::string& name, const char* value) { set_attr(name, std::string_view(value)); }
@@ -227,6 +228,7 @@ public:
     // Creates (truncates) `path` for writing.
     static File create(const std::filesystem::path& path);
     static File open(const std::filesystem::path& path);  // read-only
+    static File open_for_update(const std::filesystem::path& path);  // read-write, in place
 
     File() = default;
     Group& root() noexcept { return m_root; }
@@ -237,6 +239,8 @@ public:
     void close();
 
 private:
+    static File from_id(Id id, const std::filesystem::path& path);
+    static File open_with(const std::filesystem::path& path, unsigned flags);
     std::filesystem::path m_path;
     detail::Handle m_file;
     Group m_root;
@@ -250,6 +254,12 @@ void visit(const Group& root, const std::function<void(const std::string&, const
 // Every dataset path below `root`, depth first in name order.
 std::vector<std::string> dataset_paths(const Group& root);
 
+// The attribute in which writers store the sha256 of a dataset's values
+// (of Dataset::read_bytes()): readers check a column against it, and the
+// content hash can be proved without reading the data again. It derives
+// from the values, so the content hash leaves it out.
+inline constexpr const char* digest_attribute = "sha256";
+
 // Canonical content hash. One text line per object, depth first in name
 // order, with attributes after their object in name order:
 //   "group <path>\n"
@@ -259,7 +269,9 @@ std::vector<std::string> dataset_paths(const Group& root);
 // numbers and the UTF-8 text plus NUL for strings. The hash is the SHA-256 of
 // all lines. Root attributes named in `excluded_root_attributes` and the
 // dimension-scale bookkeeping attributes (DIMENSION_LIST, REFERENCE_LIST)
-// are left out. Equal for equal content whatever the chunking or filters.
+// are left out, and so is a dataset's attribute "sha256" (a digest of its
+// own values that writers store). Equal for equal content whatever the
+// chunking or filters.
 std::string content_hash(const File& file, std::span<const std::string> excluded_root_attributes);
 
 // The same hash, taking the sha256 of read_bytes() from `known_data` (path ->

@@ -2,6 +2,7 @@
 #include "formats/layout.hpp"
 
 #include "common/error.hpp"
+#include "common/process.hpp"
 #include "schemas/embedded.hpp"
 
 #include <fmt/format.h>
@@ -274,7 +275,7 @@ h5::Dataset create_described(h5::Group& root, const DatasetSpec& spec, std::vect
     return ds;
 }
 
-std::vector<Violation> check_layout(const h5::File& file) {
+std::vector<Violation> check_layout(const h5::File& file, bool values) {
     std::vector<Violation> out;
     const auto& root = file.root();
     if (!root.has_attr("schema_version")) {
@@ -341,7 +342,7 @@ std::vector<Violation> check_layout(const h5::File& file) {
         attrs.push_back({"units", spec.units_list.empty() ? "string" : "string[]", true, "", ""});
         attrs.push_back({"long_name", "string", true, "", ""});
         check_attributes(ds, spec.path, attrs, out);
-        if (t == spec.dtype) {
+        if (values && t == spec.dtype) {
             try {
                 check_values(file, spec, ds, out);
             } catch (const Error& e) {
@@ -463,6 +464,35 @@ h5::File open_layout(const std::filesystem::path& path, std::string_view version
                             version));
 }
 
+std::string read_isolated(const std::filesystem::path& file, const std::function<std::string()>& work) {
+    ExitStatus status;
+    // The child's outcome: "0" and what `work` returned, or its exit code and
+    // message, each after a newline.
+    const auto outcome = run_forked(
+        [&] {
+            try {
+                return "0\n" + work();
+            } catch (const std::exception& e) {
+                return fmt::format("{}\n{}", exit_code_for(e), e.what());
+            }
+        },
+        status);
+    if (!outcome) {
+        throw Error(fmt::format("cannot read '{}': the reader ended with {}, as HDF5 does on a file whose "
+                                "structure is damaged ('davn validate {}' checks it)",
+                                file.string(), status.text(), file.string()));
+    }
+    const auto nl = outcome->find('\n');
+    const auto code = outcome->substr(0, nl), rest = outcome->substr(nl + 1);
+    if (code == "0") {
+        return rest;
+    }
+    if (code == "2") {
+        throw UsageError(rest);
+    }
+    throw Error(rest);
+}
+
 std::string canonical_hash(const h5::File& file) {
     std::vector<std::string> provenance;
     if (file.root().has_attr("schema_version")) {
@@ -477,19 +507,50 @@ std::string canonical_hash(const h5::File& file) {
 
 std::string canonical_hash(const std::filesystem::path& path) { return canonical_hash(h5::File::open(path)); }
 
-LayoutCheck check_file(const std::filesystem::path& path) {
+void verify_content_hash(const h5::File& file, const std::string& stored) {
+    std::map<std::string, std::string> known;
+    h5::visit(
+        file.root(), [](const std::string&, const h5::Group&) {},
+        [&](const std::string& p, const h5::Dataset& ds) {
+            if (ds.has_attr(h5::digest_attribute)) {
+                known[p] = ds.attr_string(h5::digest_attribute);
+            }
+        });
+    std::vector<std::string> provenance;
+    if (file.root().has_attr("schema_version")) {
+        provenance = layout(file.root().attr_string("schema_version")).provenance_attributes;
+    }
+    const auto computed = h5::content_hash(file, provenance, known);
+    if (computed != stored) {
+        throw Error(fmt::format("cannot read '{}': its content does not match its content hash (stored {}, found "
+                                "{}): the file was damaged or changed after it was written",
+                                file.path().string(), stored.substr(0, 16), computed.substr(0, 16)));
+    }
+}
+
+LayoutCheck check_file(const std::filesystem::path& path, bool full) {
     const auto file = h5::File::open(path);
     LayoutCheck r;
-    r.violations = check_layout(file);
-    if (file.root().has_attr("schema_version")) {
+    r.violations = check_layout(file, full);
+    const auto& root = file.root();
+    if (root.has_attr("schema_version")) {
         try {
-            r.schema_version = file.root().attr_string("schema_version");
+            r.schema_version = root.attr_string("schema_version");
         } catch (const Error&) {
             // reported by check_layout
         }
     }
+    if (!full) {
+        return r;
+    }
     try {
         r.content_hash = canonical_hash(file);
+        // The content as written: the hash stored then must be the hash now.
+        if (root.has_attr("content_hash") && root.attr_string("content_hash") != r.content_hash) {
+            r.violations.push_back({"/@content_hash", fmt::format("is {}, but the content hashes to {}: the file was "
+                                                                  "damaged or changed after it was written",
+                                                                  root.attr_string("content_hash"), r.content_hash)});
+        }
     } catch (const Error& e) {
         r.violations.push_back({"/", fmt::format("cannot read all content: {}", e.what())});
     }

@@ -10,6 +10,7 @@
 #include "formats/h5.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <span>
 #include <type_traits>
@@ -82,9 +83,10 @@ struct Violation {
 };
 
 // Checks `file` against the layout its root attribute schema_version names:
-// required groups, datasets, attributes, dtypes, shapes and value checks.
-// Returns every violation found (empty when the file conforms).
-std::vector<Violation> check_layout(const h5::File& file);
+// required groups, datasets, attributes, dtypes, shapes and, with `values`,
+// the value checks (which read every dataset). Returns every violation
+// found (empty when the file conforms).
+std::vector<Violation> check_layout(const h5::File& file, bool values = true);
 
 // What the layout check of a whole file finds.
 struct LayoutCheck {
@@ -92,9 +94,11 @@ struct LayoutCheck {
     std::vector<Violation> violations;
     std::string content_hash;    // canonical, empty if the file cannot be read
 };
-// check_layout() and canonical_hash() of the file at `path`; davn::Error
-// only when it cannot be opened as HDF5 at all.
-LayoutCheck check_file(const std::filesystem::path& path);
+// check_layout() of the file at `path`; when `full`, with its value checks,
+// and its canonical hash recomputed and compared with the content_hash the
+// file stores (a difference is a violation). davn::Error only when the file
+// cannot be opened as HDF5 at all.
+LayoutCheck check_file(const std::filesystem::path& path, bool full = true);
 
 // One dataset of a layout's C++ column table: its path and the element type
 // of the vector that holds it (std::uint8_t stands for bool and uint8).
@@ -145,6 +149,20 @@ const Layout& checked_layout(std::string_view version, const Table& table);
 // dataset given where a trace is expected, SUMO FCD XML not yet ingested, a
 // file that is not HDF5.
 h5::File open_layout(const std::filesystem::path& path, std::string_view version);
+
+// Proves a file's content cheaply: its attributes and the datasets without
+// a stored digest, read and hashed, with the stored digests of the others,
+// must give `stored` (the hash the writer stored). davn::Error naming the
+// file when they do not. The stored digests are proved when their data is
+// read (Fletcher32, or a reader's own check) or by validate.
+void verify_content_hash(const h5::File& file, const std::string& stored);
+
+// Runs `work`, which reads `file`, in a forked child (common/process.hpp,
+// run_forked) and returns what it returns. HDF5 can crash on damaged
+// metadata; a child that ends without returning is davn::Error naming the
+// file and how the reader ended. An exception of `work` is thrown here again
+// with its message (as davn::UsageError when it was one).
+std::string read_isolated(const std::filesystem::path& file, const std::function<std::string()>& work);
 
 // The canonical content hash of a file of any layout: every group, dataset
 // and attribute except the layout's provenance attributes (h5::content_hash).

@@ -62,11 +62,14 @@ public:
         }
     }
 
-    // Flushes the last partial chunk; returns the sha256 of all values.
+    // Flushes the last partial chunk and stores the sha256 of all values
+    // beside them (h5::digest_attribute); returns it.
     std::string finish() {
         if (!m_buf.empty()) m_ds.append(std::span<const T>(m_buf));
         m_buf.clear();
-        return m_sha.hex_digest();
+        auto digest = m_sha.hex_digest();
+        m_ds.set_attr(h5::digest_attribute, digest);
+        return digest;
     }
 
 private:
@@ -237,6 +240,7 @@ TraceWriter::TraceWriter(const std::filesystem::path& path, TraceStorage storage
     o.extensible = true;
     o.gzip_level = storage.gzip_level;
     o.shuffle = storage.shuffle;
+    o.fletcher32 = true;
     for_each_record_column(
         [&](const char* name, auto& column) {
             column.open(create_described(m.file.root(), d.dataset(record_path(name)), {0}, o),
@@ -391,6 +395,7 @@ TraceReader::TraceReader(const std::filesystem::path& path) : m_impl(std::make_u
     for_each_table_column([&](const char* p, auto& values) { read_whole(root, p, values); }, m.tables);
     for_each_record_column([&](const char* name, h5::Dataset& ds) { ds = root.open_dataset(record_path(name)); },
                            m.records);
+    verify_content_hash(m.file, m.info.content_hash);
     const auto& t = m.tables;
     if (t.offset.size() != t.time.size() + 1)
         throw Error(fmt::format("cannot read '{}': /steps/offset has {} entries for {} steps", path.string(),

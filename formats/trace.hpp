@@ -28,7 +28,8 @@ namespace davn::formats {
 inline constexpr const char* trace_layout = "trace-v1";
 
 // Storage of the per-record columns (chunk length in elements; gzip level 0 =
-// none). The defaults are what schemas/trace-v1.md explains.
+// none). The defaults are what schemas/trace-v1.md explains. Every chunk
+// carries a Fletcher32 checksum whatever the storage.
 struct TraceStorage {
     std::uint64_t chunk = 1 << 17;
     int gzip_level = 0;
@@ -186,10 +187,14 @@ struct TraceRecords : ingest::RecordColumns {
 };
 
 // Opens a trace for reading: the root attributes and small tables are read
-// at once, records on demand.
+// at once, records on demand. Opening proves the trace's content: the
+// attributes and small tables, with the digests the writer stored for the
+// record columns, must give the stored content hash; each record chunk read
+// is checked by its Fletcher32 checksum.
 class TraceReader {
 public:
-    // davn::Error when the file is not a trace-v1 file, saying what it is.
+    // davn::Error when the file is not a trace-v1 file (saying what it is),
+    // or when its content does not match its content hash.
     explicit TraceReader(const std::filesystem::path& path);
     ~TraceReader();
     TraceReader(TraceReader&&) noexcept;

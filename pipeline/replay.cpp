@@ -8,12 +8,14 @@
 #include "models/step.hpp"
 #include "models/trajectory.hpp"
 #include "formats/dataset.hpp"
+#include "formats/layout.hpp"
 #include "formats/trace.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <map>
 
 namespace davn::pipeline {
@@ -55,9 +57,11 @@ ingest::RecordSelection replay_columns(bool has_leader) {
     return c;
 }
 
-ReplayResult replay(const ReplayOptions& opt) {
+namespace {
+
+// The replay proper, writing the dataset at `path`.
+ReplayResult replay_into(const ReplayOptions& opt, const std::filesystem::path& path) {
     const auto& params = opt.config.params;
-    validate(opt.config);
 
     const formats::TraceReader trace(opt.trace);
     const auto& info = trace.info();
@@ -111,8 +115,7 @@ ReplayResult replay(const ReplayOptions& opt) {
     prov.leader_attributes = has_leader;
     prov.traffic = info.traffic;
 
-    AtomicOutput out(opt.output, opt.force);
-    formats::DatasetWriter writer(out.temp_path(), prov, {U, opt.per_vehicle, opt.on_chunk});
+    formats::DatasetWriter writer(path, prov, {U, opt.per_vehicle, opt.on_chunk});
 
     // Buffers reused for every block and step.
     const auto columns = replay_columns(has_leader);
@@ -187,11 +190,30 @@ ReplayResult replay(const ReplayOptions& opt) {
         }
     }
     writer.finish();
-    out.commit();
     if (opt.progress) {
         progress.finish();
     }
     rr.steps = T;
+    return rr;
+}
+
+} // namespace
+
+ReplayResult replay(const ReplayOptions& opt) {
+    validate(opt.config);
+    AtomicOutput out(opt.output, opt.force);
+    // The trace is read in a child process: HDF5 can crash on a damaged
+    // file, and then the child's end is an error naming the trace.
+    const auto text = formats::read_isolated(opt.trace, [&] {
+        const auto r = replay_into(opt, out.temp_path());
+        return fmt::format("{} {} {}", r.steps, r.records, r.collisions);
+    });
+    ReplayResult rr;
+    std::istringstream counts(text);
+    if (!(counts >> rr.steps >> rr.records >> rr.collisions)) {
+        throw Error(fmt::format("cannot replay '{}': its reader returned '{}'", opt.trace.string(), text));
+    }
+    out.commit();
     return rr;
 }
 

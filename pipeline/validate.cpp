@@ -125,11 +125,11 @@ void check_trace_invariants(const std::filesystem::path& path, std::vector<Viola
 
 } // namespace
 
-ValidationReport validate_file(const std::filesystem::path& path) {
-    auto check = formats::check_file(path);
+ValidationReport validate_file(const std::filesystem::path& path, bool quick) {
+    auto check = formats::check_file(path, !quick);
     ValidationReport r{check.schema_version, std::move(check.violations), std::move(check.content_hash)};
     // The invariants read what the layout check has vouched for.
-    if (r.violations.empty()) {
+    if (r.violations.empty() && !quick) {
         try {
             if (r.schema_version == formats::dataset_layout) {
                 check_dataset_invariants(path, r.violations);

@@ -23,6 +23,8 @@ struct ValidationReport {
 };
 
 // Throws davn::Error only when the file cannot be opened as HDF5 at all.
-ValidationReport validate_file(const std::filesystem::path& path);
+// `quick`: the structure only (layout, dtypes, shapes, attributes), without
+// reading the data: no value checks, invariants or content hash.
+ValidationReport validate_file(const std::filesystem::path& path, bool quick = false);
 
 } // namespace davn::pipeline

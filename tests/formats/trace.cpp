@@ -2,6 +2,7 @@
 #include "formats/trace.hpp"
 
 #include "common/error.hpp"
+#include "common/sha256.hpp"
 #include "formats/h5.hpp"
 #include "formats/layout.hpp"
 #include "formats/dump.hpp"
@@ -13,6 +14,7 @@
 #include <zlib.h>
 
 #include <chrono>
+#include <fstream>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -301,4 +303,45 @@ TEST_CASE("ingest without emergency types warns that blocking will be zero", "[i
     r = run_davn({"ingest", fixture("ring-small").string(), "-o", (dir / "c.h5").string()});
     REQUIRE(r.status == 0);
     CHECK_THAT(r.err, !Catch::Contains("warning"));
+}
+
+TEST_CASE("a trace proves its content when opened and its records when read", "[ingest][trace][integrity]") {
+    TempDir dir;
+    const auto trace = dir / "trace.h5";
+    REQUIRE(run_davn({"ingest", fixture("ring-collision").string(), "-o", trace.string()}).status == 0);
+    namespace h5 = davn::formats::h5;
+    h5::Dataset::ChunkExtent chunk{};
+    {
+        const auto x = h5::File::open(trace).root().open_dataset("/records/x");
+        // The digest the writer stored is the digest of the values.
+        const auto bytes = x.read_bytes();
+        CHECK(x.attr_string(h5::digest_attribute) ==
+              davn::sha256_hex(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size())));
+        chunk = x.chunk_extents().at(0);
+    }
+
+    SECTION("a changed digest or attribute is refused at opening") {
+        {
+            auto f = h5::File::open_for_update(trace);
+            f.root().open_dataset("/records/x").set_attr(h5::digest_attribute, std::string(64, '0'));
+            f.close();
+        }
+        CHECK_THROWS_WITH(davn::formats::TraceReader(trace),
+                          Catch::Contains("its content does not match its content hash"));
+        const auto r = run_davn({"replay", trace.string(), "-o", (dir / "d.h5").string(), "-q"});
+        CHECK(r.status == 1);
+        CHECK_THAT(r.err, Catch::Contains("davn: error: cannot read '" + trace.string() + "': its content does not "
+                                          "match its content hash"));
+    }
+    SECTION("a damaged record chunk is refused when read") {
+        {
+            std::fstream f(trace, std::ios::in | std::ios::out | std::ios::binary);
+            f.seekp(static_cast<std::streamoff>(chunk.offset + 100));
+            f.put('\x7f');
+        }
+        const auto r = run_davn({"replay", trace.string(), "-o", (dir / "d.h5").string(), "-q"});
+        CHECK(r.status == 1);
+        CHECK_THAT(r.err, Catch::Contains("trace.h5:/records/x") && Catch::Contains("Fletcher32"));
+        CHECK_FALSE(fs::exists(dir / "d.h5"));
+    }
 }

@@ -22,3 +22,13 @@ davn_add_test(test_examples
 davn_add_test(test_validate
   LIBS davn_pipeline
   SOURCES validate.cpp)
+
+# The damage campaign (damage_campaign.cpp): single-bit flips of a small
+# trace and dataset through davn replay and validate. A few hundred here;
+# bench/bench-damage runs a long one.
+add_executable(damage_campaign damage_campaign.cpp)
+target_link_libraries(damage_campaign PRIVATE davn_common davn_flags)
+add_dependencies(damage_campaign davn)
+add_test(NAME damage_campaign
+         COMMAND damage_campaign $<TARGET_FILE:davn> ${PROJECT_SOURCE_DIR}/data/fixtures/ring-collision
+                 ${CMAKE_CURRENT_BINARY_DIR}/damage 400 1)

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <csignal>
+#include <unistd.h>
 #include <chrono>
 #include <numeric>
 #include <cmath>
@@ -225,8 +226,10 @@ TEST_CASE("replay usage errors exit 2 and keep an existing output", "[pipeline][
 
 namespace {
 
-// Replays in a child process that kills itself (SIGKILL: no clean-up of any
-// kind) once the writer reports two chunks of steps on disk.
+// Replays in a child process that is killed (SIGKILL: no clean-up of any
+// kind) once the writer reports two chunks of steps on disk. The writer runs
+// in the replay's own reader process: both are killed, as a scheduler kills
+// a job.
 davn::ExitStatus replay_killed_after_two_chunks(const fs::path& trace, const fs::path& out, bool force) {
     auto child = davn::Process::fork([&] {
         davn::pipeline::ReplayOptions o;
@@ -237,7 +240,10 @@ davn::ExitStatus replay_killed_after_two_chunks(const fs::path& trace, const fs:
         o.progress = false;
         int chunks = 0;
         o.on_chunk = [&](std::uint64_t) {
-            if (++chunks == 2) std::raise(SIGKILL);
+            if (++chunks == 2) {
+                ::kill(::getppid(), SIGKILL);
+                std::raise(SIGKILL);
+            }
         };
         davn::pipeline::replay(o);
         return 0;

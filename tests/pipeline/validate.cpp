@@ -7,6 +7,7 @@
 #include "formats/h5.hpp"
 #include "pipeline/validate.hpp"
 #include "tests/support/run.hpp"
+#include "common/sha256.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -193,4 +194,52 @@ TEST_CASE("validate reports a file with damaged metadata instead of crashing", "
         CHECK(cli.status == 1);
         CHECK_THAT(cli.err, Catch::Contains("davn: error: ") && Catch::Contains("ds.h5"));
     }
+}
+
+TEST_CASE("validate proves the content against the hash stored at writing", "[pipeline][validate][integrity]") {
+    davn::test::TempDir dir;
+    write_dataset(dir / "ds.h5", 10, {});
+    const auto before = davn::pipeline::validate_file(dir / "ds.h5");
+    REQUIRE(before.violations.empty());
+    {
+        // An edit that keeps the file well formed: another seed.
+        auto f = h5::File::open_for_update(dir / "ds.h5");
+        f.root().set_attr("seed", std::uint64_t{2});
+        f.close();
+    }
+    const auto r = davn::pipeline::validate_file(dir / "ds.h5");
+    INFO(listing(r.violations));
+    REQUIRE(r.violations.size() == 1);
+    CHECK(r.violations[0].where == "/@content_hash");
+    CHECK_THAT(r.violations[0].what, Catch::Contains("the file was damaged or changed after it was written"));
+    CHECK(r.content_hash != before.content_hash);
+    // Reading it is refused too.
+    CHECK_THROWS_WITH(davn::formats::DatasetReader(dir / "ds.h5"),
+                      Catch::Contains("its content does not match its content hash"));
+    // --quick checks the structure only.
+    CHECK(davn::pipeline::validate_file(dir / "ds.h5", true).violations.empty());
+    const auto quick = davn::test::run_davn({"validate", "--quick", (dir / "ds.h5").string()});
+    CHECK(quick.status == 0);
+    CHECK_THAT(quick.out, Catch::Contains("ds.h5: ok (dataset-v1, structure only)"));
+    const auto full = davn::test::run_davn({"validate", (dir / "ds.h5").string()});
+    CHECK(full.status == 1);
+    CHECK_THAT(full.out, Catch::Contains("ds.h5: /@content_hash: is "));
+}
+
+TEST_CASE("every streamed dataset stores the digest of its values", "[pipeline][validate][integrity]") {
+    davn::test::TempDir dir;
+    write_dataset(dir / "ds.h5", 1500, {});
+    const auto f = h5::File::open(dir / "ds.h5");
+    std::size_t checked = 0;
+    h5::visit(
+        f.root(), [](const std::string&, const h5::Group&) {},
+        [&](const std::string& path, const h5::Dataset& ds) {
+            INFO(path);
+            REQUIRE(ds.has_attr(h5::digest_attribute));
+            CHECK(ds.attr_string(h5::digest_attribute) == davn::sha256_hex(std::string_view(
+                                                               reinterpret_cast<const char*>(ds.read_bytes().data()),
+                                                               ds.read_bytes().size())));
+            ++checked;
+        });
+    CHECK(checked == 18);  // every dataset of dataset-v1 but /per_vehicle
 }
