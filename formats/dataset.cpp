@@ -13,6 +13,11 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <pthread.h>
+#include <thread>
 #include <map>
 #include <cmath>
 
@@ -37,27 +42,27 @@ bool fixed_axis(Axes a) { return a == Axes::u || a == Axes::f; }
 
 // A dataset fed value by value and written in whole rows, hashed on the way
 // so its digest (h5::digest_attribute) and the file's content hash need not
-// read it back.
+// read it back. `buf` fills while `out`, the previous rows, is written.
 template <typename T> struct ColumnWriter {
     h5::Dataset ds;
-    std::vector<T> buf;
+    std::vector<T> buf, out;
     bool boolean = false;
     Sha256 sha;
 
-    void flush() {
-        if (buf.empty()) {
+    void write_out() {
+        if (out.empty()) {
             return;
         }
-        sha.update(std::as_bytes(std::span<const T>(buf)));
+        sha.update(std::as_bytes(std::span<const T>(out)));
         if constexpr (std::is_same_v<T, std::uint8_t>) {
             if (boolean) {
-                ds.append_bools(buf);
-                buf.clear();
+                ds.append_bools(out);
+                out.clear();
                 return;
             }
         }
-        ds.append(std::span<const T>(buf));
-        buf.clear();  // keeps the capacity: the next chunk reuses the memory
+        ds.append(std::span<const T>(out));
+        out.clear();  // keeps the capacity: the swap brings it back to `buf`
     }
     // Stores the digest of all values; returns it.
     std::string finish() {
@@ -66,7 +71,7 @@ template <typename T> struct ColumnWriter {
         return digest;
     }
 };
-template <> void ColumnWriter<std::string>::flush() {}  // /feature is written whole, never appended
+template <> void ColumnWriter<std::string>::write_out() {}  // /feature is written whole, never appended
 
 // sha256 of values as h5::Dataset::read_bytes gives them.
 template <class T> std::string digest(const std::vector<T>& values) {
@@ -115,24 +120,84 @@ struct DatasetWriter::Impl {
     std::uint64_t records = 0;
     DatasetColumnsOf<ColumnWriter> columns;
 
-    void flush_steps() {
+    // Chunks reach HDF5 on a second thread while the next ones fill: full
+    // buffers are swapped with the written ones (no copy, no allocation) and
+    // written there, one hand-over at a time.
+    enum class Job { none, steps, records, stop };
+    std::thread worker;
+    std::mutex mutex;
+    std::condition_variable cv;
+    Job job = Job::none;
+    std::uint64_t job_steps = 0;
+    std::exception_ptr failure;
+
+    static bool of_job(Job j, Axes a) {
+        return j == Job::records ? per_vehicle_column(a) : !per_vehicle_column(a) && !fixed_axis(a);
+    }
+
+    // Waits until the last hand-over is written; rethrows its failure.
+    void wait_idle() {
+        std::unique_lock lock(mutex);
+        cv.wait(lock, [&] { return job == Job::none; });
+        if (failure) std::rethrow_exception(failure);
+    }
+
+    void hand_over(Job j) {
+        wait_idle();
         for_each_dataset_column(
-            [](const DatasetColumn& c, auto& w) {
-                if (!per_vehicle_column(c.axes) && !fixed_axis(c.axes)) w.flush();
+            [&](const DatasetColumn& c, auto& w) {
+                if (of_job(j, c.axes)) std::swap(w.buf, w.out);
             },
             columns);
-        if (options.on_chunk) {
-            options.on_chunk(steps);
+        {
+            std::lock_guard lock(mutex);
+            job = j;
+            job_steps = steps;
+        }
+        cv.notify_all();
+    }
+
+    void run() {
+        for (;;) {
+            Job j;
+            {
+                std::unique_lock lock(mutex);
+                cv.wait(lock, [&] { return job != Job::none; });
+                j = job;
+            }
+            if (j == Job::stop) return;
+            try {
+                for_each_dataset_column(
+                    [&](const DatasetColumn& c, auto& w) {
+                        if (of_job(j, c.axes)) w.write_out();
+                    },
+                    columns);
+                if (j == Job::steps && options.on_chunk) options.on_chunk(job_steps);
+            } catch (...) {
+                std::lock_guard lock(mutex);
+                failure = std::current_exception();
+            }
+            {
+                std::lock_guard lock(mutex);
+                job = Job::none;
+            }
+            cv.notify_all();
         }
     }
 
-    void flush_records() {
-        for_each_dataset_column(
-            [](const DatasetColumn& c, auto& w) {
-                if (per_vehicle_column(c.axes)) w.flush();
-            },
-            columns);
+    void stop() {
+        if (!worker.joinable()) return;
+        {
+            std::unique_lock lock(mutex);
+            cv.wait(lock, [&] { return job == Job::none; });
+            job = Job::stop;
+        }
+        cv.notify_all();
+        worker.join();
     }
+
+    void flush_steps() { hand_over(Job::steps); }
+    void flush_records() { hand_over(Job::records); }
 };
 
 DatasetWriter::DatasetWriter(const std::filesystem::path& path, DatasetInfo prov, DatasetWriterOptions options)
@@ -210,9 +275,15 @@ DatasetWriter::DatasetWriter(const std::filesystem::path& path, DatasetInfo prov
     if (m.options.per_vehicle) {
         m.columns.pv_offset.buf.push_back(0);
     }
+    m.worker = std::thread([impl = m_impl.get()] {
+        pthread_setname_np(pthread_self(), "davn-write");
+        impl->run();
+    });
 }
 
-DatasetWriter::~DatasetWriter() = default;
+DatasetWriter::~DatasetWriter() {
+    m_impl->stop();  // finish() surfaces errors; a writer dropped without it has failed already
+}
 
 void DatasetWriter::add_step(double time_s, const UavStep& uavs, const models::StepResult& r, std::int32_t collisions,
                              std::uint32_t vehicles, std::span<const std::uint32_t> vehicle,
@@ -283,6 +354,8 @@ void DatasetWriter::finish() {
     if (m.options.per_vehicle) {
         m.flush_records();
     }
+    m.wait_idle();
+    m.stop();
     auto& c = m.columns;
     c.time.ds.make_scale("time");
     c.uav.ds.make_scale("uav");

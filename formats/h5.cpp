@@ -19,6 +19,14 @@ namespace davn::formats::h5 {
 
 namespace {
 
+// The HDF5 build is not thread-safe: every call into it holds this lock, so
+// a reader's prefetch thread and a writer's thread may share the library.
+// Recursive, since the wrappers call each other.
+std::unique_lock<std::recursive_mutex> lock_library() {
+    static std::recursive_mutex m;
+    return std::unique_lock(m);
+}
+
 // HDF5 prints its error stack to stderr by default; we report errors
 // ourselves. Every file is opened or created through File, which calls this.
 void quiet() {
@@ -248,6 +256,7 @@ Type type_from_name(std::string_view name) {
 namespace detail {
 
 Handle::~Handle() {
+    const auto lock = lock_library();
     if (m_id >= 0) {
         close_any(m_id);
     }
@@ -256,6 +265,7 @@ Handle::~Handle() {
 Handle::Handle(Handle&& o) noexcept : m_id(o.m_id), m_where(std::move(o.m_where)) { o.m_id = -1; }
 
 Handle& Handle::operator=(Handle&& o) noexcept {
+    const auto lock = lock_library();
     if (this != &o) {
         if (m_id >= 0) {
             close_any(m_id);
@@ -268,6 +278,7 @@ Handle& Handle::operator=(Handle&& o) noexcept {
 }
 
 void Handle::close() {
+    const auto lock = lock_library();
     if (m_id >= 0) {
         const Id id = m_id;
         m_id = -1;
@@ -301,40 +312,51 @@ void write_attribute(Id obj, const std::string& where, const std::string& name, 
 } // namespace
 
 void Object::set_attr(const std::string& name, std::string_view value) {
+    const auto lock = lock_library();
     const std::string copy(value);
     const char* p = copy.c_str();
     write_attribute(id(), where(), name, Type::string, {}, &p);
 }
 
 void Object::set_attr(const std::string& name, double value) {
+    const auto lock = lock_library();
     write_attribute(id(), where(), name, Type::float64, {}, &value);
 }
 
 void Object::set_attr(const std::string& name, std::int64_t value) {
+    const auto lock = lock_library();
     write_attribute(id(), where(), name, Type::int64, {}, &value);
 }
 
 void Object::set_attr(const std::string& name, std::uint64_t value) {
+    const auto lock = lock_library();
     write_attribute(id(), where(), name, Type::uint64, {}, &value);
 }
 
 void Object::set_attr(const std::string& name, bool value) {
+    const auto lock = lock_library();
     const std::uint8_t v = value ? 1 : 0;
     write_attribute(id(), where(), name, Type::boolean, {}, &v);
 }
 
 void Object::set_attr(const std::string& name, std::span<const std::string> values) {
+    const auto lock = lock_library();
     const auto ptrs = c_strings(values);
     write_attribute(id(), where(), name, Type::string, {values.size()}, ptrs.data());
 }
 
 void Object::set_attr(const std::string& name, std::span<const double> values) {
+    const auto lock = lock_library();
     write_attribute(id(), where(), name, Type::float64, {values.size()}, values.data());
 }
 
-bool Object::has_attr(const std::string& name) const { return H5Aexists(id(), name.c_str()) > 0; }
+bool Object::has_attr(const std::string& name) const {
+    const auto lock = lock_library();
+    return H5Aexists(id(), name.c_str()) > 0;
+}
 
 std::vector<std::string> Object::attr_names() const {
+    const auto lock = lock_library();
     std::vector<std::string> names;
     H5O_info_t info{};
     check(H5Oget_info2(id(), &info, H5O_INFO_NUM_ATTRS), fmt::format("cannot list attributes of {}", where()));
@@ -349,6 +371,7 @@ std::vector<std::string> Object::attr_names() const {
 }
 
 AttributeValue Object::attr(const std::string& name) const {
+    const auto lock = lock_library();
     const auto what = fmt::format("attribute '{}' of {}", name, where());
     if (!has_attr(name)) {
         throw Error(fmt::format("missing {}", what));
@@ -482,11 +505,13 @@ void Object::read_attr(const std::string& name, bool& out) const {
 // --- datasets -----------------------------------------------------------------
 
 Type Dataset::type() const {
+    const auto lock = lock_library();
     Temp ft(H5Dget_type(id()));
     return classify(ft, where());
 }
 
 std::vector<std::uint64_t> Dataset::dims() const {
+    const auto lock = lock_library();
     Temp space(check(H5Dget_space(id()), "cannot get the shape of " + where()));
     return space_dims(space);
 }
@@ -502,6 +527,7 @@ std::uint64_t Dataset::row_size() const {
 }
 
 std::string Dataset::filters() const {
+    const auto lock = lock_library();
     Temp dcpl(H5Dget_create_plist(id()));
     std::string out;
     const int n = H5Pget_nfilters(dcpl);
@@ -528,6 +554,7 @@ std::string Dataset::filters() const {
 }
 
 void Dataset::append_raw(Type t, const void* data, std::size_t n) {
+    const auto lock = lock_library();
     const auto what = "cannot append to " + where();
     auto d = dims();
     if (d.empty()) {
@@ -557,6 +584,7 @@ void Dataset::append_raw(Type t, const void* data, std::size_t n) {
 }
 
 void Dataset::write_raw(Type t, const void* data, std::size_t n) {
+    const auto lock = lock_library();
     const auto what = "cannot write " + where();
     if (n != size()) {
         throw Error(fmt::format("{}: {} values for a dataset of {}", what, n, size()));
@@ -576,6 +604,7 @@ void Dataset::write_strings(std::span<const std::string> values) {
 }
 
 void Dataset::read_rows_raw(Type t, std::uint64_t first, std::uint64_t count, void* out) const {
+    const auto lock = lock_library();
     const auto what = fmt::format("cannot read rows {}..{} of {}", first, first + count, where());
     const auto d = dims();
     if (d.empty()) {
@@ -606,6 +635,7 @@ void Dataset::read_rows_raw(Type t, std::uint64_t first, std::uint64_t count, vo
 }
 
 std::vector<std::string> Dataset::read_strings() const {
+    const auto lock = lock_library();
     const auto n = static_cast<std::size_t>(size());
     return read_vlen_strings(n, [&](Id mt, char** buf) {
         Temp ft(H5Dget_type(id()));
@@ -625,6 +655,7 @@ std::vector<std::string> Dataset::read_strings() const {
 }
 
 std::vector<std::byte> Dataset::read_bytes() const {
+    const auto lock = lock_library();
     const Type t = type();
     std::vector<std::byte> bytes;
     if (t == Type::string) {
@@ -644,6 +675,7 @@ std::vector<std::byte> Dataset::read_bytes() const {
 }
 
 std::vector<Dataset::ChunkExtent> Dataset::chunk_extents() const {
+    const auto lock = lock_library();
     Temp space(H5Dget_space(id()));
     hsize_t n = 0;
     check(H5Dget_num_chunks(id(), space, &n), "cannot count the chunks of " + where());
@@ -661,10 +693,12 @@ std::vector<Dataset::ChunkExtent> Dataset::chunk_extents() const {
 }
 
 void Dataset::make_scale(const std::string& name) {
+    const auto lock = lock_library();
     check(H5DSset_scale(id(), name.c_str()), "cannot make a dimension scale of " + where());
 }
 
 void Dataset::attach_scale(const Dataset& scale, unsigned dim) {
+    const auto lock = lock_library();
     check(H5DSattach_scale(id(), scale.id(), dim),
           fmt::format("cannot attach {} as scale {} of {}", scale.where(), dim, where()));
 }
@@ -672,6 +706,7 @@ void Dataset::attach_scale(const Dataset& scale, unsigned dim) {
 // --- groups -------------------------------------------------------------------
 
 Group Group::create_group(const std::string& name) {
+    const auto lock = lock_library();
     Temp gcpl(H5Pcreate(H5P_GROUP_CREATE));
     H5Pset_obj_track_times(gcpl, false);
     const auto w = join_path(where(), name);
@@ -680,6 +715,7 @@ Group Group::create_group(const std::string& name) {
 }
 
 Group Group::open_group(const std::string& name) const {
+    const auto lock = lock_library();
     const auto w = join_path(where(), name);
     if (!exists(name)) {
         throw Error(fmt::format("missing group {}", w));
@@ -688,6 +724,7 @@ Group Group::open_group(const std::string& name) const {
 }
 
 bool Group::exists(const std::string& path) const {
+    const auto lock = lock_library();
     // H5Lexists fails on a missing intermediate, so walk the path.
     std::string prefix = path.starts_with('/') ? "/" : "";
     std::size_t pos = prefix.size();
@@ -711,6 +748,7 @@ bool Group::exists(const std::string& path) const {
 
 Dataset Group::create_dataset(const std::string& name, Type type, std::vector<std::uint64_t> dims,
                               const DatasetOptions& options) {
+    const auto lock = lock_library();
     const auto w = join_path(where(), name);
     const auto what = "cannot create dataset " + w;
     std::vector<hsize_t> hd(dims.begin(), dims.end());
@@ -746,11 +784,18 @@ Dataset Group::create_dataset(const std::string& name, Type type, std::vector<st
         }
     }
     Temp ft(file_type(type));
-    return Dataset(detail::Handle(
-        check(H5Dcreate2(id(), name.c_str(), ft, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), what), w));
+    // Writers append whole chunks: no chunk cache, so each chunk is filtered
+    // and written by the write call itself (on the writer's thread), not
+    // later when the cache evicts it or the file closes.
+    Temp dapl(H5Pcreate(H5P_DATASET_ACCESS));
+    if (chunked) {
+        check(H5Pset_chunk_cache(dapl, 0, 0, 1.0), what);
+    }
+    return Dataset(detail::Handle(check(H5Dcreate2(id(), name.c_str(), ft, space, H5P_DEFAULT, dcpl, dapl), what), w));
 }
 
 Dataset Group::open_dataset(const std::string& path) const {
+    const auto lock = lock_library();
     const auto w = join_path(where(), path);
     if (!exists(path)) {
         throw Error(fmt::format("missing dataset {}", w));
@@ -766,6 +811,7 @@ Dataset Group::write_strings(const std::string& name, std::span<const std::strin
 }
 
 std::vector<Group::Member> Group::members() const {
+    const auto lock = lock_library();
     std::vector<Member> out;
     H5G_info_t info{};
     check(H5Gget_info(id(), &info), "cannot list " + where());
@@ -785,6 +831,7 @@ std::vector<Group::Member> Group::members() const {
 // --- files --------------------------------------------------------------------
 
 File File::create(const std::filesystem::path& path) {
+    const auto lock = lock_library();
     quiet();
     Temp fcpl(H5Pcreate(H5P_FILE_CREATE));
     H5Pset_obj_track_times(fcpl, false);
@@ -800,6 +847,7 @@ File File::create(const std::filesystem::path& path) {
 }
 
 bool is_hdf5(const std::filesystem::path& path) {
+    const auto lock = lock_library();
     quiet();
     const bool yes = H5Fis_hdf5(path.c_str()) > 0;
     H5Eclear2(H5E_DEFAULT);
@@ -807,6 +855,7 @@ bool is_hdf5(const std::filesystem::path& path) {
 }
 
 File File::open_with(const std::filesystem::path& path, unsigned flags) {
+    const auto lock = lock_library();
     quiet();
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) {
@@ -820,6 +869,7 @@ File File::open_with(const std::filesystem::path& path, unsigned flags) {
 }
 
 File File::from_id(Id id, const std::filesystem::path& path) {
+    const auto lock = lock_library();
     File f;
     f.m_path = path;
     f.m_file = detail::Handle(id, path.string());
@@ -834,6 +884,7 @@ File File::open(const std::filesystem::path& path) { return open_with(path, H5F_
 File File::open_for_update(const std::filesystem::path& path) { return open_with(path, H5F_ACC_RDWR); }
 
 void File::close() {
+    const auto lock = lock_library();
     if (!m_file.valid()) {
         return;
     }

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <sstream>
 #include <map>
 
@@ -119,7 +120,12 @@ ReplayResult replay_into(const ReplayOptions& opt, const std::filesystem::path& 
 
     // Buffers reused for every block and step.
     const auto columns = replay_columns(has_leader);
-    formats::TraceRecords rec;
+    // Two record buffers: the next block is read on a second thread while
+    // this one is evaluated (formats::h5 serialises the library's calls).
+    formats::TraceRecords blocks[2];
+    const auto read_block = [&](std::uint64_t b0, formats::TraceRecords& into) {
+        trace.read_steps(b0, std::min(T, b0 + block_steps) - b0, into, columns);
+    };
     std::vector<std::uint32_t> step_vehicle;
     std::vector<std::int64_t> step_leader;
     std::vector<std::uint8_t> step_emergency;
@@ -131,9 +137,16 @@ ReplayResult replay_into(const ReplayOptions& opt, const std::filesystem::path& 
 
     Progress progress("replay", static_cast<double>(T), "steps");
     ReplayResult rr;
-    for (std::uint64_t b0 = 0; b0 < T; b0 += block_steps) {
+    if (T > 0) {
+        read_block(0, blocks[0]);
+    }
+    for (std::uint64_t b0 = 0, k = 0; b0 < T; b0 += block_steps, ++k) {
         const std::uint64_t b1 = std::min(T, b0 + block_steps);
-        trace.read_steps(b0, b1 - b0, rec, columns);
+        const auto& rec = blocks[k % 2];
+        std::future<void> next;
+        if (b1 < T) {
+            next = std::async(std::launch::async, read_block, b1, std::ref(blocks[(k + 1) % 2]));
+        }
         for (std::uint64_t t = b0; t < b1; ++t) {
             const std::size_t first = rec.offset[t - b0];
             const std::size_t n = rec.offset[t - b0 + 1] - first;
@@ -185,6 +198,9 @@ ReplayResult replay_into(const ReplayOptions& opt, const std::filesystem::path& 
             rr.collisions += static_cast<std::uint64_t>(collisions[t]);
         }
         rr.records += rec.records();
+        if (next.valid()) {
+            next.get();  // rethrows a read error
+        }
         if (opt.progress) {
             progress.update(static_cast<double>(b1));
         }
