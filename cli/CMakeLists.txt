@@ -7,6 +7,8 @@ add_executable(davn
   replay.cpp
   validate.cpp
   inspect.cpp
-  sweep.cpp)
-target_link_libraries(davn PRIVATE davn_pipeline davn_common CLI11::CLI11 davn_flags)
+  sweep.cpp
+  trajectories.cpp
+  score.cpp)
+target_link_libraries(davn PRIVATE davn_pipeline davn_common CLI11::CLI11 nlohmann_json::nlohmann_json davn_flags)
 set_target_properties(davn PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

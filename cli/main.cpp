@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
     davn::cli::add_traffic(app);
     davn::cli::add_ingest(app);
     davn::cli::add_replay(app);
+    davn::cli::add_trajectories(app);
+    davn::cli::add_score(app);
     davn::cli::add_validate(app);
     davn::cli::add_inspect(app);
     davn::cli::add_sweep(app);

@@ -15,6 +15,7 @@ struct ReplayArgs {
     std::string trace;
     std::string output;
     std::string config;
+    std::string trajectories;
     std::vector<std::string> sets;
     std::optional<std::uint64_t> seed;
     bool per_vehicle = false;
@@ -46,6 +47,9 @@ void add_replay(CLI::App& app) {
     sub->add_option("--config", a->config, "TOML config (default: the report's values, data/configs/report.toml)");
     sub->add_option("--set", a->sets, "override one key, e.g. --set uav.range_m=400 (repeatable)");
     sub->add_option("--seed", a->seed, "dataset seed (overrides the config's seed)");
+    sub->add_option("--trajectories", a->trajectories,
+                    "the UAVs' positions at every step from a file (CSV time,uav,x,y,z or HDF5 /time, /position; "
+                    "docs/PLACEMENT.md) instead of the config's trajectory.policy");
     sub->add_flag("--per-vehicle", a->per_vehicle, "also store serving UAV, SINR, rate and delay per trace record");
     sub->add_flag("--force", a->force, "replace an existing output");
     sub->add_flag("-q,--quiet", a->quiet, "no progress output");
@@ -53,6 +57,7 @@ void add_replay(CLI::App& app) {
         pipeline::ReplayOptions opt;
         opt.trace = a->trace;
         opt.output = a->output;
+        opt.trajectories = a->trajectories;
         opt.config = effective_config(a->config, a->sets, a->seed);
         opt.per_vehicle = a->per_vehicle;
         opt.force = a->force;

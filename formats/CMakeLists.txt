@@ -7,7 +7,8 @@ add_library(davn_formats STATIC
   layout.cpp
   trace.cpp
   dataset.cpp
-  dump.cpp)
+  dump.cpp
+  trajectories.cpp)
 target_include_directories(davn_formats PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(davn_formats PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(davn_formats PRIVATE ${HDF5_DEFINITIONS})

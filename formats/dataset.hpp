@@ -42,6 +42,9 @@ struct DatasetInfo {
     std::int64_t uav_count = 0;
     bool leader_attributes = true;
     bool per_vehicle = false;
+    // Where the UAVs' positions came from: "policy NAME" (trajectory.policy
+    // of the config, D29) or "file NAME sha256 HEX" (a trajectory file, D28).
+    std::string trajectory_source;
     // The traffic run of the trace (traffic_* attributes), when it had one.
     std::optional<traffic::RunInputs> traffic;
 };
@@ -65,6 +68,7 @@ template <class F, class... I> void for_each_dataset_attribute(F&& f, I&&... i) 
     f("uav_count", i.uav_count...);
     f("leader_attributes", i.leader_attributes...);
     f("per_vehicle", i.per_vehicle...);
+    f("trajectory_source", i.trajectory_source...);
 }
 
 // How a dataset's axes run: T steps, U UAVs, F features, N trace records.

@@ -7,6 +7,7 @@ add_library(davn_models STATIC
   queue.cpp
   safety.cpp
   trajectory.cpp
+  placement.cpp
   step.cpp)
 target_include_directories(davn_models PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(davn_models PUBLIC davn_common PRIVATE Eigen3::Eigen)

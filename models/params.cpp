@@ -73,11 +73,19 @@ void validate(const Params& p) {
     non_negative("uav.weight_n", u.weight_n);
 
     const auto& t = p.trajectory;
-    each("trajectory.center_x_m", t.center_x_m, n, finite);
-    each("trajectory.center_y_m", t.center_y_m, n, finite);
-    each("trajectory.semi_axis_a_m", t.semi_axis_a_m, n, positive);
-    each("trajectory.semi_axis_b_m", t.semi_axis_b_m, n, positive);
-    each("trajectory.rotation_deg", t.rotation_deg, n, finite);
+    if (n > max_uavs) {
+        throw ParamError({"uav.speeds_kmh", fmt::format("invalid length {} of 'uav.speeds_kmh'", n),
+                          fmt::format("at most {} UAVs", max_uavs)});
+    }
+    // The per-UAV lists of the policy in use (a config may carry the others'
+    // at another length).
+    if (t.policy == Policy::report) {
+        each("trajectory.center_x_m", t.center_x_m, n, finite);
+        each("trajectory.center_y_m", t.center_y_m, n, finite);
+        each("trajectory.semi_axis_a_m", t.semi_axis_a_m, n, positive);
+        each("trajectory.semi_axis_b_m", t.semi_axis_b_m, n, positive);
+        each("trajectory.rotation_deg", t.rotation_deg, n, finite);
+    }
     positive("trajectory.z_min_m", t.z_min_m); // z > 0 keeps every link distance > 0
     positive("trajectory.z_max_m", t.z_max_m);
     if (t.z_max_m < t.z_min_m)
@@ -94,6 +102,22 @@ void validate(const Params& p) {
               fmt::format("must be >= 'trajectory.z0_m' ({})", t.z0_m));
     non_negative("trajectory.vertical_speed_kmh", t.vertical_speed_kmh);
     unit_interval("trajectory.p_up", t.p_up);
+    if (t.policy == Policy::hover || t.policy == Policy::greedy) {
+        if (!t.hover_x_m.empty() || !t.hover_y_m.empty()) {
+            each("trajectory.hover_x_m", t.hover_x_m, n, finite);
+            each("trajectory.hover_y_m", t.hover_y_m, n, finite);
+        }
+        positive("trajectory.hover_ring_radius_m", t.hover_ring_radius_m);
+    }
+    if (t.waypoint_box_m.size() != 4)
+        throw ParamError({"trajectory.waypoint_box_m",
+                          fmt::format("invalid length {} of 'trajectory.waypoint_box_m'", t.waypoint_box_m.size()),
+                          "must be [x_min, x_max, y_min, y_max]"});
+    for (std::size_t i = 0; i < 4; ++i) finite(fmt::format("trajectory.waypoint_box_m[{}]", i), t.waypoint_box_m[i]);
+    if (!(t.waypoint_box_m[0] < t.waypoint_box_m[1]) || !(t.waypoint_box_m[2] < t.waypoint_box_m[3]))
+        throw ParamError({"trajectory.waypoint_box_m", "invalid value of 'trajectory.waypoint_box_m'",
+                          "must be [x_min, x_max, y_min, y_max] with x_min < x_max and y_min < y_max"});
+    non_negative("trajectory.pause_max_s", t.pause_max_s);
 
     const auto& c = p.channel;
     positive("channel.carrier_frequency_hz", c.carrier_frequency_hz);
@@ -146,6 +170,15 @@ std::string_view to_string(QueueDiscipline v) noexcept {
 std::string_view to_string(ServiceModel v) noexcept {
     return v == ServiceModel::soc ? "soc" : "rate";
 }
+std::string_view to_string(Policy v) noexcept {
+    switch (v) {
+    case Policy::report: return "report";
+    case Policy::hover: return "hover";
+    case Policy::random_waypoint: return "random-waypoint";
+    case Policy::greedy: return "greedy";
+    }
+    return "report";
+}
 
 Interference parse_interference(std::string_view word, std::string_view key) {
     if (word == "all") return Interference::all;
@@ -157,6 +190,12 @@ QueueDiscipline parse_queue_discipline(std::string_view word, std::string_view k
     if (word == "nonpreemptive") return QueueDiscipline::nonpreemptive;
     throw UsageError(fmt::format(
         "invalid value '{}' for '{}': must be \"preemptive\" or \"nonpreemptive\"", word, key));
+}
+Policy parse_policy(std::string_view word, std::string_view key) {
+    for (const auto p : {Policy::report, Policy::hover, Policy::random_waypoint, Policy::greedy})
+        if (word == to_string(p)) return p;
+    throw UsageError(fmt::format(
+        "invalid value '{}' for '{}': must be \"report\", \"hover\", \"random-waypoint\" or \"greedy\"", word, key));
 }
 ServiceModel parse_service_model(std::string_view word, std::string_view key) {
     if (word == "soc") return ServiceModel::soc;

@@ -45,6 +45,14 @@ enum class ServiceModel {
     rate, // E[B1] = E[B2] = 1 / service_rate_hz (the report's mu = 250)
 };
 
+// D29: how the UAVs move.
+enum class Policy {
+    report,          // the report's ellipses and height walk (D4-D7)
+    hover,           // fixed points at height z0
+    random_waypoint, // seeded waypoints in a box, with pauses
+    greedy,          // toward the centroid of the uncovered vehicles (uses the trace)
+};
+
 // D2: the trace's sampling period, SUMO's step. Everything else about the
 // traffic (the road, the mix of vehicles, the density) is the traffic
 // stage's (traffic/, davn traffic), recorded in the trace it made.
@@ -60,8 +68,10 @@ struct UavParams {
     double weight_n = 20.0;          // D17, W_uav for the climb work (0 = report)
 };
 
-// D4-D6 (report §3.2): ellipses and the vertical random walk.
+// D4-D6 (report §3.2): ellipses and the vertical random walk; D29: the
+// other policies.
 struct TrajectoryParams {
+    Policy policy = Policy::report;  // D29
     std::vector<double> center_x_m = {0.0, 637.0, 0.0, -637.0};   // D4
     std::vector<double> center_y_m = {637.0, 0.0, -637.0, 0.0};   // D4
     std::vector<double> semi_axis_a_m = {637.0, 637.0, 637.0, 637.0}; // D4, along x before rotation
@@ -72,6 +82,15 @@ struct TrajectoryParams {
     double z0_m = 125.0;             // D6, start height
     double vertical_speed_kmh = 10.0; // D6, dz = v_vrt * step_s = 1.111 m
     double p_up = 0.5;               // D6, probability to try an up-move
+    // D29 hover and greedy's start: points per UAV; empty: the ring at angles
+    // 360 i / U degrees, radius hover_ring_radius_m.
+    std::vector<double> hover_x_m = {};
+    std::vector<double> hover_y_m = {};
+    double hover_ring_radius_m = 637.0;   // D29, D1: the ring's middle line
+    // D29 random-waypoint: the box [x_min, x_max, y_min, y_max] of waypoints
+    // (the square around the ring) and the longest pause at one, uniform.
+    std::vector<double> waypoint_box_m = {-700.0, 700.0, -700.0, 700.0};
+    double pause_max_s = 10.0;
 };
 
 // D9-D15 (report §2.1): air-to-ground and air-to-air links.
@@ -137,8 +156,12 @@ struct Params {
     SafetyParams safety;
 };
 
-// Number of UAVs (the common length of the per-UAV vectors; call validate()
-// first).
+// The most UAVs any placement may have (D28).
+inline constexpr std::size_t max_uavs = 64;
+
+// Number of UAVs of the seeded policies (the length of uav.speeds_kmh and
+// of the policy's per-UAV lists; call validate() first). A trajectory file
+// brings its own count.
 std::size_t uav_count(const Params& p) noexcept;
 
 // A parameter outside what the models accept: "invalid value -3 for
@@ -169,8 +192,10 @@ void validate(const Params& p);
 std::string_view to_string(Interference v) noexcept;       // "all" | "none"
 std::string_view to_string(QueueDiscipline v) noexcept;    // "preemptive" | "nonpreemptive"
 std::string_view to_string(ServiceModel v) noexcept;       // "soc" | "rate"
+std::string_view to_string(Policy v) noexcept;             // "report" | "hover" | "random-waypoint" | "greedy"
 Interference parse_interference(std::string_view word, std::string_view key = "channel.interference");
 QueueDiscipline parse_queue_discipline(std::string_view word, std::string_view key = "queue.discipline");
 ServiceModel parse_service_model(std::string_view word, std::string_view key = "queue.service");
+Policy parse_policy(std::string_view word, std::string_view key = "trajectory.policy");
 
 } // namespace davn::models

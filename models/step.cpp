@@ -79,10 +79,10 @@ struct Derived {
     double deadline_s = 0;
 };
 
-Derived derive(const Params& p) {
+Derived derive(const Params& p, std::size_t uavs) {
     Derived d;
     d.ch = channel_constants(p);
-    d.uavs = uav_count(p);
+    d.uavs = uavs;
     d.range_m = p.uav.range_m;
     d.message_bits = 8.0 * p.channel.message_size_bytes;
     d.req1_bits = 8.0 * p.queue.safety_size_bytes;
@@ -93,8 +93,8 @@ Derived derive(const Params& p) {
     return d;
 }
 
-void check_sizes(const Params& p, const StepInput& in) {
-    const std::size_t n = in.vehicle_x_m.size(), u = uav_count(p);
+void check_sizes(const StepInput& in) {
+    const std::size_t n = in.vehicle_x_m.size(), u = in.uav_x_m.size();
     auto bad = [](std::string_view what, std::size_t got, std::size_t want) {
         throw Error(fmt::format("cannot evaluate step: '{}' has {} entries, expected {}", what, got, want));
     };
@@ -102,7 +102,9 @@ void check_sizes(const Params& p, const StepInput& in) {
     if (!in.risky_time_s.empty() && in.risky_time_s.size() != n) bad("risky_time_s", in.risky_time_s.size(), n);
     if (!in.blocking_time_s.empty() && in.blocking_time_s.size() != n)
         bad("blocking_time_s", in.blocking_time_s.size(), n);
-    if (in.uav_x_m.size() != u) bad("uav_x_m", in.uav_x_m.size(), u);
+    if (u < 1 || u > max_uavs) {
+        throw Error(fmt::format("cannot evaluate step: {} UAVs, expected 1 to {}", u, max_uavs));
+    }
     if (in.uav_y_m.size() != u) bad("uav_y_m", in.uav_y_m.size(), u);
     if (in.uav_z_m.size() != u) bad("uav_z_m", in.uav_z_m.size(), u);
     if (in.move_energy_j.size() != u) bad("move_energy_j", in.move_energy_j.size(), u);
@@ -233,8 +235,8 @@ void assign_serving(const detail::StepScratch& s, std::size_t n, std::size_t U, 
 } // namespace
 
 void evaluate_step(const Params& p, const StepInput& in, StepResult& out) {
-    check_sizes(p, in);
-    const Derived k = derive(p);
+    check_sizes(in);
+    const Derived k = derive(p, in.uav_x_m.size());
     const std::size_t n = in.vehicle_x_m.size(), np = padded(n), U = k.uavs;
     auto& s = out.scratch;
     links_pass(k, in, s);
@@ -331,8 +333,8 @@ void evaluate_step(const Params& p, const StepInput& in, StepResult& out) {
 }
 
 void evaluate_links(const Params& p, const StepInput& in, LinkResult& out) {
-    check_sizes(p, in);
-    const Derived k = derive(p);
+    check_sizes(in);
+    const Derived k = derive(p, in.uav_x_m.size());
     const std::size_t n = in.vehicle_x_m.size(), np = padded(n), U = k.uavs;
     auto& s = out.scratch;
     links_pass(k, in, s);

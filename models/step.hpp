@@ -29,7 +29,7 @@ namespace davn::models {
 struct StepInput {
     std::span<const double> vehicle_x_m;     // n
     std::span<const double> vehicle_y_m;     // n (vehicles stand at z = 0)
-    std::span<const double> uav_x_m;         // U = uav_count(params)
+    std::span<const double> uav_x_m;         // U, 1 to max_uavs (D28)
     std::span<const double> uav_y_m;         // U
     std::span<const double> uav_z_m;         // U, > 0
     std::span<const double> move_energy_j;   // U, E_move of this step (D17)

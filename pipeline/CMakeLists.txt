@@ -5,6 +5,9 @@ add_library(davn_pipeline STATIC
   config.cpp
   ingest.cpp
   replay.cpp
+  score.cpp
+  steps.cpp
+  trajectories.cpp
   sweep.cpp
   validate.cpp)
 target_include_directories(davn_pipeline PUBLIC ${PROJECT_SOURCE_DIR})

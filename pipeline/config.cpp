@@ -68,6 +68,9 @@ const std::vector<Field>& fields() {
         f.push_back(number("uav.tx_power_w", [](Config& c) -> double& { return c.params.uav.tx_power_w; }));
         f.push_back(number("uav.weight_n", [](Config& c) -> double& { return c.params.uav.weight_n; }));
 
+        f.push_back(word("trajectory.policy",
+            [](const Config& c) { return std::string(models::to_string(c.params.trajectory.policy)); },
+            [](Config& c, std::string_view w) { c.params.trajectory.policy = models::parse_policy(w); }));
         f.push_back(numbers("trajectory.center_x_m", [](Config& c) -> std::vector<double>& { return c.params.trajectory.center_x_m; }));
         f.push_back(numbers("trajectory.center_y_m", [](Config& c) -> std::vector<double>& { return c.params.trajectory.center_y_m; }));
         f.push_back(numbers("trajectory.semi_axis_a_m", [](Config& c) -> std::vector<double>& { return c.params.trajectory.semi_axis_a_m; }));
@@ -78,6 +81,11 @@ const std::vector<Field>& fields() {
         f.push_back(number("trajectory.z0_m", [](Config& c) -> double& { return c.params.trajectory.z0_m; }));
         f.push_back(number("trajectory.vertical_speed_kmh", [](Config& c) -> double& { return c.params.trajectory.vertical_speed_kmh; }));
         f.push_back(number("trajectory.p_up", [](Config& c) -> double& { return c.params.trajectory.p_up; }));
+        f.push_back(numbers("trajectory.hover_x_m", [](Config& c) -> std::vector<double>& { return c.params.trajectory.hover_x_m; }));
+        f.push_back(numbers("trajectory.hover_y_m", [](Config& c) -> std::vector<double>& { return c.params.trajectory.hover_y_m; }));
+        f.push_back(number("trajectory.hover_ring_radius_m", [](Config& c) -> double& { return c.params.trajectory.hover_ring_radius_m; }));
+        f.push_back(numbers("trajectory.waypoint_box_m", [](Config& c) -> std::vector<double>& { return c.params.trajectory.waypoint_box_m; }));
+        f.push_back(number("trajectory.pause_max_s", [](Config& c) -> double& { return c.params.trajectory.pause_max_s; }));
 
         f.push_back(number("channel.carrier_frequency_hz", [](Config& c) -> double& { return c.params.channel.carrier_frequency_hz; }));
         f.push_back(number("channel.speed_of_light_mps", [](Config& c) -> double& { return c.params.channel.speed_of_light_mps; }));

@@ -1,33 +1,26 @@
 // SPDX-License-Identifier: MIT
 #include "pipeline/replay.hpp"
 
-#include "common/files.hpp"
 #include "common/error.hpp"
+#include "common/files.hpp"
 #include "common/log.hpp"
-#include "models/safety.hpp"
-#include "models/step.hpp"
-#include "models/trajectory.hpp"
 #include "formats/dataset.hpp"
 #include "formats/layout.hpp"
 #include "formats/trace.hpp"
+#include "formats/trajectories.hpp"
+#include "models/placement.hpp"
+#include "models/safety.hpp"
+#include "models/step.hpp"
+#include "pipeline/steps.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
-#include <future>
 #include <sstream>
 #include <map>
 
 namespace davn::pipeline {
-
-namespace {
-
-// Steps read from the trace at a time: the record buffers are sized for one
-// such block and reused, so memory stays flat over an hour of traffic.
-constexpr std::uint64_t block_steps = 512;
-
-} // namespace
 
 std::vector<std::int32_t> collision_events_per_step(std::size_t steps, std::span<const std::int32_t> step,
                                                     std::span<const std::int32_t> collider,
@@ -97,13 +90,17 @@ ReplayResult replay_into(const ReplayOptions& opt, const std::filesystem::path& 
     }
     const auto collisions = collision_events_per_step(T, collision_step, c.collider, c.victim);
 
-    // Trajectories of the whole trace, one independent stream per UAV (D7).
-    const auto U = models::uav_count(params);
-    std::vector<models::Trajectory> traj;
-    traj.reserve(U);
-    for (std::size_t i = 0; i < U; ++i) {
-        traj.push_back(models::uav_trajectory(params, i, opt.config.seed, T));
+    // The UAVs: a trajectory file, or the config's policy (D28, D29).
+    std::unique_ptr<models::Placement> placement;
+    std::string source = fmt::format("policy {}", models::to_string(params.trajectory.policy));
+    if (!opt.trajectories.empty()) {
+        auto file = formats::read_trajectories(opt.trajectories, times, step_s);
+        source = fmt::format("file {} sha256 {}", file.name, file.sha256);
+        placement = models::replay_positions(std::move(file.positions), params);
+    } else {
+        placement = models::make_placement(params, opt.config.seed, T);
     }
+    const auto U = placement->uavs();
 
     formats::DatasetInfo prov;
     prov.config = normalised_text(opt.config);
@@ -114,97 +111,67 @@ ReplayResult replay_into(const ReplayOptions& opt, const std::filesystem::path& 
     prov.sumo_version = info.source.sumo_version;
     prov.step_length = step_s;
     prov.leader_attributes = has_leader;
+    prov.trajectory_source = source;
     prov.traffic = info.traffic;
 
     formats::DatasetWriter writer(path, prov, {U, opt.per_vehicle, opt.on_chunk});
 
-    // Buffers reused for every block and step.
-    const auto columns = replay_columns(has_leader);
-    // Two record buffers: the next block is read on a second thread while
-    // this one is evaluated (formats::h5 serialises the library's calls).
-    formats::TraceRecords blocks[2];
-    const auto read_block = [&](std::uint64_t b0, formats::TraceRecords& into) {
-        trace.read_steps(b0, std::min(T, b0 + block_steps) - b0, into, columns);
-    };
+    // Buffers reused for every step.
     std::vector<std::uint32_t> step_vehicle;
     std::vector<std::int64_t> step_leader;
     std::vector<std::uint8_t> step_emergency;
     std::vector<double> risky, blocking;
-    std::vector<double> ux(U), uy(U), uz(U), umove(U);
-    std::vector<std::int8_t> uheading(U);
+    models::UavStates uav;
     models::SafetyState safety;
     models::StepResult result;
 
     Progress progress("replay", static_cast<double>(T), "steps");
     ReplayResult rr;
-    if (T > 0) {
-        read_block(0, blocks[0]);
-    }
-    for (std::uint64_t b0 = 0, k = 0; b0 < T; b0 += block_steps, ++k) {
-        const std::uint64_t b1 = std::min(T, b0 + block_steps);
-        const auto& rec = blocks[k % 2];
-        std::future<void> next;
-        if (b1 < T) {
-            next = std::async(std::launch::async, read_block, b1, std::ref(blocks[(k + 1) % 2]));
+    const auto on_step = [&](std::uint64_t t, const formats::TraceRecords& rec, std::size_t first, std::size_t n) {
+        step_vehicle.resize(n);
+        for (std::size_t j = 0; j < n; ++j) {
+            step_vehicle[j] = static_cast<std::uint32_t>(rec.vehicle[first + j]);
         }
-        for (std::uint64_t t = b0; t < b1; ++t) {
-            const std::size_t first = rec.offset[t - b0];
-            const std::size_t n = rec.offset[t - b0 + 1] - first;
-            step_vehicle.resize(n);
+        risky.resize(n);
+        blocking.resize(n);
+        if (has_leader) {
+            step_leader.resize(n);
+            step_emergency.resize(n);
             for (std::size_t j = 0; j < n; ++j) {
-                step_vehicle[j] = static_cast<std::uint32_t>(rec.vehicle[first + j]);
+                step_leader[j] = rec.leader[first + j];
+                step_emergency[j] = emergency[step_vehicle[j]];
             }
-            risky.resize(n);
-            blocking.resize(n);
-            if (has_leader) {
-                step_leader.resize(n);
-                step_emergency.resize(n);
-                for (std::size_t j = 0; j < n; ++j) {
-                    step_leader[j] = rec.leader[first + j];
-                    step_emergency[j] = emergency[step_vehicle[j]];
-                }
-                const models::SafetyInput sin{step_vehicle,
-                                              std::span<const double>(rec.speed).subspan(first, n),
-                                              step_leader,
-                                              std::span<const double>(rec.leader_gap).subspan(first, n),
-                                              std::span<const double>(rec.leader_speed).subspan(first, n),
-                                              step_emergency};
-                models::safety_step(static_cast<std::int64_t>(t), sin, params.safety, step_s, safety, risky,
-                                    blocking);
-            }
-            for (std::size_t i = 0; i < U; ++i) {
-                ux[i] = traj[i].x_m[t];
-                uy[i] = traj[i].y_m[t];
-                uz[i] = traj[i].z_m[t];
-                umove[i] = traj[i].move_energy_j[t];
-                uheading[i] = traj[i].heading[t];
-            }
-            models::StepInput in;
-            in.vehicle_x_m = std::span<const double>(rec.x).subspan(first, n);
-            in.vehicle_y_m = std::span<const double>(rec.y).subspan(first, n);
-            in.uav_x_m = ux;
-            in.uav_y_m = uy;
-            in.uav_z_m = uz;
-            in.move_energy_j = umove;
-            if (has_leader) {
-                in.risky_time_s = risky;
-                in.blocking_time_s = blocking;
-            }
-            models::evaluate_step(params, in, result);
-            const formats::UavStep us{ux, uy, uz, uheading};
-            writer.add_step(times[t], us, result, collisions[t], static_cast<std::uint32_t>(n), step_vehicle,
-                            has_leader ? std::span<const double>(risky) : std::span<const double>(),
-                            has_leader ? std::span<const double>(blocking) : std::span<const double>());
-            rr.collisions += static_cast<std::uint64_t>(collisions[t]);
+            const models::SafetyInput sin{step_vehicle,
+                                          std::span<const double>(rec.speed).subspan(first, n),
+                                          step_leader,
+                                          std::span<const double>(rec.leader_gap).subspan(first, n),
+                                          std::span<const double>(rec.leader_speed).subspan(first, n),
+                                          step_emergency};
+            models::safety_step(static_cast<std::int64_t>(t), sin, params.safety, step_s, safety, risky, blocking);
         }
-        rr.records += rec.records();
-        if (next.valid()) {
-            next.get();  // rethrows a read error
+        models::StepInput in;
+        in.vehicle_x_m = std::span<const double>(rec.x).subspan(first, n);
+        in.vehicle_y_m = std::span<const double>(rec.y).subspan(first, n);
+        placement->next(t, in.vehicle_x_m, in.vehicle_y_m, uav);
+        in.uav_x_m = uav.x_m;
+        in.uav_y_m = uav.y_m;
+        in.uav_z_m = uav.z_m;
+        in.move_energy_j = uav.move_energy_j;
+        if (has_leader) {
+            in.risky_time_s = risky;
+            in.blocking_time_s = blocking;
         }
-        if (opt.progress) {
-            progress.update(static_cast<double>(b1));
-        }
-    }
+        models::evaluate_step(params, in, result);
+        writer.add_step(times[t], {uav.x_m, uav.y_m, uav.z_m, uav.heading}, result, collisions[t],
+                        static_cast<std::uint32_t>(n), step_vehicle,
+                        has_leader ? std::span<const double>(risky) : std::span<const double>(),
+                        has_leader ? std::span<const double>(blocking) : std::span<const double>());
+        rr.collisions += static_cast<std::uint64_t>(collisions[t]);
+        rr.records += n;
+    };
+    for_each_step(trace, replay_columns(has_leader), on_step, [&](std::uint64_t done) {
+        if (opt.progress) progress.update(static_cast<double>(done));
+    });
     writer.finish();
     if (opt.progress) {
         progress.finish();

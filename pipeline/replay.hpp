@@ -24,6 +24,7 @@ namespace davn::pipeline {
 struct ReplayOptions {
     std::filesystem::path trace;
     std::filesystem::path output;
+    std::filesystem::path trajectories;  // a trajectory file (formats/trajectories.hpp); empty: the config's policy
     Config config;
     bool per_vehicle = false;
     bool force = false;   // replace an existing output

@@ -530,4 +530,23 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepPlan& plan, const fs::p
     return summary;
 }
 
+std::vector<fs::path> sweep_datasets(const fs::path& output_dir) {
+    const auto index = output_dir / "index.json";
+    std::error_code ec;
+    if (!fs::exists(index, ec)) {
+        throw Error(fmt::format("cannot read the sweep folder {}: it has no index.json (made when 'davn sweep' ends)",
+                                output_dir.string()));
+    }
+    std::vector<fs::path> out;
+    try {
+        const auto j = json::parse(read_file(index));
+        for (const auto& d : j.at("datasets")) {
+            out.push_back(output_dir / d.at("dataset").get<std::string>());
+        }
+    } catch (const json::exception& e) {
+        throw Error(fmt::format("cannot read {}: {}", index.string(), lower_first(e.what())));
+    }
+    return out;
+}
+
 } // namespace davn::pipeline

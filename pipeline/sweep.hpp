@@ -79,6 +79,10 @@ struct SweepSummary {
 SweepSummary run_sweep(const SweepSpec& spec, const SweepPlan& plan, const std::filesystem::path& davn_binary,
                        unsigned parallel, bool progress);
 
+// The datasets a finished sweep lists in OUTPUT_DIR/index.json, in plan
+// order (traffic first, then the grid); errors name the index and place.
+std::vector<std::filesystem::path> sweep_datasets(const std::filesystem::path& output_dir);
+
 // Writes the job list as JSON (kind, key, command, output, depends) for
 // other schedulers; deterministic.
 std::string jobs_json(const SweepPlan& plan);

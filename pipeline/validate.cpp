@@ -79,7 +79,10 @@ void check_dataset_invariants(const std::filesystem::path& path, std::vector<Vio
     }
     const auto& tp = config.params.trajectory;
     auto at = [&](std::size_t t, std::size_t i, std::size_t f) { return c.observations[(t * U + i) * F + f]; };
-    const auto z_rule = fmt::format("z outside [{}, {}]", tp.z_min_m, tp.z_max_m);
+    // The policies keep the heights within the config's bounds; a
+    // trajectory file only above the ground (D28).
+    const bool from_file = info.trajectory_source.starts_with("file ");
+    const auto z_rule = from_file ? std::string("z not above 0") : fmt::format("z outside [{}, {}]", tp.z_min_m, tp.z_max_m);
     StepFindings found;
     for (std::size_t t = 0; t < T; ++t) {
         long long served = 0;
@@ -88,7 +91,8 @@ void check_dataset_invariants(const std::filesystem::path& path, std::vector<Vio
             const double h = at(t, i, 3);
             const double v = at(t, i, 4);
             // Heights are z0 + k dz; allow for the rounding of that product.
-            if (!(z >= tp.z_min_m - 1e-9 && z <= tp.z_max_m + 1e-9))
+            const bool z_ok = from_file ? z > 0.0 : z >= tp.z_min_m - 1e-9 && z <= tp.z_max_m + 1e-9;
+            if (!z_ok)
                 found.note("/observations", z_rule, t, fmt::format("UAV {} z = {}", i + 1, z));
             if (h != -1 && h != 0 && h != 1)
                 found.note("/observations", "heading not in {-1, 0, 1}", t, fmt::format("UAV {} heading = {}", i + 1, h));

@@ -19,6 +19,10 @@ davn_add_test(test_examples
   LIBS davn_pipeline
   SOURCES examples.cpp)
 
+davn_add_test(test_placement
+  LIBS davn_pipeline nlohmann_json::nlohmann_json
+  SOURCES placement.cpp)
+
 davn_add_test(test_validate
   LIBS davn_pipeline
   SOURCES validate.cpp)

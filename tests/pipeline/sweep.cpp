@@ -59,6 +59,19 @@ TEST_CASE("a sweep runs each stage once and reuses what is stored", "[pipeline][
     CHECK_THAT(r.out, Catch::Contains(files[0]) && Catch::Contains(files[1]) && Catch::EndsWith("index.json\n"));
     CHECK(read_json(out / "jobs.json")["jobs"].size() == 4);
 
+    SECTION("davn score of the sweep folder scores its datasets in index order") {
+        r = run_davn({"score", "--json", out.string()});
+        INFO(r.err);
+        REQUIRE(r.status == 0);
+        const auto rows = nlohmann::json::parse(r.out)["scores"];
+        REQUIRE(rows.size() == 2);
+        for (std::size_t i = 0; i < 2; ++i) {
+            CHECK(rows[i]["dataset"] == fs::path(files[i]).filename().string());
+        }
+        r = run_davn({"score", dir.path().string()});
+        CHECK(r.status == 1);
+        CHECK_THAT(r.err, Catch::Contains("it has no index.json"));
+    }
     SECTION("a second run does no work") {
         r = run_davn({"sweep", (dir / "s.toml").string(), "-o", out.string()});
         REQUIRE(r.status == 0);

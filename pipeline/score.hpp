@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// `davn score`: what a placement achieved over its trace, from the dataset
+// a replay made of it. Datasets of one trace side by side rank placements.
+
+#include "traffic/run.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace davn::pipeline {
+
+struct Score {
+    std::string dataset;            // file name
+    std::string trajectory_source;  // "policy report", "file traj.csv SHA256", ...
+    std::string trace_content_hash;
+    std::optional<traffic::RunInputs> traffic;
+    std::uint64_t steps = 0;
+    std::size_t uavs = 0;
+    double duration_s = 0.0;        // steps * step length
+    // Over all vehicle-steps: the share served by some UAV (D8).
+    double coverage = 0.0;
+    // Over the served vehicle-steps: the mean request delay (D23), the share
+    // of requests over the deadline (D23), the mean risky and blocking times
+    // (D26; NaN without leader attributes).
+    double mean_delay_s = 0.0;
+    double deadline_miss_share = 0.0;
+    double mean_risky_time_s = 0.0;
+    double mean_blocking_time_s = 0.0;
+    // Per UAV, mean over the UAVs: the energy spent (move + D2D + D2V over
+    // its served vehicles, D14-D17) per hour of trace, and the observation
+    // mean_energy (D18) per step.
+    double energy_j_per_hour = 0.0;
+    double mean_energy_j = 0.0;
+    std::int64_t collisions = 0;    // events (D3)
+};
+
+// Reads a dataset (proving its content) and scores it.
+Score score_dataset(const std::filesystem::path& path);
+
+// An aligned table for people (delay in microseconds, energy in kJ per
+// hour), and JSON for programs (SI units; non-finite values as null).
+std::string score_table(std::span<const Score> scores);
+std::string score_json(std::span<const Score> scores);
+// The first row of score_json's text, back as a Score (null as NaN).
+Score score_from_json(const std::string& text);
+
+} // namespace davn::pipeline

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+#include "pipeline/trajectories.hpp"
+
+#include "formats/layout.hpp"
+#include "formats/trace.hpp"
+#include "formats/trajectories.hpp"
+#include "models/placement.hpp"
+#include "pipeline/steps.hpp"
+
+#include <fmt/format.h>
+
+#include <string>
+
+namespace davn::pipeline {
+
+std::size_t export_trajectories(const TrajectoryExport& o) {
+    validate(o.config);
+    const auto& params = o.config.params;
+    const auto uavs = formats::read_isolated(o.trace, [&] {
+        const formats::TraceReader trace(o.trace);
+        const auto T = trace.step_count();
+        auto placement = models::make_placement(params, o.config.seed, T);
+        models::Positions pos;
+        pos.uavs = placement->uavs();
+        models::UavStates now;
+        // Only the traffic-aware policy looks at the vehicles.
+        ingest::RecordSelection columns{};
+        columns.x = columns.y = params.trajectory.policy == models::Policy::greedy;
+        for_each_step(trace, columns, [&](std::uint64_t t, const formats::TraceRecords& rec, std::size_t first,
+                                          std::size_t n) {
+            const auto vx = rec.x.empty() ? std::span<const double>() : std::span<const double>(rec.x).subspan(first, n);
+            const auto vy = rec.y.empty() ? std::span<const double>() : std::span<const double>(rec.y).subspan(first, n);
+            placement->next(t, vx, vy, now);
+            pos.x_m.insert(pos.x_m.end(), now.x_m.begin(), now.x_m.end());
+            pos.y_m.insert(pos.y_m.end(), now.y_m.begin(), now.y_m.end());
+            pos.z_m.insert(pos.z_m.end(), now.z_m.begin(), now.z_m.end());
+        });
+        formats::write_trajectories(o.output, trace.tables().time, pos, o.force);
+        return std::to_string(pos.uavs);
+    });
+    return std::stoul(uavs);
+}
+
+} // namespace davn::pipeline
