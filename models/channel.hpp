@@ -11,6 +11,7 @@
 
 #include "models/params.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -67,8 +68,12 @@ template <class T> T d2v_received_power_w(const T& d2_m2, const T& p_los, const 
 }
 
 // D15: power received by a UAV from a UAV at squared 3-D distance d2:
-// p 10^(-(FSPL(d) + eta_D2D) / 10).
-inline double d2d_received_power_w(double d2_m2, const ChannelConstants& k) noexcept { return k.d2d_rx_k / d2_m2; }
+// p 10^(-(FSPL(d) + eta_D2D) / 10). Below 1 m (UAVs at one point, which a
+// trajectory file or the greedy policy can give) FSPL is taken at 1 m, its
+// reference distance, instead of growing without bound (inf / inf = NaN).
+inline double d2d_received_power_w(double d2_m2, const ChannelConstants& k) noexcept {
+    return k.d2d_rx_k / std::max(d2_m2, 1.0);
+}
 
 // D13: SINR = p G / (interference + N).
 template <class T> T sinr(const T& signal_w, const T& interference_w, double noise_w) {

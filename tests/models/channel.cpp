@@ -123,4 +123,19 @@ TEST_CASE("D2D links in the kernel (D15)", "[models][channel][step]") {
     p.channel.interference = Interference::none;
     evaluate_step(p, {{}, {}, x, y, z, move, {}, {}}, out);
     CHECK_THAT(out.d2d_energy_sum_j[0], WithinRel(energy(0, 1, false) + energy(0, 2, false), 1e-12));
+
+    SECTION("UAVs at one point: FSPL at its 1 m reference distance, finite") {
+        // At 1 m: FSPL = 80.046 - 40 dB (the value at 100 m above, less 20 log10 100).
+        CHECK(d2d_received_power_w(0.0, k) == d2d_received_power_w(1.0, k));
+        CHECK(d2d_received_power_w(0.25, k) == d2d_received_power_w(1.0, k));
+        CHECK_THAT(d2d_received_power_w(1.0, k), WithinRel(0.28 * std::pow(10.0, -41.0459970202808 / 10.0), 1e-12));
+        const std::vector<double> same(3, 10.0), high(3, 120.0);
+        p.channel.interference = Interference::all;
+        evaluate_step(p, {{}, {}, same, same, high, move, {}, {}}, out);
+        for (std::size_t i = 0; i < 3; ++i) {
+            INFO(i);
+            CHECK(std::isfinite(out.d2d_energy_sum_j[i]));
+            CHECK(out.d2d_energy_sum_j[i] > 0.0);
+        }
+    }
 }
