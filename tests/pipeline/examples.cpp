@@ -48,3 +48,22 @@ TEST_CASE("examples load and plot a dataset made by the pipeline", "[pipeline][e
         CHECK_THAT(r.err, Catch::Contains("layout trace-v1, this loader reads dataset-v1"));
     }
 }
+
+TEST_CASE("the example placement writes a file that davn replays and scores", "[pipeline][examples][placement]") {
+    davn::test::TempDir dir;
+    const auto run_dir = davn::test::source_dir() / "data/fixtures/ring-collision";
+    REQUIRE(run_davn({"ingest", run_dir.string(), "-o", (dir / "trace.h5").string()}).status == 0);
+    const auto examples = davn::test::source_dir() / "examples";
+    auto r = run(python, {(examples / "sector_policy.py").string(), (dir / "trace.h5").string(),
+                          (dir / "sector.csv").string(), "--uavs", "3"});
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK(r.out == (dir / "sector.csv").string() + ": 100 steps x 3 UAVs\n");
+    r = run_davn({"replay", (dir / "trace.h5").string(), "--trajectories", (dir / "sector.csv").string(), "-o",
+                  (dir / "sector.h5").string(), "-q"});
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    r = run_davn({"score", (dir / "sector.h5").string()});
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("file sector.csv"));
+}

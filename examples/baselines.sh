@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# The baseline tables of docs/PLACEMENT.md, from a clone:
+#
+#     examples/baselines.sh [BUILD_DIR]      (default build/release)
+#
+# 1. the default sweep (`make dataset`; whatever is stored is reused): the
+#    four policies over one hour at each density, scored;
+# 2. the same traces with a 300 m coverage radius, where four hover points
+#    no longer cover the ring: replayed into out/baselines-300m/, scored.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$here/build/release}
+davn="$build/davn"
+cd "$here"
+"$davn" sweep data/configs/default-sweep.toml -j "$(nproc)" -q >/dev/null
+
+echo "## The default sweep (uav.range_m = 500)"
+"$davn" score out/report
+
+# The sweep's traces in index order (density by density), with their density.
+traces=$(/usr/bin/python3 -c '
+import json, sys
+seen = {}
+for d in json.load(open(sys.argv[1]))["datasets"]:
+    seen.setdefault(d["trace"], d["parameters"]["density"])
+for trace, density in seen.items():
+    print(trace, density)' out/report/index.json)
+out=out/baselines-300m
+mkdir -p "$out"
+datasets=()
+while read -r trace density; do
+  for policy in report hover random-waypoint greedy; do
+    ds="$out/$density-$policy.h5"
+    "$davn" replay "out/report/$trace" --config data/configs/report.toml \
+      --set uav.range_m=300 --set "trajectory.policy=$policy" -o "$ds" -q --force
+    datasets+=("$ds")
+  done
+done <<< "$traces"
+echo
+echo "## The same traces, uav.range_m = 300"
+"$davn" score "${datasets[@]}"
