@@ -96,7 +96,7 @@ TEST_CASE("hovering at the ring's quadrants leaves no vehicle uncovered", "[pipe
 TEST_CASE("any number of UAVs from a file, and heights only above the ground", "[pipeline][placement]") {
     TempDir dir;
     const auto trace = fixture_trace(dir);
-    for (int uavs : {1, 7}) {
+    for (int uavs : {1, 7, 64}) {
         write_file(dir / "u.csv", hover_csv(uavs, 300.0));  // above the seeded walk's 150 m
         const auto out = dir / fmt::format("u{}.h5", uavs);
         const auto r = run_davn({"replay", trace.string(), "--trajectories", (dir / "u.csv").string(), "-o",
@@ -157,6 +157,8 @@ TEST_CASE("bad trajectory files are refused naming the file and line, leaving no
          "cannot use the position at bad.csv:202: UAV 1 at step 0 (t = 1808 s) is given already at line 2"},
         {"uav 0", replace("1808,1,", "1808,0,"),
          "cannot use the position at bad.csv:2: uav 0 is not a UAV number 1..64 (as a dataset's /uav)"},
+        {"uav 65", replace("1808,1,", "1808,65,"),
+         "cannot use the position at bad.csv:2: uav 65 is not a UAV number 1..64 (as a dataset's /uav)"},
     };
     for (const auto& c : cases) {
         INFO(c.what);
