@@ -106,7 +106,8 @@ Table dataset_table() {
     DatasetInfo info;
     for_each_dataset_attribute(
         [&]<class T>(const char* name, const T&) { out.attributes.push_back({name, attribute_type<T>()}); }, info);
-    out.attributes.push_back({"content_hash", attribute_type<std::string>()});
+    out.attributes.push_back({content_hash_attribute, attribute_type<std::string>()});
+    out.attributes.push_back({provenance_hash_attribute, attribute_type<std::string>()});
     detail::append_traffic_attributes(out);
     return out;
 }
@@ -387,7 +388,7 @@ void DatasetWriter::finish() {
     // Release every handle before the file closes, so close() sees no open objects.
     m.columns = {};
     const auto& d = dataset_description();
-    m.file.root().set_attr("content_hash", h5::content_hash(m.file, d.provenance_attributes, known));
+    store_hashes(m.file, d, known);
     m.file.close();
 }
 
@@ -404,9 +405,9 @@ DatasetReader::DatasetReader(const std::filesystem::path& path) : m_impl(std::ma
     m.file = open_layout(path, dataset_layout);
     const auto& root = m.file.root();
     for_each_dataset_attribute([&](const char* name, auto& value) { root.read_attr(name, value); }, m.info);
-    root.read_attr("content_hash", m.info.content_hash);
+    root.read_attr(content_hash_attribute, m.info.content_hash);
     m.info.traffic = detail::read_traffic_attributes(root);
-    verify_content_hash(m.file, m.info.content_hash);
+    verify_hashes(m.file);
 }
 
 DatasetReader::~DatasetReader() = default;

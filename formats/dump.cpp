@@ -4,6 +4,7 @@
 #include "common/sha256.hpp"
 #include "formats/dataset.hpp"
 #include "formats/h5.hpp"
+#include "formats/layout.hpp"
 
 #include <fmt/format.h>
 
@@ -81,7 +82,9 @@ void attributes(std::string& out, const h5::Object& obj, const std::string& path
     for (const auto& name : obj.attr_names()) {
         if (is_scale_bookkeeping(name)) continue;
         const auto v = obj.attr(name);
-        const bool build = path == "/" && (name == "davn_version" || name == "davn_commit");
+        // The build, and the digest that covers it.
+        const bool build = path == "/" && (name == "davn_version" || name == "davn_commit" ||
+                                           name == formats::provenance_hash_attribute);
         out += fmt::format("  @{} {} = {}\n", name, h5::type_name(v.type), build ? "<build>" : value_text(v, true));
     }
 }

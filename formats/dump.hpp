@@ -11,7 +11,8 @@ namespace davn::formats {
 // golden tests and review: depth first in name order; datasets of at most
 // `full_limit` elements in full, larger ones as count, NaN count, min, max,
 // sum, sha256 of their bytes and their first values. Numbers print in
-// shortest round-trip form. Build provenance (davn_version, davn_commit)
+// shortest round-trip form. Build provenance (davn_version, davn_commit,
+// and provenance_sha256, which covers them)
 // prints as "<build>" so the dump does not change with every commit.
 std::string dump_h5(const std::filesystem::path& path, std::size_t full_limit = 200);
 

@@ -904,15 +904,10 @@ std::string shape_text(const std::vector<std::uint64_t>& dims) {
     return fmt::format("{}", fmt::join(dims, "x"));
 }
 
-void hash_attributes(Sha256& h, const Object& obj, const std::string& path,
-                     std::span<const std::string> excluded) {
+// Hashes the attributes of `obj` for which `wanted(name)` holds.
+template <class Wanted> void hash_attributes_if(Sha256& h, const Object& obj, const std::string& path, Wanted wanted) {
     for (const auto& name : obj.attr_names()) {
-        // Bookkeeping, not content: dimension scales' references, and a
-        // dataset's stored digest of its own values.
-        if (name == "DIMENSION_LIST" || name == "REFERENCE_LIST" || name == digest_attribute) {
-            continue;
-        }
-        if (std::find(excluded.begin(), excluded.end(), name) != excluded.end()) {
+        if (!wanted(name)) {
             continue;
         }
         const auto v = obj.attr(name);
@@ -930,6 +925,15 @@ void hash_attributes(Sha256& h, const Object& obj, const std::string& path,
         h.update(fmt::format("attribute {} {} {} {} {}\n", path, name, type_name(v.type), shape_text(v.dims),
                              vh.hex_digest()));
     }
+}
+
+void hash_attributes(Sha256& h, const Object& obj, const std::string& path, std::span<const std::string> excluded) {
+    hash_attributes_if(h, obj, path, [&](const std::string& name) {
+        // Bookkeeping, not content: dimension scales' references, and a
+        // dataset's stored digest of its own values.
+        return name != "DIMENSION_LIST" && name != "REFERENCE_LIST" && name != digest_attribute &&
+               std::find(excluded.begin(), excluded.end(), name) == excluded.end();
+    });
 }
 
 } // namespace
@@ -986,6 +990,102 @@ std::string content_hash(const File& file, std::span<const std::string> excluded
             hash_attributes(h, ds, p, {});
         });
     return h.hex_digest();
+}
+
+std::string attributes_hash(const File& file, std::span<const std::string> names) {
+    Sha256 h;
+    hash_attributes_if(h, file.root(), "/", [&](const std::string& name) {
+        return std::find(names.begin(), names.end(), name) != names.end();
+    });
+    return h.hex_digest();
+}
+
+namespace {
+
+// Copies attribute `name` of `from` to `to` exactly: its file type, shape
+// and values.
+void copy_attribute(const Object& from, const std::string& name, Object& to) {
+    const auto what = fmt::format("cannot copy attribute '{}' of {}", name, from.where());
+    Temp a(check(H5Aopen(from.id(), name.c_str(), H5P_DEFAULT), what));
+    Temp ft(check(H5Aget_type(a), what));
+    Temp space(check(H5Aget_space(a), what));
+    Temp mt(check(H5Tget_native_type(ft, H5T_DIR_ASCEND), what));
+    const auto n = static_cast<std::size_t>(std::max<hssize_t>(H5Sget_simple_extent_npoints(space), 0));
+    std::vector<unsigned char> buf(std::max<std::size_t>(n, 1) * H5Tget_size(mt));
+    if (n > 0) check(H5Aread(a, mt, buf.data()), what);
+    Temp b(check(H5Acreate2(to.id(), name.c_str(), ft, space, H5P_DEFAULT, H5P_DEFAULT), what));
+    if (n > 0) {
+        check(H5Awrite(b, mt, buf.data()), what);
+        if (H5Tis_variable_str(mt) > 0 || H5Tdetect_class(mt, H5T_VLEN) > 0) {
+            H5Dvlen_reclaim(mt, space, H5P_DEFAULT, buf.data());
+        }
+    }
+}
+
+void copy_attributes(const Object& from, Object& to) {
+    for (const auto& name : from.attr_names()) {
+        if (name == "DIMENSION_LIST" || name == "REFERENCE_LIST") {
+            throw Error(fmt::format("cannot repack {}: it has dimension scales, which repack does not copy",
+                                    from.where()));
+        }
+        copy_attribute(from, name, to);
+    }
+}
+
+// Copies one dataset's values into a new dataset `name` of `to`, chunked
+// by about 1 MiB of rows with shuffle, deflate and Fletcher32.
+void copy_dataset(const Dataset& from, Group& to, const std::string& name, int gzip_level) {
+    const auto what = fmt::format("cannot repack {}", from.where());
+    const auto dims = from.dims();
+    DatasetOptions o;
+    if (!dims.empty()) {
+        Temp ft(check(H5Dget_type(from.id()), what));
+        std::uint64_t row = H5Tget_size(ft);
+        for (std::size_t k = 1; k < dims.size(); ++k) row *= std::max<std::uint64_t>(dims[k], 1);
+        o.chunk.assign(dims.begin(), dims.end());
+        for (auto& c : o.chunk) c = std::max<std::uint64_t>(c, 1);
+        o.chunk[0] = std::clamp<std::uint64_t>((std::uint64_t{1} << 20) / std::max<std::uint64_t>(row, 1), 1,
+                                               std::max<std::uint64_t>(dims[0], 1));
+        o.shuffle = o.fletcher32 = true;
+        o.gzip_level = gzip_level;
+        o.extensible = true;  // so that a chunk may exceed an empty dataset
+    }
+    auto ds = to.create_dataset(name, from.type(), dims, o);
+    Temp space(check(H5Dget_space(from.id()), what));
+    Temp ft(check(H5Dget_type(from.id()), what));
+    Temp mt(check(H5Tget_native_type(ft, H5T_DIR_ASCEND), what));
+    const auto n = static_cast<std::size_t>(std::max<hssize_t>(H5Sget_simple_extent_npoints(space), 0));
+    if (n > 0) {
+        std::vector<unsigned char> buf(n * H5Tget_size(mt));
+        check(H5Dread(from.id(), mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()), what);
+        check(H5Dwrite(ds.id(), mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()), what);
+        if (H5Tis_variable_str(mt) > 0 || H5Tdetect_class(mt, H5T_VLEN) > 0) {
+            H5Dvlen_reclaim(mt, space, H5P_DEFAULT, buf.data());
+        }
+    }
+    copy_attributes(from, ds);
+}
+
+void copy_group(const Group& from, Group& to, int gzip_level) {
+    copy_attributes(from, to);
+    for (const auto& m : from.members()) {
+        if (m.is_group) {
+            auto child = to.create_group(m.name);
+            copy_group(from.open_group(m.name), child, gzip_level);
+        } else {
+            copy_dataset(from.open_dataset(m.name), to, m.name, gzip_level);
+        }
+    }
+}
+
+} // namespace
+
+void repack(const std::filesystem::path& from, const std::filesystem::path& to, int gzip_level) {
+    const auto lock = lock_library();
+    const auto src = File::open(from);
+    auto dst = File::create(to);
+    copy_group(src.root(), dst.root(), gzip_level);
+    dst.close();
 }
 
 } // namespace davn::formats::h5

@@ -280,4 +280,16 @@ std::string content_hash(const File& file, std::span<const std::string> excluded
 std::string content_hash(const File& file, std::span<const std::string> excluded_root_attributes,
                          const std::map<std::string, std::string>& known_data);
 
+// Copies the file at `from` to a new file `to` with every dataset chunked
+// (about 1 MiB per chunk), shuffled, deflated at `gzip_level` and
+// checksummed (Fletcher32): the same groups, datasets, types, shapes,
+// values and attributes, so the same content hash, in less space. A file
+// with dimension scales is refused (traces have none).
+void repack(const std::filesystem::path& from, const std::filesystem::path& to, int gzip_level);
+
+// The SHA-256 of the attribute lines (as in content_hash) of the root
+// attributes named in `names` that the file has, in name order: a digest
+// of what content_hash leaves out, so that a change to those is seen too.
+std::string attributes_hash(const File& file, std::span<const std::string> names);
+
 } // namespace davn::formats::h5

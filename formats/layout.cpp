@@ -62,6 +62,7 @@ Layout parse_layout(std::string_view name, const char* text) {
             }
             if (d.contains("units") && d.at("units").is_array()) {
                 ds.units_list = d.at("units").get<std::vector<std::string>>();
+                ds.meanings = d.value("meanings", std::vector<std::string>{});
             } else {
                 ds.units = str(d, "units");
             }
@@ -493,21 +494,28 @@ std::string read_isolated(const std::filesystem::path& file, const std::function
     throw Error(rest);
 }
 
-std::string canonical_hash(const h5::File& file) {
-    std::vector<std::string> provenance;
-    if (file.root().has_attr("schema_version")) {
-        try {
-            provenance = layout(file.root().attr_string("schema_version")).provenance_attributes;
-        } catch (const Error&) {
-            // an unknown layout: hash every attribute
-        }
+namespace {
+
+const Layout* declared_layout(const h5::File& file) {
+    if (!file.root().has_attr("schema_version")) return nullptr;
+    try {
+        return &layout(file.root().attr_string("schema_version"));
+    } catch (const Error&) {
+        return nullptr;  // an unknown layout
     }
-    return h5::content_hash(file, provenance);
 }
 
-std::string canonical_hash(const std::filesystem::path& path) { return canonical_hash(h5::File::open(path)); }
+// provenance_sha256 of a file of `l`: its provenance attributes but the two
+// digests themselves.
+std::string provenance_hash(const h5::File& file, const Layout& l) {
+    std::vector<std::string> names;
+    for (const auto& n : l.provenance_attributes) {
+        if (n != content_hash_attribute && n != provenance_hash_attribute) names.push_back(n);
+    }
+    return h5::attributes_hash(file, names);
+}
 
-void verify_content_hash(const h5::File& file, const std::string& stored) {
+std::map<std::string, std::string> stored_digests(const h5::File& file) {
     std::map<std::string, std::string> known;
     h5::visit(
         file.root(), [](const std::string&, const h5::Group&) {},
@@ -516,15 +524,47 @@ void verify_content_hash(const h5::File& file, const std::string& stored) {
                 known[p] = ds.attr_string(h5::digest_attribute);
             }
         });
-    std::vector<std::string> provenance;
-    if (file.root().has_attr("schema_version")) {
-        provenance = layout(file.root().attr_string("schema_version")).provenance_attributes;
+    return known;
+}
+
+} // namespace
+
+std::string canonical_hash(const h5::File& file) {
+    const auto* l = declared_layout(file);
+    // An unknown layout: every attribute is hashed.
+    return h5::content_hash(file, l ? l->provenance_attributes : std::vector<std::string>{});
+}
+
+std::string canonical_hash(const std::filesystem::path& path) { return canonical_hash(h5::File::open(path)); }
+
+
+std::string store_hashes(h5::File& file, const Layout& l, const std::map<std::string, std::string>& known) {
+    auto& root = file.root();
+    root.set_attr(provenance_hash_attribute, provenance_hash(file, l));
+    const auto hash = h5::content_hash(file, l.provenance_attributes, known);
+    root.set_attr(content_hash_attribute, hash);
+    return hash;
+}
+
+void verify_hashes(const h5::File& file) {
+    const auto* l = declared_layout(file);
+    if (l == nullptr) {
+        throw Error(fmt::format("cannot read '{}': it declares no layout davn knows", file.path().string()));
     }
-    const auto computed = h5::content_hash(file, provenance, known);
+    const auto& root = file.root();
+    const auto stored = root.attr_string(content_hash_attribute);
+    const auto computed = h5::content_hash(file, l->provenance_attributes, stored_digests(file));
     if (computed != stored) {
         throw Error(fmt::format("cannot read '{}': its content does not match its content hash (stored {}, found "
                                 "{}): the file was damaged or changed after it was written",
                                 file.path().string(), stored.substr(0, 16), computed.substr(0, 16)));
+    }
+    const auto stored_prov = root.attr_string(provenance_hash_attribute);
+    const auto prov = provenance_hash(file, *l);
+    if (prov != stored_prov) {
+        throw Error(fmt::format("cannot read '{}': its provenance attributes do not match their digest (stored {}, "
+                                "found {}): the file was damaged or changed after it was written",
+                                file.path().string(), stored_prov.substr(0, 16), prov.substr(0, 16)));
     }
 }
 
@@ -545,11 +585,21 @@ LayoutCheck check_file(const std::filesystem::path& path, bool full) {
     }
     try {
         r.content_hash = canonical_hash(file);
-        // The content as written: the hash stored then must be the hash now.
-        if (root.has_attr("content_hash") && root.attr_string("content_hash") != r.content_hash) {
+        // The content as written: the hashes stored then must be the hashes now.
+        if (root.has_attr(content_hash_attribute) && root.attr_string(content_hash_attribute) != r.content_hash) {
             r.violations.push_back({"/@content_hash", fmt::format("is {}, but the content hashes to {}: the file was "
                                                                   "damaged or changed after it was written",
-                                                                  root.attr_string("content_hash"), r.content_hash)});
+                                                                  root.attr_string(content_hash_attribute),
+                                                                  r.content_hash)});
+        }
+        if (const auto* l = declared_layout(file); l && root.has_attr(provenance_hash_attribute)) {
+            const auto prov = provenance_hash(file, *l);
+            if (root.attr_string(provenance_hash_attribute) != prov) {
+                r.violations.push_back(
+                    {"/@provenance_sha256", fmt::format("is {}, but the provenance attributes hash to {}: the file "
+                                                        "was damaged or changed after it was written",
+                                                        root.attr_string(provenance_hash_attribute), prov)});
+            }
         }
     } catch (const Error& e) {
         r.violations.push_back({"/", fmt::format("cannot read all content: {}", e.what())});

@@ -46,6 +46,7 @@ struct DatasetSpec {
     std::vector<std::string> shape;  // dimension names, "NAME+1", or integers
     std::string units;               // empty when `units_list` is used
     std::vector<std::string> units_list;  // per element of the last dimension
+    std::vector<std::string> meanings;    // per element of the last dimension, when described
     std::string long_name;
     std::string description;
     bool required = true;
@@ -58,8 +59,9 @@ struct Layout {
     std::string title;
     std::string description;
     std::map<std::string, std::string> dimensions;  // name -> meaning
-    // Root attributes that record the build rather than the content; the
-    // canonical content hash leaves them out.
+    // Root attributes that record how the file was made rather than what it
+    // holds (the build, the source files' bytes): the canonical content hash
+    // leaves them out, and the root attribute provenance_sha256 covers them.
     std::vector<std::string> provenance_attributes;
     std::vector<AttributeSpec> attributes;          // root attributes
     std::vector<std::string> groups;
@@ -150,12 +152,25 @@ const Layout& checked_layout(std::string_view version, const Table& table);
 // file that is not HDF5.
 h5::File open_layout(const std::filesystem::path& path, std::string_view version);
 
+// The two root attributes every layout's writer stores last: the canonical
+// content hash (what the file holds: equal for equal data whatever made it)
+// and the digest of the provenance attributes it leaves out. Together they
+// cover every attribute.
+inline constexpr const char* content_hash_attribute = "content_hash";
+inline constexpr const char* provenance_hash_attribute = "provenance_sha256";
+
+// Computes and stores both, taking the digests of the datasets in `known`
+// (path -> sha256 of their values) instead of reading them; returns the
+// content hash.
+std::string store_hashes(h5::File& file, const Layout& layout, const std::map<std::string, std::string>& known);
+
 // Proves a file's content cheaply: its attributes and the datasets without
 // a stored digest, read and hashed, with the stored digests of the others,
-// must give `stored` (the hash the writer stored). davn::Error naming the
-// file when they do not. The stored digests are proved when their data is
-// read (Fletcher32, or a reader's own check) or by validate.
-void verify_content_hash(const h5::File& file, const std::string& stored);
+// must give the stored content hash, and the provenance attributes their
+// stored digest. davn::Error naming the file when they do not. The stored
+// digests are proved when their data is read (Fletcher32, or a reader's own
+// check) or by validate.
+void verify_hashes(const h5::File& file);
 
 // Runs `work`, which reads `file`, in a forked child (common/process.hpp,
 // run_forked) and returns what it returns. HDF5 can crash on damaged

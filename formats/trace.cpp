@@ -135,7 +135,8 @@ Table trace_table() {
     TraceInfo info;
     for_each_trace_attribute([&]<class T>(const char* name, const T&) { out.attributes.push_back({name, attribute_type<T>()}); },
                              info);
-    out.attributes.push_back({"content_hash", attribute_type<std::string>()});
+    out.attributes.push_back({content_hash_attribute, attribute_type<std::string>()});
+    out.attributes.push_back({provenance_hash_attribute, attribute_type<std::string>()});
     detail::append_traffic_attributes(out);
     return out;
 }
@@ -369,8 +370,7 @@ std::string TraceWriter::finish(const ingest::FcdReader& reader, const ingest::C
     for_each_trace_attribute([&](const char* name, const auto& value) { root.set_attr(name, value); }, info);
     detail::write_traffic_attributes(root, traffic);
 
-    const auto hash = h5::content_hash(m.file, d.provenance_attributes, known);
-    root.set_attr("content_hash", hash);
+    const auto hash = store_hashes(m.file, d, known);
     m.file.close();
     return hash;
 }
@@ -390,12 +390,12 @@ TraceReader::TraceReader(const std::filesystem::path& path) : m_impl(std::make_u
     m.file = open_layout(path, trace_layout);
     const auto& root = m.file.root();
     for_each_trace_attribute([&](const char* name, auto& value) { root.read_attr(name, value); }, m.info);
-    root.read_attr("content_hash", m.info.content_hash);
+    root.read_attr(content_hash_attribute, m.info.content_hash);
     m.info.traffic = detail::read_traffic_attributes(root);
     for_each_table_column([&](const char* p, auto& values) { read_whole(root, p, values); }, m.tables);
     for_each_record_column([&](const char* name, h5::Dataset& ds) { ds = root.open_dataset(record_path(name)); },
                            m.records);
-    verify_content_hash(m.file, m.info.content_hash);
+    verify_hashes(m.file);
     const auto& t = m.tables;
     if (t.offset.size() != t.time.size() + 1)
         throw Error(fmt::format("cannot read '{}': /steps/offset has {} entries for {} steps", path.string(),

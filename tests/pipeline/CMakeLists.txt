@@ -36,3 +36,7 @@ add_dependencies(damage_campaign davn)
 add_test(NAME damage_campaign
          COMMAND damage_campaign $<TARGET_FILE:davn> ${PROJECT_SOURCE_DIR}/data/fixtures/ring-collision
                  ${CMAKE_CURRENT_BINARY_DIR}/damage 400 1)
+
+davn_add_test(test_identity
+  LIBS davn_formats fmt::fmt
+  SOURCES identity.cpp)
