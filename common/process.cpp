@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <algorithm>
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -366,6 +367,47 @@ fs::path find_program(std::string_view name, const char* override_env) {
         }
         rest.remove_prefix(colon + 1);
     }
+}
+
+std::vector<JobState> run_graph(std::span<const GraphJob> jobs, unsigned parallel,
+                                const std::function<bool(std::size_t, const ExitStatus&)>& ended) {
+    std::vector<JobState> state(jobs.size(), JobState::pending);
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+        if (jobs[i].done) state[i] = JobState::ok;
+    }
+    std::vector<Process> running;
+    std::vector<std::size_t> running_job;
+    parallel = std::max(parallel, 1u);
+    while (true) {
+        // Start every job whose inputs are ready, up to the limit; skip those whose inputs failed.
+        for (std::size_t i = 0; i < jobs.size() && running.size() < parallel; ++i) {
+            if (state[i] != JobState::pending) continue;
+            bool ready = true, blocked = false;
+            for (const auto d : jobs[i].depends) {
+                ready = ready && state[d] == JobState::ok;
+                blocked = blocked || state[d] == JobState::failed || state[d] == JobState::skipped;
+            }
+            if (blocked) {
+                state[i] = JobState::skipped;
+                continue;
+            }
+            if (ready) {
+                running.push_back(Process::start(jobs[i].command));
+                running_job.push_back(i);
+                state[i] = JobState::running;
+            }
+        }
+        if (running.empty()) break;
+        std::vector<Process*> children;
+        for (auto& p : running) children.push_back(&p);
+        ExitStatus status;
+        const auto which = Process::wait_any(children, status);
+        const auto i = running_job[which];
+        running.erase(running.begin() + static_cast<std::ptrdiff_t>(which));
+        running_job.erase(running_job.begin() + static_cast<std::ptrdiff_t>(which));
+        state[i] = ended(i, status) ? JobState::ok : JobState::failed;
+    }
+    return state;
 }
 
 } // namespace davn

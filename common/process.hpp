@@ -106,6 +106,22 @@ public:
     int received() const noexcept;  // the last signal passed on, 0 when none
 };
 
+// A job of a graph of commands: it runs once every job it depends on ended
+// well.
+struct GraphJob {
+    Command command;
+    std::vector<std::size_t> depends;  // indices of earlier jobs
+    bool done = false;                 // already done: not run, counts as ended well
+};
+enum class JobState { pending, running, ok, failed, skipped };
+
+// Runs the jobs not done, up to `parallel` at once, in index order as they
+// become ready; a job whose dependency failed or was skipped is skipped.
+// `ended(i, status)` is called as each run ends and says whether it ended
+// well (e.g. status.ok() and its output present). Returns every job's state.
+std::vector<JobState> run_graph(std::span<const GraphJob> jobs, unsigned parallel,
+                                const std::function<bool(std::size_t, const ExitStatus&)>& ended);
+
 // The program named by environment variable `override_env` (a path, or a
 // name looked up on PATH) when it is set, else `name` on PATH; empty when
 // there is none.

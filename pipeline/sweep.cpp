@@ -385,15 +385,6 @@ std::string jobs_json(const SweepPlan& plan) {
 
 namespace {
 
-// Starts one job as a child process with its output in `log`.
-Process start_job(const fs::path& davn, const SweepJob& job, const fs::path& log) {
-    Command c;
-    c.program = davn;
-    c.args = job.args;
-    c.stdout_file = c.stderr_file = log;
-    return Process::start(c);
-}
-
 std::string log_tail(const fs::path& log, std::size_t lines) {
     std::ifstream in(log);
     std::vector<std::string> all;
@@ -412,10 +403,18 @@ std::string log_tail(const fs::path& log, std::size_t lines) {
 SweepSummary run_sweep(const SweepSpec& spec, const SweepPlan& plan, const fs::path& davn_binary, unsigned parallel,
                        bool show_progress) {
     const auto out = spec.output_dir;
-    for (const char* d : {"runs", "traces", "configs", "datasets", "logs"}) {
+    for (const char* d : {"runs", "traces", "configs", "datasets", "logs", "sweep"}) {
         fs::create_directories(out / d);
     }
     write_file_atomically(out / "jobs.json", jobs_json(plan));
+    // A copy of the sweep file and its base config, as a record of what made
+    // the folder (a release takes them).
+    json sweep_record = {{"sweep", spec.name}, {"sweep_file", "sweep/" + spec.source.filename().string()}};
+    write_file_atomically(out / "sweep" / spec.source.filename(), read_file(spec.source));
+    if (!spec.base_config.empty()) {
+        write_file_atomically(out / "sweep" / spec.base_config.filename(), read_file(spec.base_config));
+        sweep_record["base_config"] = "sweep/" + spec.base_config.filename().string();
+    }
 
     for (const auto& job : plan.jobs) {
         for (const auto& [path, text] : job.inputs) {
@@ -426,79 +425,42 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepPlan& plan, const fs::p
         }
     }
 
-    enum class State { pending, running, done, failed, skipped };
-    std::vector<State> state(plan.jobs.size(), State::pending);
     SweepSummary summary;
-    std::size_t to_run = 0;
-    for (std::size_t i = 0; i < plan.jobs.size(); ++i) {
+    std::vector<GraphJob> graph;
+    auto log_path = [&](const SweepJob& j) { return out / "logs" / fmt::format("{}-{}.log", j.kind, short_key(j.key)); };
+    for (const auto& job : plan.jobs) {
+        GraphJob g;
+        g.command.program = davn_binary;
+        g.command.args = job.args;
+        g.command.stdout_file = g.command.stderr_file = log_path(job);
+        g.depends = job.depends;
         std::error_code ec;
-        if (fs::exists(plan.jobs[i].output, ec)) {
-            state[i] = State::done;
-            ++summary.reused;
-        } else {
-            ++to_run;
-        }
+        g.done = fs::exists(job.output, ec);
+        summary.reused += g.done ? 1 : 0;
+        graph.push_back(std::move(g));
     }
+    const auto to_run = plan.jobs.size() - summary.reused;
     log("sweep {}: {} jobs, {} to run, {} up to date, {} at a time", spec.name, plan.jobs.size(), to_run,
         summary.reused, parallel);
 
     Progress progress(fmt::format("sweep {}", spec.name), static_cast<double>(to_run), "jobs");
-    // Running jobs: their processes and plan indices, in start order.
-    std::vector<Process> running;
-    std::vector<std::size_t> running_job;
     std::size_t finished = 0;
-    auto log_path = [&](const SweepJob& j) { return out / "logs" / fmt::format("{}-{}.log", j.kind, short_key(j.key)); };
-    while (true) {
-        // Start every job whose inputs are ready, up to the limit; skip those whose inputs failed.
-        for (std::size_t i = 0; i < plan.jobs.size() && running.size() < parallel; ++i) {
-            if (state[i] != State::pending) {
-                continue;
-            }
-            bool ready = true;
-            bool blocked = false;
-            for (auto d : plan.jobs[i].depends) {
-                ready = ready && state[d] == State::done;
-                blocked = blocked || state[d] == State::failed || state[d] == State::skipped;
-            }
-            if (blocked) {
-                state[i] = State::skipped;
-                ++summary.skipped;
-                ++finished;
-                continue;
-            }
-            if (ready) {
-                running.push_back(start_job(davn_binary, plan.jobs[i], log_path(plan.jobs[i])));
-                running_job.push_back(i);
-                state[i] = State::running;
-            }
-        }
-        if (running.empty()) {
-            break;
-        }
-        std::vector<Process*> children;
-        for (auto& p : running) {
-            children.push_back(&p);
-        }
-        ExitStatus status;
-        const auto which = Process::wait_any(children, status);
-        const auto i = running_job[which];
-        running.erase(running.begin() + static_cast<std::ptrdiff_t>(which));
-        running_job.erase(running_job.begin() + static_cast<std::ptrdiff_t>(which));
+    const auto state = run_graph(graph, parallel, [&](std::size_t i, const ExitStatus& status) {
         const auto& job = plan.jobs[i];
         std::error_code ec;
-        if (status.ok() && fs::exists(job.output, ec)) {
-            state[i] = State::done;
-            ++summary.ran;
-        } else {
-            state[i] = State::failed;
-            ++summary.failed;
+        const bool ok = status.ok() && fs::exists(job.output, ec);
+        if (!ok) {
             log("sweep: {} failed ({}); log {}:\n{}", job.label, status.text(), log_path(job).string(),
                 log_tail(log_path(job), 5));
         }
-        ++finished;
-        if (show_progress) {
-            progress.update(static_cast<double>(finished));
-        }
+        if (show_progress) progress.update(static_cast<double>(++finished));
+        return ok;
+    });
+    for (std::size_t i = 0; i < state.size(); ++i) {
+        if (graph[i].done) continue;
+        if (state[i] == JobState::ok) ++summary.ran;
+        else if (state[i] == JobState::failed) ++summary.failed;
+        else if (state[i] == JobState::skipped) ++summary.skipped;
     }
     if (show_progress) {
         progress.finish();
@@ -508,7 +470,7 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepPlan& plan, const fs::p
     json datasets = json::array();
     for (std::size_t i = 0; i < plan.jobs.size(); ++i) {
         const auto& j = plan.jobs[i];
-        if (j.kind != "replay" || state[i] != State::done) {
+        if (j.kind != "replay" || state[i] != JobState::ok) {
             continue;
         }
         const auto& ingest = plan.jobs[j.depends.front()];
@@ -525,8 +487,8 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepPlan& plan, const fs::p
                             {"parameters", params}});
         summary.datasets.push_back(j.output);
     }
-    write_file_atomically(out / "index.json",
-                          json({{"sweep", spec.name}, {"datasets", datasets}}).dump(2) + "\n");
+    sweep_record["datasets"] = datasets;
+    write_file_atomically(out / "index.json", sweep_record.dump(2) + "\n");
     return summary;
 }
 

@@ -5,6 +5,7 @@
 #include "tests/support/run.hpp"
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 #include <csignal>
 #include <vector>
@@ -141,4 +142,35 @@ TEST_CASE("run_forked hands back what the child returns, or says how it died", "
     CHECK_FALSE(davn::run_forked([]() -> std::string { std::exit(1); }, st).has_value());
     CHECK(st.code == 1);
     CHECK_FALSE(davn::run_forked([]() -> std::string { throw std::runtime_error("x"); }, st).has_value());
+}
+
+TEST_CASE("run_graph runs each job after its dependencies and skips what depends on a failure",
+          "[common][process]") {
+    davn::test::TempDir dir;
+    const auto log = (dir / "order").string();
+    auto job = [&](const std::string& name, int code, std::vector<std::size_t> depends) {
+        davn::GraphJob j;
+        j.command = shell(fmt::format("sleep 0.05; echo {} >> '{}'; exit {}", name, log, code));
+        j.depends = std::move(depends);
+        return j;
+    };
+    // 0 -> 2, 1 fails -> 3 skipped -> 4 skipped; 5 already done -> 6.
+    std::vector<davn::GraphJob> jobs{job("a", 0, {}), job("b", 1, {}), job("c", 0, {0}),
+                                     job("d", 0, {1}), job("e", 0, {3}), job("f", 0, {}),
+                                     job("g", 0, {5})};
+    jobs[5].done = true;
+    std::vector<std::size_t> ended;
+    const auto states = davn::run_graph(jobs, 2, [&](std::size_t i, const davn::ExitStatus& s) {
+        ended.push_back(i);
+        return s.ok();
+    });
+    using S = davn::JobState;
+    CHECK(states == std::vector<S>{S::ok, S::failed, S::ok, S::skipped, S::skipped, S::ok, S::ok});
+    // Run: a, b, c, g (f was done); c after a.
+    const auto order = davn::test::read_file(log);
+    CHECK(order.size() == 8);
+    CHECK(order.find('c') > order.find('a'));
+    CHECK(order.find('d') == std::string::npos);
+    CHECK(order.find('f') == std::string::npos);
+    CHECK(ended.size() == 4);
 }
