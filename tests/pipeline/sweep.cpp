@@ -58,6 +58,11 @@ TEST_CASE("a sweep runs each stage once and reuses what is stored", "[pipeline][
     // stdout lists the datasets, then the index.
     CHECK_THAT(r.out, Catch::Contains(files[0]) && Catch::Contains(files[1]) && Catch::EndsWith("index.json\n"));
     CHECK(read_json(out / "jobs.json")["jobs"].size() == 4);
+    // The sweep file and its base config are kept beside the index.
+    CHECK(davn::test::read_file(out / index["sweep_file"].get<std::string>()) ==
+          davn::test::read_file(dir / "s.toml"));
+    CHECK(davn::test::read_file(out / index["base_config"].get<std::string>()) ==
+          davn::test::read_file(davn::test::source_dir() / "data/configs/report.toml"));
 
     SECTION("davn score of the sweep folder scores its datasets in index order") {
         r = run_davn({"score", "--json", out.string()});
