@@ -23,6 +23,8 @@ void add_inspect(CLI::App& app);
 void add_sweep(CLI::App& app);
 void add_trajectories(CLI::App& app);
 void add_score(CLI::App& app);
+void add_release(CLI::App& app);
+void add_verify(CLI::App& app);
 
 // The effective config of replay and sweep: the file (or the built-in
 // defaults), then each --set in order, then --seed.

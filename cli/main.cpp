@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
     davn::cli::add_validate(app);
     davn::cli::add_inspect(app);
     davn::cli::add_sweep(app);
+    davn::cli::add_release(app);
+    davn::cli::add_verify(app);
 
     // CLI11 reports a mistyped subcommand as "a subcommand is required";
     // name the word instead.

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: MIT
+#include "release/describe.hpp"
+
+#include "formats/dataset.hpp"
+#include "formats/layout.hpp"
+#include "formats/trace.hpp"
+#include "pipeline/score.hpp"
+#include "pipeline/validate.hpp"
+#include "release/release.hpp"
+
+namespace davn::release {
+
+using json = nlohmann::json;
+
+json describe_file(const std::filesystem::path& path) {
+    return json::parse(formats::read_isolated(path, [&] {
+        const auto report = pipeline::validate_file(path);
+        json j;
+        j["schema_version"] = report.schema_version;
+        j["violations"] = json::array();
+        for (const auto& v : report.violations) j["violations"].push_back(v.where + ": " + v.what);
+        if (!report.violations.empty()) return j.dump();
+        j["content_hash"] = report.content_hash;
+        if (report.schema_version == formats::dataset_layout) {
+            const formats::DatasetReader r(path);
+            const auto& i = r.info();
+            j["trace_content_hash"] = i.trace_content_hash;
+            j["config"] = i.config;
+            j["config_sha256"] = i.config_sha256;
+            j["davn_version"] = i.davn_version;
+            j["davn_commit"] = i.davn_commit;
+            j["model_version"] = i.model_version;
+            j["seed"] = i.seed;
+            j["uavs"] = i.uav_count;
+            j["trajectory_source"] = i.trajectory_source;
+            const auto score = pipeline::score_dataset(path);
+            j["steps"] = score.steps;
+            j["score"] = json::parse(pipeline::score_json(std::vector<pipeline::Score>{score})).at("scores").at(0);
+        } else if (report.schema_version == formats::trace_layout) {
+            const formats::TraceReader r(path);
+            const auto& i = r.info();
+            j["manifest_sha256"] = i.source.manifest_sha256;
+            j["steps"] = i.step_count;
+            j["records"] = i.record_count;
+            j["vehicles"] = i.vehicle_count;
+            if (i.traffic) j["traffic"] = parameters_json(i.traffic->parameters);
+        }
+        return j.dump();
+    }));
+}
+
+} // namespace davn::release
