@@ -1032,13 +1032,15 @@ void copy_attributes(const Object& from, Object& to) {
     }
 }
 
-// Copies one dataset's values into a new dataset `name` of `to`, chunked
-// by about 1 MiB of rows with shuffle, deflate and Fletcher32.
+// Copies one dataset's values into a new dataset `name` of `to`; numbers
+// chunked by about 1 MiB of rows with shuffle, deflate and Fletcher32.
 void copy_dataset(const Dataset& from, Group& to, const std::string& name, int gzip_level) {
     const auto what = fmt::format("cannot repack {}", from.where());
     const auto dims = from.dims();
     DatasetOptions o;
-    if (!dims.empty()) {
+    // Strings stay contiguous, as written: HDF5's filters do not take
+    // variable-length data, and the content hash covers them.
+    if (!dims.empty() && from.type() != Type::string) {
         Temp ft(check(H5Dget_type(from.id()), what));
         std::uint64_t row = H5Tget_size(ft);
         for (std::size_t k = 1; k < dims.size(); ++k) row *= std::max<std::uint64_t>(dims[k], 1);
