@@ -92,6 +92,20 @@ std::string yaml_quote(const std::string& s) {
 }
 
 // Every key of a config as "table.key" -> its TOML value text.
+// A config value as a person reads it: numbers in their shortest exact
+// form (0.2, not TOML's 0.20000000000000001).
+std::string value_text(const toml::node& v) {
+    if (const auto* d = v.as_floating_point()) return fmt::format("{}", d->get());
+    if (const auto* a = v.as_array()) {
+        std::string s = "[";
+        for (std::size_t i = 0; i < a->size(); ++i) s += (i ? ", " : "") + value_text(*a->get(i));
+        return s + "]";
+    }
+    std::ostringstream s;
+    v.visit([&](const auto& x) { s << x; });
+    return s.str();
+}
+
 std::map<std::string, std::string> config_values(const std::string& text) {
     std::map<std::string, std::string> out;
     const auto t = toml::parse(text);
@@ -102,9 +116,7 @@ std::map<std::string, std::string> config_values(const std::string& text) {
             if (const auto* sub = v.as_table()) {
                 walk(*sub, key);
             } else {
-                std::ostringstream s;
-                v.visit([&](const auto& x) { s << x; });
-                out[key] = s.str();
+                out[key] = value_text(v);
             }
         }
     };
@@ -167,8 +179,10 @@ std::string datasheet(const ReleaseRecord& r, const fs::path& bag) {
                              : "-",
                          d.content_hash);
     }
-    o += "\nThe content hash (root attribute `content_hash`) covers every value and attribute but the build "
-         "provenance: equal content gives an equal hash, whichever davn build wrote the file.\n\n";
+    o += "\nThe content hash (root attribute `content_hash`) covers every value and every attribute that means "
+         "something, not the provenance (the davn build, the source files' names and sha256): equal content gives "
+         "an equal hash, whichever davn build wrote the file and whenever SUMO ran. `davn validate FILE` "
+         "recomputes it.\n\n";
 
     const auto& layout = formats::layout(formats::dataset_layout);
     o += "## Features\n\n`/observations` [T, U, F] float64 holds, for every step (`/time`, s) and UAV (`/uav`), "

@@ -35,11 +35,11 @@ using json = nlohmann::json;
 
 // --- the record ----------------------------------------------------------------
 
-const TraceRecord& ReleaseRecord::trace(const std::string& name) const {
+const TraceRecord& ReleaseRecord::trace(const std::string& wanted) const {
     for (const auto& t : traces) {
-        if (t.name == name) return t;
+        if (t.name == wanted) return t;
     }
-    throw Error(fmt::format("the release record names trace '{}', which it does not list", name));
+    throw Error(fmt::format("the release record names trace '{}', which it does not list", wanted));
 }
 
 const RunRecord* ReleaseRecord::run_of(const TraceRecord& t) const {
@@ -383,7 +383,7 @@ void make_unique(std::vector<std::string>& names, const std::vector<std::string>
     std::map<std::string, int> count;
     for (const auto& n : names) ++count[n];
     for (std::size_t i = 0; i < names.size(); ++i) {
-        if (count[names[i]] > 1) names[i] += "-" + keys[i].substr(0, 8);
+        if (count[names[i]] > 1) names[i].append("-").append(keys[i], 0, 8);
     }
 }
 
@@ -574,6 +574,7 @@ ReleaseResult make_release(const ReleaseOptions& o) {
         d.trajectory_source = i.at("trajectory_source").get<std::string>();
         d.parameters = g.sources[n].parameters;
         d.score = i.at("score");
+        d.score["dataset"] = fs::path(dataset_path(d)).filename().string();  // its name in the bag
         rec.datasets.push_back(std::move(d));
     }
 

@@ -67,7 +67,7 @@ struct ReleaseRecord {
     std::vector<TraceRecord> traces;
     std::vector<DatasetRecord> datasets;
 
-    const TraceRecord& trace(const std::string& name) const;
+    const TraceRecord& trace(const std::string& wanted) const;
     const RunRecord* run_of(const TraceRecord& t) const;
 };
 
