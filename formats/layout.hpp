@@ -156,6 +156,10 @@ h5::File open_layout(const std::filesystem::path& path, std::string_view version
 // content hash (what the file holds: equal for equal data whatever made it)
 // and the digest of the provenance attributes it leaves out. Together they
 // cover every attribute.
+// The definition of the content hash files store; sweeps key their ingest
+// jobs with it, so files of an older definition are made again. 2: the
+// provenance attributes are left out.
+inline constexpr int content_hash_version = 2;
 inline constexpr const char* content_hash_attribute = "content_hash";
 inline constexpr const char* provenance_hash_attribute = "provenance_sha256";
 

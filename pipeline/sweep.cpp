@@ -8,6 +8,7 @@
 #include "common/sha256.hpp"
 #include "pipeline/config.hpp"
 #include "formats/dataset.hpp"
+#include "formats/layout.hpp"
 #include "formats/trace.hpp"
 #include "models/version.hpp"
 #include "common/text.hpp"
@@ -315,7 +316,8 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
 
         SweepJob ingest;
         ingest.kind = "ingest";
-        ingest.key = sha256_hex(fmt::format("ingest\n{}\n{}\n", formats::trace_layout, run.key));
+        ingest.key = sha256_hex(fmt::format("ingest\n{}\ncontent hash {}\n{}\n", formats::trace_layout,
+                                            formats::content_hash_version, run.key));
         ingest.output = out / "traces" / (short_key(ingest.key) + ".h5");
         ingest.args = {"ingest", run.output.string(), "-o", ingest.output.string()};
         ingest.depends = {run_index};
