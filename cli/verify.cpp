@@ -26,11 +26,10 @@ void add_verify(CLI::App& app) {
     auto a = std::make_shared<VerifyArgs>();
     auto* sub = app.add_subcommand("verify", "check a release made by 'davn release', and optionally regenerate it");
     sub->add_option("BAG", a->bag, "the release's folder")->required();
-    sub->add_option("--regenerate", a->regenerate,
-                    "also replay every dataset from its stored trace and config ('traces', the default when "
-                    "given alone), or rerun SUMO, ingest and replay ('scratch')")
-        ->expected(0, 1)
-        ->default_str("traces")
+    // A flag whose value, if any, follows '=': `--regenerate BAG` keeps BAG.
+    sub->add_flag("--regenerate{traces}", a->regenerate,
+                  "also replay every dataset from its stored trace and config (--regenerate or "
+                  "--regenerate=traces), or rerun SUMO, ingest and replay (--regenerate=scratch)")
         ->check(CLI::IsMember({"traces", "scratch"}));
     sub->add_option("-j,--jobs", a->jobs, "regeneration jobs at once (default 1)")->check(CLI::Range(1u, 256u));
     sub->add_flag("--allow-other-sumo", a->allow_other_sumo,

@@ -63,8 +63,9 @@ Manifest read_manifest(const fs::path& dir, const char* name) {
     Manifest m;
     const auto text = read_file(dir / name);
     std::size_t line = 0;
-    for (const auto& l : split_lines(text)) {
+    for (auto l : split_lines(text)) {
         ++line;
+        if (!l.empty() && l.back() == '\r') l.pop_back();  // CRLF, which RFC 8493 allows
         if (l.empty()) continue;
         const auto space = l.find_first_of(" \t");
         const auto path_at = space == std::string::npos ? space : l.find_first_not_of(" \t*", space);
@@ -93,7 +94,19 @@ bool is_payload(const std::string& p) { return p.starts_with("data/"); }
 std::vector<std::string> files_below(const fs::path& dir) {
     std::vector<std::string> out;
     for (const auto& e : fs::recursive_directory_iterator(dir)) {
-        if (e.is_regular_file()) out.push_back(fs::relative(e.path(), dir).generic_string());
+        // A symbolic link is not followed: it is no file of the folder.
+        if (e.is_regular_file() && !e.is_symlink()) out.push_back(e.path().lexically_relative(dir).generic_string());
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::vector<std::string> odd_entries_below(const fs::path& dir) {
+    std::vector<std::string> out;
+    for (const auto& e : fs::recursive_directory_iterator(dir)) {
+        if (e.is_symlink() || (!e.is_regular_file() && !e.is_directory())) {
+            out.push_back(e.path().lexically_relative(dir).generic_string());
+        }
     }
     std::sort(out.begin(), out.end());
     return out;
@@ -121,7 +134,13 @@ BagInfo read_bag_info(const fs::path& dir) {
     BagInfo out;
     std::error_code ec;
     if (!fs::exists(dir / "bag-info.txt", ec)) return out;
-    for (const auto& l : split_lines(read_file(dir / "bag-info.txt"))) {
+    for (auto l : split_lines(read_file(dir / "bag-info.txt"))) {
+        if (!l.empty() && l.back() == '\r') l.pop_back();
+        // A line that begins with white space continues the value before it.
+        if (!l.empty() && (l[0] == ' ' || l[0] == '\t') && !out.empty()) {
+            out.back().second.append(" ").append(trim(l));
+            continue;
+        }
         const auto colon = l.find(':');
         if (colon == std::string::npos) continue;
         out.emplace_back(trim(l.substr(0, colon)), trim(l.substr(colon + 1)));
@@ -183,6 +202,9 @@ BagCheck check_bag(const fs::path& dir) {
         if (is_payload(p)) payload.push_back(p);
         if (checks.contains(p) || p == tagmanifest_name) continue;
         checks[p] = {"EXTRA", p, fmt::format("in no manifest ({})", is_payload(p) ? manifest_name : tagmanifest_name)};
+    }
+    for (const auto& p : odd_entries_below(dir)) {
+        checks[p] = {"EXTRA", p, "not a regular file (a bag holds files and folders only)"};
     }
     for (auto& [p, c] : checks) r.files.push_back(std::move(c));
 

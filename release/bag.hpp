@@ -42,7 +42,12 @@ BagCheck check_bag(const std::filesystem::path& dir);
 // bag-info.txt's fields; empty when there is none.
 BagInfo read_bag_info(const std::filesystem::path& dir);
 
-// Every regular file below `dir`, as paths relative to it with '/', sorted.
+// Every regular file below `dir`, as paths relative to it with '/', sorted;
+// symbolic links are not followed.
 std::vector<std::string> files_below(const std::filesystem::path& dir);
+
+// What below `dir` is neither a regular file nor a folder: symbolic links,
+// FIFOs, sockets, devices; relative paths, sorted.
+std::vector<std::string> odd_entries_below(const std::filesystem::path& dir);
 
 } // namespace davn::release

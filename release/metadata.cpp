@@ -96,6 +96,8 @@ std::string yaml_quote(const std::string& s) {
 // form (0.2, not TOML's 0.20000000000000001).
 std::string value_text(const toml::node& v) {
     if (const auto* d = v.as_floating_point()) return fmt::format("{}", d->get());
+    if (const auto* i = v.as_integer()) return fmt::format("{}", static_cast<double>(i->get()));
+    if (const auto* t = v.as_string()) return t->get();
     if (const auto* a = v.as_array()) {
         std::string s = "[";
         for (std::size_t i = 0; i < a->size(); ++i) s += (i ? ", " : "") + value_text(*a->get(i));
@@ -105,6 +107,21 @@ std::string value_text(const toml::node& v) {
     v.visit([&](const auto& x) { s << x; });
     return s.str();
 }
+
+
+std::string number(const json& v, const char* format = "{:.4g}") {
+    return v.is_number() ? fmt::format(fmt::runtime(format), v.get<double>()) : "-";
+}
+
+std::string run_command(const RunRecord& run) {
+    const auto& p = run.inputs.parameters;
+    return fmt::format("davn traffic --density {} --seed {} --duration {} --warmup {} --aggressive {} --emergency "
+                       "{} -o {}",
+                       p.density_veh_per_km, p.seed, seconds_text(p.duration_ms), seconds_text(p.warmup_ms),
+                       p.aggressive_share, p.emergency_share, run_path(run));
+}
+
+} // namespace
 
 std::map<std::string, std::string> config_values(const std::string& text) {
     std::map<std::string, std::string> out;
@@ -123,20 +140,6 @@ std::map<std::string, std::string> config_values(const std::string& text) {
     walk(t, "");
     return out;
 }
-
-std::string number(const json& v, const char* format = "{:.4g}") {
-    return v.is_number() ? fmt::format(fmt::runtime(format), v.get<double>()) : "-";
-}
-
-std::string run_command(const RunRecord& run) {
-    const auto& p = run.inputs.parameters;
-    return fmt::format("davn traffic --density {:g} --seed {} --duration {} --warmup {} --aggressive {:g} --emergency "
-                       "{:g} -o {}",
-                       p.density_veh_per_km, p.seed, seconds_text(p.duration_ms), seconds_text(p.warmup_ms),
-                       p.aggressive_share, p.emergency_share, run_path(run));
-}
-
-} // namespace
 
 // --- README.md -----------------------------------------------------------------
 
@@ -489,6 +492,23 @@ std::string provenance_json(const ReleaseRecord& r, const fs::path& bag) {
                       {"wasAssociatedWith", associated},
                       {"wasDerivedFrom", derived}};
     return doc.dump(2) + "\n";
+}
+
+std::vector<std::pair<std::string, std::string>> tag_files(const ReleaseRecord& r, const fs::path& bag) {
+    return {{"README.md", datasheet(r, bag)},
+            {"CITATION.cff", citation_cff(r)},
+            {"datacite.json", datacite_json(r)},
+            {"provenance.json", provenance_json(r, bag)}};
+}
+
+BagInfo bag_info(const ReleaseRecord& r) {
+    return {{"Source-Organization", r.creators.front()},
+            {"External-Identifier", fmt::format("{}-{}", r.name, r.version)},
+            {"External-Description", fmt::format("davn release {} {}: {} datasets of UAV observations over {} recorded "
+                                                 "traffic traces (SUMO)",
+                                                 r.name, r.version, r.datasets.size(), r.traces.size())},
+            {"Bagging-Date", r.date},
+            {"Bag-Software-Agent", fmt::format("davn {} ({})", r.davn_version, r.davn_commit)}};
 }
 
 } // namespace davn::release

@@ -124,6 +124,42 @@ json to_json(const ReleaseRecord& r) {
             {"datasets", datasets}};
 }
 
+namespace {
+
+std::string slug(const std::string& s);
+
+// Names become paths in the bag: plain names only, each once, and every
+// reference resolved.
+void check_record(const ReleaseRecord& r, const std::string& source) {
+    auto bad = [&](const std::string& what) { return Error(fmt::format("cannot read {}: {}", source, what)); };
+    auto plain = [&](const std::string& kind, const std::string& name, std::set<std::string>& seen) {
+        if (name.empty() || name == "." || name == ".." || slug(name) != name) {
+            throw bad(fmt::format("{} name '{}' is not a plain name (letters, digits, '.', '-', '_')", kind, name));
+        }
+        if (!seen.insert(name).second) throw bad(fmt::format("{} '{}' is listed twice", kind, name));
+    };
+    std::set<std::string> runs, traces, datasets, sweep;
+    for (const auto& x : r.runs) plain("run", x.name, runs);
+    for (const auto& x : r.traces) {
+        plain("trace", x.name, traces);
+        if (x.run && !runs.contains(*x.run)) throw bad(fmt::format("trace '{}' names run '{}', which it does not list", x.name, *x.run));
+    }
+    for (const auto& x : r.datasets) {
+        plain("dataset", x.name, datasets);
+        if (!traces.contains(x.trace)) {
+            throw bad(fmt::format("dataset '{}' names trace '{}', which it does not list", x.name, x.trace));
+        }
+    }
+    for (const auto& f : r.sweep_files) {
+        const std::string folder = "data/sweep/";
+        if (!f.starts_with(folder)) throw bad(fmt::format("sweep file '{}' is not under {}", f, folder));
+        plain("sweep file", f.substr(folder.size()), sweep);
+    }
+    if (r.creators.empty()) throw bad("it names no creator");
+}
+
+} // namespace
+
 ReleaseRecord release_from_json(const std::string& text, const std::string& source) {
     try {
         const auto j = json::parse(text);
@@ -180,6 +216,7 @@ ReleaseRecord release_from_json(const std::string& text, const std::string& sour
             d.score = x.at("score");
             r.datasets.push_back(std::move(d));
         }
+        check_record(r, source);
         return r;
     } catch (const json::exception& e) {
         throw Error(fmt::format("cannot read {}: {}", source, lower_first(e.what())));
@@ -388,6 +425,11 @@ void make_unique(std::vector<std::string>& names, const std::vector<std::string>
 }
 
 void copy_tree(const fs::path& from, const fs::path& to, const std::set<std::string>& skip) {
+    if (const auto odd = odd_entries_below(from); !odd.empty()) {
+        throw Error(fmt::format("cannot release '{}': '{}' is not a regular file (a symbolic link?); a release "
+                                "copies files only",
+                                from.string(), odd.front()));
+    }
     for (const auto& rel : files_below(from)) {
         if (skip.contains(rel)) continue;
         fs::create_directories((to / rel).parent_path());
@@ -399,7 +441,23 @@ void copy_tree(const fs::path& from, const fs::path& to, const std::set<std::str
 
 // --- the release -------------------------------------------------------------------
 
-ReleaseResult make_release(const ReleaseOptions& o) {
+// Creators, publisher and licence go into bag-info.txt, CITATION.cff and
+// JSON: one line of printable text each.
+void check_text(const std::string& s) {
+    if (std::any_of(s.begin(), s.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; })) {
+        throw UsageError(fmt::format("invalid text '{}': --creator, --publisher and --license take one line without "
+                                     "control characters",
+                                     s));
+    }
+}
+
+ReleaseResult make_release(const ReleaseOptions& options) {
+    auto o = options;
+    // "rel/x/" is "rel/x": the archive goes beside the bag, never into it.
+    o.output = o.output.lexically_normal();
+    if (!o.output.has_filename()) o.output = o.output.parent_path();
+    for (const auto* field : {&o.publisher, &o.license}) check_text(*field);
+    for (const auto& c : o.creators) check_text(c);
     if (o.name.empty() || slug(o.name) != o.name) {
         throw UsageError(fmt::format("invalid --name '{}': letters, digits, '.', '-' and '_' only", o.name));
     }
@@ -409,9 +467,12 @@ ReleaseResult make_release(const ReleaseOptions& o) {
     }
     check_date(o.date);
     std::error_code ec;
-    if (!o.force && fs::exists(o.output, ec)) {
-        throw Error(fmt::format("'{}' exists: a release is never written over another (--force replaces it)",
-                                o.output.string()));
+    const auto archive = o.output.parent_path() / fmt::format("{}-{}.tar.gz", o.name, o.version);
+    for (const auto& p : o.archive ? std::vector<fs::path>{o.output, archive} : std::vector<fs::path>{o.output}) {
+        if (!o.force && fs::exists(p, ec)) {
+            throw Error(fmt::format("'{}' exists: a release is never written over another (--force replaces it)",
+                                    p.string()));
+        }
     }
 
     // What to release, and the files that made it.
@@ -578,7 +639,8 @@ ReleaseResult make_release(const ReleaseOptions& o) {
         rec.datasets.push_back(std::move(d));
     }
 
-    // The bag, staged under a temporary name.
+    // The bag, staged under a temporary name beside it (its folder made if need be).
+    if (o.output.has_parent_path()) fs::create_directories(o.output.parent_path());
     AtomicOutput out(o.output, o.force, AtomicOutput::Kind::directory);
     const auto& bag = out.temp_path();
     const auto data = bag / "data";
@@ -615,18 +677,13 @@ ReleaseResult make_release(const ReleaseOptions& o) {
     }
     write_file(data / "release.json", to_json(rec).dump(2) + "\n");
 
-    write_file(bag / "README.md", datasheet(rec, bag));
-    write_file(bag / "CITATION.cff", citation_cff(rec));
-    write_file(bag / "datacite.json", datacite_json(rec));
-    write_file(bag / "provenance.json", provenance_json(rec, bag));
-    finish_bag(bag, {{"Source-Organization", rec.creators.front()},
-                     {"External-Identifier", fmt::format("{}-{}", rec.name, rec.version)},
-                     {"External-Description",
-                      fmt::format("davn release {} {}: {} datasets of UAV observations over {} recorded traffic "
-                                  "traces (SUMO)",
-                                  rec.name, rec.version, rec.datasets.size(), rec.traces.size())},
-                     {"Bagging-Date", rec.date},
-                     {"Bag-Software-Agent", fmt::format("davn {} ({})", rec.davn_version, rec.davn_commit)}});
+    for (const auto& [name, text] : tag_files(rec, bag)) write_file(bag / name, text);
+    finish_bag(bag, bag_info(rec));
+    // Modes from no one's umask or source files: the archive stores them.
+    for (const auto& e : fs::recursive_directory_iterator(bag)) {
+        fs::permissions(e.path(), e.is_directory() ? fs::perms(0755) : fs::perms(0644));
+    }
+    fs::permissions(bag, fs::perms(0755));
     ReleaseResult result;
     for (const auto& p : files_below(bag)) {
         ++result.files;
@@ -636,7 +693,6 @@ ReleaseResult make_release(const ReleaseOptions& o) {
     result.bag = o.output;
     result.record = rec;
     if (o.archive) {
-        const auto archive = o.output.parent_path() / fmt::format("{}-{}.tar.gz", rec.name, rec.version);
         write_archive(o.output, archive, fmt::format("{}-{}", rec.name, rec.version), epoch_of(rec.date), o.force);
         result.archive = archive;
     }

@@ -13,7 +13,10 @@
 #include "pipeline/config.hpp"
 #include "release/bag.hpp"
 #include "release/describe.hpp"
+#include "release/metadata.hpp"
 #include "release/release.hpp"
+#include "traffic/manifest.hpp"
+#include "traffic/run.hpp"
 #include "traffic/scenario.hpp"
 #include "traffic/sumo.hpp"
 
@@ -23,6 +26,7 @@
 #include <algorithm>
 #include <map>
 #include <optional>
+#include <set>
 #include <unistd.h>
 
 namespace davn::release {
@@ -89,41 +93,134 @@ std::optional<json> described(const fs::path& bag, const std::string& path, Find
     return j;
 }
 
-// The content checks of the files the release record names.
-void check_contents(const fs::path& bag, const ReleaseRecord& rec, Findings& out) {
-    std::map<std::string, std::string> trace_hash;  // name -> content hash found
+// A value as text, the way config_values() gives a config's: numbers in
+// shortest form, strings bare, lists in brackets.
+std::string json_text(const json& v) {
+    if (v.is_number()) return fmt::format("{}", v.get<double>());
+    if (v.is_string()) return v.get<std::string>();
+    if (v.is_array()) {
+        std::string s = "[";
+        for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + json_text(v[i]);
+        return s + "]";
+    }
+    return v.dump();
+}
+
+// What the record says of a file, against what the file says.
+void compare(std::vector<std::string>& wrong, const char* field, const json& recorded, const json& found) {
+    if (json_text(recorded) != json_text(found)) {
+        wrong.push_back(fmt::format("{} {} where data/release.json says {}", field, json_text(found),
+                                    json_text(recorded)));
+    }
+}
+
+void report(Findings& out, const std::string& path, const std::vector<std::string>& wrong, const std::string& ok) {
+    if (wrong.empty()) {
+        out.ok(path, ok);
+        return;
+    }
+    std::string all;
+    for (const auto& w : wrong) all += (all.empty() ? "" : "; ") + w;
+    out.mismatch(path, all);
+}
+
+// The content checks of the files the release record names, and of the
+// payload against the record: every file under data/ must be one it
+// accounts for. `reported` holds the paths the bag check already named.
+void check_contents(const fs::path& bag, const ReleaseRecord& rec, const std::set<std::string>& reported,
+                    Findings& out) {
+    std::set<std::string> claimed{"data/release.json"};
+    auto present = [&](const std::string& path) {
+        claimed.insert(path);
+        std::error_code ec;
+        if (fs::is_regular_file(bag / path, ec)) return true;
+        if (!reported.contains(path)) out.add("MISSING", path, "named by data/release.json");
+        return false;
+    };
+    for (const auto& f : rec.sweep_files) present(f);
+
+    std::map<std::string, json> traces;  // name -> described
     for (const auto& t : rec.traces) {
         const auto path = trace_path(t);
-        std::error_code ec;
-        if (!fs::exists(bag / path, ec)) continue;  // reported by the bag check
+        if (!present(path)) continue;
         const auto described_file = described(bag, path, out);
         if (!described_file) continue;
         const auto& j = *described_file;
-        const auto found = j.at("content_hash").get<std::string>();
-        trace_hash[t.name] = found;
         if (j.at("schema_version") != formats::trace_layout) {
             out.mismatch(path, fmt::format("is a {}, not a trace", j.at("schema_version").get<std::string>()));
-        } else if (found != t.content_hash) {
-            out.mismatch(path, fmt::format("content hash {}, the release records {}", short_hash(found),
-                                           short_hash(t.content_hash)));
-        } else {
-            out.ok(path, fmt::format("{}, content hash {}", formats::trace_layout, short_hash(found)));
+            continue;
         }
-        if (const auto* run = rec.run_of(t)) {
-            const auto scenario = bag / run_path(*run) / "scenario";
-            if (!fs::is_directory(scenario, ec)) {
-                out.add("MISSING", run_path(*run) + "/scenario", "the run's scenario folder");
-            } else if (const auto h = traffic::scenario_hash(scenario); h != run->inputs.scenario_sha256) {
-                out.mismatch(run_path(*run) + "/scenario",
-                             fmt::format("hashes to {}, the run recorded {}", short_hash(h),
-                                         short_hash(run->inputs.scenario_sha256)));
+        traces[t.name] = j;
+        std::vector<std::string> wrong;
+        compare(wrong, "content hash", t.content_hash, j.at("content_hash"));
+        compare(wrong, "steps", t.steps, j.at("steps"));
+        compare(wrong, "records", t.records, j.at("records"));
+        compare(wrong, "vehicles", t.vehicles, j.at("vehicles"));
+        const auto* run = rec.run_of(t);
+        if (run) {
+            // The trace proves its run's manifest (manifest_sha256, under
+            // provenance_sha256); the manifest proves every file of the run.
+            const auto manifest = run_path(*run) + "/manifest.json";
+            if (present(manifest)) {
+                if (const auto h = sha256_file(bag / manifest); h != j.at("manifest_sha256")) {
+                    wrong.push_back(fmt::format("ingested from a run whose manifest has sha256 {}, but {} has {}",
+                                                short_hash(j.at("manifest_sha256").get<std::string>()), manifest,
+                                                short_hash(h)));
+                }
+            }
+            if (!j.contains("traffic")) {
+                wrong.push_back(fmt::format("records no traffic run, but data/release.json gives it run {}", run->name));
+            } else {
+                compare(wrong, "traffic", parameters_json(run->inputs.parameters), j.at("traffic"));
             }
         }
+        report(out, path, wrong, fmt::format("{}, content hash {}", formats::trace_layout, short_hash(t.content_hash)));
     }
+
+    for (const auto& run : rec.runs) {
+        const auto dir = run_path(run);
+        std::error_code ec;
+        if (!fs::is_regular_file(bag / dir / "manifest.json", ec)) {
+            present(dir + "/manifest.json");
+            continue;
+        }
+        claimed.insert(dir + "/manifest.json");
+        std::vector<std::string> wrong;
+        try {
+            const auto m = traffic::read_manifest(bag / dir);
+            if (m.job != run.job || traffic::job_key(m.inputs) != run.job) {
+                wrong.push_back(fmt::format("its manifest is of job {}, data/release.json says {}", short_hash(m.job),
+                                            short_hash(run.job)));
+            }
+            compare(wrong, "parameters", parameters_json(run.inputs.parameters), parameters_json(m.inputs.parameters));
+            compare(wrong, "SUMO", run.inputs.sumo_version, m.inputs.sumo_version);
+            compare(wrong, "scenario hash", run.inputs.scenario_sha256, m.inputs.scenario_sha256);
+            for (const auto& [file, digest] : m.files) {
+                const auto path = dir + "/" + file;
+                if (file == "fcd.xml.gz" && !run.fcd) continue;  // released --no-fcd
+                if (!present(path)) continue;
+                if (const auto h = sha256_file(bag / path); h != digest) {
+                    out.mismatch(path, fmt::format("sha256 {} where the run's manifest says {}", short_hash(h),
+                                                   short_hash(digest)));
+                }
+            }
+            const auto scenario = bag / dir / "scenario";
+            if (fs::is_directory(scenario, ec)) {
+                if (const auto h = traffic::scenario_hash(scenario); h != run.inputs.scenario_sha256) {
+                    wrong.push_back(fmt::format("its scenario hashes to {}, the run recorded {}", short_hash(h),
+                                                short_hash(run.inputs.scenario_sha256)));
+                }
+            }
+        } catch (const Error& e) {
+            wrong.push_back(e.what());
+        }
+        report(out, dir, wrong, "the run's manifest, files and scenario match");
+    }
+
     for (const auto& d : rec.datasets) {
         const auto path = dataset_path(d);
-        std::error_code ec;
-        if (!fs::exists(bag / path, ec) || !fs::exists(bag / config_path(d), ec)) continue;
+        const bool has_config = present(config_path(d));
+        if (!present(path) || !has_config) continue;
         const auto described_file = described(bag, path, out);
         if (!described_file) continue;
         const auto& j = *described_file;
@@ -132,32 +229,83 @@ void check_contents(const fs::path& bag, const ReleaseRecord& rec, Findings& out
             continue;
         }
         std::vector<std::string> wrong;
-        const auto found = j.at("content_hash").get<std::string>();
-        if (found != d.content_hash) {
-            wrong.push_back(fmt::format("content hash {}, the release records {}", short_hash(found),
-                                        short_hash(d.content_hash)));
-        }
-        const auto t = trace_hash.find(d.trace);
-        if (t != trace_hash.end() && j.at("trace_content_hash") != t->second) {
+        compare(wrong, "content hash", d.content_hash, j.at("content_hash"));
+        compare(wrong, "config sha256", d.config_sha256, j.at("config_sha256"));
+        compare(wrong, "model version", d.model_version, j.at("model_version"));
+        compare(wrong, "seed", d.seed, j.at("seed"));
+        compare(wrong, "steps", d.steps, j.at("steps"));
+        compare(wrong, "UAVs", d.uavs, j.at("uavs"));
+        compare(wrong, "trajectory source", d.trajectory_source, j.at("trajectory_source"));
+        compare(wrong, "davn version", d.davn_version, j.at("davn_version"));
+        compare(wrong, "davn commit", d.davn_commit, j.at("davn_commit"));
+        const auto t = traces.find(d.trace);
+        if (t != traces.end() && j.at("trace_content_hash") != t->second.at("content_hash")) {
             wrong.push_back(fmt::format("replayed from a trace with content hash {}, but {} has {}",
                                         short_hash(j.at("trace_content_hash").get<std::string>()),
-                                        trace_path(rec.trace(d.trace)), short_hash(t->second)));
+                                        trace_path(rec.trace(d.trace)),
+                                        short_hash(t->second.at("content_hash").get<std::string>())));
         }
         try {
-            const auto text = pipeline::normalised_text(pipeline::load_config(bag / config_path(d)));
-            if (sha256_hex(text) != j.at("config_sha256")) {
+            const auto text = read_file(bag / config_path(d));
+            if (sha256_hex(pipeline::normalised_text(pipeline::load_config(bag / config_path(d)))) !=
+                j.at("config_sha256")) {
                 wrong.push_back(fmt::format("made with another config than {}", config_path(d)));
+            }
+            // The parameters the record gives the dataset (a sweep's index):
+            // config keys against the config, traffic against the trace.
+            const auto values = config_values(text);
+            const json traffic = t != traces.end() ? t->second.value("traffic", json()) : json();
+            const std::map<std::string, std::pair<std::string, double>> traffic_keys{
+                {"density", {"density_veh_per_km", 1.0}}, {"traffic_seed", {"seed", 1.0}},
+                {"duration_s", {"duration_ms", 1000.0}},   {"warmup_s", {"warmup_ms", 1000.0}},
+                {"aggressive", {"aggressive_share", 1.0}}, {"emergency", {"emergency_share", 1.0}}};
+            for (const auto& [k, v] : d.parameters.items()) {
+                if (const auto c = values.find(k); c != values.end()) {
+                    if (json_text(v) != c->second) {
+                        wrong.push_back(fmt::format("data/release.json gives {} = {}, its config {}", k, json_text(v),
+                                                    c->second));
+                    }
+                } else if (const auto tk = traffic_keys.find(k); tk != traffic_keys.end() && traffic.is_object()) {
+                    if (!v.is_number() || v.get<double>() * tk->second.second !=
+                                              traffic.at(tk->second.first).get<double>()) {
+                        wrong.push_back(fmt::format("data/release.json gives {} = {}, its trace {} = {}", k,
+                                                    json_text(v), tk->second.first,
+                                                    json_text(traffic.at(tk->second.first))));
+                    }
+                }
             }
         } catch (const Error& e) {
             wrong.push_back(fmt::format("its config {} cannot be read: {}", config_path(d), e.what()));
         }
-        if (wrong.empty()) {
-            out.ok(path, fmt::format("{}, content hash {}, trace and config match", formats::dataset_layout,
-                                     short_hash(found)));
-        } else {
-            std::string all;
-            for (const auto& w : wrong) all += (all.empty() ? "" : "; ") + w;
-            out.mismatch(path, all);
+        report(out, path, wrong, fmt::format("{}, content hash {}, trace and config match", formats::dataset_layout,
+                                             short_hash(d.content_hash)));
+    }
+
+    for (const auto& f : files_below(bag / "data")) {
+        const auto path = "data/" + f;
+        const bool in_run = std::any_of(rec.runs.begin(), rec.runs.end(),
+                                        [&](const RunRecord& r) { return path.starts_with(run_path(r) + "/"); });
+        if (claimed.contains(path) || reported.contains(path)) continue;
+        out.add("EXTRA", path, in_run ? "in no run's manifest" : "not named by data/release.json");
+    }
+}
+
+// The tag files and bag-info.txt say what the record and payload say: they
+// are made from them, so they are made again and compared.
+void check_tags(const fs::path& bag, const ReleaseRecord& rec, Findings& out) {
+    for (const auto& [name, text] : tag_files(rec, bag)) {
+        std::error_code ec;
+        if (!fs::is_regular_file(bag / name, ec)) continue;  // the bag check names it
+        if (read_file(bag / name) != text) {
+            out.mismatch(name, "differs from what data/release.json and the payload give (edited after release?)");
+        }
+    }
+    const auto info = read_bag_info(bag);
+    for (const auto& [k, v] : bag_info(rec)) {
+        const auto it = std::find_if(info.begin(), info.end(), [&](const auto& f) { return f.first == k; });
+        if (it == info.end() || it->second != v) {
+            out.mismatch("bag-info.txt", fmt::format("{} is '{}', data/release.json gives '{}'", k,
+                                                     it == info.end() ? "" : it->second, v));
         }
     }
 }
@@ -281,10 +429,10 @@ void regenerate_from_scratch(const fs::path& bag, const ReleaseRecord& rec, cons
         fs::create_directories(run_dir.parent_path());
         fs::create_directories(work.path / "traces");
         jobs.push_back(davn_job(o.davn_binary,
-                                {"traffic", "--density", fmt::format("{:g}", p.density_veh_per_km), "--seed",
+                                {"traffic", "--density", fmt::format("{}", p.density_veh_per_km), "--seed",
                                  std::to_string(p.seed), "--duration", seconds_text(p.duration_ms), "--warmup",
-                                 seconds_text(p.warmup_ms), "--aggressive", fmt::format("{:g}", p.aggressive_share),
-                                 "--emergency", fmt::format("{:g}", p.emergency_share), "--scenario",
+                                 seconds_text(p.warmup_ms), "--aggressive", fmt::format("{}", p.aggressive_share),
+                                 "--emergency", fmt::format("{}", p.emergency_share), "--scenario",
                                  (bag / run_path(*run) / "scenario").string(), "-o", run_dir.string()},
                                 work.path / ("traffic-" + run->name + ".log"), run_path(*run)));
         jobs.push_back(davn_job(o.davn_binary,
@@ -357,7 +505,12 @@ VerifyResult verify(const VerifyOptions& o, const std::function<void(const Findi
         return result;
     }
     const auto rec = release_from_json(read_file(record_path), "data/release.json");
-    check_contents(o.bag, rec, out);
+    std::set<std::string> reported;
+    for (const auto& f : bag_check.files) {
+        if (f.status != "ok") reported.insert(f.path);
+    }
+    check_contents(o.bag, rec, reported, out);
+    if (result.ok()) check_tags(o.bag, rec, out);
     if (o.regenerate == Regenerate::none) return result;
     if (!result.ok()) {
         out.mismatch("bag", "not regenerated: the bag's files do not check");

@@ -86,13 +86,13 @@ void reseal(const fs::path& bag) {
         manifest += fmt::format("{}  data/{}\n", davn::sha256_hex(bytes), path);
     }
     write_file(bag / "manifest-sha256.txt", manifest);
-    std::uintmax_t bytes = 0, files = 0;
+    std::uintmax_t size = 0, files = 0;
     for (const auto& [path, content] : tree(bag / "data")) {
-        bytes += content.size();
+        size += content.size();
         ++files;
     }
     auto info = read_file(bag / "bag-info.txt");
-    info = std::regex_replace(info, std::regex("Payload-Oxum: [0-9.]+"), fmt::format("Payload-Oxum: {}.{}", bytes, files));
+    info = std::regex_replace(info, std::regex("Payload-Oxum: [0-9.]+"), fmt::format("Payload-Oxum: {}.{}", size, files));
     write_file(bag / "bag-info.txt", info);
     std::string tags;
     for (const auto& [path, bytes] : tree(bag)) {
@@ -244,11 +244,70 @@ TEST_CASE("verify names the file of every kind of damage and exits 1", "[release
         fs::copy_file(bag / "data/datasets/d010-s3-range_m450.h5", bag / file, fs::copy_options::overwrite_existing);
         reseal(bag);
     }
+    SECTION("a dataset and its config removed, and the manifests made to match") {
+        file = "data/datasets/d010-s3-range_m450.h5";
+        status = "MISSING";
+        fs::remove(bag / file);
+        fs::remove(bag / "data/configs/d010-s3-range_m450.toml");
+        reseal(bag);
+    }
+    SECTION("a file added to the payload, and the manifests made to match") {
+        file = "data/datasets/evil.h5";
+        status = "EXTRA";
+        fs::copy_file(bag / "data/datasets/d010-s3-range_m400.h5", bag / file);
+        reseal(bag);
+    }
+    SECTION("a run's file replaced, and the manifests made to match") {
+        file = "data/runs/d010-s3/sumo.log";
+        write_file(bag / file, "nothing happened\n");
+        reseal(bag);
+    }
+    SECTION("a run's manifest edited, and the bag's manifests made to match") {
+        file = "data/traces/d010-s3.h5";  // it records its run's manifest's sha256
+        const auto m = bag / "data/runs/d010-s3/manifest.json";
+        auto j = json::parse(read_file(m));
+        j["parameters"]["seed"] = 4;
+        write_file(m, j.dump(2) + "\n");
+        reseal(bag);
+    }
+    SECTION("the record's parameters of two datasets swapped, and the manifests made to match") {
+        file = "data/datasets/d010-s3-range_m400.h5";
+        auto rec = json::parse(read_file(bag / "data/release.json"));
+        std::swap(rec["datasets"][0]["parameters"], rec["datasets"][1]["parameters"]);
+        write_file(bag / "data/release.json", rec.dump(2) + "\n");
+        reseal(bag);
+    }
+    SECTION("a tag file edited, and the tag manifest made to match") {
+        file = "CITATION.cff";
+        auto text = read_file(bag / file);
+        text.replace(text.find("CC-BY-4.0"), 9, "CC0-1.0");
+        write_file(bag / file, text);
+        reseal(bag);
+    }
+    SECTION("a symbolic link in the bag") {
+        file = "data/runs/d010-s3/link";
+        status = "EXTRA";
+        fs::create_symlink("/etc/hostname", bag / file);
+    }
     const auto r = verify(bag);
     INFO(r.out << r.err);
     CHECK(r.status == 1);
     CHECK(status_of(r.out, file) == status);
     CHECK_THAT(r.err, Catch::Contains("does not check"));
+}
+
+TEST_CASE("verify refuses a release record whose names leave the bag", "[release]") {
+    TempDir dir("davn-release-names");
+    const auto bag = copy_of_bag(dir);
+    auto rec = json::parse(read_file(bag / "data/release.json"));
+    rec["datasets"][0]["name"] = "../../outside";
+    write_file(bag / "data/release.json", rec.dump(2) + "\n");
+    reseal(bag);
+    const auto r = verify(bag, {"--regenerate"});
+    INFO(r.out << r.err);
+    CHECK(r.status == 1);
+    CHECK_THAT(r.err, Catch::Contains("data/release.json") && Catch::Contains("'../../outside' is not a plain name"));
+    CHECK_FALSE(fs::exists(dir.path().parent_path() / "outside.h5"));
 }
 
 TEST_CASE("verify --regenerate replays every dataset to the same bytes", "[release]") {
@@ -320,6 +379,20 @@ TEST_CASE("two releases of the same inputs are the same bytes, archives too", "[
     REQUIRE(run("/bin/tar", {"-xzf", archive.string(), "-C", (dir / "x").string()}).status == 0);
     CHECK(tree(dir / "x/davn-test-1.0.0") == tree(dir / "a"));
 
+    SECTION("the modes of the source files do not reach the archive, nor does a trailing '/'") {
+        fs::copy(sweep(), dir / "sw", fs::copy_options::recursive);
+        const auto index = json::parse(read_file(dir / "sw/index.json"));
+        fs::permissions(dir / "sw" / index["datasets"][0]["dataset"].get<std::string>(), fs::perms::owner_exec,
+                        fs::perm_options::add);
+        fs::create_directory(dir / "other");
+        // "other/" does not exist yet: release makes it.
+        const auto o = run_davn({"release", (dir / "sw/index.json").string(), "-o", (dir / "other/bag/").string(),
+                                 "--name", "davn-test", "--version", "1.0.0", "--date", "2026-12-01", "--archive"});
+        INFO(o.err);
+        REQUIRE(o.status == 0);
+        CHECK(read_file(dir / "other/davn-test-1.0.0.tar.gz") == archives[0]);
+        CHECK_FALSE(fs::exists(dir / "other/bag/davn-test-1.0.0.tar.gz"));
+    }
     SECTION("another date changes the bag's date, not the files it carries") {
         const auto o = run_davn({"release", (sweep() / "index.json").string(), "-o", (dir / "d").string(), "--name",
                                  "davn-test", "--version", "1.0.0"},
