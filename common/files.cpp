@@ -109,6 +109,14 @@ void AtomicOutput::keep_as(const fs::path& other) {
     m_done = true;
 }
 
+std::vector<std::string> last_lines(const fs::path& path, std::size_t count) {
+    std::ifstream in(path);
+    std::vector<std::string> all;
+    for (std::string l; std::getline(in, l);) all.push_back(std::move(l));
+    if (all.size() > count) all.erase(all.begin(), all.end() - static_cast<std::ptrdiff_t>(count));
+    return all;
+}
+
 std::string read_file(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) {

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 // Files: outputs written atomically, and whole-file reads and writes.
 namespace davn {
@@ -48,5 +49,9 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
 // Writes `text` to `path` directly (for files inside a folder that is
 // itself an AtomicOutput); davn::Error naming it on failure.
 void write_file(const std::filesystem::path& path, std::string_view text);
+
+// The last `count` lines of a text file (a log's end, for a message); none
+// when it cannot be read.
+std::vector<std::string> last_lines(const std::filesystem::path& path, std::size_t count);
 
 } // namespace davn

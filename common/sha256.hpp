@@ -33,4 +33,7 @@ private:
 std::string sha256_hex(std::string_view text);
 std::string sha256_file(const std::filesystem::path& path);
 
+// A digest as messages and sweep file names show it: its first 16 hex digits.
+inline std::string short_digest(const std::string& hex) { return hex.substr(0, 16); }
+
 } // namespace davn

@@ -2,6 +2,7 @@
 #include "formats/layout.hpp"
 
 #include "common/error.hpp"
+#include "common/sha256.hpp"
 #include "common/process.hpp"
 #include "schemas/embedded.hpp"
 
@@ -557,14 +558,14 @@ void verify_hashes(const h5::File& file) {
     if (computed != stored) {
         throw Error(fmt::format("cannot read '{}': its content does not match its content hash (stored {}, found "
                                 "{}): the file was damaged or changed after it was written",
-                                file.path().string(), stored.substr(0, 16), computed.substr(0, 16)));
+                                file.path().string(), short_digest(stored), short_digest(computed)));
     }
     const auto stored_prov = root.attr_string(provenance_hash_attribute);
     const auto prov = provenance_hash(file, *l);
     if (prov != stored_prov) {
         throw Error(fmt::format("cannot read '{}': its provenance attributes do not match their digest (stored {}, "
                                 "found {}): the file was damaged or changed after it was written",
-                                file.path().string(), stored_prov.substr(0, 16), prov.substr(0, 16)));
+                                file.path().string(), short_digest(stored_prov), short_digest(prov)));
     }
 }
 

@@ -139,7 +139,6 @@ std::string value_toml(const toml::node& n) {
     return "{}";  // a table or date: no config key takes one, so applying it reports the key
 }
 
-std::string short_key(const std::string& key) { return key.substr(0, 16); }
 
 json node_json(const toml::node& n) {
     if (auto f = n.as_floating_point()) return f->get();
@@ -304,7 +303,7 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
         SweepJob run;
         run.kind = "traffic";
         run.key = traffic::job_key(inputs);
-        run.output = out / "runs" / short_key(run.key);
+        run.output = out / "runs" / short_digest(run.key);
         run.args = {"traffic", "--density", number_text(density), "--seed", std::to_string(seed),
                     "--duration", seconds_text(duration), "--warmup", seconds_text(warmup),
                     "--aggressive", number_text(aggressive), "--emergency", number_text(emergency),
@@ -318,7 +317,7 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
         ingest.kind = "ingest";
         ingest.key = sha256_hex(fmt::format("ingest\n{}\ncontent hash {}\n{}\n", formats::trace_layout,
                                             formats::content_hash_version, run.key));
-        ingest.output = out / "traces" / (short_key(ingest.key) + ".h5");
+        ingest.output = out / "traces" / (short_digest(ingest.key) + ".h5");
         ingest.args = {"ingest", run.output.string(), "-o", ingest.output.string()};
         ingest.depends = {run_index};
         ingest.label = fmt::format("ingest density {} seed {}", number_text(density), seed);
@@ -342,8 +341,8 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
                 r.kind = "replay";
                 r.key = sha256_hex(fmt::format("replay\nmodel {}\n{}\ntrace {}\nper_vehicle {}\n{}", models::model_version,
                                                formats::dataset_layout, ingest.key, spec.per_vehicle, text));
-                const auto config_file = out / "configs" / (short_key(r.key) + ".toml");
-                r.output = out / "datasets" / (short_key(r.key) + ".h5");
+                const auto config_file = out / "configs" / (short_digest(r.key) + ".toml");
+                r.output = out / "datasets" / (short_digest(r.key) + ".h5");
                 r.args = {"replay", ingest.output.string(), "--config", config_file.string(), "-o",
                           r.output.string(), "--quiet"};
                 if (spec.per_vehicle) {
@@ -388,15 +387,8 @@ std::string jobs_json(const SweepPlan& plan) {
 namespace {
 
 std::string log_tail(const fs::path& log, std::size_t lines) {
-    std::ifstream in(log);
-    std::vector<std::string> all;
-    for (std::string l; std::getline(in, l);) {
-        all.push_back(l);
-    }
     std::string out;
-    for (std::size_t i = all.size() > lines ? all.size() - lines : 0; i < all.size(); ++i) {
-        out += "    " + all[i] + "\n";
-    }
+    for (const auto& l : last_lines(log, lines)) out += "    " + l + "\n";
     return out;
 }
 
@@ -429,7 +421,7 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepPlan& plan, const fs::p
 
     SweepSummary summary;
     std::vector<GraphJob> graph;
-    auto log_path = [&](const SweepJob& j) { return out / "logs" / fmt::format("{}-{}.log", j.kind, short_key(j.key)); };
+    auto log_path = [&](const SweepJob& j) { return out / "logs" / fmt::format("{}-{}.log", j.kind, short_digest(j.key)); };
     for (const auto& job : plan.jobs) {
         GraphJob g;
         g.command.program = davn_binary;

@@ -189,7 +189,7 @@ BagCheck check_bag(const fs::path& dir) {
                 checks[path] = {"MISSING", path, fmt::format("listed in {}", name)};
             } else if (const auto found = sha256_file(dir / path); found != digest) {
                 checks[path] = {"MISMATCH", path,
-                                fmt::format("sha256 {} where {} says {}", found.substr(0, 16), name, digest.substr(0, 16))};
+                                fmt::format("sha256 {} where {} says {}", short_digest(found), name, short_digest(digest))};
             } else {
                 checks[path] = {"ok", path, ""};
             }

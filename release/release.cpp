@@ -478,10 +478,19 @@ ReleaseResult make_release(const ReleaseOptions& options) {
     // What to release, and the files that made it.
     Gathered g;
     std::vector<fs::path> direct;
+    std::size_t indexes = 0;
     for (const auto& in : o.inputs) {
         require_file(in, "the input", in);
-        if (in.extension() == ".json") gather_index(in, g);
-        else direct.push_back(in);
+        if (in.extension() != ".json") {
+            direct.push_back(in);
+        } else if (++indexes > 1) {
+            // Its data/sweep/ holds one sweep's files.
+            throw UsageError(fmt::format("cannot release '{}': a release takes one sweep's index.json; name the "
+                                         "datasets of another directly",
+                                         in.string()));
+        } else {
+            gather_index(in, g);
+        }
     }
     std::map<std::string, fs::path> traces_by_hash;  // for datasets named directly
     std::map<std::string, json> trace_infos;         // by path
@@ -492,7 +501,14 @@ ReleaseResult make_release(const ReleaseOptions& options) {
         trace_infos[t.string()] = std::move(info);
     }
     std::vector<json> infos;
-    for (auto& s : g.sources) infos.push_back(inspect_file(s.dataset, true));
+    for (auto& s : g.sources) {
+        infos.push_back(inspect_file(s.dataset, true));
+        // An index's traces serve datasets named directly too.
+        if (!trace_infos.contains(s.trace.string()) && fs::exists(s.trace)) {
+            trace_infos[s.trace.string()] = inspect_file(s.trace, false);
+            traces_by_hash.emplace(trace_infos[s.trace.string()].at("content_hash").get<std::string>(), s.trace);
+        }
+    }
     for (const auto& d : direct) {
         auto info = inspect_file(d, true);
         Source s;
@@ -501,7 +517,7 @@ ReleaseResult make_release(const ReleaseOptions& options) {
         const auto t = traces_by_hash.find(th);
         if (t == traces_by_hash.end()) {
             throw Error(fmt::format("cannot release '{}': its trace (content hash {}) is none of the --trace files",
-                                    d.string(), th.substr(0, 16)));
+                                    d.string(), short_digest(th)));
         }
         s.trace = t->second;
         s.config_text = info.at("config").get<std::string>();
@@ -511,26 +527,42 @@ ReleaseResult make_release(const ReleaseOptions& options) {
     if (g.sources.empty()) {
         throw UsageError("nothing to release: give a sweep's index.json or datasets");
     }
+    // A dataset named twice (by the index and directly, or twice) is released once.
+    {
+        std::set<std::string> seen;
+        std::size_t kept = 0;
+        for (std::size_t n = 0; n < g.sources.size(); ++n) {
+            if (!seen.insert(infos[n].at("content_hash").get<std::string>()).second) continue;
+            if (kept != n) {
+                g.sources[kept] = std::move(g.sources[n]);
+                infos[kept] = std::move(infos[n]);
+            }
+            ++kept;
+        }
+        g.sources.resize(kept);
+        infos.resize(kept);
+    }
 
-    // Traces and runs, each once, in the order the datasets name them.
+    // Traces and runs, each once (by content: two sweeps over the same
+    // traffic share it), in the order the datasets name them.
     std::vector<fs::path> trace_files;
-    std::map<std::string, std::size_t> trace_index;
+    std::map<std::string, std::size_t> trace_index;  // content hash -> index
     std::vector<std::optional<fs::path>> trace_runs;
     for (std::size_t n = 0; n < g.sources.size(); ++n) {
         const auto& s = g.sources[n];
-        const auto key = fs::weakly_canonical(s.trace).string();
+        if (!trace_infos.contains(s.trace.string())) trace_infos[s.trace.string()] = inspect_file(s.trace, false);
+        const auto& ti = trace_infos.at(s.trace.string());
+        const auto key = ti.at("content_hash").get<std::string>();
         if (!trace_index.contains(key)) {
             trace_index[key] = trace_files.size();
             trace_files.push_back(s.trace);
             trace_runs.push_back(s.run);
-            if (!trace_infos.contains(s.trace.string())) trace_infos[s.trace.string()] = inspect_file(s.trace, false);
         }
-        const auto& ti = trace_infos.at(s.trace.string());
         if (ti.at("content_hash") != infos[n].at("trace_content_hash")) {
             throw Error(fmt::format("cannot release '{}': it was replayed from a trace with content hash {}, but its "
                                     "index names '{}', whose content hash is {}",
-                                    s.dataset.string(), infos[n].at("trace_content_hash").get<std::string>().substr(0, 16),
-                                    s.trace.string(), ti.at("content_hash").get<std::string>().substr(0, 16)));
+                                    s.dataset.string(), short_digest(infos[n].at("trace_content_hash").get<std::string>()),
+                                    s.trace.string(), short_digest(ti.at("content_hash").get<std::string>())));
         }
     }
     // Runs of directly named datasets: by the manifest their trace records.
@@ -581,7 +613,7 @@ ReleaseResult make_release(const ReleaseOptions& options) {
     const auto variants = variant_labels(g.sources, infos);
     std::vector<std::string> dataset_names, dataset_keys;
     for (std::size_t n = 0; n < g.sources.size(); ++n) {
-        const auto t = trace_index.at(fs::weakly_canonical(g.sources[n].trace).string());
+        const auto t = trace_index.at(trace_infos.at(g.sources[n].trace.string()).at("content_hash").get<std::string>());
         dataset_names.push_back(trace_names[t] + "-" + variants[n]);
         dataset_keys.push_back(infos[n].at("content_hash").get<std::string>());
     }
@@ -623,7 +655,7 @@ ReleaseResult make_release(const ReleaseOptions& options) {
         DatasetRecord d;
         d.name = dataset_names[n];
         d.key = g.sources[n].key;
-        d.trace = trace_names[trace_index.at(fs::weakly_canonical(g.sources[n].trace).string())];
+        d.trace = trace_names[trace_index.at(trace_infos.at(g.sources[n].trace.string()).at("content_hash").get<std::string>())];
         d.content_hash = i.at("content_hash").get<std::string>();
         d.config_sha256 = i.at("config_sha256").get<std::string>();
         d.davn_version = i.at("davn_version").get<std::string>();
@@ -655,7 +687,7 @@ ReleaseResult make_release(const ReleaseOptions& options) {
             const auto repacked = formats::canonical_hash(to);
             if (repacked != tr.content_hash) {
                 throw Error(fmt::format("cannot release '{}': its repacked copy hashes to {}, not {}",
-                                        trace_files[t].string(), repacked.substr(0, 16), tr.content_hash.substr(0, 16)));
+                                        trace_files[t].string(), short_digest(repacked), short_digest(tr.content_hash)));
             }
             return std::string();
         });

@@ -55,7 +55,6 @@ private:
     const std::function<void(const Finding&)>& m_report;
 };
 
-std::string short_hash(const std::string& h) { return h.substr(0, 16); }
 
 // A folder for regenerated files, removed unless something differed.
 struct WorkDir {
@@ -164,8 +163,8 @@ void check_contents(const fs::path& bag, const ReleaseRecord& rec, const std::se
             if (present(manifest)) {
                 if (const auto h = sha256_file(bag / manifest); h != j.at("manifest_sha256")) {
                     wrong.push_back(fmt::format("ingested from a run whose manifest has sha256 {}, but {} has {}",
-                                                short_hash(j.at("manifest_sha256").get<std::string>()), manifest,
-                                                short_hash(h)));
+                                                short_digest(j.at("manifest_sha256").get<std::string>()), manifest,
+                                                short_digest(h)));
                 }
             }
             if (!j.contains("traffic")) {
@@ -174,7 +173,7 @@ void check_contents(const fs::path& bag, const ReleaseRecord& rec, const std::se
                 compare(wrong, "traffic", parameters_json(run->inputs.parameters), j.at("traffic"));
             }
         }
-        report(out, path, wrong, fmt::format("{}, content hash {}", formats::trace_layout, short_hash(t.content_hash)));
+        report(out, path, wrong, fmt::format("{}, content hash {}", formats::trace_layout, short_digest(t.content_hash)));
     }
 
     for (const auto& run : rec.runs) {
@@ -189,8 +188,8 @@ void check_contents(const fs::path& bag, const ReleaseRecord& rec, const std::se
         try {
             const auto m = traffic::read_manifest(bag / dir);
             if (m.job != run.job || traffic::job_key(m.inputs) != run.job) {
-                wrong.push_back(fmt::format("its manifest is of job {}, data/release.json says {}", short_hash(m.job),
-                                            short_hash(run.job)));
+                wrong.push_back(fmt::format("its manifest is of job {}, data/release.json says {}", short_digest(m.job),
+                                            short_digest(run.job)));
             }
             compare(wrong, "parameters", parameters_json(run.inputs.parameters), parameters_json(m.inputs.parameters));
             compare(wrong, "SUMO", run.inputs.sumo_version, m.inputs.sumo_version);
@@ -200,15 +199,15 @@ void check_contents(const fs::path& bag, const ReleaseRecord& rec, const std::se
                 if (file == "fcd.xml.gz" && !run.fcd) continue;  // released --no-fcd
                 if (!present(path)) continue;
                 if (const auto h = sha256_file(bag / path); h != digest) {
-                    out.mismatch(path, fmt::format("sha256 {} where the run's manifest says {}", short_hash(h),
-                                                   short_hash(digest)));
+                    out.mismatch(path, fmt::format("sha256 {} where the run's manifest says {}", short_digest(h),
+                                                   short_digest(digest)));
                 }
             }
             const auto scenario = bag / dir / "scenario";
             if (fs::is_directory(scenario, ec)) {
                 if (const auto h = traffic::scenario_hash(scenario); h != run.inputs.scenario_sha256) {
-                    wrong.push_back(fmt::format("its scenario hashes to {}, the run recorded {}", short_hash(h),
-                                                short_hash(run.inputs.scenario_sha256)));
+                    wrong.push_back(fmt::format("its scenario hashes to {}, the run recorded {}", short_digest(h),
+                                                short_digest(run.inputs.scenario_sha256)));
                 }
             }
         } catch (const Error& e) {
@@ -241,9 +240,9 @@ void check_contents(const fs::path& bag, const ReleaseRecord& rec, const std::se
         const auto t = traces.find(d.trace);
         if (t != traces.end() && j.at("trace_content_hash") != t->second.at("content_hash")) {
             wrong.push_back(fmt::format("replayed from a trace with content hash {}, but {} has {}",
-                                        short_hash(j.at("trace_content_hash").get<std::string>()),
+                                        short_digest(j.at("trace_content_hash").get<std::string>()),
                                         trace_path(rec.trace(d.trace)),
-                                        short_hash(t->second.at("content_hash").get<std::string>())));
+                                        short_digest(t->second.at("content_hash").get<std::string>())));
         }
         try {
             const auto text = read_file(bag / config_path(d));
@@ -278,7 +277,7 @@ void check_contents(const fs::path& bag, const ReleaseRecord& rec, const std::se
             wrong.push_back(fmt::format("its config {} cannot be read: {}", config_path(d), e.what()));
         }
         report(out, path, wrong, fmt::format("{}, content hash {}, trace and config match", formats::dataset_layout,
-                                             short_hash(d.content_hash)));
+                                             short_digest(d.content_hash)));
     }
 
     for (const auto& f : files_below(bag / "data")) {
@@ -339,13 +338,7 @@ std::vector<JobState> run_jobs(std::vector<Job>& jobs, const VerifyOptions& o, c
         if (o.progress) progress.update(static_cast<double>(++done));
         if (!status.ok()) {
             std::string tail;
-            std::error_code ec;
-            if (fs::exists(jobs[i].log, ec)) {
-                const auto lines = split_lines(read_file(jobs[i].log));
-                for (std::size_t k = lines.size() > 3 ? lines.size() - 3 : 0; k < lines.size(); ++k) {
-                    tail += (tail.empty() ? "" : " / ") + lines[k];
-                }
-            }
+            for (const auto& l : last_lines(jobs[i].log, 3)) tail += (tail.empty() ? "" : " / ") + l;
             out.mismatch(jobs[i].label, fmt::format("could not be regenerated ({}): {}", status.text(), tail));
         }
         return status.ok();
@@ -395,7 +388,7 @@ void regenerate_from_traces(const fs::path& bag, const ReleaseRecord& rec, const
             out.mismatch(dataset_path(d),
                          fmt::format("regenerated with content hash {}, the release has {} (made by davn {} ({}) with "
                                      "model version {}, this is {} ({}); kept: {})",
-                                     short_hash(found), short_hash(d.content_hash), d.davn_version, d.davn_commit,
+                                     short_digest(found), short_digest(d.content_hash), d.davn_version, d.davn_commit,
                                      d.model_version, version(), git_commit(), made.string()));
         }
     }
@@ -464,12 +457,12 @@ void regenerate_from_scratch(const fs::path& bag, const ReleaseRecord& rec, cons
         const auto found = j.value("content_hash", std::string());
         if (found == t.content_hash) {
             out.ok(trace_path(t), fmt::format("regenerated from scratch (SUMO, ingest): the same content hash {}",
-                                              short_hash(found)));
+                                              short_digest(found)));
         } else {
             work.keep = true;
             out.mismatch(trace_path(t), fmt::format("regenerated from scratch with content hash {}, the release has {} "
                                                     "(kept under {})",
-                                                    short_hash(found), short_hash(t.content_hash), work.path.string()));
+                                                    short_digest(found), short_digest(t.content_hash), work.path.string()));
         }
     }
     for (std::size_t n = 0; n < rec.datasets.size(); ++n) {
@@ -478,12 +471,12 @@ void regenerate_from_scratch(const fs::path& bag, const ReleaseRecord& rec, cons
         const auto j = describe_file(work.path / "datasets" / (d.name + ".h5"));
         const auto found = j.value("content_hash", std::string());
         if (found == d.content_hash) {
-            out.ok(dataset_path(d), fmt::format("regenerated from scratch: the same content hash {}", short_hash(found)));
+            out.ok(dataset_path(d), fmt::format("regenerated from scratch: the same content hash {}", short_digest(found)));
         } else {
             work.keep = true;
             out.mismatch(dataset_path(d), fmt::format("regenerated from scratch with content hash {}, the release has "
                                                       "{} (kept under {})",
-                                                      short_hash(found), short_hash(d.content_hash),
+                                                      short_digest(found), short_digest(d.content_hash),
                                                       work.path.string()));
         }
     }

@@ -543,6 +543,17 @@ TEST_CASE("a release may name datasets directly, with their traces and runs, and
     CHECK(r.status == 0);
     CHECK_THAT(r.out, Catch::Contains("ok       data/datasets/d010-s3-report.h5: regenerated from scratch"));
 
+    SECTION("a dataset named by the index and directly is released once") {
+        r = run_davn({"release", (sweep() / "index.json").string(), (sweep() / d["dataset"].get<std::string>()).string(),
+                      "-o", (dir / "b3").string(), "--name", "one", "--version", "0.1.0", "--date", "2026-12-01"});
+        INFO(r.err);
+        REQUIRE(r.status == 0);
+        CHECK(json::parse(read_file(dir / "b3/data/release.json"))["datasets"].size() == 2);
+        r = run_davn({"release", (sweep() / "index.json").string(), (sweep() / "index.json").string(), "-o",
+                      (dir / "b4").string(), "--name", "one", "--version", "0.1.0", "--date", "2026-12-01"});
+        CHECK(r.status == 2);
+        CHECK_THAT(r.err, Catch::Contains("one sweep's index.json"));
+    }
     SECTION("a dataset whose trace is not given is refused") {
         r = run_davn({"release", (sweep() / d["dataset"].get<std::string>()).string(), "-o", (dir / "b2").string(),
                       "--name", "one", "--version", "0.1.0", "--date", "2026-12-01"});
