@@ -290,40 +290,39 @@ void require_file(const fs::path& p, const std::string& what, const fs::path& na
 void gather_index(const fs::path& index, Gathered& g) {
     const auto dir = index.parent_path();
     json j;
+    std::vector<std::pair<fs::path, const char*>> sweep;  // file, what it is
     try {
         j = json::parse(read_file(index));
-    } catch (const json::exception& e) {
-        throw Error(fmt::format("cannot read {}: {}", index.string(), lower_first(e.what())));
-    }
-    if (!j.contains("datasets") || !j.at("datasets").is_array()) {
-        throw Error(fmt::format("cannot release {}: it is no sweep index (no list 'datasets')", index.string()));
-    }
-    g.sweep_name = j.value("sweep", "");
-    g.sweep_files.emplace_back(index, "index.json");
-    for (const char* key : {"sweep_file", "base_config"}) {
-        if (j.contains(key)) {
-            const auto p = dir / j.at(key).get<std::string>();
-            require_file(p, key == std::string("sweep_file") ? "the sweep file" : "the base config", index);
-            g.sweep_files.emplace_back(p, p.filename().string());
+        if (!j.contains("datasets") || !j.at("datasets").is_array()) {
+            throw Error(fmt::format("cannot release {}: it is no sweep index (no list 'datasets')", index.string()));
         }
-    }
-    for (const auto& d : j.at("datasets")) {
-        Source s;
-        try {
+        g.sweep_name = j.value("sweep", "");
+        for (const auto& [key, what] : {std::pair{"sweep_file", "the sweep file"}, {"base_config", "the base config"}}) {
+            if (j.contains(key)) sweep.emplace_back(dir / j.at(key).get<std::string>(), what);
+        }
+        for (const auto& d : j.at("datasets")) {
+            Source s;
             s.dataset = dir / d.at("dataset").get<std::string>();
             s.config = dir / d.at("config").get<std::string>();
             s.trace = dir / d.at("trace").get<std::string>();
             s.run = dir / d.at("run").get<std::string>();
             s.key = d.at("key").get<std::string>();
             s.parameters = d.value("parameters", json::object());
-        } catch (const json::exception& e) {
-            throw Error(fmt::format("cannot read {}: {}", index.string(), lower_first(e.what())));
+            g.sources.push_back(std::move(s));
         }
+    } catch (const json::exception& e) {
+        throw Error(fmt::format("cannot read {}: {}", index.string(), lower_first(e.what())));
+    }
+    g.sweep_files.emplace_back(index, "index.json");
+    for (const auto& [p, what] : sweep) {
+        require_file(p, what, index);
+        g.sweep_files.emplace_back(p, p.filename().string());
+    }
+    for (const auto& s : g.sources) {
         require_file(s.dataset, "the dataset", index);
         require_file(s.config, "the config", index);
         require_file(s.trace, "the trace", index);
         require_file(*s.run, "the run folder", index);
-        g.sources.push_back(std::move(s));
     }
 }
 

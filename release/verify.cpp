@@ -497,7 +497,7 @@ VerifyResult verify(const VerifyOptions& o, const std::function<void(const Findi
         out.add("MISSING", "data/release.json", "the release record: the files cannot be checked against it");
         return result;
     }
-    const auto rec = release_from_json(read_file(record_path), "data/release.json");
+    const auto rec = release_from_json(read_file(record_path), record_path.string());
     std::set<std::string> reported;
     for (const auto& f : bag_check.files) {
         if (f.status != "ok") reported.insert(f.path);

@@ -306,8 +306,21 @@ TEST_CASE("verify refuses a release record whose names leave the bag", "[release
     const auto r = verify(bag, {"--regenerate"});
     INFO(r.out << r.err);
     CHECK(r.status == 1);
-    CHECK_THAT(r.err, Catch::Contains("data/release.json") && Catch::Contains("'../../outside' is not a plain name"));
+    CHECK_THAT(r.err, Catch::Contains((bag / "data/release.json").string()) &&
+                          Catch::Contains("'../../outside' is not a plain name"));
     CHECK_FALSE(fs::exists(dir.path().parent_path() / "outside.h5"));
+}
+
+TEST_CASE("verify names a release record it cannot read", "[release]") {
+    TempDir dir("davn-release-record");
+    const auto bag = copy_of_bag(dir);
+    auto rec = json::parse(read_file(bag / "data/release.json"));
+    rec["datasets"][0]["steps"] = "many";
+    write_file(bag / "data/release.json", rec.dump(2) + "\n");
+    reseal(bag);
+    const auto r = verify(bag);
+    CHECK(r.status == 1);
+    CHECK_THAT(r.err, Catch::Contains("davn: error: cannot read " + (bag / "data/release.json").string() + ": "));
 }
 
 TEST_CASE("verify --regenerate replays every dataset to the same bytes", "[release]") {
@@ -442,6 +455,14 @@ TEST_CASE("release refuses what it cannot vouch for, naming it, and leaves no ou
         for (const auto& e : fs::directory_iterator(dir.path())) {
             CHECK_THAT(e.path().filename().string(), !Catch::Contains(".tmp"));
         }
+    }
+    SECTION("an index that is not one") {
+        write_file(dir / "index.json", R"({"sweep": "s", "datasets": [{"dataset": 3}]})");
+        const auto r = run_davn({"release", (dir / "index.json").string(), "-o", (dir / "bag").string(), "--name",
+                                 "x", "--version", "1.0.0", "--date", "2026-12-01"});
+        CHECK(r.status == 1);
+        CHECK_THAT(r.err, Catch::Contains("cannot read " + (dir / "index.json").string()));
+        CHECK_FALSE(fs::exists(dir / "bag"));
     }
     SECTION("a version or date that is not one") {
         auto r = run_davn({"release", (sweep() / "index.json").string(), "-o", (dir / "bag").string(), "--name", "x",
