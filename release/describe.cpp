@@ -7,6 +7,7 @@
 #include "pipeline/score.hpp"
 #include "pipeline/validate.hpp"
 #include "release/release.hpp"
+#include "traffic/manifest.hpp"
 
 namespace davn::release {
 
@@ -43,7 +44,7 @@ json describe_file(const std::filesystem::path& path) {
             j["steps"] = i.step_count;
             j["records"] = i.record_count;
             j["vehicles"] = i.vehicle_count;
-            if (i.traffic) j["traffic"] = parameters_json(i.traffic->parameters);
+            if (i.traffic) j["traffic"] = traffic::parameters_json(i.traffic->parameters);
         }
         return j.dump();
     }));

@@ -55,30 +55,13 @@ std::string config_path(const DatasetRecord& d) { return "data/configs/" + d.nam
 std::string trace_path(const TraceRecord& t) { return "data/traces/" + t.name + ".h5"; }
 std::string run_path(const RunRecord& r) { return "data/runs/" + r.name; }
 
-json parameters_json(const traffic::Parameters& p) {
-    return {{"density_veh_per_km", p.density_veh_per_km}, {"seed", p.seed},
-            {"duration_ms", p.duration_ms},               {"warmup_ms", p.warmup_ms},
-            {"aggressive_share", p.aggressive_share},     {"emergency_share", p.emergency_share}};
-}
-
-traffic::Parameters parameters_from_json(const json& j) {
-    traffic::Parameters p;
-    p.density_veh_per_km = j.at("density_veh_per_km").get<double>();
-    p.seed = j.at("seed").get<std::uint64_t>();
-    p.duration_ms = j.at("duration_ms").get<std::int64_t>();
-    p.warmup_ms = j.at("warmup_ms").get<std::int64_t>();
-    p.aggressive_share = j.at("aggressive_share").get<double>();
-    p.emergency_share = j.at("emergency_share").get<double>();
-    return p;
-}
-
 json to_json(const ReleaseRecord& r) {
     json runs = json::array(), traces = json::array(), datasets = json::array();
     for (const auto& x : r.runs) {
         runs.push_back({{"name", x.name},
                         {"path", run_path(x)},
                         {"job", x.job},
-                        {"parameters", parameters_json(x.inputs.parameters)},
+                        {"parameters", traffic::parameters_json(x.inputs.parameters)},
                         {"sumo_version", x.inputs.sumo_version},
                         {"scenario_sha256", x.inputs.scenario_sha256},
                         {"fcd", x.fcd}});
@@ -182,7 +165,7 @@ ReleaseRecord release_from_json(const std::string& text, const std::string& sour
             RunRecord run;
             run.name = x.at("name").get<std::string>();
             run.job = x.at("job").get<std::string>();
-            run.inputs.parameters = parameters_from_json(x.at("parameters"));
+            run.inputs.parameters = traffic::parameters_from_json(x.at("parameters"));
             run.inputs.sumo_version = x.at("sumo_version").get<std::string>();
             run.inputs.scenario_sha256 = x.at("scenario_sha256").get<std::string>();
             run.fcd = x.at("fcd").get<bool>();
@@ -604,7 +587,7 @@ ReleaseResult make_release(const ReleaseOptions& options) {
     for (std::size_t t = 0; t < trace_files.size(); ++t) {
         const auto& ti = trace_infos.at(trace_files[t].string());
         if (manifests[t]) trace_names.push_back(run_label(manifests[t]->inputs.parameters, varying));
-        else if (ti.contains("traffic")) trace_names.push_back(run_label(parameters_from_json(ti.at("traffic")), varying));
+        else if (ti.contains("traffic")) trace_names.push_back(run_label(traffic::parameters_from_json(ti.at("traffic")), varying));
         else trace_names.push_back(fmt::format("trace{}", t + 1));
         trace_keys.push_back(ti.at("content_hash").get<std::string>());
     }

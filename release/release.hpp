@@ -72,9 +72,6 @@ struct ReleaseRecord {
 };
 
 nlohmann::json to_json(const ReleaseRecord& r);
-// A run's parameters as the record (and describe_file) write them.
-nlohmann::json parameters_json(const traffic::Parameters& p);
-traffic::Parameters parameters_from_json(const nlohmann::json& j);
 // davn::Error naming `source` and the key when the text is no release record.
 ReleaseRecord release_from_json(const std::string& text, const std::string& source);
 

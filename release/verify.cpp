@@ -170,7 +170,7 @@ void check_contents(const fs::path& bag, const ReleaseRecord& rec, const std::se
             if (!j.contains("traffic")) {
                 wrong.push_back(fmt::format("records no traffic run, but data/release.json gives it run {}", run->name));
             } else {
-                compare(wrong, "traffic", parameters_json(run->inputs.parameters), j.at("traffic"));
+                compare(wrong, "traffic", traffic::parameters_json(run->inputs.parameters), j.at("traffic"));
             }
         }
         report(out, path, wrong, fmt::format("{}, content hash {}", formats::trace_layout, short_digest(t.content_hash)));
@@ -191,7 +191,7 @@ void check_contents(const fs::path& bag, const ReleaseRecord& rec, const std::se
                 wrong.push_back(fmt::format("its manifest is of job {}, data/release.json says {}", short_digest(m.job),
                                             short_digest(run.job)));
             }
-            compare(wrong, "parameters", parameters_json(run.inputs.parameters), parameters_json(m.inputs.parameters));
+            compare(wrong, "parameters", traffic::parameters_json(run.inputs.parameters), traffic::parameters_json(m.inputs.parameters));
             compare(wrong, "SUMO", run.inputs.sumo_version, m.inputs.sumo_version);
             compare(wrong, "scenario hash", run.inputs.scenario_sha256, m.inputs.scenario_sha256);
             for (const auto& [file, digest] : m.files) {

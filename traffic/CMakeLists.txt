@@ -12,5 +12,4 @@ target_include_directories(davn_traffic PUBLIC ${PROJECT_SOURCE_DIR})
 set_source_files_properties(scenario.cpp PROPERTIES COMPILE_DEFINITIONS
   DAVN_SOURCE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios/ring")
 target_link_libraries(davn_traffic
-  PUBLIC davn_ingest davn_common
-  PRIVATE nlohmann_json::nlohmann_json)
+  PUBLIC davn_ingest davn_common nlohmann_json::nlohmann_json)

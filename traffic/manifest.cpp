@@ -15,6 +15,23 @@ namespace davn::traffic {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
+json parameters_json(const Parameters& p) {
+    return {{"density_veh_per_km", p.density_veh_per_km}, {"seed", p.seed},
+            {"duration_ms", p.duration_ms},               {"warmup_ms", p.warmup_ms},
+            {"aggressive_share", p.aggressive_share},     {"emergency_share", p.emergency_share}};
+}
+
+Parameters parameters_from_json(const json& j) {
+    Parameters p;
+    p.density_veh_per_km = j.at("density_veh_per_km").get<double>();
+    p.seed = j.at("seed").get<std::uint64_t>();
+    p.duration_ms = j.at("duration_ms").get<std::int64_t>();
+    p.warmup_ms = j.at("warmup_ms").get<std::int64_t>();
+    p.aggressive_share = j.at("aggressive_share").get<double>();
+    p.emergency_share = j.at("emergency_share").get<double>();
+    return p;
+}
+
 std::string manifest_text(const Manifest& m) {
     const auto& p = m.inputs.parameters;
     json j;
@@ -29,15 +46,8 @@ std::string manifest_text(const Manifest& m) {
     j["command_line"] = m.command_line;
     j["job"] = m.job;
     j["scenario"] = {{"name", "ring"}, {"sha256", m.inputs.scenario_sha256}};
-    j["parameters"] = {
-        {"density_veh_per_km", p.density_veh_per_km},
-        {"seed", p.seed},
-        {"duration_ms", p.duration_ms},
-        {"warmup_ms", p.warmup_ms},
-        {"step_ms", step_ms},
-        {"aggressive_share", p.aggressive_share},
-        {"emergency_share", p.emergency_share},
-    };
+    j["parameters"] = parameters_json(p);
+    j["parameters"]["step_ms"] = step_ms;
     j["vehicles"] = {{"total", m.vehicles.total},
                      {"ordinary", m.vehicles.ordinary},
                      {"aggressive", m.vehicles.aggressive},
@@ -85,14 +95,7 @@ Manifest read_manifest(const fs::path& run_dir) {
                                 run_dir.string(), text(j, "format"), manifest_format));
     }
     try {
-        const auto& pj = j.at("parameters");
-        auto& p = m.inputs.parameters;
-        p.density_veh_per_km = pj.at("density_veh_per_km").get<double>();
-        p.seed = pj.at("seed").get<std::uint64_t>();
-        p.duration_ms = pj.at("duration_ms").get<std::int64_t>();
-        p.warmup_ms = pj.at("warmup_ms").get<std::int64_t>();
-        p.aggressive_share = pj.at("aggressive_share").get<double>();
-        p.emergency_share = pj.at("emergency_share").get<double>();
+        m.inputs.parameters = parameters_from_json(j.at("parameters"));
         m.inputs.sumo_version = j.at("sumo").at("version").get<std::string>();
         m.sumo_program = text(j.at("sumo"), "program");
         m.sumo_exit_status = j.at("sumo").value("exit_status", -1);

@@ -6,6 +6,8 @@
 
 #include "traffic/run.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -41,6 +43,11 @@ struct Manifest {
     double wall_time_s = 0.0;
     std::map<std::string, std::string> files;  // path in the folder -> sha256, the manifest excepted
 };
+
+// A run's parameters as the manifest's "parameters" hold them (step_ms
+// aside), and back; davn::Error (through nlohmann) on a missing key.
+nlohmann::json parameters_json(const Parameters& p);
+Parameters parameters_from_json(const nlohmann::json& j);
 
 // The manifest as JSON text (keys sorted, two-space indent, final newline).
 std::string manifest_text(const Manifest& m);
