@@ -246,6 +246,12 @@ RunResult run_traffic(const RunOptions& o) {
     manifest.inputs.parameters = p;
     manifest.inputs.scenario_sha256 = scenario_hash(scenario);
 
+    // A sweep's runs/ or a cluster job's folder may not exist yet.
+    if (const auto parent = o.run_dir.lexically_normal().parent_path(); !parent.empty()) {
+        std::error_code ec;
+        fs::create_directories(parent, ec);
+        if (ec) throw Error(fmt::format("cannot make folder '{}': {}", parent.string(), ec.message()));
+    }
     AtomicOutput out(o.run_dir, o.force, AtomicOutput::Kind::directory);
     const fs::path dir = out.temp_path();
 

@@ -154,6 +154,15 @@ TEST_CASE("a short real run records a complete, checked run folder", "[traffic][
     }
 }
 
+TEST_CASE("davn traffic makes the folders its output goes in", "[traffic][sumo]") {
+    TempDir tmp("davn-traffic");
+    const auto run = tmp / "out/runs/r1";
+    const auto r = run_davn({"traffic", "--density", "10", "--seed", "3", "--duration", "4", "-o", run.string()});
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK(manifest_of(run)["status"] == "ok");
+}
+
 TEST_CASE("a warm-up is simulated first and records from the warm-up time on",
           "[traffic][sumo]") {
     TempDir tmp("davn-traffic");
