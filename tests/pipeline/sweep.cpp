@@ -14,27 +14,13 @@ using davn::test::TempDir;
 
 namespace {
 
-std::string sweep_text(const std::string& grid) {
-    return fmt::format(R"(name = "t"
-[traffic]
-densities = [10]
-seeds = [3]
-duration = 20
-[replay]
-config = "{}"
-[replay.grid]
-{}
-)",
-                       (davn::test::source_dir() / "data/configs/report.toml").string(), grid);
-}
-
 nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(davn::test::read_file(p)); }
 
 } // namespace
 
 TEST_CASE("a sweep runs each stage once and reuses what is stored", "[pipeline][sweep]") {
     TempDir dir;
-    davn::test::write_file(dir / "s.toml", sweep_text(R"("uav.range_m" = [400, 450])"));
+    davn::test::write_file(dir / "s.toml", davn::test::short_sweep_text(R"("uav.range_m" = [400, 450])"));
     const auto out = dir / "out";
     auto r = run_davn({"sweep", (dir / "s.toml").string(), "-o", out.string(), "-j", "2"});
     INFO(r.err);
@@ -87,7 +73,7 @@ TEST_CASE("a sweep runs each stage once and reuses what is stored", "[pipeline][
         const auto trace = out / index["datasets"][0]["trace"].get<std::string>();
         const auto run_time = fs::last_write_time(run_dir / "manifest.json");
         const auto trace_sum = davn::sha256_file(trace);
-        davn::test::write_file(dir / "s.toml", sweep_text(R"("uav.range_m" = [400, 480])"));
+        davn::test::write_file(dir / "s.toml", davn::test::short_sweep_text(R"("uav.range_m" = [400, 480])"));
         r = run_davn({"sweep", (dir / "s.toml").string(), "-o", out.string()});
         REQUIRE(r.status == 0);
         CHECK_THAT(r.err, Catch::Contains("4 jobs, 1 to run, 3 up to date"));
@@ -112,7 +98,7 @@ TEST_CASE("a sweep runs each stage once and reuses what is stored", "[pipeline][
 
 TEST_CASE("sweep --list prints the job list and runs nothing", "[pipeline][sweep]") {
     TempDir dir;
-    davn::test::write_file(dir / "s.toml", sweep_text(R"("channel.interference" = ["all", "none"])"));
+    davn::test::write_file(dir / "s.toml", davn::test::short_sweep_text(R"("channel.interference" = ["all", "none"])"));
     const auto r = run_davn({"sweep", (dir / "s.toml").string(), "-o", (dir / "out").string(), "--list"});
     REQUIRE(r.status == 0);
     const auto jobs = nlohmann::json::parse(r.out)["jobs"];
@@ -136,9 +122,9 @@ TEST_CASE("sweep file errors exit 2 and name the key", "[pipeline][sweep][errors
     };
     check("[traffic]\ndensities = [10]\nspeed = 3\n", "unknown sweep key 'traffic.speed'");
     check("[traffic]\nseeds = [1]\n", "missing 'traffic.densities'");
-    check(sweep_text(R"("uav.range" = [1, 2])"), "unknown config key 'uav.range'");
-    check(sweep_text(R"("uav.range_m" = ["far"])"), "wrong type for 'uav.range_m'");
-    check(sweep_text(R"("uav.speeds_kmh" = [5, 10])"), "the key holds a list, so give a list of lists");
+    check(davn::test::short_sweep_text(R"("uav.range" = [1, 2])"), "unknown config key 'uav.range'");
+    check(davn::test::short_sweep_text(R"("uav.range_m" = ["far"])"), "wrong type for 'uav.range_m'");
+    check(davn::test::short_sweep_text(R"("uav.speeds_kmh" = [5, 10])"), "the key holds a list, so give a list of lists");
     check("[traffic]\ndensities = [-5]\n", "invalid value -5 for 'traffic.densities' at " + (dir / "s.toml").string() +
                                               ":2:13: must be a number above 0");
     check("[traffic]\ndensities = [10]\nduration = 3600.1\n",

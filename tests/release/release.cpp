@@ -27,17 +27,7 @@ namespace {
 const fs::path& sweep() {
     static TempDir dir("davn-release-sweep");
     static const fs::path out = [] {
-        write_file(dir / "s.toml", fmt::format(R"(name = "t"
-[traffic]
-densities = [10]
-seeds = [3]
-duration = 20
-[replay]
-config = "{}"
-[replay.grid]
-"uav.range_m" = [400, 450]
-)",
-                                               (davn::test::source_dir() / "data/configs/report.toml").string()));
+        write_file(dir / "s.toml", davn::test::short_sweep_text(R"("uav.range_m" = [400, 450])"));
         const auto r = run_davn({"sweep", (dir / "s.toml").string(), "-o", (dir / "out").string(), "-j", "2"});
         if (r.status != 0) FAIL("the sweep failed: " << r.err);
         return dir / "out";

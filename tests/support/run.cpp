@@ -74,4 +74,9 @@ void write_file(const fs::path& path, const std::string& text) {
     }
 }
 
+std::string short_sweep_text(const std::string& grid) {
+    return "name = \"t\"\n[traffic]\ndensities = [10]\nseeds = [3]\nduration = 20\n[replay]\nconfig = \"" +
+           (source_dir() / "data/configs/report.toml").string() + "\"\n[replay.grid]\n" + grid + "\n";
+}
+
 } // namespace davn::test

@@ -39,4 +39,8 @@ std::filesystem::path source_dir();  // the davn source tree
 std::string read_file(const std::filesystem::path& path);
 void write_file(const std::filesystem::path& path, const std::string& text);
 
+// A sweep file of one 20 s SUMO run (10 veh/km, seed 3) replayed with the
+// report's config over `grid` (the lines of its [replay.grid]).
+std::string short_sweep_text(const std::string& grid);
+
 } // namespace davn::test
