@@ -186,12 +186,13 @@ BagCheck check_bag(const fs::path& dir) {
                 continue;
             }
             if (!present_set.contains(path)) {
-                checks[path] = {"MISSING", path, fmt::format("listed in {}", name)};
+                checks[path] = {"MISSING", path, fmt::format("listed in {}", name), ""};
             } else if (const auto found = sha256_file(dir / path); found != digest) {
                 checks[path] = {"MISMATCH", path,
-                                fmt::format("sha256 {} where {} says {}", short_digest(found), name, short_digest(digest))};
+                                fmt::format("sha256 {} where {} says {}", short_digest(found), name, short_digest(digest)),
+                                found};
             } else {
-                checks[path] = {"ok", path, ""};
+                checks[path] = {"ok", path, "", found};
             }
         }
     };
@@ -201,10 +202,10 @@ BagCheck check_bag(const fs::path& dir) {
     for (const auto& p : present) {
         if (is_payload(p)) payload.push_back(p);
         if (checks.contains(p) || p == tagmanifest_name) continue;
-        checks[p] = {"EXTRA", p, fmt::format("in no manifest ({})", is_payload(p) ? manifest_name : tagmanifest_name)};
+        checks[p] = {"EXTRA", p, fmt::format("in no manifest ({})", is_payload(p) ? manifest_name : tagmanifest_name), ""};
     }
     for (const auto& p : odd_entries_below(dir)) {
-        checks[p] = {"EXTRA", p, "not a regular file (a bag holds files and folders only)"};
+        checks[p] = {"EXTRA", p, "not a regular file (a bag holds files and folders only)", ""};
     }
     for (auto& [p, c] : checks) r.files.push_back(std::move(c));
 

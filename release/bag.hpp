@@ -27,6 +27,7 @@ struct FileCheck {
     std::string status;
     std::string path;  // relative to the bag, "data/..." or a tag file
     std::string detail;
+    std::string sha256;  // the file's digest, when it was read
 };
 
 struct BagCheck {

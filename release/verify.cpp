@@ -127,7 +127,12 @@ void report(Findings& out, const std::string& path, const std::vector<std::strin
 // payload against the record: every file under data/ must be one it
 // accounts for. `reported` holds the paths the bag check already named.
 void check_contents(const fs::path& bag, const ReleaseRecord& rec, const std::set<std::string>& reported,
-                    Findings& out) {
+                    const std::map<std::string, std::string>& digests, Findings& out) {
+    // The bag check read every file once; its digests serve again here.
+    auto digest_of = [&](const std::string& path) {
+        const auto it = digests.find(path);
+        return it != digests.end() ? it->second : sha256_file(bag / path);
+    };
     std::set<std::string> claimed{"data/release.json"};
     auto present = [&](const std::string& path) {
         claimed.insert(path);
@@ -161,7 +166,7 @@ void check_contents(const fs::path& bag, const ReleaseRecord& rec, const std::se
             // provenance_sha256); the manifest proves every file of the run.
             const auto manifest = run_path(*run) + "/manifest.json";
             if (present(manifest)) {
-                if (const auto h = sha256_file(bag / manifest); h != j.at("manifest_sha256")) {
+                if (const auto h = digest_of(manifest); h != j.at("manifest_sha256")) {
                     wrong.push_back(fmt::format("ingested from a run whose manifest has sha256 {}, but {} has {}",
                                                 short_digest(j.at("manifest_sha256").get<std::string>()), manifest,
                                                 short_digest(h)));
@@ -198,7 +203,7 @@ void check_contents(const fs::path& bag, const ReleaseRecord& rec, const std::se
                 const auto path = dir + "/" + file;
                 if (file == "fcd.xml.gz" && !run.fcd) continue;  // released --no-fcd
                 if (!present(path)) continue;
-                if (const auto h = sha256_file(bag / path); h != digest) {
+                if (const auto h = digest_of(path); h != digest) {
                     out.mismatch(path, fmt::format("sha256 {} where the run's manifest says {}", short_digest(h),
                                                    short_digest(digest)));
                 }
@@ -499,10 +504,12 @@ VerifyResult verify(const VerifyOptions& o, const std::function<void(const Findi
     }
     const auto rec = release_from_json(read_file(record_path), record_path.string());
     std::set<std::string> reported;
+    std::map<std::string, std::string> digests;
     for (const auto& f : bag_check.files) {
         if (f.status != "ok") reported.insert(f.path);
+        if (!f.sha256.empty()) digests[f.path] = f.sha256;
     }
-    check_contents(o.bag, rec, reported, out);
+    check_contents(o.bag, rec, reported, digests, out);
     if (result.ok()) check_tags(o.bag, rec, out);
     if (o.regenerate == Regenerate::none) return result;
     if (!result.ok()) {
