@@ -23,6 +23,8 @@ struct TrafficArgs {
     bool force = false;
     std::string out;
     std::string scenario;
+    std::string expect_sumo;
+    std::string expect_scenario;
 };
 
 // The full command line, as the kernel holds it (main keeps argv to itself).
@@ -60,8 +62,12 @@ void add_traffic(CLI::App& app) {
         ->capture_default_str();
     sub->add_flag("--force", args->force, "replace an existing RUN_DIR");
     sub->add_option("--scenario", args->scenario,
-                    "scenario folder (default: the source tree's data/scenarios/ring)");
+                    "scenario folder (default: scenarios/ring of davn's data folder, see DAVN_DATA_DIR)");
     sub->add_option("-o,--output", args->out, "the run folder to create")->required();
+    sub->add_option("--expect-sumo", args->expect_sumo,
+                    "fail unless SUMO reports this version (a planned job's, as 'sumo --version' prints it)");
+    sub->add_option("--expect-scenario", args->expect_scenario,
+                    "fail unless the scenario's hash is this sha256 (a planned job's)");
 
     sub->callback([args] {
         traffic::RunOptions o;
@@ -71,6 +77,8 @@ void add_traffic(CLI::App& app) {
         o.force = args->force;
         o.run_dir = args->out;
         o.scenario_dir = args->scenario;
+        o.expect_sumo_version = args->expect_sumo;
+        o.expect_scenario_sha256 = args->expect_scenario;
         o.command_line = command_line();
         const auto r = traffic::run_traffic(o);
         if (!r.ok) {

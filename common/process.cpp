@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <fcntl.h>
 #include <sys/wait.h>
+#include <sys/prctl.h>
 #include <unistd.h>
 
 namespace davn {
@@ -73,6 +74,7 @@ Process Process::start(const Command& c) {
     std::fflush(stdout);
     std::fflush(stderr);
     Process p;
+    const pid_t parent = ::getpid();
     p.m_pid = ::fork();
     if (p.m_pid < 0) {
         if (c.pipe_output) {
@@ -84,6 +86,13 @@ Process Process::start(const Command& c) {
     if (p.m_pid == 0) {
         if (c.own_process_group) {
             ::setpgid(0, 0);
+        }
+        // A davn killed outright (SIGKILL, a cluster's time limit) takes its
+        // children along, instead of leaving a SUMO writing for an hour into
+        // a temporary nobody will commit.
+        ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (::getppid() != parent) {
+            ::_exit(127);  // the parent died before prctl took effect
         }
         const int devnull = ::open("/dev/null", O_RDONLY);
         if (devnull >= 0) {

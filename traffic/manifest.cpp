@@ -64,7 +64,7 @@ std::string manifest_text(const Manifest& m) {
         };
     }
     j["collision_records"] = m.collision_records;
-    j["wall_time_s"] = std::round(m.wall_time_s * 1000.0) / 1000.0;
+    j["clock"] = m.clock;
     j["files"] = m.files;
     return j.dump(2) + "\n";
 }
@@ -90,7 +90,7 @@ Manifest read_manifest(const fs::path& run_dir) {
         throw Error(fmt::format("cannot use run folder '{}': its manifest says status '{}', not 'ok'",
                                 run_dir.string(), m.status));
     }
-    if (text(j, "format") != manifest_format) {
+    if (text(j, "format") != manifest_format && text(j, "format") != "davn-traffic-run/1") {
         throw Error(fmt::format("cannot use run folder '{}': its manifest has format '{}', not '{}'",
                                 run_dir.string(), text(j, "format"), manifest_format));
     }
@@ -121,7 +121,7 @@ Manifest read_manifest(const fs::path& run_dir) {
             m.recording = rec;
         }
         m.collision_records = j.value("collision_records", std::uint64_t{0});
-        m.wall_time_s = j.value("wall_time_s", 0.0);
+        m.clock = text(j, "clock");
         m.files = j.value("files", std::map<std::string, std::string>{});
     } catch (const json::exception& e) {
         throw Error(fmt::format("cannot read '{}': {}", path.string(), e.what()));

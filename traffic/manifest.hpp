@@ -17,7 +17,9 @@
 
 namespace davn::traffic {
 
-inline constexpr const char* manifest_format = "davn-traffic-run/1";
+// v2: SUMO ran with its clock frozen ("clock"); no wall time, so the same
+// job gives the same manifest. Readers take v1 too.
+inline constexpr const char* manifest_format = "davn-traffic-run/2";
 
 // What the run check found in the FCD (when it got that far).
 struct Recording {
@@ -40,7 +42,7 @@ struct Manifest {
     VehicleCounts vehicles;
     std::optional<Recording> recording;
     std::uint64_t collision_records = 0;
-    double wall_time_s = 0.0;
+    std::string clock;               // SUMO's frozen clock; empty in v1 manifests
     std::map<std::string, std::string> files;  // path in the folder -> sha256, the manifest excepted
 };
 

@@ -182,7 +182,7 @@ std::string job_key(const RunInputs& in) {
     // v2: vehicles evenly spaced on each lane when the lanes do not divide N.
     const auto& p = in.parameters;
     const auto text = fmt::format(
-        "davn traffic job v2\nsumo {}\nscenario {}\ndensity {:.17g}\nseed {}\nduration_ms {}\n"
+        "davn traffic job v3\nsumo {}\nscenario {}\ndensity {:.17g}\nseed {}\nduration_ms {}\n"
         "warmup_ms {}\nstep_ms {}\naggressive {:.17g}\nemergency {:.17g}\n",
         in.sumo_version, in.scenario_sha256, p.density_veh_per_km, p.seed, p.duration_ms, p.warmup_ms, step_ms,
         p.aggressive_share, p.emergency_share);
@@ -245,6 +245,18 @@ RunResult run_traffic(const RunOptions& o) {
     Manifest manifest;
     manifest.inputs.parameters = p;
     manifest.inputs.scenario_sha256 = scenario_hash(scenario);
+    const fs::path sumo = require_sumo();
+    manifest.inputs.sumo_version = program_version(sumo);
+    if (!o.expect_scenario_sha256.empty() && o.expect_scenario_sha256 != manifest.inputs.scenario_sha256) {
+        throw Error(fmt::format("this job was planned for the scenario with sha256 {}, but the scenario at '{}' "
+                                "has {}: plan the sweep again on this machine, or give it the planned scenario",
+                                o.expect_scenario_sha256, scenario.string(), manifest.inputs.scenario_sha256));
+    }
+    if (!o.expect_sumo_version.empty() && o.expect_sumo_version != manifest.inputs.sumo_version) {
+        throw Error(fmt::format("this job was planned for '{}', but '{}' is '{}': plan the sweep again on this "
+                                "machine, or run it where the planned SUMO is",
+                                o.expect_sumo_version, sumo.string(), manifest.inputs.sumo_version));
+    }
 
     // A sweep's runs/ or a cluster job's folder may not exist yet.
     if (const auto parent = o.run_dir.lexically_normal().parent_path(); !parent.empty()) {
@@ -255,9 +267,7 @@ RunResult run_traffic(const RunOptions& o) {
     AtomicOutput out(o.run_dir, o.force, AtomicOutput::Kind::directory);
     const fs::path dir = out.temp_path();
 
-    const fs::path sumo = require_sumo();
     const fs::path netconvert = require_netconvert();
-    manifest.inputs.sumo_version = program_version(sumo);
     manifest.davn_version = version();
     manifest.davn_commit = git_commit();
     manifest.sumo_program = sumo.string();
@@ -265,6 +275,7 @@ RunResult run_traffic(const RunOptions& o) {
     manifest.netconvert_version = program_version(netconvert);
     manifest.command_line = o.command_line;
     manifest.job = job_key(manifest.inputs);
+    manifest.clock = fmt::format("{} UTC (libfaketime)", frozen_clock);
 
     RunResult result;
     result.counts = vehicle_quotas(vehicle_count(p.density_veh_per_km), p.aggressive_share, p.emergency_share);
@@ -276,6 +287,7 @@ RunResult run_traffic(const RunOptions& o) {
     if (std::getenv("SUMO_HOME") == nullptr && fs::is_directory("/usr/share/sumo", ec)) {
         env.emplace_back("SUMO_HOME", "/usr/share/sumo");
     }
+    for (auto& v : frozen_clock_env()) env.push_back(std::move(v));
 
     std::optional<std::string> failure;
     try {
@@ -387,7 +399,6 @@ RunResult run_traffic(const RunOptions& o) {
         manifest.failure = result.failure = *failure;
     }
     result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    manifest.wall_time_s = result.wall_time_s;
     manifest.files = file_hashes(dir);
     write_file(dir / "manifest.json", manifest_text(manifest));
 

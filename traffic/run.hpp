@@ -57,6 +57,10 @@ struct RunOptions {
     Parameters parameters;
     std::filesystem::path run_dir;
     std::filesystem::path scenario_dir;     // empty: default_scenario_dir()
+    // A planned job's SUMO and scenario: a run on a machine with others
+    // fails (davn::Error) before it starts. Empty: not checked.
+    std::string expect_sumo_version;
+    std::string expect_scenario_sha256;
     bool force = false;                     // replace an existing run_dir
     std::vector<std::string> command_line;  // recorded in the manifest as given
     bool show_progress = true;

@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include <cstdlib>
+
 namespace davn::traffic {
 
 namespace fs = std::filesystem;
@@ -41,5 +43,38 @@ std::string program_version(const fs::path& program) {
 }
 
 std::string sumo_version() { return program_version(require_sumo()); }
+
+std::vector<std::pair<std::string, std::optional<std::string>>> frozen_clock_env() {
+    fs::path lib;
+    std::error_code ec;
+    if (const char* given = std::getenv("DAVN_FAKETIME_LIB"); given != nullptr && *given != '\0') {
+        lib = given;
+        if (!fs::is_regular_file(lib, ec)) {
+            throw Error(fmt::format("cannot use DAVN_FAKETIME_LIB='{}': no such file", given));
+        }
+    } else {
+        // Debian's libfaketime, under the multiarch folder of this machine.
+        for (const auto& e : fs::directory_iterator("/usr/lib", ec)) {
+            const auto candidate = e.path() / "faketime" / "libfaketime.so.1";
+            if (fs::is_regular_file(candidate, ec)) {
+                lib = candidate;
+                break;
+            }
+        }
+        if (lib.empty()) {
+            throw Error("cannot find libfaketime (/usr/lib/*/faketime/libfaketime.so.1), which davn traffic runs "
+                        "SUMO under for reproducible outputs; install it with 'apt-get install libfaketime' or "
+                        "'make deps', or name a copy with DAVN_FAKETIME_LIB");
+        }
+    }
+    std::string preload = lib.string();
+    if (const char* other = std::getenv("LD_PRELOAD"); other != nullptr && *other != '\0') {
+        preload += std::string(" ") + other;
+    }
+    return {{"LD_PRELOAD", preload},
+            {"FAKETIME", frozen_clock},  // no '@' or offset: the clock stands still
+            {"FAKETIME_DONT_FAKE_MONOTONIC", "1"},
+            {"TZ", "UTC"}};
+}
 
 } // namespace davn::traffic

@@ -4,7 +4,10 @@
 // The SUMO programs davn runs, and their versions.
 
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace davn::traffic {
 
@@ -19,5 +22,15 @@ std::string program_version(const std::filesystem::path& program);
 
 // The version of the sumo that a traffic run would use: what enters job keys.
 std::string sumo_version();
+
+// SUMO and netconvert date every output ("generated on ...") and log their
+// wall time; no option turns that off in 1.15. Run under libfaketime with the
+// clock frozen at the Unix epoch (UTC), the same job gives the same bytes.
+inline constexpr const char* frozen_clock = "1970-01-01 00:00:00";
+
+// The environment that freezes the clock for a SUMO program; davn::Error
+// saying how to install libfaketime when it is missing (DAVN_FAKETIME_LIB
+// names another copy).
+std::vector<std::pair<std::string, std::optional<std::string>>> frozen_clock_env();
 
 } // namespace davn::traffic

@@ -47,13 +47,14 @@ TEST_CASE("the same SUMO job run twice gives the same trace and dataset content 
         r = run_davn({"replay", (dir / fmt::format("t{}.h5", n)).string(), "-o",
                       (dir / fmt::format("d{}.h5", n)).string()});
         REQUIRE(r.status == 0);
-        // SUMO dates its FCD header to the second.
+        // SUMO dates its FCD header to the second (under a frozen clock, which this shows).
         std::this_thread::sleep_for(std::chrono::milliseconds(1100));
     }
-    // The sources differ (the header's date), and the traces say so in their provenance...
+    // The FCD is the same bytes; the manifests differ (each records its own
+    // command line, with its run folder), and the traces say so in their provenance...
     const auto fcd1 = root_attr(dir / "t1.h5", "fcd_sha256"), fcd2 = root_attr(dir / "t2.h5", "fcd_sha256");
     CHECK(fcd1.size() == 64);
-    CHECK(fcd1 != fcd2);
+    CHECK(fcd1 == fcd2);
     CHECK(root_attr(dir / "t1.h5", "provenance_sha256") != root_attr(dir / "t2.h5", "provenance_sha256"));
     // ...but their content, and so every dataset replayed from them, is the same.
     const auto trace = validated_hash(dir / "t1.h5");

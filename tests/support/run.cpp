@@ -55,6 +55,7 @@ TempDir::~TempDir() {
 }
 
 fs::path source_dir() { return DAVN_SOURCE_DIR; }
+fs::path davn_binary() { return DAVN_BINARY; }
 
 std::string read_file(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);

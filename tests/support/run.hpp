@@ -36,6 +36,7 @@ private:
 };
 
 std::filesystem::path source_dir();  // the davn source tree
+std::filesystem::path davn_binary(); // the davn of this build
 std::string read_file(const std::filesystem::path& path);
 void write_file(const std::filesystem::path& path, const std::string& text);
 

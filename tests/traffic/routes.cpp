@@ -261,7 +261,7 @@ TEST_CASE("job_key changes with every input", "[traffic]") {
     other.parameters.aggressive_share = 0.2;
     CHECK(k != job_key(other));
     // The definition in docs/TRAFFIC.md, written out.
-    CHECK(k == davn::sha256_hex("davn traffic job v2\nsumo SUMO 1.15.0\nscenario abc\ndensity 75\nseed 1\n"
+    CHECK(k == davn::sha256_hex("davn traffic job v3\nsumo SUMO 1.15.0\nscenario abc\ndensity 75\nseed 1\n"
                                 "duration_ms 3600000\nwarmup_ms 0\nstep_ms 400\naggressive 0.14999999999999999\n"
                                 "emergency 0.029999999999999999\n"));
 }
@@ -279,7 +279,7 @@ TEST_CASE("read_manifest refuses folders whose run did not succeed", "[traffic]"
     CHECK_THROWS_WITH(read_manifest(tmp.path()), Catch::StartsWith("cannot parse '"));
     davn::test::write_file(tmp / "manifest.json", R"({"status": "ok", "format": "other/2"})");
     CHECK_THROWS_WITH(read_manifest(tmp.path()), Catch::EndsWith("its manifest has format 'other/2', not "
-                                                                 "'davn-traffic-run/1'"));
+                                                                 "'davn-traffic-run/2'"));
     davn::test::write_file(tmp / "manifest.json", R"({"status": "ok", "format": "davn-traffic-run/1"})");
     CHECK_THROWS_WITH(read_manifest(tmp.path()), Catch::StartsWith("cannot read '"));
     // The recorded fixture is a good run: davn traffic --density 10 --seed 1 --duration 60.
@@ -301,7 +301,7 @@ TEST_CASE("a manifest reads back as written", "[traffic]") {
     m.vehicles = {100, 75, 20, 5};
     m.recording = Recording{150, 800, 60'400, 15000, 123, 633.8, 640.2};
     m.files = {{"fcd.xml.gz", "h"}};
-    m.wall_time_s = 1.235;  // stored to the millisecond
+    m.clock = "1970-01-01 00:00:00 UTC (libfaketime)";
     davn::test::write_file(tmp / "manifest.json", manifest_text(m));
     CHECK(manifest_text(read_manifest(tmp.path())) == manifest_text(m));
 }

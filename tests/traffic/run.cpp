@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
+#include <thread>
 #include <sys/stat.h>
 
 using davn::test::read_file;
@@ -74,7 +76,8 @@ TEST_CASE("a short real run records a complete, checked run folder", "[traffic][
     }
     const auto m = manifest_of(run);
     CHECK(m["status"] == "ok");
-    CHECK(m["format"] == "davn-traffic-run/1");
+    CHECK(m["format"] == "davn-traffic-run/2");
+    CHECK(m["clock"] == "1970-01-01 00:00:00 UTC (libfaketime)");
     CHECK_THAT(m["sumo"]["version"].get<std::string>(), Catch::Contains("SUMO"));
     CHECK(m["sumo"]["exit_status"] == 0);
     CHECK(m["parameters"]["seed"] == 3);
@@ -93,7 +96,7 @@ TEST_CASE("a short real run records a complete, checked run folder", "[traffic][
     CHECK(m["davn"]["commit"].is_string());
     CHECK(m["scenario"]["sha256"].get<std::string>().size() == 64);
     CHECK(m["job"].get<std::string>().size() == 64);
-    CHECK(m["wall_time_s"].get<double>() > 0.0);
+    CHECK_FALSE(m.contains("wall_time_s"));  // a measurement, not a record of what made the run
 
     // Every file is listed with its sha256, and nothing else.
     std::size_t files = 0;
@@ -161,6 +164,60 @@ TEST_CASE("davn traffic makes the folders its output goes in", "[traffic][sumo]"
     INFO(r.err);
     REQUIRE(r.status == 0);
     CHECK(manifest_of(run)["status"] == "ok");
+}
+
+TEST_CASE("the same job run twice gives the same bytes in every file", "[traffic][sumo][determinism]") {
+    TempDir tmp("davn-traffic");
+    // The same relative -o from two folders: the command line is part of the manifest.
+    for (const char* d : {"a", "b"}) {
+        fs::create_directories(tmp / d);
+        const auto r = davn::test::run("/bin/sh", {"-c", std::string("cd '") + (tmp / d).string() + "' && '" +
+                                                             davn::test::davn_binary().string() + "' traffic --density 10 --seed 3 "
+                                                                           "--duration 8 -o run"});
+        INFO(r.err);
+        REQUIRE(r.status == 0);
+        // SUMO dates its outputs to the second: without the frozen clock the
+        // second run would differ in every "generated on" line.
+        std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+    }
+    std::size_t files = 0;
+    for (const auto& e : fs::recursive_directory_iterator(tmp / "a/run")) {
+        if (!e.is_regular_file()) continue;
+        const auto rel = fs::relative(e.path(), tmp / "a/run");
+        INFO(rel.string());
+        CHECK(davn::sha256_file(e.path()) == davn::sha256_file(tmp / "b/run" / rel));
+        ++files;
+    }
+    CHECK(files == 11);
+    CHECK_THAT(davn::test::read_file(tmp / "a/run/collisions.xml"), Catch::Contains("generated on 1970-01-01 00:00:00"));
+}
+
+TEST_CASE("a planned traffic job refuses another SUMO or scenario, saying which", "[traffic][sumo][errors]") {
+    TempDir tmp("davn-traffic");
+    const std::vector<std::string> job{"traffic", "--density", "10", "--seed", "3", "--duration", "4"};
+    auto with = [&](std::vector<std::string> extra) {
+        auto args = job;
+        args.insert(args.end(), extra.begin(), extra.end());
+        return run_davn(args);
+    };
+    const auto sumo = with({"--expect-sumo", "Eclipse SUMO sumo Version 1.14.1", "-o", (tmp / "r1").string()});
+    CHECK(sumo.status == 1);
+    CHECK_THAT(sumo.err, Catch::Contains("planned for 'Eclipse SUMO sumo Version 1.14.1'") &&
+                             Catch::Contains("Version 1.15"));
+    CHECK_FALSE(fs::exists(tmp / "r1"));
+    const auto scenario = with({"--expect-scenario", std::string(64, 'a'), "-o", (tmp / "r2").string()});
+    CHECK(scenario.status == 1);
+    CHECK_THAT(scenario.err, Catch::Contains("planned for the scenario with sha256 aaaa"));
+    CHECK_FALSE(fs::exists(tmp / "r2"));
+    // The planned values of this machine pass.
+    const auto m = [&] {
+        const auto r = with({"-o", (tmp / "r3").string()});
+        REQUIRE(r.status == 0);
+        return manifest_of(tmp / "r3");
+    }();
+    const auto ok = with({"--expect-sumo", m["sumo"]["version"].get<std::string>(), "--expect-scenario",
+                          m["scenario"]["sha256"].get<std::string>(), "-o", (tmp / "r4").string()});
+    CHECK(ok.status == 0);
 }
 
 TEST_CASE("a warm-up is simulated first and records from the warm-up time on",
