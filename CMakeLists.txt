@@ -49,6 +49,51 @@ if(DAVN_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
+# davn's data folder, found by common/data.cpp beside the binary. In the
+# build tree share/davn links to the sources, so an edit needs no
+# re-configure; workflow/ is linked even before it exists.
+set(DAVN_BUILD_DATA ${PROJECT_BINARY_DIR}/share/davn)
+file(MAKE_DIRECTORY ${DAVN_BUILD_DATA})
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/data/scenarios ${DAVN_BUILD_DATA}/scenarios SYMBOLIC)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/data/configs ${DAVN_BUILD_DATA}/configs SYMBOLIC)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/schemas ${DAVN_BUILD_DATA}/schemas SYMBOLIC)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/workflow ${DAVN_BUILD_DATA}/workflow SYMBOLIC)
+
+# Installed: PREFIX/bin/davn (cli/) and copies in PREFIX/share/davn. The
+# paths are fixed, not GNUInstallDirs', since data_dir() looks exactly there.
+install(DIRECTORY data/scenarios data/configs DESTINATION share/davn)
+install(DIRECTORY schemas DESTINATION share/davn
+        FILES_MATCHING PATTERN "*.json" PATTERN "*.md")
+install(DIRECTORY workflow DESTINATION share/davn USE_SOURCE_PERMISSIONS OPTIONAL
+        PATTERN ".*" EXCLUDE PATTERN "__pycache__" EXCLUDE)
+install(FILES README.md DESTINATION share/doc/davn)
+install(FILES LICENSE DESTINATION share/doc/davn OPTIONAL)
+install(DIRECTORY docs DESTINATION share/doc/davn FILES_MATCHING PATTERN "*.md")
+
+# `make package`: a Debian package of the installed files under /usr.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME davn)
+set(CPACK_PACKAGE_DIRECTORY ${PROJECT_BINARY_DIR}/package)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGE_DESCRIPTION [[
+davn runs SUMO on a ring highway, stores the traffic as HDF5 traces and
+replays UAV channel, queue, energy and safety models over them into
+versioned, checksummed HDF5 datasets for drone placement.]])
+set(DAVN_MAINTAINER "davn maintainers <maintainers@davn.invalid>" CACHE STRING
+    "The Maintainer field of the Debian package")
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${DAVN_MAINTAINER}")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+# The libraries come from dpkg-shlibdeps; SUMO is run (under libfaketime's
+# frozen clock), not linked.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "sumo, libfaketime")
+# SUMO's XML schemas, for SUMO_HOME=/usr/share/sumo.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "sumo-tools")
+include(CPack)
+
 if(DAVN_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -5,14 +5,17 @@ config ?= release
 BUILD  := build/$(config)
 DAVN   := $(BUILD)/davn
 JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
+PREFIX ?= /usr/local
 
-# Debian 12 packages davn needs to build, test and make datasets.
+# Debian 12 packages davn needs to build, test, package (dpkg-dev) and make
+# datasets, alone or as a Snakemake workflow on Slurm (workflow/).
 DEBIAN_PACKAGES := build-essential cmake pkg-config git \
   libeigen3-dev libpugixml-dev libhdf5-dev zlib1g-dev libssl-dev \
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev catch2 \
-  sumo sumo-tools \
+  sumo sumo-tools libfaketime \
   python3-h5py python3-numpy python3-matplotlib \
-  clang-14 libclang-rt-14-dev time
+  clang-14 libclang-rt-14-dev time dpkg-dev \
+  snakemake slurm-wlm munge
 
 CMAKE_FLAGS_release  := -DCMAKE_BUILD_TYPE=Release
 CMAKE_FLAGS_debug    := -DCMAKE_BUILD_TYPE=Debug
@@ -25,7 +28,7 @@ endif
 
 export SUMO_HOME ?= /usr/share/sumo
 
-.PHONY: all deps configure build davn test dataset dataset-quick bench fuzz clean help
+.PHONY: all deps configure build davn test dataset dataset-quick bench fuzz install package clean help
 
 all: build
 
@@ -36,6 +39,8 @@ help:
 	@echo "make dataset-quick a short sweep for a quick look"
 	@echo "make bench         run the benchmarks in bench/"
 	@echo "make fuzz          run the libFuzzer targets (FUZZ_SECONDS=60 each)"
+	@echo "make install       build davn and install it with its data (PREFIX=$(PREFIX))"
+	@echo "make package       build, then a Debian package of the same files in $(BUILD)/package"
 	@echo "make deps          install the Debian packages that are missing"
 
 deps:
@@ -74,6 +79,15 @@ dataset-quick: davn
 
 bench: build
 	bench/run $(BUILD)
+
+install: davn
+	cmake --install $(BUILD) --prefix $(PREFIX)
+
+# cpack installs the whole project, building everything first (CMake's
+# preinstall), so the build is explicit here.
+package: build
+	cd $(BUILD) && cpack -G DEB
+	@ls $(BUILD)/package/*.deb
 
 FUZZ_SECONDS ?= 60
 # Only the fuzz targets: the fuzz build instruments the libraries, which

@@ -14,3 +14,4 @@ add_executable(davn
   verify.cpp)
 target_link_libraries(davn PRIVATE davn_release davn_pipeline davn_common CLI11::CLI11 nlohmann_json::nlohmann_json davn_flags)
 set_target_properties(davn PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+install(TARGETS davn RUNTIME DESTINATION bin)

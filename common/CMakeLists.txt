@@ -10,6 +10,7 @@ add_custom_target(davn_version_stamp
   VERBATIM)
 add_library(davn_common STATIC
   error.cpp
+  data.cpp
   sha256.cpp
   files.cpp
   log.cpp

@@ -8,8 +8,5 @@ add_library(davn_traffic STATIC
   run.cpp
   manifest.cpp)
 target_include_directories(davn_traffic PUBLIC ${PROJECT_SOURCE_DIR})
-# Where `davn traffic` finds the ring scenario unless given --scenario.
-set_source_files_properties(scenario.cpp PROPERTIES COMPILE_DEFINITIONS
-  DAVN_SOURCE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios/ring")
 target_link_libraries(davn_traffic
   PUBLIC davn_ingest davn_common nlohmann_json::nlohmann_json)

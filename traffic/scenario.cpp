@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "traffic/scenario.hpp"
 
+#include "common/data.hpp"
 #include "common/error.hpp"
 #include "common/sha256.hpp"
 #include "ingest/net.hpp"
@@ -8,10 +9,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-
-#ifndef DAVN_SOURCE_SCENARIO_DIR
-#define DAVN_SOURCE_SCENARIO_DIR "data/scenarios/ring"
-#endif
 
 namespace davn::traffic {
 
@@ -31,7 +28,7 @@ const std::vector<std::string>& netconvert_options() {
     return options;
 }
 
-fs::path default_scenario_dir() { return fs::path(DAVN_SOURCE_SCENARIO_DIR); }
+fs::path default_scenario_dir() { return data_dir() / "scenarios/ring"; }
 
 std::string scenario_hash(const fs::path& scenario_dir) {
     Sha256 h;

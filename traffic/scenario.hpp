@@ -38,7 +38,7 @@ inline constexpr double max_vehicle_speed_mps = 200.0 / 3.6;
 // netconvert's arguments, run in the run folder (part of the scenario hash).
 const std::vector<std::string>& netconvert_options();
 
-// The scenario folder of the source tree (data/scenarios/ring).
+// The ring scenario of davn's data folder (data_dir()/scenarios/ring).
 std::filesystem::path default_scenario_dir();
 
 // sha256 over the scenario's input files (name and content, in name order)

@@ -226,7 +226,8 @@ TEST_CASE("validate names the bad argument", "[traffic]") {
 
 TEST_CASE("scenario_hash follows the scenario files", "[traffic]") {
     davn::test::TempDir tmp("davn-scenario");
-    const auto src = default_scenario_dir();
+    // The sources' copy: data_dir() looks beside the running binary, this test.
+    const auto src = davn::test::source_dir() / "data/scenarios/ring";
     for (const char* f : {"ring.nod.xml", "ring.edg.xml", "vtypes.add.xml"}) {
         fs::copy_file(src / f, tmp.path() / f);
     }

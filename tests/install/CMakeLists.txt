@@ -1,0 +1,6 @@
+# SPDX-License-Identifier: MIT
+# `cmake --install` into a temporary prefix, then the installed davn run
+# outside the source tree (needs SUMO, like the traffic tests).
+add_test(NAME install.prefix
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} $<TARGET_FILE:davn>)
+set_tests_properties(install.prefix PROPERTIES TIMEOUT 120)

@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# davn installed into a temporary prefix runs from any folder without the
+# source tree, makes the same bytes as the build tree's davn, and
+# names DAVN_DATA_DIR when it cannot find its data.
+# Usage: install.sh CMAKE BUILD_DIR BUILD_DAVN
+set -euo pipefail
+
+if [[ $# -ne 3 ]]; then
+    echo "usage: install.sh CMAKE BUILD_DIR BUILD_DAVN" >&2
+    exit 2
+fi
+cmake=$1 build=$2 build_davn=$3
+
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/davn-install-XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+unset DAVN_DATA_DIR
+
+fail() {
+    echo "FAIL: $*" >&2
+    exit 1
+}
+
+# Runs a command, its output kept in $tmp/log; the log is shown when it fails.
+run() {
+    local status=0
+    "$@" >"$tmp/log" 2>&1 || status=$?
+    [[ $status -eq 0 ]] || { cat "$tmp/log" >&2; fail "exit $status: $*"; }
+}
+
+prefix=$tmp/prefix
+run "$cmake" --install "$build" --prefix "$prefix"
+for f in bin/davn share/davn/scenarios/ring/ring.nod.xml share/davn/scenarios/ring/ring.edg.xml \
+         share/davn/scenarios/ring/vtypes.add.xml share/davn/configs/report.toml \
+         share/davn/schemas/dataset-v1.json share/davn/schemas/trace-v1.json \
+         share/doc/davn/README.md share/doc/davn/docs/TRAFFIC.md; do
+    [[ -f $prefix/$f ]] || fail "cmake --install left out $f"
+done
+[[ -x $prefix/bin/davn ]] || fail "the installed davn is not executable"
+links=$(find "$prefix" -type l)
+[[ -z $links ]] || fail "cmake --install made links instead of copies: $links"
+
+# The same commands from two folders outside the source tree, each binary
+# called as `davn` so the recorded command lines agree: the same bytes.
+pipeline() {  # BIN_DIR DIR
+    local bin=$1 dir=$2
+    [[ $(PATH=$bin:$PATH command -v davn) == "$bin/davn" ]] || fail "davn on PATH is not $bin/davn"
+    mkdir "$dir" && cd "$dir"
+    PATH=$bin:$PATH run davn traffic --density 10 --seed 3 --duration 20 -o run
+    PATH=$bin:$PATH run davn ingest run -o trace.h5
+    PATH=$bin:$PATH run davn replay trace.h5 --config "$prefix/share/davn/configs/report.toml" -o dataset.h5
+    PATH=$bin:$PATH run davn validate dataset.h5
+    cd "$tmp"
+}
+pipeline "$prefix/bin" "$tmp/installed"
+pipeline "$(dirname "$build_davn")" "$tmp/build"
+for f in run/manifest.json run/fcd.xml.gz trace.h5 dataset.h5; do
+    cmp "$tmp/build/$f" "$tmp/installed/$f" || fail "the installed davn made another $f than the build tree's"
+done
+
+# Expects exit 1 and a message naming DAVN_DATA_DIR from `davn traffic`.
+work=$tmp/work
+expect_data_error() {
+    local davn=$1 status=0
+    rm -rf "$work" && mkdir "$work" && cd "$work"
+    "$davn" traffic --density 10 --seed 3 --duration 4 -o run >"$tmp/log" 2>&1 || status=$?
+    cd "$tmp"
+    [[ $status -eq 1 ]] || { cat "$tmp/log" >&2; fail "exit $status, not 1, with DAVN_DATA_DIR='${DAVN_DATA_DIR-}'"; }
+    grep -q DAVN_DATA_DIR "$tmp/log" || { cat "$tmp/log" >&2; fail "the message does not name DAVN_DATA_DIR"; }
+    [[ ! -e $work/run ]] || fail "a run was made without the data"
+}
+
+# The binary alone: neither $tmp/share/davn nor $tmp/alone/share/davn exists.
+mkdir "$tmp/alone"
+cp "$prefix/bin/davn" "$tmp/alone/davn"
+[[ ! -e $tmp/share && ! -e $tmp/alone/share ]] || fail "data beside the copied binary"
+expect_data_error "$tmp/alone/davn"
+DAVN_DATA_DIR='' expect_data_error "$tmp/alone/davn"
+
+DAVN_DATA_DIR=$prefix/share/davn pipeline "$tmp/alone" "$tmp/alone-run"
+cmp "$tmp/installed/dataset.h5" "$tmp/alone-run/dataset.h5" \
+    || fail "the copied binary with DAVN_DATA_DIR made another dataset"
+
+# A variable that points at a folder without the scenario is refused.
+mkdir "$tmp/empty"
+DAVN_DATA_DIR=$tmp/empty expect_data_error "$prefix/bin/davn"
+grep -q "cannot use DAVN_DATA_DIR '$tmp/empty'" "$tmp/log" || { cat "$tmp/log" >&2; fail "the message does not name the folder"; }
+echo "ok: the installed davn runs without the source tree"
