@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -13,6 +15,7 @@
 #include <random>
 #include <system_error>
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 namespace davn {
@@ -23,11 +26,33 @@ namespace {
 
 fs::path temp_sibling(const fs::path& target) {
     // The name only has to be unique among concurrent writers; it never
-    // reaches an output, so a nondeterministic source is fine here.
+    // reaches an output, so a nondeterministic source is fine here. The host
+    // and PID let a later run tell a killed writer's leftovers from a live one.
     std::random_device rd;
-    const auto tag = fmt::format(".{}.tmp-{}-{:08x}", target.filename().string(),
+    const auto tag = fmt::format(".{}.tmp-{}-{}-{:08x}", target.filename().string(), host_name(),
                                  static_cast<long>(::getpid()), rd());
     return target.parent_path() / tag;
+}
+
+// The newest modification time of a file, or of anything in a folder.
+fs::file_time_type last_change(const fs::path& p) {
+    std::error_code ec;
+    auto newest = fs::last_write_time(p, ec);
+    if (fs::is_directory(p, ec)) {
+        for (const auto& e : fs::recursive_directory_iterator(p, ec)) {
+            const auto t = fs::last_write_time(e.path(), ec);
+            if (!ec && t > newest) newest = t;
+        }
+    }
+    return newest;
+}
+
+// Whether PID runs a davn here (not another program that reused the number).
+bool davn_runs(long pid) {
+    std::error_code ec;
+    const auto exe = fs::read_symlink(fmt::format("/proc/{}/exe", pid), ec);
+    if (!ec) return exe.filename().string().starts_with("davn");
+    return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;  // not ours to read: trust the PID
 }
 
 } // namespace
@@ -38,7 +63,10 @@ AtomicOutput::AtomicOutput(fs::path target, bool force, Kind kind)
         m_target = m_target.parent_path();
     }
     std::error_code ec;
-    if (fs::exists(m_target, ec) && !m_force) {
+    // An empty folder holds nothing to lose (an engine may make it before
+    // the job that fills it): rename() replaces it.
+    const bool empty_folder = m_kind == Kind::directory && fs::is_directory(m_target, ec) && fs::is_empty(m_target, ec);
+    if (fs::exists(m_target, ec) && !m_force && !empty_folder) {
         throw UsageError(fmt::format("'{}' exists; use --force to replace it", m_target.string()));
     }
     const auto parent = m_target.parent_path().empty() ? fs::path(".") : m_target.parent_path();
@@ -115,6 +143,55 @@ std::vector<std::string> last_lines(const fs::path& path, std::size_t count) {
     for (std::string l; std::getline(in, l);) all.push_back(std::move(l));
     if (all.size() > count) all.erase(all.begin(), all.end() - static_cast<std::ptrdiff_t>(count));
     return all;
+}
+
+std::string host_name() {
+    char name[256] = {};
+    if (::gethostname(name, sizeof name - 1) != 0) return "unknown";
+    std::string h(name);
+    for (auto& c : h) {
+        if (c == '/' || c == '-') c = '_';  // the name's fields are split at '-'
+    }
+    return h;
+}
+
+std::vector<Temporary> temporaries_in(const fs::path& folder, std::chrono::seconds max_age) {
+    std::vector<Temporary> out;
+    std::error_code ec;
+    const auto here = host_name();
+    for (const auto& e : fs::directory_iterator(folder, ec)) {
+        const auto name = e.path().filename().string();
+        const auto at = name.rfind(".tmp-");
+        if (name.size() < 2 || name[0] != '.' || at == std::string::npos || at < 2) continue;
+        // ".NAME.tmp-HOST-PID-RANDOM", split from the right: HOST holds no '-'.
+        const auto fields = name.substr(at + 5);
+        const auto last = fields.rfind('-');
+        const auto middle = last == std::string::npos ? std::string::npos : fields.rfind('-', last - 1);
+        if (middle == std::string::npos) continue;
+        Temporary t;
+        t.path = e.path();
+        t.target = folder / name.substr(1, at - 1);
+        t.host = fields.substr(0, middle);
+        try {
+            t.pid = std::stol(fields.substr(middle + 1, last - middle - 1));
+        } catch (const std::exception&) {
+            continue;
+        }
+        if (t.host == here) {
+            t.alive = davn_runs(t.pid);
+            if (!t.alive) t.why_stale = fmt::format("process {} on {} is gone", t.pid, t.host);
+        } else {
+            const auto idle = fs::file_time_type::clock::now() - last_change(t.path);
+            t.alive = idle < max_age;
+            if (!t.alive) {
+                t.why_stale = fmt::format("untouched for {} h, written on host {}",
+                                          std::chrono::duration_cast<std::chrono::hours>(idle).count(), t.host);
+            }
+        }
+        out.push_back(std::move(t));
+    }
+    std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.path < b.path; });
+    return out;
 }
 
 std::string read_file(const fs::path& path) {

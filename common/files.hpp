@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -17,7 +18,8 @@ class AtomicOutput {
 public:
     enum class Kind { file, directory };
 
-    // Refuses (davn::Error) an existing target unless `force`.
+    // Refuses (davn::Error) an existing target unless `force`, or for a
+    // folder, unless it is empty.
     AtomicOutput(std::filesystem::path target, bool force, Kind kind = Kind::file);
     ~AtomicOutput();
     AtomicOutput(const AtomicOutput&) = delete;
@@ -53,5 +55,25 @@ void write_file(const std::filesystem::path& path, std::string_view text);
 // The last `count` lines of a text file (a log's end, for a message); none
 // when it cannot be read.
 std::vector<std::string> last_lines(const std::filesystem::path& path, std::size_t count);
+
+// A temporary an AtomicOutput left in `folder`: its name records the host
+// and PID of the writer (".NAME.tmp-HOST-PID-RANDOM").
+struct Temporary {
+    std::filesystem::path path;
+    std::filesystem::path target;  // the final name it was written for
+    std::string host;
+    long pid = 0;
+    bool alive = false;       // its writer runs, or (on another host) it changed within max_age
+    std::string why_stale;    // "process 123 on h is gone", "untouched for 26 h on host h"
+};
+
+// The temporaries in `folder` (not below it). A writer on this host is
+// alive while its PID runs davn; on another host (a shared filesystem) the
+// PID says nothing here, so a temporary counts as alive until nothing in it
+// changed for `max_age`.
+std::vector<Temporary> temporaries_in(const std::filesystem::path& folder, std::chrono::seconds max_age);
+
+// This machine's host name, as temporaries record it.
+std::string host_name();
 
 } // namespace davn

@@ -40,6 +40,22 @@ TEST_CASE("atomic output refuses an existing target unless forced", "[common][at
     CHECK(davn::test::read_file(target) == "new");
 }
 
+TEST_CASE("atomic folder output replaces an empty folder, never a full one", "[common][atomic]") {
+    davn::test::TempDir dir;
+    const auto target = dir / "run";
+    fs::create_directory(target);  // as Snakemake makes the folder of a job's output
+    {
+        AtomicOutput out(target, false, AtomicOutput::Kind::directory);
+        davn::test::write_file(out.temp_path() / "manifest.json", "{}");
+        out.commit();
+    }
+    CHECK(davn::test::read_file(target / "manifest.json") == "{}");
+    CHECK_THROWS_AS(AtomicOutput(target, false, AtomicOutput::Kind::directory), davn::UsageError);
+    // A file target is never taken for a folder.
+    davn::test::write_file(dir / "f", "");
+    CHECK_THROWS_AS(AtomicOutput(dir / "f", false, AtomicOutput::Kind::directory), davn::UsageError);
+}
+
 TEST_CASE("atomic folder output can be kept under a diagnosis name", "[common][atomic]") {
     davn::test::TempDir dir;
     const auto target = dir / "run";
