@@ -8,6 +8,8 @@ add_library(davn_pipeline STATIC
   score.cpp
   steps.cpp
   trajectories.cpp
+  plan.cpp
+  slurm.cpp
   sweep.cpp
   validate.cpp)
 target_include_directories(davn_pipeline PUBLIC ${PROJECT_SOURCE_DIR})

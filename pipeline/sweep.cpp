@@ -140,29 +140,6 @@ std::string value_toml(const toml::node& n) {
 }
 
 
-json node_json(const toml::node& n) {
-    if (auto f = n.as_floating_point()) return f->get();
-    if (auto i = n.as_integer()) return i->get();
-    if (auto b = n.as_boolean()) return b->get();
-    if (auto s = n.as_string()) return s->get();
-    if (const auto* arr = n.as_array()) {
-        json out = json::array();
-        for (const auto& e : *arr) out.push_back(node_json(e));
-        return out;
-    }
-    return nullptr;
-}
-
-// A parameter of the index as a typed JSON value (its TOML text read back).
-json parameter_json(const std::string& text) {
-    try {
-        const auto doc = toml::parse("value = " + text);
-        return node_json(*doc.get("value"));
-    } catch (const toml::parse_error&) {
-        return text;
-    }
-}
-
 // A traffic parameter outside what a run accepts, as the sweep file's key
 // and place: "invalid value 3600.1 s for 'traffic.duration' at s.toml:5:12: ...".
 UsageError traffic_problem(const SweepSpec& spec, const traffic::Problem& p) {
@@ -197,11 +174,16 @@ SweepSpec load_sweep(const fs::path& path) {
     } catch (const toml::parse_error& e) {
         throw UsageError(fmt::format("cannot parse {}: {}", place(path, e.source()), e.description()));
     }
-    check_keys(doc, {"name", "output", "traffic", "replay"}, "", path);
+    check_keys(doc, {"name", "output", "store", "traffic", "replay"}, "", path);
     SweepSpec s;
     s.source = path;
     s.name = doc["name"].value_or(path.stem().string());
-    s.output_dir = doc["output"].value_or(std::string("out/") + s.name);
+    // Paths in the file are the file's: they resolve against its folder.
+    s.output_dir = doc["output"] ? path.parent_path() / doc["output"].value_or(std::string())
+                                 : fs::path("out") / s.name;
+    if (auto store = doc["store"].value<std::string>()) {
+        s.store_dir = path.parent_path() / *store;
+    }
 
     const toml::table empty;
     const auto* traffic = doc["traffic"].as_table();
@@ -258,10 +240,31 @@ SweepSpec load_sweep(const fs::path& path) {
     return s;
 }
 
+namespace {
+
+// The store as seen from the output folder, where every command runs.
+fs::path store_from_output(const SweepSpec& spec) {
+    if (spec.store_dir.empty()) return ".";
+    const auto out = fs::absolute(spec.output_dir).lexically_normal();
+    const auto store = fs::absolute(spec.store_dir).lexically_normal();
+    const auto rel = store.lexically_relative(out);
+    return rel.empty() ? store : rel;
+}
+
+fs::path in_store(const fs::path& store, const fs::path& p) { return store == "." ? p : store / p; }
+
+} // namespace
+
 SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, const std::string& scenario_sha256) {
     SweepPlan plan;
+    plan.name = spec.name;
+    plan.store = store_from_output(spec);
+    plan.sumo_version = sumo_version;
+    plan.scenario_sha256 = scenario_sha256;
+    plan.sweep_file = fs::path("sweep") / spec.source.filename();
+    if (!spec.base_config.empty()) plan.base_config = fs::path("sweep") / spec.base_config.filename();
     const Config base = spec.base_config.empty() ? Config{} : load_config(spec.base_config);
-    const auto out = spec.output_dir;
+    const auto& store = plan.store;
 
     // Every combination of the replay grid, as (key, value) lists.
     std::vector<std::vector<std::pair<std::string, std::string>>> variants{{}};
@@ -303,10 +306,14 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
         SweepJob run;
         run.kind = "traffic";
         run.key = traffic::job_key(inputs);
-        run.output = out / "runs" / short_digest(run.key);
+        run.group = short_digest(run.key);
+        run.output = in_store(store, fs::path("runs") / short_digest(run.key));
+        // The planned SUMO and scenario travel with the job: a node that has
+        // others exits 1 saying which, instead of making a run under this key.
         run.args = {"traffic", "--density", number_text(density), "--seed", std::to_string(seed),
                     "--duration", seconds_text(duration), "--warmup", seconds_text(warmup),
                     "--aggressive", number_text(aggressive), "--emergency", number_text(emergency),
+                    "--expect-sumo", sumo_version, "--expect-scenario", scenario_sha256,
                     "-o", run.output.string()};
         run.label = fmt::format("traffic density {} seed {}", number_text(density), seed);
         run.parameters = traffic_params;
@@ -317,8 +324,10 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
         ingest.kind = "ingest";
         ingest.key = sha256_hex(fmt::format("ingest\n{}\ncontent hash {}\n{}\n", formats::trace_layout,
                                             formats::content_hash_version, run.key));
-        ingest.output = out / "traces" / (short_digest(ingest.key) + ".h5");
+        ingest.group = run.group;
+        ingest.output = in_store(store, fs::path("traces") / (short_digest(ingest.key) + ".h5"));
         ingest.args = {"ingest", run.output.string(), "-o", ingest.output.string()};
+        ingest.inputs = {run.output};
         ingest.depends = {run_index};
         ingest.label = fmt::format("ingest density {} seed {}", number_text(density), seed);
         ingest.parameters = traffic_params;
@@ -336,20 +345,21 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
                     c.seed = *dataset_seed;
                 }
                 validate(c);  // the combination, once every grid value is in
-                const auto text = normalised_text(c);
                 SweepJob r;
                 r.kind = "replay";
+                r.config_text = normalised_text(c);
                 r.key = sha256_hex(fmt::format("replay\nmodel {}\n{}\ntrace {}\nper_vehicle {}\n{}", models::model_version,
-                                               formats::dataset_layout, ingest.key, spec.per_vehicle, text));
-                const auto config_file = out / "configs" / (short_digest(r.key) + ".toml");
-                r.output = out / "datasets" / (short_digest(r.key) + ".h5");
+                                               formats::dataset_layout, ingest.key, spec.per_vehicle, r.config_text));
+                r.group = run.group;
+                const auto config_file = in_store(store, fs::path("configs") / (short_digest(r.key) + ".toml"));
+                r.output = in_store(store, fs::path("datasets") / (short_digest(r.key) + ".h5"));
                 r.args = {"replay", ingest.output.string(), "--config", config_file.string(), "-o",
                           r.output.string(), "--quiet"};
                 if (spec.per_vehicle) {
                     r.args.push_back("--per-vehicle");
                 }
+                r.inputs = {ingest.output, config_file};
                 r.depends = {ingest_index};
-                r.inputs = {{config_file, text}};
                 r.parameters = traffic_params;
                 std::string grid_text;
                 for (const auto& [k, v] : variant) {
@@ -365,25 +375,42 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
     return plan;
 }
 
-std::string jobs_json(const SweepPlan& plan) {
-    json jobs = json::array();
-    for (std::size_t i = 0; i < plan.jobs.size(); ++i) {
-        const auto& j = plan.jobs[i];
-        json params = json::object();
-        for (const auto& [k, v] : j.parameters) {
-            params[k] = parameter_json(v);
+void write_plan(const SweepSpec& spec, const SweepPlan& plan, const fs::path& davn_binary) {
+    const auto& out = spec.output_dir;
+    const auto jobs_file = out / "jobs.json";
+    std::error_code ec;
+    if (fs::exists(jobs_file, ec)) {
+        const auto other = read_plan(jobs_file).name;
+        if (other != plan.name) {
+            throw UsageError(fmt::format(
+                "cannot plan sweep '{}' in {}: it holds sweep '{}' ({}); give each sweep its own output "
+                "folder, and let them share runs and traces with store = \"...\" in the sweep files",
+                plan.name, out.string(), other, jobs_file.string()));
         }
-        jobs.push_back({{"index", i},
-                        {"kind", j.kind},
-                        {"key", j.key},
-                        {"args", j.args},
-                        {"output", j.output.string()},
-                        {"depends", j.depends},
-                        {"parameters", params}});
     }
-    return json({{"jobs", jobs}}).dump(2) + "\n";
+    const auto store = (out / plan.store).lexically_normal();
+    for (const auto& d : {out / "logs", out / "sweep", store / "runs", store / "traces", store / "configs",
+                          store / "datasets"}) {
+        fs::create_directories(d, ec);
+        if (ec) throw Error(fmt::format("cannot make folder '{}': {}", d.string(), ec.message()));
+    }
+    // A copy of the sweep file and its base config, as a record of what made
+    // the folder (a release takes them).
+    write_file_atomically(out / plan.sweep_file, read_file(spec.source));
+    if (!spec.base_config.empty()) {
+        write_file_atomically(out / plan.base_config, read_file(spec.base_config));
+    }
+    for (const auto& job : plan.jobs) {
+        if (job.kind != "replay") continue;
+        // Named by its job's key, a config present holds this text unless
+        // damaged; a damaged one is rewritten.
+        const auto path = out / job.inputs.at(1);
+        if (!fs::exists(path, ec) || sha256_file(path) != sha256_hex(job.config_text)) {
+            write_file_atomically(path, job.config_text);
+        }
+    }
+    write_file_atomically(jobs_file, plan_json(plan, davn_binary));
 }
-
 namespace {
 
 std::string log_tail(const fs::path& log, std::size_t lines) {
@@ -396,40 +423,22 @@ std::string log_tail(const fs::path& log, std::size_t lines) {
 
 SweepSummary run_sweep(const SweepSpec& spec, const SweepPlan& plan, const fs::path& davn_binary, unsigned parallel,
                        bool show_progress) {
-    const auto out = spec.output_dir;
-    for (const char* d : {"runs", "traces", "configs", "datasets", "logs", "sweep"}) {
-        fs::create_directories(out / d);
-    }
-    write_file_atomically(out / "jobs.json", jobs_json(plan));
-    // A copy of the sweep file and its base config, as a record of what made
-    // the folder (a release takes them).
-    json sweep_record = {{"sweep", spec.name}, {"sweep_file", "sweep/" + spec.source.filename().string()}};
-    write_file_atomically(out / "sweep" / spec.source.filename(), read_file(spec.source));
-    if (!spec.base_config.empty()) {
-        write_file_atomically(out / "sweep" / spec.base_config.filename(), read_file(spec.base_config));
-        sweep_record["base_config"] = "sweep/" + spec.base_config.filename().string();
-    }
-
-    for (const auto& job : plan.jobs) {
-        for (const auto& [path, text] : job.inputs) {
-            std::error_code ec;
-            if (!fs::exists(path, ec) || sha256_file(path) != sha256_hex(text)) {
-                write_file_atomically(path, text);
-            }
-        }
-    }
+    const auto& out = spec.output_dir;
+    write_plan(spec, plan, davn_binary);
+    const auto before = plan_status(out, plan);
+    for (const auto& m : before.removed) log("sweep: {}", m);
 
     SweepSummary summary;
     std::vector<GraphJob> graph;
-    auto log_path = [&](const SweepJob& j) { return out / "logs" / fmt::format("{}-{}.log", j.kind, short_digest(j.key)); };
-    for (const auto& job : plan.jobs) {
+    for (std::size_t i = 0; i < plan.jobs.size(); ++i) {
+        const auto& job = plan.jobs[i];
         GraphJob g;
         g.command.program = davn_binary;
         g.command.args = job.args;
-        g.command.stdout_file = g.command.stderr_file = log_path(job);
+        g.command.cwd = out;  // the plan's paths are the output folder's
+        g.command.stdout_file = g.command.stderr_file = out / job.log();
         g.depends = job.depends;
-        std::error_code ec;
-        g.done = fs::exists(job.output, ec);
+        g.done = before.jobs[i] == Found::done;
         summary.reused += g.done ? 1 : 0;
         graph.push_back(std::move(g));
     }
@@ -442,10 +451,10 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepPlan& plan, const fs::p
     const auto state = run_graph(graph, parallel, [&](std::size_t i, const ExitStatus& status) {
         const auto& job = plan.jobs[i];
         std::error_code ec;
-        const bool ok = status.ok() && fs::exists(job.output, ec);
+        const bool ok = status.ok() && fs::exists(out / job.output, ec);
         if (!ok) {
-            log("sweep: {} failed ({}); log {}:\n{}", job.label, status.text(), log_path(job).string(),
-                log_tail(log_path(job), 5));
+            log("sweep: {} failed ({}); log {}:\n{}", job.label, status.text(), (out / job.log()).string(),
+                log_tail(out / job.log(), 5));
         }
         if (show_progress) progress.update(static_cast<double>(++finished));
         return ok;
@@ -459,30 +468,9 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepPlan& plan, const fs::p
     if (show_progress) {
         progress.finish();
     }
-
-    // The index: every dataset the sweep made, with what made it.
-    json datasets = json::array();
-    for (std::size_t i = 0; i < plan.jobs.size(); ++i) {
-        const auto& j = plan.jobs[i];
-        if (j.kind != "replay" || state[i] != JobState::ok) {
-            continue;
-        }
-        const auto& ingest = plan.jobs[j.depends.front()];
-        const auto& run = plan.jobs[ingest.depends.front()];
-        json params = json::object();
-        for (const auto& [k, v] : j.parameters) {
-            params[k] = parameter_json(v);
-        }
-        datasets.push_back({{"dataset", fs::relative(j.output, out).string()},
-                            {"key", j.key},
-                            {"config", fs::relative(j.inputs.front().first, out).string()},
-                            {"trace", fs::relative(ingest.output, out).string()},
-                            {"run", fs::relative(run.output, out).string()},
-                            {"parameters", params}});
-        summary.datasets.push_back(j.output);
+    for (const auto& d : write_index(out, plan, plan_status(out, plan))) {
+        summary.datasets.push_back(d.lexically_normal());
     }
-    sweep_record["datasets"] = datasets;
-    write_file_atomically(out / "index.json", sweep_record.dump(2) + "\n");
     return summary;
 }
 

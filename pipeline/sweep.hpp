@@ -5,8 +5,10 @@
 // mix) and over replay config keys, as an explicit list of independent jobs
 // (traffic -> ingest -> replay). Each job is one davn command over plain
 // files, content-addressed by its inputs: its output path holds its key, so
-// an existing output is up to date and is reused, and a scheduler (here a
-// local process pool; later a cluster's) can run the list as it is.
+// an existing output is up to date and is reused, and an engine (here a
+// local process pool; Snakemake or Slurm through jobs.json) runs the plan.
+
+#include "pipeline/plan.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -19,7 +21,10 @@ namespace davn::pipeline {
 struct SweepSpec {
     std::string name;
     std::filesystem::path source;      // the sweep file
-    std::filesystem::path output_dir;  // where runs/, traces/, configs/, datasets/ go
+    // Relative paths in the sweep file resolve against its folder; the
+    // defaults are out/NAME and, for the store, the output folder itself.
+    std::filesystem::path output_dir;  // jobs.json, index.json, sweep/, logs/
+    std::filesystem::path store_dir;   // runs/, traces/, configs/, datasets/; empty: output_dir
 
     // [traffic]: every combination is one SUMO run.
     std::vector<double> densities;
@@ -46,35 +51,23 @@ struct SweepSpec {
 // Reads a sweep file; errors (davn::UsageError) name the key and place.
 SweepSpec load_sweep(const std::filesystem::path& path);
 
-struct SweepJob {
-    std::string kind;                  // "traffic", "ingest" or "replay"
-    std::string key;                   // sha256 of the job's inputs
-    std::vector<std::string> args;     // davn arguments (without the program name)
-    std::filesystem::path output;      // what the job makes; present = done
-    std::vector<std::size_t> depends;  // indices of jobs that must finish first
-    // Plain files the job reads that the sweep itself writes (a replay's
-    // effective config), as (path, content).
-    std::vector<std::pair<std::filesystem::path, std::string>> inputs;
-    std::string label;                 // short human description
-    // For the index: traffic parameters, and the grid values of a replay.
-    std::vector<std::pair<std::string, std::string>> parameters;
-};
-
-struct SweepPlan {
-    std::vector<SweepJob> jobs;  // in dependency order
-};
-
 // The jobs of a sweep. `sumo_version` and `scenario_sha256` enter the
 // traffic keys, so another SUMO or an edited scenario makes new runs.
 SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, const std::string& scenario_sha256);
+
+// Writes what engines need and runs nothing: the folders, every replay's
+// config in the store, copies of the sweep file and its base config under
+// sweep/, and jobs.json. Refuses (UsageError) an output folder that holds
+// another sweep's plan: each sweep keeps its own index.
+void write_plan(const SweepSpec& spec, const SweepPlan& plan, const std::filesystem::path& davn_binary);
 
 struct SweepSummary {
     std::size_t ran = 0, reused = 0, failed = 0, skipped = 0;
     std::vector<std::filesystem::path> datasets;  // every dataset of the sweep, in plan order
 };
 
-// Runs the missing jobs with up to `parallel` processes of `davn_binary`,
-// writes the job list (jobs.json) before and the index (index.json) after.
+// Writes the plan, then runs the missing jobs with up to `parallel`
+// processes of `davn_binary` in the output folder, then writes index.json.
 // A failed job's log stays under logs/; its dependants are skipped.
 SweepSummary run_sweep(const SweepSpec& spec, const SweepPlan& plan, const std::filesystem::path& davn_binary,
                        unsigned parallel, bool progress);
@@ -82,9 +75,5 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepPlan& plan, const std::
 // The datasets a finished sweep lists in OUTPUT_DIR/index.json, in plan
 // order (traffic first, then the grid); errors name the index and place.
 std::vector<std::filesystem::path> sweep_datasets(const std::filesystem::path& output_dir);
-
-// Writes the job list as JSON (kind, key, command, output, depends) for
-// other schedulers; deterministic.
-std::string jobs_json(const SweepPlan& plan);
 
 } // namespace davn::pipeline

@@ -11,6 +11,10 @@ davn_add_test(test_sweep
   LIBS davn_pipeline nlohmann_json::nlohmann_json
   SOURCES sweep.cpp)
 
+davn_add_test(test_plan
+  LIBS davn_pipeline nlohmann_json::nlohmann_json
+  SOURCES plan.cpp)
+
 davn_add_test(test_golden
   LIBS davn_pipeline
   SOURCES golden.cpp)

@@ -81,7 +81,6 @@ TEST_CASE("a sweep runs each stage once and reuses what is stored", "[pipeline][
         CHECK(davn::sha256_file(trace) == trace_sum);
     }
     SECTION("-j1 and -j2 give the same bytes from the same stored trace") {
-        // (A new SUMO run would differ in its header's date, hence in the sources' sha256.)
         std::vector<std::string> before;
         for (const auto& d : index["datasets"]) {
             before.push_back(davn::sha256_file(out / d["dataset"].get<std::string>()));
@@ -94,22 +93,6 @@ TEST_CASE("a sweep runs each stage once and reuses what is stored", "[pipeline][
             CHECK(davn::sha256_file(out / index["datasets"][i]["dataset"].get<std::string>()) == before[i]);
         }
     }
-}
-
-TEST_CASE("sweep --list prints the job list and runs nothing", "[pipeline][sweep]") {
-    TempDir dir;
-    davn::test::write_file(dir / "s.toml", davn::test::short_sweep_text(R"("channel.interference" = ["all", "none"])"));
-    const auto r = run_davn({"sweep", (dir / "s.toml").string(), "-o", (dir / "out").string(), "--list"});
-    REQUIRE(r.status == 0);
-    const auto jobs = nlohmann::json::parse(r.out)["jobs"];
-    REQUIRE(jobs.size() == 4);
-    CHECK(jobs[0]["kind"] == "traffic");
-    CHECK(jobs[1]["kind"] == "ingest");
-    CHECK(jobs[1]["depends"] == nlohmann::json::array({0}));
-    CHECK(jobs[2]["kind"] == "replay");
-    CHECK(jobs[2]["args"][0] == "replay");
-    CHECK(jobs[2]["key"] != jobs[3]["key"]);
-    CHECK_FALSE(fs::exists(dir / "out"));
 }
 
 TEST_CASE("sweep file errors exit 2 and name the key", "[pipeline][sweep][errors]") {

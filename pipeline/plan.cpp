@@ -1,0 +1,216 @@
+// SPDX-License-Identifier: MIT
+#include "pipeline/plan.hpp"
+
+#include "common/error.hpp"
+#include "common/files.hpp"
+#include "common/sha256.hpp"
+#include "common/text.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <toml++/toml.h>
+
+#include <map>
+
+namespace davn::pipeline {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+
+json node_json(const toml::node& n) {
+    if (auto f = n.as_floating_point()) return f->get();
+    if (auto i = n.as_integer()) return i->get();
+    if (auto b = n.as_boolean()) return b->get();
+    if (auto s = n.as_string()) return s->get();
+    if (const auto* arr = n.as_array()) {
+        json out = json::array();
+        for (const auto& e : *arr) out.push_back(node_json(e));
+        return out;
+    }
+    return nullptr;
+}
+
+// A parameter (TOML text, as the sweep file gave it) as a typed JSON value.
+json parameter_json(const std::string& text) {
+    try {
+        const auto doc = toml::parse("value = " + text);
+        return node_json(*doc.get("value"));
+    } catch (const toml::parse_error&) {
+        return text;
+    }
+}
+
+json parameters_json(const std::vector<std::pair<std::string, std::string>>& parameters) {
+    json out = json::object();
+    for (const auto& [k, v] : parameters) out[k] = parameter_json(v);
+    return out;
+}
+
+// A temporary older than this on another host belongs to a killed job: a
+// live SUMO run or ingest touches its files every few seconds.
+constexpr std::chrono::hours stale_after{6};
+
+} // namespace
+
+fs::path SweepJob::log() const { return fs::path("logs") / fmt::format("{}-{}.log", kind, short_digest(key)); }
+
+std::string plan_json(const SweepPlan& plan, const fs::path& davn) {
+    using ordered_json = nlohmann::ordered_json;  // a job's fields in reading order
+    std::vector<ordered_json> jobs;
+    for (const auto& j : plan.jobs) {
+        json command = json::array({"davn"});
+        for (const auto& a : j.args) command.push_back(a);
+        json inputs = json::array();
+        for (const auto& p : j.inputs) inputs.push_back(p.string());
+        json depends = json::array();
+        for (auto d : j.depends) depends.push_back(plan.jobs[d].key);
+        jobs.push_back(ordered_json{{"kind", j.kind},
+                        {"key", j.key},
+                        {"group", j.group},
+                        {"label", j.label},
+                        {"command", command},
+                        {"inputs", inputs},
+                        {"outputs", json::array({j.output.string()})},
+                        {"log", j.log().string()},
+                        {"depends", depends},
+                        {"parameters", parameters_json(j.parameters)}});
+    }
+    // The header in a fixed order, then one job per line: a 100 000-job plan
+    // stays readable with grep and diff.
+    const std::vector<std::pair<std::string, json>> header{
+        {"format", plan_format},
+        {"sweep", plan.name},
+        {"davn", davn.string()},
+        {"store", plan.store.string()},
+        {"sumo_version", plan.sumo_version},
+        {"scenario_sha256", plan.scenario_sha256},
+        {"sweep_file", plan.sweep_file.string()},
+        {"base_config", plan.base_config.empty() ? json(nullptr) : json(plan.base_config.string())}};
+    std::string text = "{\n";
+    for (const auto& [k, v] : header) text += fmt::format("  {}: {},\n", json(k).dump(), v.dump());
+    text += "  \"jobs\": [\n";
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+        text += "    " + jobs[i].dump() + (i + 1 < jobs.size() ? ",\n" : "\n");
+    }
+    return text + "  ]\n}\n";
+}
+
+SweepPlan read_plan(const fs::path& jobs_json) {
+    json j;
+    try {
+        j = json::parse(read_file(jobs_json));
+    } catch (const json::exception& e) {
+        throw Error(fmt::format("cannot read {}: {}", jobs_json.string(), lower_first(e.what())));
+    }
+    SweepPlan plan;
+    std::size_t at = 0;
+    try {
+        if (j.value("format", "") != plan_format) {
+            throw Error(fmt::format("cannot read {}: format is '{}', expected '{}'", jobs_json.string(),
+                                    j.value("format", ""), plan_format));
+        }
+        plan.name = j.at("sweep").get<std::string>();
+        plan.store = j.at("store").get<std::string>();
+        plan.sumo_version = j.at("sumo_version").get<std::string>();
+        plan.scenario_sha256 = j.at("scenario_sha256").get<std::string>();
+        plan.sweep_file = j.at("sweep_file").get<std::string>();
+        if (!j.at("base_config").is_null()) plan.base_config = j.at("base_config").get<std::string>();
+        std::map<std::string, std::size_t> index;
+        for (const auto& x : j.at("jobs")) {
+            SweepJob job;
+            job.kind = x.at("kind").get<std::string>();
+            job.key = x.at("key").get<std::string>();
+            job.group = x.at("group").get<std::string>();
+            job.label = x.at("label").get<std::string>();
+            const auto command = x.at("command").get<std::vector<std::string>>();
+            job.args.assign(command.begin() + (command.empty() ? 0 : 1), command.end());
+            for (const auto& p : x.at("inputs")) job.inputs.emplace_back(p.get<std::string>());
+            job.output = x.at("outputs").at(0).get<std::string>();
+            for (const auto& d : x.at("depends")) {
+                const auto it = index.find(d.get<std::string>());
+                if (it == index.end()) {
+                    throw Error(fmt::format("cannot read {}: job {} depends on '{}', which no earlier job is",
+                                            jobs_json.string(), at, d.get<std::string>()));
+                }
+                job.depends.push_back(it->second);
+            }
+            for (const auto& [k, v] : x.at("parameters").items()) job.parameters.emplace_back(k, v.dump());
+            index[job.key] = plan.jobs.size();
+            plan.jobs.push_back(std::move(job));
+            ++at;
+        }
+    } catch (const json::exception& e) {
+        throw Error(fmt::format("cannot read {}: job {}: {}", jobs_json.string(), at, lower_first(e.what())));
+    }
+    return plan;
+}
+
+PlanStatus plan_status(const fs::path& output_dir, const SweepPlan& plan) {
+    PlanStatus s;
+    std::map<fs::path, bool> live;  // target -> a live temporary of it
+    const auto store = (output_dir / plan.store).lexically_normal();
+    for (const auto& folder : {output_dir, store / "runs", store / "traces", store / "configs", store / "datasets"}) {
+        for (const auto& t : temporaries_in(folder, stale_after)) {
+            if (t.alive) {
+                live[t.target.lexically_normal()] = true;
+                continue;
+            }
+            std::error_code ec;
+            fs::remove_all(t.path, ec);
+            s.removed.push_back(ec ? fmt::format("cannot remove the stale temporary {} ({}): {}", t.path.string(),
+                                                 t.why_stale, ec.message())
+                                   : fmt::format("removed the stale temporary {} ({})", t.path.string(), t.why_stale));
+        }
+    }
+    for (const auto& job : plan.jobs) {
+        std::error_code ec;
+        const auto output = output_dir / job.output;
+        Found f = Found::missing;
+        if (fs::exists(output, ec)) {
+            f = Found::done;
+            ++s.done;
+        } else if (live.contains(output.lexically_normal())) {
+            f = Found::running;
+            ++s.running;
+        } else if (fs::exists(output_dir / job.log(), ec)) {
+            f = Found::failed;
+            ++s.failed;
+        } else {
+            ++s.missing;
+        }
+        s.jobs.push_back(f);
+    }
+    return s;
+}
+
+std::vector<fs::path> write_index(const fs::path& output_dir, const SweepPlan& plan, const PlanStatus& status) {
+    json datasets = json::array();
+    std::vector<fs::path> listed;
+    std::size_t replays = 0;
+    for (std::size_t i = 0; i < plan.jobs.size(); ++i) {
+        const auto& j = plan.jobs[i];
+        if (j.kind != "replay") continue;
+        ++replays;
+        if (status.jobs[i] != Found::done) continue;
+        const auto& ingest = plan.jobs[j.depends.front()];
+        const auto& run = plan.jobs[ingest.depends.front()];
+        datasets.push_back({{"dataset", j.output.string()},
+                            {"key", j.key},
+                            {"config", j.inputs.at(1).string()},
+                            {"trace", ingest.output.string()},
+                            {"run", run.output.string()},
+                            {"parameters", parameters_json(j.parameters)}});
+        listed.push_back(output_dir / j.output);
+    }
+    json index = {{"sweep", plan.name}, {"sweep_file", plan.sweep_file.string()}};
+    if (!plan.base_config.empty()) index["base_config"] = plan.base_config.string();
+    index["store"] = plan.store.string();
+    index["complete"] = listed.size() == replays;
+    index["datasets"] = datasets;
+    write_file_atomically(output_dir / "index.json", index.dump(2) + "\n");
+    return listed;
+}
+
+} // namespace davn::pipeline

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// A sweep's plan: every job as one davn command over plain files, and the
+// plan's file (jobs.json, docs/JOBS.md) that other engines run. Paths in a
+// plan are relative to the sweep's output folder, where jobs.json lies and
+// where every command runs; the store (runs/, traces/, configs/, datasets/)
+// may be that folder or a folder shared by several sweeps.
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace davn::pipeline {
+
+// The format of jobs.json; a change that readers must know about is a new name.
+inline constexpr std::string_view plan_format = "davn-jobs/1";
+
+struct SweepJob {
+    std::string kind;                   // "traffic", "ingest" or "replay"
+    std::string key;                    // sha256 of the job's inputs
+    std::vector<std::string> args;      // davn arguments (without the program name)
+    std::filesystem::path output;       // what the job makes; present = done
+    std::vector<std::filesystem::path> inputs;  // what it reads from the store
+    std::vector<std::size_t> depends;   // indices of jobs that must finish first
+    std::string group;                  // the (density, seed) chain: its run's short key
+    std::string config_text;            // replay: the effective config, written to inputs[1]
+    std::string label;                  // short human description
+    // For the index: traffic parameters, and the grid values of a replay.
+    std::vector<std::pair<std::string, std::string>> parameters;
+
+    std::filesystem::path log() const;  // logs/KIND-SHORTKEY.log
+};
+
+struct SweepPlan {
+    std::string name;
+    std::filesystem::path store;        // relative to the output folder; "." by default
+    std::string sumo_version;           // what the traffic keys were planned for
+    std::string scenario_sha256;
+    std::filesystem::path sweep_file;   // the copies under sweep/, relative
+    std::filesystem::path base_config;  // empty: the built-in defaults
+    std::vector<SweepJob> jobs;         // in dependency order
+};
+
+// jobs.json of a plan, deterministic; `davn` is the program engines run.
+std::string plan_json(const SweepPlan& plan, const std::filesystem::path& davn);
+
+// Reads OUTPUT_DIR/jobs.json back; errors name the file and the entry.
+SweepPlan read_plan(const std::filesystem::path& jobs_json);
+
+// What a job is, seen from the files: its output present, a live temporary
+// of it, a log without output (it failed, or a killed run left it), or none.
+enum class Found { done, running, failed, missing };
+
+struct PlanStatus {
+    std::vector<Found> jobs;  // per job of the plan
+    std::size_t done = 0, running = 0, failed = 0, missing = 0;
+    std::vector<std::string> removed;  // stale temporaries removed, as messages
+};
+
+// Looks at the outputs of every job; first removes the temporaries of jobs
+// that are gone (common/files: stale_temporaries).
+PlanStatus plan_status(const std::filesystem::path& output_dir, const SweepPlan& plan);
+
+// Writes OUTPUT_DIR/index.json over the datasets present; returns the
+// datasets listed, in plan order.
+std::vector<std::filesystem::path> write_index(const std::filesystem::path& output_dir, const SweepPlan& plan,
+                                               const PlanStatus& status);
+
+} // namespace davn::pipeline
