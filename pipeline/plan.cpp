@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include <map>
+#include <unordered_map>
 
 namespace davn::pipeline {
 
@@ -43,8 +44,14 @@ json parameter_json(const std::string& text) {
 }
 
 json parameters_json(const std::vector<std::pair<std::string, std::string>>& parameters) {
+    // A plan repeats a few values many times: each is parsed once.
+    thread_local std::unordered_map<std::string, json> parsed;
     json out = json::object();
-    for (const auto& [k, v] : parameters) out[k] = parameter_json(v);
+    for (const auto& [k, v] : parameters) {
+        auto it = parsed.find(v);
+        if (it == parsed.end()) it = parsed.emplace(v, parameter_json(v)).first;
+        out[k] = it->second;
+    }
     return out;
 }
 
@@ -56,29 +63,11 @@ constexpr std::chrono::hours stale_after{6};
 
 fs::path SweepJob::log() const { return fs::path("logs") / fmt::format("{}-{}.log", kind, short_digest(key)); }
 
-std::string plan_json(const SweepPlan& plan, const fs::path& davn) {
+void write_plan_json(std::ostream& to, const SweepPlan& plan, const fs::path& davn) {
     using ordered_json = nlohmann::ordered_json;  // a job's fields in reading order
-    std::vector<ordered_json> jobs;
-    for (const auto& j : plan.jobs) {
-        json command = json::array({"davn"});
-        for (const auto& a : j.args) command.push_back(a);
-        json inputs = json::array();
-        for (const auto& p : j.inputs) inputs.push_back(p.string());
-        json depends = json::array();
-        for (auto d : j.depends) depends.push_back(plan.jobs[d].key);
-        jobs.push_back(ordered_json{{"kind", j.kind},
-                        {"key", j.key},
-                        {"group", j.group},
-                        {"label", j.label},
-                        {"command", command},
-                        {"inputs", inputs},
-                        {"outputs", json::array({j.output.string()})},
-                        {"log", j.log().string()},
-                        {"depends", depends},
-                        {"parameters", parameters_json(j.parameters)}});
-    }
     // The header in a fixed order, then one job per line: a 100 000-job plan
-    // stays readable with grep and diff.
+    // stays readable with grep and diff. Each line is made, written and
+    // dropped in turn: the plan's text never stands whole in memory.
     const std::vector<std::pair<std::string, json>> header{
         {"format", plan_format},
         {"sweep", plan.name},
@@ -88,13 +77,30 @@ std::string plan_json(const SweepPlan& plan, const fs::path& davn) {
         {"scenario_sha256", plan.scenario_sha256},
         {"sweep_file", plan.sweep_file.string()},
         {"base_config", plan.base_config.empty() ? json(nullptr) : json(plan.base_config.string())}};
-    std::string text = "{\n";
-    for (const auto& [k, v] : header) text += fmt::format("  {}: {},\n", json(k).dump(), v.dump());
-    text += "  \"jobs\": [\n";
-    for (std::size_t i = 0; i < jobs.size(); ++i) {
-        text += "    " + jobs[i].dump() + (i + 1 < jobs.size() ? ",\n" : "\n");
+    to << "{\n";
+    for (const auto& [k, v] : header) to << fmt::format("  {}: {},\n", json(k).dump(), v.dump());
+    to << "  \"jobs\": [\n";
+    for (std::size_t i = 0; i < plan.jobs.size(); ++i) {
+        const auto& j = plan.jobs[i];
+        ordered_json command = ordered_json::array({"davn"});
+        for (const auto& a : j.args) command.push_back(a);
+        ordered_json inputs = ordered_json::array();
+        for (const auto& p : j.inputs) inputs.push_back(p.string());
+        ordered_json depends = ordered_json::array();
+        for (auto d : j.depends) depends.push_back(plan.jobs[d].key);
+        const ordered_json line{{"kind", j.kind},
+                                {"key", j.key},
+                                {"group", j.group},
+                                {"label", j.label},
+                                {"command", std::move(command)},
+                                {"inputs", std::move(inputs)},
+                                {"outputs", ordered_json::array({j.output.string()})},
+                                {"log", j.log().string()},
+                                {"depends", std::move(depends)},
+                                {"parameters", parameters_json(j.parameters)}};
+        to << "    " << line.dump() << (i + 1 < plan.jobs.size() ? ",\n" : "\n");
     }
-    return text + "  ]\n}\n";
+    to << "  ]\n}\n";
 }
 
 SweepPlan read_plan(const fs::path& jobs_json) {

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <iosfwd>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -27,7 +28,6 @@ struct SweepJob {
     std::vector<std::filesystem::path> inputs;  // what it reads from the store
     std::vector<std::size_t> depends;   // indices of jobs that must finish first
     std::string group;                  // the (density, seed) chain: its run's short key
-    std::string config_text;            // replay: the effective config, written to inputs[1]
     std::string label;                  // short human description
     // For the index: traffic parameters, and the grid values of a replay.
     std::vector<std::pair<std::string, std::string>> parameters;
@@ -43,10 +43,13 @@ struct SweepPlan {
     std::filesystem::path sweep_file;   // the copies under sweep/, relative
     std::filesystem::path base_config;  // empty: the built-in defaults
     std::vector<SweepJob> jobs;         // in dependency order
+    // The replays' effective configs, (path, text), each once: named by
+    // their content, shared by every chain that replays with them.
+    std::vector<std::pair<std::filesystem::path, std::string>> configs;
 };
 
-// jobs.json of a plan, deterministic; `davn` is the program engines run.
-std::string plan_json(const SweepPlan& plan, const std::filesystem::path& davn);
+// Writes jobs.json of a plan, deterministic; `davn` is the program engines run.
+void write_plan_json(std::ostream& to, const SweepPlan& plan, const std::filesystem::path& davn);
 
 // Reads OUTPUT_DIR/jobs.json back; errors name the file and the entry.
 SweepPlan read_plan(const std::filesystem::path& jobs_json);

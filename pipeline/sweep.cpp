@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -287,6 +288,41 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
         seeds.emplace_back(s);
     }
 
+    // Each replay config once (a plan of many chains replays each with the
+    // same configs): its text, file and the index's grid values.
+    struct Replay {
+        std::string text;
+        fs::path config_file;
+        std::vector<std::pair<std::string, std::string>> parameters;
+        std::string label;
+    };
+    std::vector<Replay> replays;
+    for (const auto& variant : variants) {
+        for (const auto& dataset_seed : seeds) {
+            Config c = base;
+            for (const auto& [k, v] : variant) {
+                const auto axis = std::find_if(spec.grid.begin(), spec.grid.end(), [&](const auto& a) { return a.key == k; });
+                apply_value_text(c, k, v, axis->where);
+            }
+            if (dataset_seed) {
+                c.seed = *dataset_seed;
+            }
+            validate(c);  // the combination, once every grid value is in
+            Replay r;
+            r.text = normalised_text(c);
+            r.config_file = in_store(store, fs::path("configs") / (short_digest(sha256_hex(r.text)) + ".toml"));
+            for (const auto& [k, v] : variant) {
+                r.parameters.emplace_back(k, v);
+                r.label += fmt::format(" {}={}", k, v);
+            }
+            r.parameters.emplace_back("seed", std::to_string(c.seed));
+            plan.configs.emplace_back(r.config_file, r.text);
+            replays.push_back(std::move(r));
+        }
+    }
+    std::sort(plan.configs.begin(), plan.configs.end());
+    plan.configs.erase(std::unique(plan.configs.begin(), plan.configs.end()), plan.configs.end());
+
     for (double density : spec.densities)
     for (auto seed : spec.seeds)
     for (auto duration : spec.durations_ms)
@@ -334,42 +370,24 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
         const auto ingest_index = plan.jobs.size();
         plan.jobs.push_back(ingest);
 
-        for (const auto& variant : variants) {
-            for (const auto& dataset_seed : seeds) {
-                Config c = base;
-                for (const auto& [k, v] : variant) {
-                    const auto axis = std::find_if(spec.grid.begin(), spec.grid.end(), [&](const auto& a) { return a.key == k; });
-                    apply_value_text(c, k, v, axis->where);
-                }
-                if (dataset_seed) {
-                    c.seed = *dataset_seed;
-                }
-                validate(c);  // the combination, once every grid value is in
-                SweepJob r;
-                r.kind = "replay";
-                r.config_text = normalised_text(c);
-                r.key = sha256_hex(fmt::format("replay\nmodel {}\n{}\ntrace {}\nper_vehicle {}\n{}", models::model_version,
-                                               formats::dataset_layout, ingest.key, spec.per_vehicle, r.config_text));
-                r.group = run.group;
-                const auto config_file = in_store(store, fs::path("configs") / (short_digest(r.key) + ".toml"));
-                r.output = in_store(store, fs::path("datasets") / (short_digest(r.key) + ".h5"));
-                r.args = {"replay", ingest.output.string(), "--config", config_file.string(), "-o",
-                          r.output.string(), "--quiet"};
-                if (spec.per_vehicle) {
-                    r.args.push_back("--per-vehicle");
-                }
-                r.inputs = {ingest.output, config_file};
-                r.depends = {ingest_index};
-                r.parameters = traffic_params;
-                std::string grid_text;
-                for (const auto& [k, v] : variant) {
-                    r.parameters.emplace_back(k, v);
-                    grid_text += fmt::format(" {}={}", k, v);
-                }
-                r.parameters.emplace_back("seed", std::to_string(c.seed));
-                r.label = fmt::format("replay density {} seed {}{}", number_text(density), seed, grid_text);
-                plan.jobs.push_back(std::move(r));
+        for (const auto& replay : replays) {
+            SweepJob r;
+            r.kind = "replay";
+            r.key = sha256_hex(fmt::format("replay\nmodel {}\n{}\ntrace {}\nper_vehicle {}\n{}", models::model_version,
+                                           formats::dataset_layout, ingest.key, spec.per_vehicle, replay.text));
+            r.group = run.group;
+            r.output = in_store(store, fs::path("datasets") / (short_digest(r.key) + ".h5"));
+            r.args = {"replay", ingest.output.string(), "--config", replay.config_file.string(), "-o",
+                      r.output.string(), "--quiet"};
+            if (spec.per_vehicle) {
+                r.args.push_back("--per-vehicle");
             }
+            r.inputs = {ingest.output, replay.config_file};
+            r.depends = {ingest_index};
+            r.parameters = traffic_params;
+            r.parameters.insert(r.parameters.end(), replay.parameters.begin(), replay.parameters.end());
+            r.label = fmt::format("replay density {} seed {}{}", number_text(density), seed, replay.label);
+            plan.jobs.push_back(std::move(r));
         }
     }
     return plan;
@@ -400,16 +418,22 @@ void write_plan(const SweepSpec& spec, const SweepPlan& plan, const fs::path& da
     if (!spec.base_config.empty()) {
         write_file_atomically(out / plan.base_config, read_file(spec.base_config));
     }
-    for (const auto& job : plan.jobs) {
-        if (job.kind != "replay") continue;
-        // Named by its job's key, a config present holds this text unless
+    for (const auto& [file, text] : plan.configs) {
+        // Named by its content, a config present holds this text unless
         // damaged; a damaged one is rewritten.
-        const auto path = out / job.inputs.at(1);
-        if (!fs::exists(path, ec) || sha256_file(path) != sha256_hex(job.config_text)) {
-            write_file_atomically(path, job.config_text);
+        const auto path = out / file;
+        if (!fs::exists(path, ec) || sha256_file(path) != sha256_hex(text)) {
+            write_file_atomically(path, text);
         }
     }
-    write_file_atomically(jobs_file, plan_json(plan, davn_binary));
+    AtomicOutput jobs(jobs_file, true);
+    {
+        std::ofstream to(jobs.temp_path(), std::ios::binary);
+        write_plan_json(to, plan, davn_binary);
+        to.close();
+        if (!to) throw Error(fmt::format("cannot write '{}': {}", jobs.temp_path().string(), std::strerror(errno)));
+    }
+    jobs.commit();
 }
 namespace {
 
