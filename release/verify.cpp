@@ -21,6 +21,7 @@
 #include "traffic/sumo.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -399,6 +400,32 @@ void regenerate_from_traces(const fs::path& bag, const ReleaseRecord& rec, const
     }
 }
 
+// A run made again under the frozen clock is the same bytes, its
+// manifest aside (that names its own command line): every file the
+// release's manifest lists is compared. Runs from before the frozen clock
+// (no "clock" in their manifest) differ in SUMO's dates, so only their
+// traces' content hashes are compared.
+void check_run_files(const fs::path& bag, const RunRecord& run, const fs::path& again, WorkDir& work, Findings& out) {
+    const auto released = traffic::read_manifest(bag / run_path(run));
+    if (released.clock.empty()) return;
+    const auto made = traffic::read_manifest(again);
+    std::vector<std::string> differ;
+    for (const auto& [file, digest] : released.files) {
+        const auto f = made.files.find(file);
+        if (f == made.files.end() || f->second != digest) differ.push_back(file);
+    }
+    if (differ.empty() && made.files.size() == released.files.size()) {
+        out.ok(run_path(run), fmt::format("regenerated from scratch: its {} files the same bytes, the manifest aside",
+                                          released.files.size()));
+    } else {
+        work.keep = true;
+        out.mismatch(run_path(run), fmt::format("regenerated from scratch: {} differ{} (kept under {})",
+                                                differ.empty() ? std::string("the file lists")
+                                                               : fmt::format("{}", fmt::join(differ, ", ")),
+                                                differ.size() == 1 ? "s" : "", again.string()));
+    }
+}
+
 void regenerate_from_scratch(const fs::path& bag, const ReleaseRecord& rec, const VerifyOptions& o, WorkDir& work,
                              Findings& out) {
     const auto installed = traffic::sumo_version();
@@ -454,6 +481,9 @@ void regenerate_from_scratch(const fs::path& bag, const ReleaseRecord& rec, cons
     const auto state = run_jobs(jobs, o, "verify: from scratch", out);
     for (const auto& t : rec.traces) {
         const auto it = ingest_of.find(t.name);
+        if (it != ingest_of.end() && state[it->second - 1] == JobState::ok) {
+            check_run_files(bag, *rec.run_of(t), work.path / "runs" / rec.run_of(t)->name, work, out);
+        }
         if (it == ingest_of.end() || state[it->second] != JobState::ok) {
             work.keep = true;
             continue;

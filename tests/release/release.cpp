@@ -332,6 +332,23 @@ TEST_CASE("verify --regenerate=scratch reruns SUMO and finds the same content ha
                                       "same content hash"));
     CHECK_THAT(r.out, Catch::Contains("ok       data/datasets/d010-s3-range_m450.h5: regenerated from scratch: the "
                                       "same content hash"));
+    // Under the frozen clock the run is the same bytes, too.
+    CHECK_THAT(r.out, Catch::Contains("ok       data/runs/d010-s3: regenerated from scratch: its 10 files the same "
+                                      "bytes, the manifest aside"));
+
+    SECTION("a SUMO that simulates other traffic is named, file by file") {
+        // The real SUMO with another seed on its command line (it overrides the config's).
+        TempDir dir("davn-release-sumo");
+        write_file(dir / "sumo", "#!/bin/sh\nif [ \"$1\" = --version ]; then exec sumo --version; fi\n"
+                                 "exec sumo \"$@\" --seed 4\n");
+        fs::permissions(dir / "sumo", fs::perms::owner_all);
+        const auto v = run_davn({"verify", pristine().string(), "--regenerate=scratch", "-q"},
+                                {"DAVN_SUMO=" + (dir / "sumo").string()});
+        INFO(v.out << v.err);
+        CHECK(v.status == 1);
+        CHECK_THAT(v.out, Catch::Contains("MISMATCH data/runs/d010-s3: regenerated from scratch: collisions.xml, "
+                                          "fcd.xml.gz differ"));
+    }
 
     SECTION("another SUMO version is named and refused unless allowed") {
         // The real SUMO, behind a wrapper that gives another version.
