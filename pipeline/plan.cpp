@@ -104,14 +104,47 @@ void write_plan_json(std::ostream& to, const SweepPlan& plan, const fs::path& da
 }
 
 SweepPlan read_plan(const fs::path& jobs_json) {
+    SweepPlan plan;
+    std::map<std::string, std::size_t> index;  // key -> job
+    const auto where = [&] { return fmt::format("cannot read {}: job {}", jobs_json.string(), plan.jobs.size()); };
+    // Each job becomes a SweepJob as soon as it is parsed and leaves the
+    // JSON tree at once: a 100 000-job plan is never a tree in memory.
+    const auto take_job = [&](const json& x) {
+        SweepJob job;
+        job.kind = x.at("kind").get<std::string>();
+        job.key = x.at("key").get<std::string>();
+        job.group = x.at("group").get<std::string>();
+        job.label = x.at("label").get<std::string>();
+        const auto command = x.at("command").get<std::vector<std::string>>();
+        job.args.assign(command.begin() + (command.empty() ? 0 : 1), command.end());
+        for (const auto& p : x.at("inputs")) job.inputs.emplace_back(p.get<std::string>());
+        job.output = x.at("outputs").at(0).get<std::string>();
+        for (const auto& d : x.at("depends")) {
+            const auto it = index.find(d.get<std::string>());
+            if (it == index.end()) {
+                throw Error(fmt::format("{}: it depends on '{}', which no earlier job is", where(),
+                                        d.get<std::string>()));
+            }
+            job.depends.push_back(it->second);
+        }
+        for (const auto& [k, v] : x.at("parameters").items()) job.parameters.emplace_back(k, v.dump());
+        index[job.key] = plan.jobs.size();
+        plan.jobs.push_back(std::move(job));
+    };
     json j;
     try {
-        j = json::parse(read_file(jobs_json));
+        bool in_jobs = false;
+        j = json::parse(read_file(jobs_json), [&](int depth, json::parse_event_t event, json& parsed) {
+            if (depth == 1 && event == json::parse_event_t::key) in_jobs = parsed == "jobs";
+            if (in_jobs && depth == 2 && event == json::parse_event_t::object_end) {
+                take_job(parsed);
+                return false;
+            }
+            return true;
+        });
     } catch (const json::exception& e) {
-        throw Error(fmt::format("cannot read {}: {}", jobs_json.string(), lower_first(e.what())));
+        throw Error(fmt::format("{}: {}", where(), lower_first(e.what())));
     }
-    SweepPlan plan;
-    std::size_t at = 0;
     try {
         if (j.value("format", "") != plan_format) {
             throw Error(fmt::format("cannot read {}: format is '{}', expected '{}'", jobs_json.string(),
@@ -123,32 +156,8 @@ SweepPlan read_plan(const fs::path& jobs_json) {
         plan.scenario_sha256 = j.at("scenario_sha256").get<std::string>();
         plan.sweep_file = j.at("sweep_file").get<std::string>();
         if (!j.at("base_config").is_null()) plan.base_config = j.at("base_config").get<std::string>();
-        std::map<std::string, std::size_t> index;
-        for (const auto& x : j.at("jobs")) {
-            SweepJob job;
-            job.kind = x.at("kind").get<std::string>();
-            job.key = x.at("key").get<std::string>();
-            job.group = x.at("group").get<std::string>();
-            job.label = x.at("label").get<std::string>();
-            const auto command = x.at("command").get<std::vector<std::string>>();
-            job.args.assign(command.begin() + (command.empty() ? 0 : 1), command.end());
-            for (const auto& p : x.at("inputs")) job.inputs.emplace_back(p.get<std::string>());
-            job.output = x.at("outputs").at(0).get<std::string>();
-            for (const auto& d : x.at("depends")) {
-                const auto it = index.find(d.get<std::string>());
-                if (it == index.end()) {
-                    throw Error(fmt::format("cannot read {}: job {} depends on '{}', which no earlier job is",
-                                            jobs_json.string(), at, d.get<std::string>()));
-                }
-                job.depends.push_back(it->second);
-            }
-            for (const auto& [k, v] : x.at("parameters").items()) job.parameters.emplace_back(k, v.dump());
-            index[job.key] = plan.jobs.size();
-            plan.jobs.push_back(std::move(job));
-            ++at;
-        }
     } catch (const json::exception& e) {
-        throw Error(fmt::format("cannot read {}: job {}: {}", jobs_json.string(), at, lower_first(e.what())));
+        throw Error(fmt::format("cannot read {}: {}", jobs_json.string(), lower_first(e.what())));
     }
     return plan;
 }

@@ -290,3 +290,34 @@ TEST_CASE("a sweep killed at random points and resumed gives the datasets of one
         }
     }
 }
+
+TEST_CASE("a damaged or foreign jobs.json is refused, naming the file and the job", "[pipeline][sweep][plan][errors]") {
+    TempDir dir;
+    davn::test::write_file(dir / "s.toml", davn::test::short_sweep_text(grid));
+    const auto out = dir / "out";
+    REQUIRE(run_davn({"sweep", (dir / "s.toml").string(), "-o", out.string(), "--plan"}).status == 0);
+    const auto jobs = out / "jobs.json";
+    const auto good = davn::test::read_file(jobs);
+    auto status_of = [&](const std::string& text) {
+        davn::test::write_file(jobs, text);
+        return run_davn({"sweep", jobs.string(), "--status"});
+    };
+    auto text = good;
+    text.replace(text.find("davn-jobs/1"), 11, "davn-jobs/9");
+    auto r = status_of(text);
+    CHECK(r.status == 1);
+    CHECK_THAT(r.err, Catch::Contains(jobs.string() + ": format is 'davn-jobs/9', expected 'davn-jobs/1'"));
+
+    // The second job's dependency no longer names the first.
+    const auto plan = json::parse(good);
+    const auto first = plan["jobs"][0]["key"].get<std::string>();
+    text = good;
+    text.replace(text.find("\"depends\":[\"" + first), 12 + 4, "\"depends\":[\"0000");
+    r = status_of(text);
+    CHECK(r.status == 1);
+    CHECK_THAT(r.err, Catch::Contains(jobs.string() + ": job 1: it depends on '0000"));
+
+    r = status_of(good.substr(0, good.size() / 2));
+    CHECK(r.status == 1);
+    CHECK_THAT(r.err, Catch::Contains("cannot read " + jobs.string() + ": job "));
+}
