@@ -50,6 +50,12 @@ enum FcdAttribute : unsigned {
     attr_leader = 1u << 5,  // leaderID, leaderGap, leaderSpeed
 };
 
+// The vehicle attributes the reader keeps (besides the id), as SUMO's
+// --fcd-output.attributes takes them: davn traffic asks SUMO for these and
+// no others, so it spends no time formatting what no column stores.
+inline constexpr const char* fcd_vehicle_attributes =
+    "x,y,angle,type,speed,pos,lane,acceleration,leaderID,leaderSpeed,leaderGap";
+
 struct FcdSummary {
     std::string file_name;        // without folder
     std::string sha256;           // of the file's bytes (compressed for .gz)

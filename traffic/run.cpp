@@ -10,6 +10,7 @@
 #include "common/version.hpp"
 #include "ingest/collisions.hpp"
 #include "ingest/fcd_check.hpp"
+#include "ingest/fcd_reader.hpp"
 #include "traffic/manifest.hpp"
 #include "traffic/scenario.hpp"
 #include "traffic/sumo.hpp"
@@ -59,6 +60,7 @@ std::string sumo_config(const Parameters& p) {
         <fcd-output value="fcd.xml.gz"/>
         <fcd-output.max-leader-distance value="100"/>
         <fcd-output.acceleration value="true"/>
+        <fcd-output.attributes value="{attributes}"/>
         <device.fcd.begin value="{begin}"/>
         <collision-output value="collisions.xml"/>
     </output>
@@ -69,7 +71,8 @@ std::string sumo_config(const Parameters& p) {
 </configuration>
 )",
         fmt::arg("end", seconds_text(p.warmup_ms + p.duration_ms)), fmt::arg("step", seconds_text(step_ms)),
-        fmt::arg("seed", p.seed), fmt::arg("begin", seconds_text(p.warmup_ms)));
+        fmt::arg("seed", p.seed), fmt::arg("begin", seconds_text(p.warmup_ms)),
+        fmt::arg("attributes", ingest::fcd_vehicle_attributes));
 }
 
 // Every regular file under `dir` except the manifest, by relative path.
@@ -180,6 +183,7 @@ std::string job_key(const RunInputs& in) {
     // turns these into SUMO inputs (routes, config): bump it when that
     // changes, so sweeps do not reuse runs made the old way.
     // v2: vehicles evenly spaced on each lane when the lanes do not divide N.
+    // v3: SUMO's clock frozen; the FCD holds only the attributes ingest keeps.
     const auto& p = in.parameters;
     const auto text = fmt::format(
         "davn traffic job v3\nsumo {}\nscenario {}\ndensity {:.17g}\nseed {}\nduration_ms {}\n"

@@ -4,6 +4,7 @@
 // errors.
 #include "common/sha256.hpp"
 #include "ingest/fcd_check.hpp"
+#include "ingest/fcd_reader.hpp"
 #include "tests/support/run.hpp"
 
 #include <catch2/catch.hpp>
@@ -97,6 +98,17 @@ TEST_CASE("a short real run records a complete, checked run folder", "[traffic][
     CHECK(m["scenario"]["sha256"].get<std::string>().size() == 64);
     CHECK(m["job"].get<std::string>().size() == 64);
     CHECK_FALSE(m.contains("wall_time_s"));  // a measurement, not a record of what made the run
+
+    // SUMO writes exactly the vehicle attributes a trace keeps: none ignored, none missing.
+    struct Nothing : davn::ingest::FcdHandler {
+        void on_batch(davn::ingest::FcdBatch&) override {}
+    } nothing;
+    davn::ingest::FcdReader reader(run / "fcd.xml.gz");
+    reader.read(nothing);
+    CHECK(reader.summary().ignored_attributes.empty());
+    CHECK(reader.summary().present == (davn::ingest::attr_angle | davn::ingest::attr_type | davn::ingest::attr_pos |
+                                       davn::ingest::attr_lane | davn::ingest::attr_acceleration |
+                                       davn::ingest::attr_leader));
 
     // Every file is listed with its sha256, and nothing else.
     std::size_t files = 0;
