@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "cli/commands.hpp"
 #include "common/error.hpp"
+#include "common/process.hpp"
 #include "common/log.hpp"
 #include "release/verify.hpp"
 
@@ -46,7 +47,7 @@ void add_verify(CLI::App& app) {
         }
         o.jobs = a->jobs;
         o.allow_other_sumo = a->allow_other_sumo;
-        o.davn_binary = std::filesystem::read_symlink("/proc/self/exe");
+        o.davn_binary = this_program();
         o.progress = !a->quiet;
         const auto r = release::verify(o, [](const release::Finding& f) {
             fmt::print("{:<9}{}{}\n", f.status, f.what, f.detail.empty() ? "" : ": " + f.detail);

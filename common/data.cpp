@@ -2,6 +2,7 @@
 #include "common/data.hpp"
 
 #include "common/error.hpp"
+#include "common/process.hpp"
 
 #include <fmt/format.h>
 
@@ -34,13 +35,7 @@ fs::path data_dir() {
         }
         return dir;
     }
-    std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (ec) {
-        throw Error(fmt::format("cannot find davn's data: cannot read /proc/self/exe: {}; "
-                                "set DAVN_DATA_DIR to the folder that holds {}",
-                                ec.message(), marker));
-    }
+    const fs::path exe = this_program();
     // /proc/self/exe has no symlinks left in it, so ".." can be taken lexically.
     const fs::path bin = exe.parent_path();
     const std::array<fs::path, 2> tried = {(bin / "../share/davn").lexically_normal(), bin / "share/davn"};

@@ -35,14 +35,20 @@ fs::path temp_sibling(const fs::path& target) {
 }
 
 // The newest modification time of a file, or of anything in a folder.
+// A file that vanishes meanwhile (its writer committed or removed it)
+// counts as changed now.
 fs::file_time_type last_change(const fs::path& p) {
     std::error_code ec;
     auto newest = fs::last_write_time(p, ec);
+    if (ec) return fs::file_time_type::clock::now();
     if (fs::is_directory(p, ec)) {
-        for (const auto& e : fs::recursive_directory_iterator(p, ec)) {
-            const auto t = fs::last_write_time(e.path(), ec);
-            if (!ec && t > newest) newest = t;
+        fs::recursive_directory_iterator it(p, ec), end;
+        for (; !ec && it != end; it.increment(ec)) {
+            std::error_code e;
+            const auto t = fs::last_write_time(it->path(), e);
+            if (!e && t > newest) newest = t;
         }
+        if (ec) return fs::file_time_type::clock::now();
     }
     return newest;
 }
@@ -115,13 +121,16 @@ void AtomicOutput::commit() {
             }
         }
     }
-    if (m_kind == Kind::directory && fs::exists(m_target, ec)) {
-        // rename() cannot replace a non-empty folder; this path is only taken with --force.
+    if (m_kind == Kind::directory && m_force && fs::exists(m_target, ec)) {
+        // rename() cannot replace a non-empty folder. Unforced, a folder that
+        // another writer filled meanwhile stays as it is: the rename fails.
         fs::remove_all(m_target, ec);
     }
     if (std::rename(m_temp.c_str(), m_target.c_str()) != 0) {
-        throw Error(fmt::format("cannot rename '{}' to '{}': {}", m_temp.string(),
-                                m_target.string(), std::strerror(errno)));
+        const int e = errno;
+        throw Error(fmt::format("cannot rename '{}' to '{}': {}{}", m_temp.string(), m_target.string(),
+                                std::strerror(e),
+                                e == ENOTEMPTY || e == EEXIST ? " (another writer made it meanwhile)" : ""));
     }
     m_done = true;
     sync_path(m_target.parent_path().empty() ? fs::path(".") : m_target.parent_path());

@@ -419,4 +419,11 @@ std::vector<JobState> run_graph(std::span<const GraphJob> jobs, unsigned paralle
     return state;
 }
 
+fs::path this_program() {
+    std::error_code ec;
+    auto exe = fs::read_symlink("/proc/self/exe", ec);
+    if (ec) throw Error(fmt::format("cannot read /proc/self/exe: {}", ec.message()));
+    return exe;
+}
+
 } // namespace davn

@@ -41,6 +41,8 @@ struct Command {
     // Otherwise they are inherited. stdin is always /dev/null.
     std::filesystem::path stdout_file, stderr_file;
     bool pipe_output = false;
+    // (Every child also gets PR_SET_PDEATHSIG: it is killed when the thread
+    // that started it ends, so start processes from the main thread.)
     // Its own process group, so a Ctrl-C on the terminal reaches davn alone
     // (which passes it on once: SUMO takes a second one as "stop now").
     bool own_process_group = false;
@@ -126,5 +128,9 @@ std::vector<JobState> run_graph(std::span<const GraphJob> jobs, unsigned paralle
 // name looked up on PATH) when it is set, else `name` on PATH; empty when
 // there is none.
 std::filesystem::path find_program(std::string_view name, const char* override_env = nullptr);
+
+// This davn's own executable (/proc/self/exe, symlinks resolved): what
+// sweeps and verify run their jobs with; davn::Error when unreadable.
+std::filesystem::path this_program();
 
 } // namespace davn
