@@ -2,6 +2,7 @@
 #include "cli/commands.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
+#include "common/process.hpp"
 #include "pipeline/plan.hpp"
 #include "pipeline/slurm.hpp"
 #include "pipeline/sweep.hpp"
@@ -70,7 +71,8 @@ void add_sweep(CLI::App& app) {
     sub->add_option("--max-array-size", a->max_array,
                     "with --slurm-array: most tasks per array (below the cluster's MaxArraySize)")
         ->check(CLI::Range(1u, 4000000u))
-        ->capture_default_str();
+        ->capture_default_str()
+        ->needs("--slurm-array");
     sub->add_flag("--index", a->index, "rebuild index.json from the outputs present; name what is missing");
     sub->add_flag("--status", a->status, "count the jobs done, running, failed and to run");
     sub->add_flag("--list", a->list, "list the jobs, each marked done, running, failed or to run");
@@ -82,7 +84,7 @@ void add_sweep(CLI::App& app) {
     sub->callback([a] {
         const int modes = int(a->plan) + int(a->index) + int(a->status) + int(a->list);
         if (modes > 1) throw UsageError("give one of --plan, --index, --status and --list");
-        const auto self = fs::read_symlink("/proc/self/exe");
+        const auto self = this_program();
 
         pipeline::SweepPlan plan;
         std::optional<pipeline::SweepSpec> spec;
@@ -105,6 +107,7 @@ void add_sweep(CLI::App& app) {
             plan = pipeline::plan_sweep(*spec, traffic::sumo_version(),
                                         traffic::scenario_hash(traffic::default_scenario_dir()));
             out = spec->output_dir;
+            pipeline::check_sweep_folder(out, plan.name);
         }
 
         if (a->plan) {

@@ -63,6 +63,34 @@ constexpr std::chrono::hours stale_after{6};
 
 fs::path SweepJob::log() const { return fs::path("logs") / fmt::format("{}-{}.log", kind, short_digest(key)); }
 
+fs::path SweepJob::done_marker() const { return kind == "traffic" ? output / "manifest.json" : output; }
+
+std::optional<std::string> sweep_in(const fs::path& output_dir) {
+    // Only the header matters: the jobs are dropped as they are parsed.
+    for (const char* name : {"jobs.json", "index.json"}) {
+        const auto file = output_dir / name;
+        std::error_code ec;
+        if (!fs::exists(file, ec)) continue;
+        try {
+            const auto j = json::parse(read_file(file), [](int depth, json::parse_event_t, json&) { return depth < 2; });
+            if (j.is_object() && j.contains("sweep") && j["sweep"].is_string()) return j["sweep"].get<std::string>();
+        } catch (const json::exception& e) {
+            throw Error(fmt::format("cannot read {}: {}", file.string(), lower_first(e.what())));
+        }
+    }
+    return std::nullopt;
+}
+
+void check_sweep_folder(const fs::path& output_dir, const std::string& name) {
+    const auto other = sweep_in(output_dir);
+    if (other && *other != name) {
+        throw UsageError(fmt::format(
+            "cannot use {} for sweep '{}': it holds sweep '{}'; give each sweep its own output folder, and let "
+            "them share runs and traces with store = \"...\" in the sweep files",
+            output_dir.string(), name, *other));
+    }
+}
+
 void write_plan_json(std::ostream& to, const SweepPlan& plan, const fs::path& davn) {
     using ordered_json = nlohmann::ordered_json;  // a job's fields in reading order
     // The header in a fixed order, then one job per line: a 100 000-job plan
@@ -128,14 +156,38 @@ SweepPlan read_plan(const fs::path& jobs_json) {
             job.depends.push_back(it->second);
         }
         for (const auto& [k, v] : x.at("parameters").items()) job.parameters.emplace_back(k, v.dump());
+        // The chain's shape: what the index and the status rely on.
+        const auto depends_on = [&](const char* kind) {
+            return job.depends.size() == 1 && plan.jobs[job.depends[0]].kind == kind;
+        };
+        const bool shaped = job.kind == "traffic"  ? job.depends.empty()
+                            : job.kind == "ingest" ? depends_on("traffic") && job.inputs.size() == 1
+                            : job.kind == "replay" ? depends_on("ingest") && job.inputs.size() == 2
+                                                   : false;
+        if (!shaped) {
+            throw Error(fmt::format("{}: a {} job with {} dependencies and {} inputs is none davn plans", where(),
+                                    job.kind, job.depends.size(), job.inputs.size()));
+        }
         index[job.key] = plan.jobs.size();
         plan.jobs.push_back(std::move(job));
     };
     json j;
     try {
         bool in_jobs = false;
+        std::string last_key, format;
         j = json::parse(read_file(jobs_json), [&](int depth, json::parse_event_t event, json& parsed) {
-            if (depth == 1 && event == json::parse_event_t::key) in_jobs = parsed == "jobs";
+            if (depth == 1 && event == json::parse_event_t::key) {
+                last_key = parsed.get<std::string>();
+                in_jobs = last_key == "jobs";
+                // Another format's jobs are not read as this one's.
+                if (in_jobs && format != plan_format) {
+                    throw Error(fmt::format("cannot read {}: format is '{}', expected '{}'", jobs_json.string(),
+                                            format, plan_format));
+                }
+            }
+            if (depth == 1 && event == json::parse_event_t::value && last_key == "format" && parsed.is_string()) {
+                format = parsed.get<std::string>();
+            }
             if (in_jobs && depth == 2 && event == json::parse_event_t::object_end) {
                 take_job(parsed);
                 return false;
@@ -166,7 +218,9 @@ PlanStatus plan_status(const fs::path& output_dir, const SweepPlan& plan) {
     PlanStatus s;
     std::map<fs::path, bool> live;  // target -> a live temporary of it
     const auto store = (output_dir / plan.store).lexically_normal();
-    for (const auto& folder : {output_dir, store / "runs", store / "traces", store / "configs", store / "datasets"}) {
+    std::vector<fs::path> folders{output_dir, output_dir / "sweep", output_dir / "slurm"};
+    for (const char* f : store_folders) folders.push_back(store / f);
+    for (const auto& folder : folders) {
         for (const auto& t : temporaries_in(folder, stale_after)) {
             if (t.alive) {
                 live[t.target.lexically_normal()] = true;
@@ -183,7 +237,7 @@ PlanStatus plan_status(const fs::path& output_dir, const SweepPlan& plan) {
         std::error_code ec;
         const auto output = output_dir / job.output;
         Found f = Found::missing;
-        if (fs::exists(output, ec)) {
+        if (fs::exists(output_dir / job.done_marker(), ec)) {
             f = Found::done;
             ++s.done;
         } else if (live.contains(output.lexically_normal())) {

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -33,7 +34,13 @@ struct SweepJob {
     std::vector<std::pair<std::string, std::string>> parameters;
 
     std::filesystem::path log() const;  // logs/KIND-SHORTKEY.log
+    // What proves the job done: its output, or for a run folder (which an
+    // engine may make empty before the job) the manifest in it.
+    std::filesystem::path done_marker() const;
 };
+
+// The store's folders, one per kind of output.
+inline constexpr const char* store_folders[] = {"runs", "traces", "configs", "datasets"};
 
 struct SweepPlan {
     std::string name;
@@ -53,6 +60,14 @@ void write_plan_json(std::ostream& to, const SweepPlan& plan, const std::filesys
 
 // Reads OUTPUT_DIR/jobs.json back; errors name the file and the entry.
 SweepPlan read_plan(const std::filesystem::path& jobs_json);
+
+// The sweep whose plan or index OUTPUT_DIR holds (its jobs.json, else its
+// index.json, of any davn version); nullopt for a folder of none.
+std::optional<std::string> sweep_in(const std::filesystem::path& output_dir);
+
+// Refuses (UsageError) to write sweep `name`'s plan or index into a folder
+// that holds another sweep's: each sweep keeps its own index.
+void check_sweep_folder(const std::filesystem::path& output_dir, const std::string& name);
 
 // What a job is, seen from the files: its output present, a live temporary
 // of it, a log without output (it failed, or a killed run left it), or none.

@@ -31,7 +31,7 @@ std::string job_line(const SweepJob& j) {
         command.push_back(' ');
         command.append(quoted(a));
     }
-    return fmt::format("{{ [ -e {0} ] || {1} > {2} 2>&1; }}", quoted(j.output.string()), command,
+    return fmt::format("{{ [ -e {0} ] || {1} > {2} 2>&1; }}", quoted(j.done_marker().string()), command,
                        quoted(j.log().string()));
 }
 
@@ -92,7 +92,7 @@ out=$(pwd)
 DAVN=${{DAVN:-{4}}}
 export DAVN
 replays=""
-submit() {{ sbatch --parsable --chdir="$out" --export=ALL "$@" | cut -d';' -f1; }}
+submit() {{ id=$(sbatch --parsable --chdir="$out" --export=ALL "$@") || exit 1; echo "${{id%%;*}}"; }}
 )",
                                      plan.name, groups.size(), chunks, max_array, quoted(davn.string()));
     for (std::size_t c = 0; c < chunks; ++c) {

@@ -179,6 +179,13 @@ SweepSpec load_sweep(const fs::path& path) {
     SweepSpec s;
     s.source = path;
     s.name = doc["name"].value_or(path.stem().string());
+    // The name goes into folder names, Slurm job names and scripts.
+    if (s.name.empty() || s.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") !=
+                              std::string::npos || s.name.front() == '.') {
+        const auto* n = doc.get("name");
+        throw UsageError(fmt::format("invalid sweep name '{}' at {}: use letters, digits, '.', '_' and '-'", s.name,
+                                     n ? place(path, n->source()) : path.string()));
+    }
     // Paths in the file are the file's: they resolve against its folder.
     s.output_dir = doc["output"] ? path.parent_path() / doc["output"].value_or(std::string())
                                  : fs::path("out") / s.name;
@@ -246,8 +253,9 @@ namespace {
 // The store as seen from the output folder, where every command runs.
 fs::path store_from_output(const SweepSpec& spec) {
     if (spec.store_dir.empty()) return ".";
-    const auto out = fs::absolute(spec.output_dir).lexically_normal();
-    const auto store = fs::absolute(spec.store_dir).lexically_normal();
+    // Through symlinks, as the commands that run in the output folder see it.
+    const auto out = fs::weakly_canonical(fs::absolute(spec.output_dir));
+    const auto store = fs::weakly_canonical(fs::absolute(spec.store_dir));
     const auto rel = store.lexically_relative(out);
     return rel.empty() ? store : rel;
 }
@@ -263,7 +271,11 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
     plan.sumo_version = sumo_version;
     plan.scenario_sha256 = scenario_sha256;
     plan.sweep_file = fs::path("sweep") / spec.source.filename();
-    if (!spec.base_config.empty()) plan.base_config = fs::path("sweep") / spec.base_config.filename();
+    if (!spec.base_config.empty()) {
+        // Beside the sweep file's copy, under another name if they share one.
+        const auto name = spec.base_config.filename();
+        plan.base_config = fs::path("sweep") / (name == spec.source.filename() ? "base-" + name.string() : name.string());
+    }
     const Config base = spec.base_config.empty() ? Config{} : load_config(spec.base_config);
     const auto& store = plan.store;
 
@@ -397,18 +409,11 @@ void write_plan(const SweepSpec& spec, const SweepPlan& plan, const fs::path& da
     const auto& out = spec.output_dir;
     const auto jobs_file = out / "jobs.json";
     std::error_code ec;
-    if (fs::exists(jobs_file, ec)) {
-        const auto other = read_plan(jobs_file).name;
-        if (other != plan.name) {
-            throw UsageError(fmt::format(
-                "cannot plan sweep '{}' in {}: it holds sweep '{}' ({}); give each sweep its own output "
-                "folder, and let them share runs and traces with store = \"...\" in the sweep files",
-                plan.name, out.string(), other, jobs_file.string()));
-        }
-    }
+    check_sweep_folder(out, plan.name);
     const auto store = (out / plan.store).lexically_normal();
-    for (const auto& d : {out / "logs", out / "sweep", store / "runs", store / "traces", store / "configs",
-                          store / "datasets"}) {
+    std::vector<fs::path> folders{out / "logs", out / "sweep"};
+    for (const char* f : store_folders) folders.push_back(store / f);
+    for (const auto& d : folders) {
         fs::create_directories(d, ec);
         if (ec) throw Error(fmt::format("cannot make folder '{}': {}", d.string(), ec.message()));
     }

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <chrono>
 #include <csignal>
 #include <map>
@@ -246,35 +247,66 @@ TEST_CASE("temporaries of killed jobs are removed, live ones are kept", "[pipeli
     }
 }
 
-TEST_CASE("a sweep killed at random points and resumed gives the datasets of one run through",
+TEST_CASE("a sweep killed in every stage and resumed gives the datasets of one run through",
           "[pipeline][sweep][killed]") {
     TempDir dir;
-    // Two chains and a longer run, so that kills land in every stage.
+    // Two chains of 300 s, so that each stage lasts long enough to be hit.
     auto text = davn::test::short_sweep_text(grid);
     text.replace(text.find("densities = [10]"), 16, "densities = [10, 20]");
-    text.replace(text.find("duration = 20"), 13, "duration = 120");
+    text.replace(text.find("duration = 20"), 13, "duration = 300");
     davn::test::write_file(dir / "s.toml", text);
     auto r = run_davn({"sweep", (dir / "s.toml").string(), "-o", (dir / "whole").string(), "-j", "2", "-q"});
     REQUIRE(r.status == 0);
     const auto whole = digests(dir / "whole");
 
     const auto out = dir / "killed";
+    const auto has_temporary = [&](const char* folder) {
+        std::error_code ec;
+        for (const auto& e : fs::directory_iterator(out / folder, ec)) {
+            if (e.path().filename().string().find(".tmp-") != std::string::npos) return true;
+        }
+        return false;
+    };
+    // Processes (SUMO among them) still working in the test's folder.
+    const auto left_running = [&] {
+        std::size_t n = 0;
+        std::error_code ec;
+        for (const auto& p : fs::directory_iterator("/proc", ec)) {
+            std::error_code e;
+            const auto cwd = fs::read_symlink(p.path() / "cwd", e);
+            if (!e && cwd.string().starts_with(dir.path().string())) ++n;
+        }
+        return n;
+    };
     davn::SplitMix64 rng(20261216);
-    int kills = 0;
+    std::map<std::string, int> hits;
     for (int round = 0; round < 6; ++round) {
+        const char* stage = std::array{"runs", "traces", "datasets"}[round % 3];
         davn::Command c;
         c.program = davn::test::davn_binary();
         c.args = {"sweep", (dir / "s.toml").string(), "-o", out.string(), "-j", "2", "-q"};
         c.stdout_file = c.stderr_file = dir / fmt::format("round-{}.log", round);
         c.own_process_group = true;
         auto sweep = davn::Process::start(c);
-        const auto after = std::chrono::milliseconds(100 + rng.next() % 1500);
-        std::this_thread::sleep_for(after);
+        // Until a job of this stage writes, then a little later, at random.
+        bool seen = false;
+        for (int i = 0; i < 20000 && !seen && ::kill(sweep.pid(), 0) == 0; ++i) {
+            seen = has_temporary(stage);
+            if (!seen) std::this_thread::sleep_for(std::chrono::microseconds(500));
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(rng.next() % 50));
         // The whole group at once, as a scheduler kills a job.
-        if (::kill(-sweep.pid(), SIGKILL) == 0) ++kills;
-        sweep.wait();
+        ::kill(-sweep.pid(), SIGKILL);
+        const auto status = sweep.wait();
+        if (seen && status.text().find("SIGKILL") != std::string::npos) ++hits[stage];
+        // davn's children, SUMO included, go with it.
+        for (int i = 0; i < 100 && left_running() > 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        CHECK(left_running() == 0);
     }
-    CHECK(kills > 0);
+    INFO("runs " << hits["runs"] << ", traces " << hits["traces"] << ", datasets " << hits["datasets"]);
+    CHECK(hits["runs"] > 0);
+    CHECK(hits["traces"] > 0);
+    CHECK(hits["datasets"] > 0);
     r = run_davn({"sweep", (dir / "s.toml").string(), "-o", out.string(), "-j", "2", "-q"});
     INFO(r.err);
     REQUIRE(r.status == 0);
@@ -289,6 +321,48 @@ TEST_CASE("a sweep killed at random points and resumed gives the datasets of one
             CHECK_THAT(e.path().filename().string(), !Catch::Contains(".tmp-"));
         }
     }
+}
+
+TEST_CASE("an empty run folder is not a done run, and no sweep takes another's folder",
+          "[pipeline][sweep][store]") {
+    TempDir dir;
+    davn::test::write_file(dir / "s.toml", davn::test::short_sweep_text(grid));
+    const auto out = dir / "out";
+    REQUIRE(run_davn({"sweep", (dir / "s.toml").string(), "-o", out.string(), "--plan"}).status == 0);
+    const auto run = read_json(out / "jobs.json")["jobs"][0]["outputs"][0].get<std::string>();
+    fs::create_directories(out / run);  // as Snakemake leaves it when the job failed
+    auto r = run_davn({"sweep", (out / "jobs.json").string(), "--status"});
+    CHECK(r.out == "sweep t: 4 jobs: 0 done, 0 running, 0 failed, 4 to run\n");
+    r = run_davn({"sweep", (dir / "s.toml").string(), "-o", out.string(), "-q"});
+    INFO(r.err);
+    CHECK(r.status == 0);  // the traffic job ran into the empty folder
+    CHECK(fs::exists(out / run / "manifest.json"));
+
+    // --index, --status and --list of another sweep in this folder are refused.
+    auto other = davn::test::short_sweep_text(grid);
+    other.replace(other.find("name = \"t\""), 10, "name = \"u\"");
+    davn::test::write_file(dir / "u.toml", other);
+    const auto index = davn::test::read_file(out / "index.json");
+    for (const char* mode : {"--index", "--status", "--list"}) {
+        r = run_davn({"sweep", (dir / "u.toml").string(), "-o", out.string(), mode});
+        CHECK(r.status == 2);
+        CHECK_THAT(r.err, Catch::Contains("it holds sweep 't'"));
+    }
+    CHECK(davn::test::read_file(out / "index.json") == index);
+
+    // A folder an older davn made (a jobs.json without format or name) is
+    // known by its index, and its plan is replaced.
+    davn::test::write_file(out / "jobs.json", R"({"jobs": [{"index": 0, "kind": "traffic"}]})");
+    r = run_davn({"sweep", (dir / "s.toml").string(), "-o", out.string(), "--plan"});
+    INFO(r.err);
+    CHECK(r.status == 0);
+    CHECK(read_json(out / "jobs.json")["format"] == "davn-jobs/1");
+
+    // A sweep's name goes into folders and scripts: plain characters only.
+    davn::test::write_file(dir / "bad.toml", "name = \"a b\"\n" + davn::test::short_sweep_text(grid).substr(11));
+    r = run_davn({"sweep", (dir / "bad.toml").string(), "--plan"});
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::Contains("invalid sweep name 'a b' at " + (dir / "bad.toml").string() + ":1:8"));
 }
 
 TEST_CASE("a damaged or foreign jobs.json is refused, naming the file and the job", "[pipeline][sweep][plan][errors]") {
