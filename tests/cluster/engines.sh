@@ -71,21 +71,32 @@ snakemake-local)
 	snakemake -s "$src/workflow/Snakefile" -d smk -j 2 -n >again.log 2>&1
 	grep -q "Nothing to be done" again.log || { cat again.log >&2; fail "a second snakemake run had work"; }
 
-	# A failed job leaves its log and no output; the rerun does only it.
+	# Failed jobs leave their logs and no output; the rerun does only them.
+	# One config is broken: both chains' replays with it fail.
 	"$davn" sweep s.toml --plan -o broken >/dev/null
 	config=$(find broken/configs -name '*.toml' | sort | head -1)
-	name=$(basename "$config" .toml)
 	cp "$config" good.toml
 	echo 'uav.range_m = "far"' >>"$config"
+	mapfile -t failing < <(/usr/bin/python3 -c '
+import json, sys
+for j in json.load(open("broken/jobs.json"))["jobs"]:
+    if j["kind"] == "replay" and j["inputs"][1] == sys.argv[1]:
+        print(j["outputs"][0], j["log"])' "${config#broken/}")
+	[[ ${#failing[@]} == 2 ]] || fail "expected 2 replays of $config, found ${#failing[@]}"
 	if snakemake -s "$src/workflow/Snakefile" -d broken -j 2 -q --keep-going >broken.log 2>&1; then
 		fail "snakemake succeeded with a broken config"
 	fi
-	[[ ! -e broken/datasets/$name.h5 ]] || fail "the failed replay left its output"
-	grep -q "cannot\|invalid\|error" "broken/logs/replay-$name.log" || fail "the failed replay's log says nothing"
-	[[ $(find broken/datasets -name '*.h5' | wc -l) == 3 ]] || fail "the other replays did not run"
+	for f in "${failing[@]}"; do
+		read -r output log <<<"$f"
+		[[ ! -e broken/$output ]] || fail "the failed replay left $output"
+		grep -q "uav.range_m" "broken/$log" || { cat "broken/$log" >&2; fail "the failed replay's log does not name the key"; }
+	done
+	[[ $(find broken/datasets -name '*.h5' | wc -l) == 2 ]] || fail "the other replays did not run"
 	cp good.toml "$config"
 	snakemake -s "$src/workflow/Snakefile" -d broken -j 2 >rerun.log 2>&1 || { cat rerun.log >&2; fail "the rerun failed"; }
-	grep -q "replay  *1$" rerun.log || grep -Eq "^replay +1( |$)" rerun.log || { cat rerun.log >&2; fail "the rerun did more than the failed replay"; }
+	# Its job counts: the two replays and the index, no traffic or ingest.
+	grep -Eq "^replay +2( |$)" rerun.log || { cat rerun.log >&2; fail "the rerun did not redo the 2 replays"; }
+	! grep -Eq "^(traffic|ingest) +[0-9]" rerun.log || { cat rerun.log >&2; fail "the rerun redid traffic or ingest"; }
 	same_as_ref broken
 	;;
 slurm-snakemake)
