@@ -51,7 +51,7 @@ endif()
 
 # davn's data folder, found by common/data.cpp beside the binary. In the
 # build tree share/davn links to the sources, so an edit needs no
-# re-configure; workflow/ is linked even before it exists.
+# re-configure.
 set(DAVN_BUILD_DATA ${PROJECT_BINARY_DIR}/share/davn)
 file(MAKE_DIRECTORY ${DAVN_BUILD_DATA})
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/data/scenarios ${DAVN_BUILD_DATA}/scenarios SYMBOLIC)
@@ -64,7 +64,7 @@ file(CREATE_LINK ${PROJECT_SOURCE_DIR}/workflow ${DAVN_BUILD_DATA}/workflow SYMB
 install(DIRECTORY data/scenarios data/configs DESTINATION share/davn)
 install(DIRECTORY schemas DESTINATION share/davn
         FILES_MATCHING PATTERN "*.json" PATTERN "*.md")
-install(DIRECTORY workflow DESTINATION share/davn USE_SOURCE_PERMISSIONS OPTIONAL
+install(DIRECTORY workflow DESTINATION share/davn USE_SOURCE_PERMISSIONS
         PATTERN ".*" EXCLUDE PATTERN "__pycache__" EXCLUDE)
 install(FILES README.md DESTINATION share/doc/davn)
 install(FILES LICENSE DESTINATION share/doc/davn OPTIONAL)

@@ -4,3 +4,7 @@
 add_test(NAME install.prefix
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} $<TARGET_FILE:davn>)
 set_tests_properties(install.prefix PROPERTIES TIMEOUT 120)
+
+# `make package`: the .deb, its Depends and contents (needs dpkg-dev).
+add_test(NAME install.package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install.package PROPERTIES TIMEOUT 300 RESOURCE_LOCK cpack)
