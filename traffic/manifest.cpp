@@ -90,7 +90,7 @@ Manifest read_manifest(const fs::path& run_dir) {
         throw Error(fmt::format("cannot use run folder '{}': its manifest says status '{}', not 'ok'",
                                 run_dir.string(), m.status));
     }
-    if (text(j, "format") != manifest_format && text(j, "format") != "davn-traffic-run/1") {
+    if (text(j, "format") != manifest_format && text(j, "format") != manifest_format_v1) {
         throw Error(fmt::format("cannot use run folder '{}': its manifest has format '{}', not '{}'",
                                 run_dir.string(), text(j, "format"), manifest_format));
     }

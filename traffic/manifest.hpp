@@ -20,6 +20,7 @@ namespace davn::traffic {
 // v2: SUMO ran with its clock frozen ("clock"); no wall time, so the same
 // job gives the same manifest. Readers take v1 too.
 inline constexpr const char* manifest_format = "davn-traffic-run/2";
+inline constexpr const char* manifest_format_v1 = "davn-traffic-run/1";
 
 // What the run check found in the FCD (when it got that far).
 struct Recording {
