@@ -107,7 +107,9 @@ void add_sweep(CLI::App& app) {
             plan = pipeline::plan_sweep(*spec, traffic::sumo_version(),
                                         traffic::scenario_hash(traffic::default_scenario_dir()));
             out = spec->output_dir;
-            pipeline::check_sweep_folder(out, plan.name);
+            if (a->status || a->list || a->index) {
+                pipeline::check_sweep_folder(out, plan.name);  // --plan and a run check in write_plan
+            }
         }
 
         if (a->plan) {

@@ -10,6 +10,9 @@
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
+#include <fstream>
+#include <cstring>
+#include <cerrno>
 #include <map>
 #include <unordered_map>
 
@@ -66,17 +69,34 @@ fs::path SweepJob::log() const { return fs::path("logs") / fmt::format("{}-{}.lo
 fs::path SweepJob::done_marker() const { return kind == "traffic" ? output / "manifest.json" : output; }
 
 std::optional<std::string> sweep_in(const fs::path& output_dir) {
-    // Only the header matters: the jobs are dropped as they are parsed.
+    // Only the header matters: parsing stops at the jobs, which follow it.
+    struct Stop {};
     for (const char* name : {"jobs.json", "index.json"}) {
         const auto file = output_dir / name;
         std::error_code ec;
         if (!fs::exists(file, ec)) continue;
+        std::optional<std::string> sweep;
+        std::string last_key;
         try {
-            const auto j = json::parse(read_file(file), [](int depth, json::parse_event_t, json&) { return depth < 2; });
-            if (j.is_object() && j.contains("sweep") && j["sweep"].is_string()) return j["sweep"].get<std::string>();
+            // Streamed from the file: a big plan's jobs are never read.
+            std::ifstream in(file, std::ios::binary);
+            if (!in) throw Error(fmt::format("cannot read '{}': {}", file.string(), std::strerror(errno)));
+            const auto header = json::parse(in, [&](int depth, json::parse_event_t event, json& parsed) {
+                if (depth == 1 && event == json::parse_event_t::key) {
+                    last_key = parsed.get<std::string>();
+                    if (last_key == "jobs") throw Stop{};
+                }
+                if (depth == 1 && event == json::parse_event_t::value && last_key == "sweep" && parsed.is_string()) {
+                    sweep = parsed.get<std::string>();
+                }
+                return depth < 2;
+            });
+            static_cast<void>(header);  // what matters was taken on the way
+        } catch (const Stop&) {
         } catch (const json::exception& e) {
             throw Error(fmt::format("cannot read {}: {}", file.string(), lower_first(e.what())));
         }
+        if (sweep) return sweep;
     }
     return std::nullopt;
 }
