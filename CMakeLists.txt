@@ -21,6 +21,8 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
 # Flags every davn target shares: C++20, warnings, and reproducible numerics
 # (no contraction into FMA, so results do not depend on the compiler's choice).

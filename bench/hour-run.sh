@@ -7,7 +7,7 @@
 hour_run() {
   local build=$1 dir="$1/bench-data/run-75-1"
   # Made again when an older davn made it (another manifest format).
-  if ! grep -q '"davn-traffic-run/2"' "$dir/manifest.json" 2>/dev/null; then
+  if ! grep -q '"davn-traffic-run/3"' "$dir/manifest.json" 2>/dev/null; then
     mkdir -p "$build/bench-data"
     echo "bench: recording the hour of traffic once (SUMO, about a minute)" >&2
     "$build/davn" traffic --density 75 --seed 1 --force -o "$dir" 2>"$build/bench-data/traffic.log" >&2

@@ -3,12 +3,20 @@
 //   bench_ingest parse FCD [CHUNK_KB]               FCD reader alone (null handler)
 //   bench_ingest ingest FCD OUT GZIP SHUFFLE CHUNK  whole ingest with a given record storage
 //   bench_ingest readback TRACE [STEPS]             the replay's 8 columns, in blocks of STEPS
+//   bench_ingest compress FCD.xml                   the gzip compressors on one core: MB/s and size
 #include "ingest/fcd_reader.hpp"
+#include "ingest/gzip.hpp"
 #include "formats/trace.hpp"
 #include "pipeline/ingest.hpp"
 #include "pipeline/replay.hpp"
 
 #include <chrono>
+#include <fstream>
+#include <isa-l/igzip_lib.h>
+#include <iterator>
+#include <libdeflate.h>
+#include <vector>
+#include <zlib.h>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -24,6 +32,74 @@ struct Null final : davn::ingest::FcdHandler {
     std::uint64_t records = 0;
     void on_batch(davn::ingest::FcdBatch& b) override { records += b.records(); }
 };
+
+std::string slurp(const char* path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void report(const char* what, int level, std::size_t in, std::size_t out, double s) {
+    std::printf("compress %-10s level %d: %6.1f MB/s, %6.2f MB (%.3f of the input)\n", what, level,
+                static_cast<double>(in) / 1e6 / s, static_cast<double>(out) / 1e6,
+                static_cast<double>(out) / static_cast<double>(in));
+}
+
+// libdeflate in members of the writer's size; ISA-L and zlib as one stream.
+void compressors(const std::string& xml) {
+    const std::size_t member = davn::ingest::fcd_gzip.member_bytes;
+    for (int level : {1, 3, 4, 5, 6}) {
+        auto* c = libdeflate_alloc_compressor(level);
+        std::vector<char> out(libdeflate_gzip_compress_bound(c, member));
+        const auto t0 = std::chrono::steady_clock::now();
+        std::size_t total = 0;
+        for (std::size_t at = 0; at < xml.size(); at += member)
+            total += libdeflate_gzip_compress(c, xml.data() + at, std::min(member, xml.size() - at), out.data(),
+                                              out.size());
+        report("libdeflate", level, xml.size(), total, seconds_since(t0));
+        libdeflate_free_compressor(c);
+    }
+    const std::uint32_t lvl_buf[] = {ISAL_DEF_LVL0_DEFAULT, ISAL_DEF_LVL1_DEFAULT, ISAL_DEF_LVL2_DEFAULT,
+                                     ISAL_DEF_LVL3_DEFAULT};
+    for (int level : {1, 2, 3}) {
+        std::vector<std::uint8_t> lb(lvl_buf[level]), out(1 << 20);
+        isal_zstream z;
+        isal_deflate_init(&z);
+        z.level = static_cast<std::uint32_t>(level);
+        z.level_buf = lb.data();
+        z.level_buf_size = static_cast<std::uint32_t>(lb.size());
+        z.gzip_flag = IGZIP_GZIP;
+        z.end_of_stream = 1;
+        z.next_in = reinterpret_cast<std::uint8_t*>(const_cast<char*>(xml.data()));
+        z.avail_in = static_cast<std::uint32_t>(xml.size());
+        const auto t0 = std::chrono::steady_clock::now();
+        std::size_t total = 0;
+        do {
+            z.next_out = out.data();
+            z.avail_out = static_cast<std::uint32_t>(out.size());
+            isal_deflate(&z);
+            total += out.size() - z.avail_out;
+        } while (z.internal_state.state != ZSTATE_END);
+        report("isa-l", level, xml.size(), total, seconds_since(t0));
+    }
+    for (int level : {1, 6}) {
+        z_stream z{};
+        deflateInit2(&z, level, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
+        std::vector<unsigned char> out(1 << 20);
+        z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(xml.data()));
+        z.avail_in = static_cast<uInt>(xml.size());
+        const auto t0 = std::chrono::steady_clock::now();
+        std::size_t total = 0;
+        int rc = Z_OK;
+        do {
+            z.next_out = out.data();
+            z.avail_out = static_cast<uInt>(out.size());
+            rc = deflate(&z, Z_FINISH);
+            total += out.size() - z.avail_out;
+        } while (rc != Z_STREAM_END);
+        deflateEnd(&z);
+        report("zlib", level, xml.size(), total, seconds_since(t0));
+    }
+}
 
 } // namespace
 
@@ -53,6 +129,8 @@ int main(int argc, char** argv) try {
         std::printf("ingest gzip=%s shuffle=%s chunk=%s: %.3f s, %.0f MB/s, trace %.1f MB\n", argv[4], argv[5],
                     argv[6], r.seconds, static_cast<double>(r.summary.xml_bytes) / 1e6 / r.seconds,
                     static_cast<double>(std::filesystem::file_size(o.output)) / 1e6);
+    } else if (mode == "compress" && argc == 3) {
+        compressors(slurp(argv[2]));
     } else if (mode == "readback" && argc >= 3) {
         const std::uint64_t block = argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 256;
         davn::formats::TraceReader r(argv[2]);

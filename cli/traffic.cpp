@@ -3,10 +3,15 @@
 #include "common/error.hpp"
 #include "common/log.hpp"
 #include "common/text.hpp"
+#include "ingest/source.hpp"
+#include "pipeline/ingest.hpp"
+#include "traffic/fcd_stream.hpp"
 #include "traffic/run.hpp"
 
 #include <fmt/format.h>
 
+#include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -25,6 +30,7 @@ struct TrafficArgs {
     std::string scenario;
     std::string expect_sumo;
     std::string expect_scenario;
+    std::string trace;
 };
 
 // The full command line, as the kernel holds it (main keeps argv to itself).
@@ -69,6 +75,10 @@ void add_traffic(CLI::App& app) {
     sub->add_option("--expect-scenario", args->expect_scenario,
                     "fail unless the scenario's hash is this sha256 (a planned job's)");
 
+    sub->add_option("--trace", args->trace,
+                    "also make the trace of the run (.h5) from SUMO's FCD as it is written: the trace `davn "
+                    "ingest RUN_DIR` would make, ready when SUMO ends (--force replaces it too)");
+
     sub->callback([args] {
         traffic::RunOptions o;
         o.parameters = args->parameters;
@@ -80,6 +90,11 @@ void add_traffic(CLI::App& app) {
         o.expect_sumo_version = args->expect_sumo;
         o.expect_scenario_sha256 = args->expect_scenario;
         o.command_line = command_line();
+        std::optional<pipeline::LiveIngest> live;
+        if (!args->trace.empty()) {
+            o.fcd_tap = std::make_shared<ingest::ByteQueue>();
+            live.emplace(args->trace, args->force, std::filesystem::path(args->out) / traffic::fcd_file_name, o.fcd_tap);
+        }
         const auto r = traffic::run_traffic(o);
         if (!r.ok) {
             log("davn traffic: the run failed: {}", r.failure);
@@ -96,6 +111,13 @@ void add_traffic(CLI::App& app) {
             "records, {:.1f} s wall; run in '{}'",
             r.counts.total, r.counts.ordinary, r.counts.aggressive, r.counts.emergency,
             r.collisions, r.wall_time_s, r.run_dir.string());
+        if (live) {
+            const auto t = live->finish(r.run_dir);
+            const auto after = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.sumo_ended).count();
+            log("davn traffic: trace of {} steps, {} records, {} vehicles{} ready {:.2f} s after sumo ended -> {}",
+                t.summary.steps, t.summary.records, t.vehicles,
+                live->read_again() ? " (read again from the stored FCD)" : "", after, args->trace);
+        }
     });
 }
 

@@ -1,10 +1,12 @@
 # SPDX-License-Identifier: MIT
-# XML -> column arrays. The only library that includes pugixml and zlib.
+# XML -> column arrays, and gzip both ways. The only library that includes
+# pugixml and the compression libraries.
 add_library(davn_ingest STATIC
   source.cpp
+  gzip.cpp
   fcd_reader.cpp
   collisions.cpp
   fcd_check.cpp
   net.cpp)
 target_include_directories(davn_ingest PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(davn_ingest PUBLIC davn_common PRIVATE pugixml::static ZLIB::ZLIB)
+target_link_libraries(davn_ingest PUBLIC davn_common PRIVATE pugixml::static ZLIB::ZLIB PkgConfig::LIBDEFLATE)

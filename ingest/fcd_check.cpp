@@ -76,30 +76,48 @@ bool parse_double(std::string_view s, double& out) {
     return r.ec == std::errc() && r.ptr == s.data() + s.size();
 }
 
+// Handles every complete tag of the text; an unfinished one is carried
+// over to the next piece.
 class Scanner {
 public:
-    Scanner(FcdScan& summary, const std::filesystem::path& path)
-        : m_s(summary), m_path(path) {}
+    Scanner(FcdScan& summary, std::string name) : m_s(summary), m_name(std::move(name)) {}
 
-    // Handles every complete tag in `text`; returns how many bytes were used
-    // (the rest is an unfinished tag to carry into the next chunk).
-    std::size_t feed(std::string_view text, bool last) {
+    void feed(std::string_view text) {
+        m_s.bytes += text.size();
+        if (!m_carry.empty()) {
+            // The carried tag ends at the first '>' of the new text.
+            const auto gt = text.find('>');
+            if (gt == std::string_view::npos) {
+                m_carry.append(text);
+                if (m_carry.size() > max_tag_bytes)
+                    throw Error(fmt::format("cannot scan '{}': a tag longer than {} bytes", m_name, max_tag_bytes));
+                return;
+            }
+            m_carry.append(text.substr(0, gt + 1));
+            tags(m_carry);
+            m_carry.clear();
+            text.remove_prefix(gt + 1);
+        }
+        const auto used = tags(text);
+        m_carry.assign(text.substr(used));
+    }
+
+private:
+    static constexpr std::size_t max_tag_bytes = 1 << 20;
+
+    // Returns how many bytes were used: up to the last unfinished tag.
+    std::size_t tags(std::string_view text) {
         std::size_t pos = 0;
         while (true) {
             const auto lt = text.find('<', pos);
-            if (lt == std::string_view::npos) {
-                return text.size();
-            }
+            if (lt == std::string_view::npos) return text.size();
             const auto gt = text.find('>', lt);
-            if (gt == std::string_view::npos) {
-                return last ? text.size() : lt;
-            }
+            if (gt == std::string_view::npos) return lt;
             tag(text.substr(lt + 1, gt - lt - 1));
             pos = gt + 1;
         }
     }
 
-private:
     void tag(std::string_view t) {
         if (t.starts_with("vehicle ")) {
             vehicle(t);
@@ -107,8 +125,8 @@ private:
             std::string_view v;
             std::int64_t ms = 0;
             if (!attribute(t, " time=\"", v) || !decimal_ms(v, ms)) {
-                throw Error(fmt::format("cannot read the time of timestep {} in '{}'",
-                                        m_s.times_ms.size() + 1, m_path.string()));
+                throw Error(fmt::format("cannot read the time of timestep {} in '{}'", m_s.times_ms.size() + 1,
+                                        m_name));
             }
             m_s.times_ms.push_back(ms);
             m_s.vehicles.push_back(0);
@@ -126,8 +144,7 @@ private:
         double x = 0.0, y = 0.0;
         if (!attribute(t, " x=\"", xs) || !attribute(t, " y=\"", ys) || !parse_double(xs, x) ||
             !parse_double(ys, y)) {
-            throw Error(fmt::format("cannot read x, y of vehicle record {} in '{}'", m_s.records,
-                                    m_path.string()));
+            throw Error(fmt::format("cannot read x, y of vehicle record {} in '{}'", m_s.records, m_name));
         }
         const double r = std::hypot(x, y);
         if (m_s.records == 1) {
@@ -139,53 +156,49 @@ private:
     }
 
     FcdScan& m_s;
-    const std::filesystem::path& m_path;
+    std::string m_name;
+    std::string m_carry;  // an unfinished tag, from its '<'
 };
 
 } // namespace
 
-FcdScan scan_fcd(const std::filesystem::path& path) {
+struct FcdScanner::Impl {
     FcdScan summary;
+    Scanner scanner;
+    explicit Impl(std::string name) : scanner(summary, std::move(name)) {}
+};
+
+FcdScanner::FcdScanner(std::string name) : m_impl(std::make_unique<Impl>(std::move(name))) {}
+FcdScanner::~FcdScanner() = default;
+void FcdScanner::feed(std::string_view text) { m_impl->scanner.feed(text); }
+const FcdScan& FcdScanner::finish() { return m_impl->summary; }
+
+FcdScan scan_fcd(const std::filesystem::path& path) {
     gzFile gz = ::gzopen(path.c_str(), "rb");
     if (gz == nullptr) {
         throw Error(fmt::format("cannot open '{}': {}", path.string(), std::strerror(errno)));
     }
     ::gzbuffer(gz, 1 << 18);
-    Scanner scanner(summary, path);
-    constexpr std::size_t chunk = 1 << 20;
-    std::string buf(chunk + 4096, '\0');
-    std::size_t carry = 0;
+    FcdScanner scanner(path.string());
+    bool intact = true;
+    std::string buf(1 << 20, '\0');
     try {
-        while (true) {
-            if (carry >= chunk) {
-                throw Error(fmt::format("cannot scan '{}': a tag longer than {} bytes",
-                                        path.string(), chunk));
-            }
-            const int n = ::gzread(gz, buf.data() + carry, static_cast<unsigned>(chunk - carry));
-            if (n < 0) {
-                summary.intact = false;
-            }
-            const std::size_t got = n > 0 ? static_cast<std::size_t>(n) : 0;
-            summary.bytes += got;
-            const bool last = got == 0;
-            const std::string_view text(buf.data(), carry + got);
-            const std::size_t used = scanner.feed(text, last);
-            if (last) {
-                break;
-            }
-            carry = text.size() - used;
-            std::memmove(buf.data(), buf.data() + used, carry);
+        for (;;) {
+            const int n = ::gzread(gz, buf.data(), static_cast<unsigned>(buf.size()));
+            if (n < 0) intact = false;
+            if (n <= 0) break;
+            scanner.feed(std::string_view(buf.data(), static_cast<std::size_t>(n)));
         }
         int err = Z_OK;
         ::gzerror(gz, &err);
-        if (err != Z_OK && err != Z_STREAM_END) {
-            summary.intact = false;
-        }
+        if (err != Z_OK && err != Z_STREAM_END) intact = false;
     } catch (...) {
         ::gzclose(gz);
         throw;
     }
     ::gzclose(gz);
+    auto summary = scanner.finish();
+    summary.intact = intact;
     return summary;
 }
 

@@ -3,6 +3,9 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace davn::ingest {
@@ -20,9 +23,30 @@ struct FcdScan {
     std::uint64_t bytes = 0;                // decompressed size
 };
 
-// Streams the file through zlib (which reads plain files too) and scans the
-// text for timestep, vehicle x/y and the closing tag. Throws davn::Error
-// when the file cannot be opened or a time attribute is not a decimal.
+// The scan as the text arrives, in pieces of any size: for davn traffic,
+// which scans SUMO's FCD on its way into the stored file. Throws
+// davn::Error when a time attribute is not a decimal or a vehicle lacks
+// x, y, naming `name`.
+class FcdScanner {
+public:
+    explicit FcdScanner(std::string name);
+    ~FcdScanner();
+    FcdScanner(const FcdScanner&) = delete;
+    FcdScanner& operator=(const FcdScanner&) = delete;
+
+    void feed(std::string_view text);
+    // The scan of everything fed (an unfinished last tag is not counted).
+    const FcdScan& finish();
+
+    struct Impl;
+
+private:
+    std::unique_ptr<Impl> m_impl;
+};
+
+// Streams the file through zlib (which reads plain files too) into an
+// FcdScanner. Throws davn::Error when the file cannot be opened or its
+// text cannot be scanned.
 FcdScan scan_fcd(const std::filesystem::path& path);
 
 } // namespace davn::ingest

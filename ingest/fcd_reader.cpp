@@ -160,7 +160,7 @@ struct FcdReader::Impl {
     std::filesystem::path path;
     FcdOptions options;
     FcdSummary summary;
-    std::unique_ptr<ByteStream> stream;
+    std::shared_ptr<ByteSource> stream;
     std::string_view memory;  // parse_fcd_text: the whole document
     std::size_t memory_pos = 0;
     bool read_done = false;
@@ -696,7 +696,15 @@ FcdReader::FcdReader(std::filesystem::path path, FcdOptions options) : m_impl(st
     m_impl->path = std::move(path);
     m_impl->options = options;
     m_impl->summary.file_name = display_name(m_impl->path);
-    if (!m_impl->path.empty()) m_impl->stream = std::make_unique<ByteStream>(m_impl->path, options.prefetch);
+    if (!m_impl->path.empty()) m_impl->stream = std::make_shared<ByteStream>(m_impl->path, options.prefetch);
+}
+
+FcdReader::FcdReader(std::filesystem::path path, std::shared_ptr<ByteSource> source, FcdOptions options)
+    : m_impl(std::make_unique<Impl>()) {
+    m_impl->path = std::move(path);
+    m_impl->options = options;
+    m_impl->summary.file_name = display_name(m_impl->path);
+    m_impl->stream = std::move(source);
 }
 
 FcdReader::FcdReader(Text text, FcdOptions options) : m_impl(std::make_unique<Impl>()) {

@@ -13,6 +13,8 @@
 
 namespace davn::ingest {
 
+class ByteSource;
+
 // One batch of complete timesteps as columns. The reader refills the same
 // object for every batch (the vectors keep their capacity).
 struct FcdBatch : RecordColumns {
@@ -85,6 +87,9 @@ std::vector<std::string> attribute_names(unsigned present);
 class FcdReader {
 public:
     explicit FcdReader(std::filesystem::path path, FcdOptions options = {});
+    // Reads `source`, the bytes of the file at `path` (which names it in the
+    // summary and in messages) as they arrive.
+    FcdReader(std::filesystem::path path, std::shared_ptr<ByteSource> source, FcdOptions options = {});
     // Reads a whole FCD document held in memory (tests, the fuzzer); places
     // in messages are named "<memory>:line:column".
     struct Text {

@@ -292,9 +292,9 @@ std::size_t ByteStream::read(char* dst, std::size_t n) {
     return m_impl->prefetch ? m_impl->consume(dst, n) : m_impl->produce(dst, n);
 }
 
-bool ByteStream::gzip() const noexcept { return m_impl->gz; }
+bool ByteStream::gzip() const { return m_impl->gz; }
 
-bool ByteStream::gzip_truncated() const noexcept {
+bool ByteStream::gzip_truncated() const {
     m_impl->wait_done();
     return m_impl->gz_truncated;
 }
@@ -304,9 +304,92 @@ std::string ByteStream::sha256() const {
     return m_impl->digest;
 }
 
-std::uint64_t ByteStream::file_bytes() const noexcept {
+std::uint64_t ByteStream::file_bytes() const {
     m_impl->wait_done();
     return m_impl->bytes;
+}
+
+struct ByteQueue::Impl {
+    std::vector<char> ring;
+    std::size_t head = 0, size = 0;  // the oldest byte, and how many are held
+    bool closed = false, given_up = false;
+    std::string failure;
+    FileFacts facts;
+    mutable std::mutex mutex;
+    std::condition_variable cv;
+};
+
+ByteQueue::ByteQueue(std::size_t capacity) : m_impl(std::make_unique<Impl>()) { m_impl->ring.resize(capacity); }
+ByteQueue::~ByteQueue() = default;
+
+void ByteQueue::push(std::string_view bytes) {
+    auto& q = *m_impl;
+    while (!bytes.empty()) {
+        std::unique_lock lock(q.mutex);
+        q.cv.wait(lock, [&] { return q.given_up || q.size < q.ring.size(); });
+        if (q.given_up) return;
+        const std::size_t tail = (q.head + q.size) % q.ring.size();
+        const std::size_t k = std::min({bytes.size(), q.ring.size() - q.size, q.ring.size() - tail});
+        lock.unlock();
+        // Only this thread writes the free part of the ring.
+        std::memcpy(q.ring.data() + tail, bytes.data(), k);
+        lock.lock();
+        q.size += k;
+        bytes.remove_prefix(k);
+        q.cv.notify_all();
+    }
+}
+
+void ByteQueue::close(FileFacts facts) {
+    std::lock_guard lock(m_impl->mutex);
+    m_impl->facts = std::move(facts);
+    m_impl->closed = true;
+    m_impl->cv.notify_all();
+}
+
+void ByteQueue::abort(std::string why) {
+    std::lock_guard lock(m_impl->mutex);
+    m_impl->failure = std::move(why);
+    m_impl->closed = true;
+    m_impl->cv.notify_all();
+}
+
+std::size_t ByteQueue::read(char* dst, std::size_t n) {
+    auto& q = *m_impl;
+    std::unique_lock lock(q.mutex);
+    q.cv.wait(lock, [&] { return q.size > 0 || q.closed; });
+    if (q.size == 0) {
+        if (!q.failure.empty()) throw Error(q.failure);
+        return 0;
+    }
+    const std::size_t k = std::min({n, q.size, q.ring.size() - q.head});
+    lock.unlock();
+    std::memcpy(dst, q.ring.data() + q.head, k);
+    lock.lock();
+    q.head = (q.head + k) % q.ring.size();
+    q.size -= k;
+    q.cv.notify_all();
+    return k;
+}
+
+void ByteQueue::give_up() {
+    std::lock_guard lock(m_impl->mutex);
+    m_impl->given_up = true;
+    m_impl->cv.notify_all();
+}
+
+bool ByteQueue::gzip() const {
+    std::lock_guard lock(m_impl->mutex);
+    return m_impl->facts.gzip;
+}
+bool ByteQueue::gzip_truncated() const { return false; }
+std::string ByteQueue::sha256() const {
+    std::lock_guard lock(m_impl->mutex);
+    return m_impl->facts.sha256;
+}
+std::uint64_t ByteQueue::file_bytes() const {
+    std::lock_guard lock(m_impl->mutex);
+    return m_impl->facts.bytes;
 }
 
 void advance(Place& p, std::string_view bytes) noexcept {

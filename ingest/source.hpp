@@ -35,29 +35,77 @@ std::string display_name(const std::filesystem::path& path);
 // True when the file starts with the gzip magic bytes (1f 8b).
 bool is_gzip(const std::filesystem::path& path);
 
-// A stream of the uncompressed bytes of a .xml or .xml.gz file (detected by
-// its magic bytes), with the sha256 of the file's own bytes computed on the
-// way. With `prefetch`, reading, decompressing and hashing run on a second
-// thread, a few blocks ahead of the consumer.
-class ByteStream {
+// Where the uncompressed bytes of an FCD come from, and what is known of
+// the file that holds them.
+class ByteSource {
+public:
+    virtual ~ByteSource() = default;
+
+    // Copies up to n bytes into dst; 0 means the end of the data. Throws
+    // davn::Error on a read error or corrupt data.
+    virtual std::size_t read(char* dst, std::size_t n) = 0;
+
+    virtual bool gzip() const = 0;
+    // A gzip stream that ended before its end-of-stream marker (the file was
+    // cut short). Valid once read() returned 0.
+    virtual bool gzip_truncated() const = 0;
+    // sha256 of the file's bytes (compressed bytes for .gz) and its size;
+    // valid once read() returned 0.
+    virtual std::string sha256() const = 0;
+    virtual std::uint64_t file_bytes() const = 0;
+};
+
+// The bytes of a .xml or .xml.gz file (detected by its magic bytes), with
+// the sha256 of the file's own bytes computed on the way. With `prefetch`,
+// reading, decompressing and hashing run on a second thread, a few blocks
+// ahead of the consumer.
+class ByteStream final : public ByteSource {
 public:
     ByteStream(const std::filesystem::path& path, bool prefetch = true);
-    ~ByteStream();
+    ~ByteStream() override;
     ByteStream(const ByteStream&) = delete;
     ByteStream& operator=(const ByteStream&) = delete;
 
-    // Copies up to n bytes into dst; 0 means the end of the data. Throws
-    // davn::Error on a read error or corrupt gzip data.
-    std::size_t read(char* dst, std::size_t n);
+    std::size_t read(char* dst, std::size_t n) override;
+    bool gzip() const override;
+    bool gzip_truncated() const override;
+    std::string sha256() const override;
+    std::uint64_t file_bytes() const override;
 
-    bool gzip() const noexcept;
-    // A gzip stream that ended before its end-of-stream marker (the file was
-    // cut short). Valid once read() returned 0.
-    bool gzip_truncated() const noexcept;
-    // sha256 of the file's bytes (compressed bytes for .gz) and its size;
-    // valid once read() returned 0.
-    std::string sha256() const;
-    std::uint64_t file_bytes() const noexcept;
+    struct Impl;
+
+private:
+    std::unique_ptr<Impl> m_impl;
+};
+
+// Bytes handed over by another thread as they arrive (davn traffic's FCD on
+// its way into fcd.xml.gz); the facts of the file that stores them come at
+// the end. The queue holds at most `capacity` bytes: push() waits for room,
+// so memory stays bounded whichever side is faster.
+class ByteQueue final : public ByteSource {
+public:
+    explicit ByteQueue(std::size_t capacity = std::size_t{4} << 20);
+    ~ByteQueue() override;
+    ByteQueue(const ByteQueue&) = delete;
+    ByteQueue& operator=(const ByteQueue&) = delete;
+
+    // Producer side.
+    void push(std::string_view bytes);  // dropped once the reader gave up
+    struct FileFacts {
+        bool gzip = false;
+        std::string sha256;
+        std::uint64_t bytes = 0;
+    };
+    void close(FileFacts facts);         // the end of the bytes
+    void abort(std::string why);         // read() throws davn::Error(why)
+
+    // Consumer side.
+    std::size_t read(char* dst, std::size_t n) override;
+    void give_up();                      // the reader stops: push() no longer waits
+    bool gzip() const override;
+    bool gzip_truncated() const override;
+    std::string sha256() const override;
+    std::uint64_t file_bytes() const override;
 
     struct Impl;
 

@@ -6,6 +6,7 @@
 #include "common/log.hpp"
 #include "common/sha256.hpp"
 #include "ingest/collisions.hpp"
+#include "ingest/source.hpp"
 #include "traffic/manifest.hpp"
 
 #include <fmt/format.h>
@@ -16,6 +17,8 @@
 #include <chrono>
 #include <iterator>
 #include <set>
+#include <pthread.h>
+#include <thread>
 
 namespace davn::pipeline {
 
@@ -69,23 +72,32 @@ IngestOptions ingest_options_for_run(const fs::path& run_dir) {
     return o;
 }
 
-IngestResult ingest_trace(const IngestOptions& options) {
-    const auto start = std::chrono::steady_clock::now();
+namespace {
+
+// Emergency types named and found in the options' type files, once each.
+std::vector<std::string> emergency_types_of(const IngestOptions& options) {
     auto types = options.emergency_types;
     for (const auto& t : ingest::emergency_types(options.type_files))
         if (std::find(types.begin(), types.end(), t) == types.end()) types.push_back(t);
+    return types;
+}
 
-    // Collisions first: a bad collision file fails before the long part.
-    std::optional<ingest::CollisionLog> collisions;
-    if (!options.collisions.empty()) collisions = ingest::read_collisions(options.collisions);
+std::optional<ingest::CollisionLog> collisions_of(const IngestOptions& options) {
+    if (options.collisions.empty()) return std::nullopt;
+    return ingest::read_collisions(options.collisions);
+}
 
-    AtomicOutput out(options.output, options.force);
+ingest::FcdOptions fcd_options(const IngestOptions& options) {
     ingest::FcdOptions fo;
     fo.allow_truncated = options.allow_truncated;
     fo.chunk_bytes = options.chunk_bytes;
-    ingest::FcdReader reader(options.fcd, fo);
-    formats::TraceWriter writer(out.temp_path(), options.storage);
-    reader.read(writer);
+    return fo;
+}
+
+// Completes a trace whose FCD has been read: the one ending of both ways in.
+IngestResult complete(const IngestOptions& options, const std::vector<std::string>& types,
+                      const std::optional<ingest::CollisionLog>& collisions, ingest::FcdReader& reader,
+                      formats::TraceWriter& writer, AtomicOutput& out) {
     IngestResult r;
     r.content_hash = writer.finish(reader, collisions ? &*collisions : nullptr, types, options.manifest_sha256,
                                    options.traffic);
@@ -97,8 +109,90 @@ IngestResult ingest_trace(const IngestOptions& options) {
     r.vehicles = reader.vehicle_ids().size();
     r.lanes = reader.lane_ids().size();
     r.collisions = collisions ? collisions->rows.size() : 0;
+    return r;
+}
+
+} // namespace
+
+IngestResult ingest_trace(const IngestOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto types = emergency_types_of(options);
+    // Collisions first: a bad collision file fails before the long part.
+    const auto collisions = collisions_of(options);
+    AtomicOutput out(options.output, options.force);
+    ingest::FcdReader reader(options.fcd, fcd_options(options));
+    formats::TraceWriter writer(out.temp_path(), options.storage);
+    reader.read(writer);
+    auto r = complete(options, types, collisions, reader, writer, out);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
 }
+
+struct LiveIngest::Impl {
+    std::filesystem::path output;
+    bool force = false;
+    std::chrono::steady_clock::time_point start;
+    std::shared_ptr<ingest::ByteQueue> fcd;
+    AtomicOutput out;
+    std::optional<ingest::FcdReader> reader;
+    std::optional<formats::TraceWriter> writer;
+    std::thread parser;
+    std::exception_ptr failure;
+    bool again = false;
+
+    Impl(std::filesystem::path o, bool f, std::shared_ptr<ingest::ByteQueue> q)
+        : output(std::move(o)), force(f), start(std::chrono::steady_clock::now()), fcd(std::move(q)),
+          out(output, force) {}
+};
+
+LiveIngest::LiveIngest(std::filesystem::path output, bool force, std::filesystem::path fcd_path,
+                       std::shared_ptr<ingest::ByteQueue> fcd)
+    : m_impl(std::make_unique<Impl>(std::move(output), force, fcd)) {
+    auto& m = *m_impl;
+    // The options a run folder's ingest uses (ingest_options_for_run).
+    const IngestOptions defaults;
+    m.reader.emplace(std::move(fcd_path), fcd, fcd_options(defaults));
+    m.writer.emplace(m.out.temp_path(), defaults.storage);
+    m.parser = std::thread([impl = m_impl.get()] {
+        pthread_setname_np(pthread_self(), "davn-trace");
+        try {
+            impl->reader->read(*impl->writer);
+        } catch (...) {
+            impl->failure = std::current_exception();
+            impl->fcd->give_up();
+        }
+    });
+}
+
+LiveIngest::~LiveIngest() {
+    if (m_impl->parser.joinable()) {
+        m_impl->fcd->give_up();
+        m_impl->fcd->abort("the run ended");
+        m_impl->parser.join();
+    }
+}
+
+IngestResult LiveIngest::finish(const std::filesystem::path& run_dir) {
+    auto& m = *m_impl;
+    m.parser.join();
+    auto options = ingest_options_for_run(run_dir);
+    options.output = m.output;
+    options.force = m.force;
+    if (m.failure) {
+        // The stored file gives the error its exact place (or, should the
+        // stream have been misread, the right trace).
+        m.again = true;
+        m.writer.reset();
+        m.reader.reset();
+        return ingest_trace(options);
+    }
+    const auto types = emergency_types_of(options);
+    const auto collisions = collisions_of(options);
+    auto r = complete(options, types, collisions, *m.reader, *m.writer, m.out);
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - m.start).count();
+    return r;
+}
+
+bool LiveIngest::read_again() const noexcept { return m_impl->again; }
 
 } // namespace davn::pipeline

@@ -7,11 +7,15 @@
 #include "formats/trace.hpp"
 #include "traffic/run.hpp"
 
-#include <optional>
-
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
+
+namespace davn::ingest {
+class ByteQueue;
+}
 
 namespace davn::pipeline {
 
@@ -46,5 +50,33 @@ IngestOptions ingest_options_for_run(const std::filesystem::path& run_dir);
 // name and renamed into place only when complete. Without emergency types
 // it warns that blocking times will be 0, naming the FCD's vehicle types.
 IngestResult ingest_trace(const IngestOptions& options);
+
+// A trace made while its run is recorded (davn traffic --trace): the FCD is
+// parsed as its bytes arrive in `fcd`, on a thread of its own. finish()
+// completes it with the committed run folder's options, so the trace is the
+// one `davn ingest RUN_DIR` makes.
+class LiveIngest {
+public:
+    // `fcd_path` is where the FCD's bytes are stored (its name goes into
+    // the trace). Refuses an existing output without force before anything
+    // runs.
+    LiveIngest(std::filesystem::path output, bool force, std::filesystem::path fcd_path,
+               std::shared_ptr<ingest::ByteQueue> fcd);
+    ~LiveIngest();  // an unfinished trace is removed
+    LiveIngest(const LiveIngest&) = delete;
+    LiveIngest& operator=(const LiveIngest&) = delete;
+
+    // Waits for the parse to end, then completes and commits the trace for
+    // the run folder `run_dir`. When the parse failed, ingests the stored
+    // file instead, whose errors name their place exactly.
+    IngestResult finish(const std::filesystem::path& run_dir);
+    // Whether finish() had to read the stored file.
+    bool read_again() const noexcept;
+
+    struct Impl;
+
+private:
+    std::unique_ptr<Impl> m_impl;
+};
 
 } // namespace davn::pipeline

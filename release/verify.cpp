@@ -403,12 +403,13 @@ void regenerate_from_traces(const fs::path& bag, const ReleaseRecord& rec, const
 // A run made again under the frozen clock is the same bytes, its
 // manifest aside (that names its own command line): every file the
 // release's manifest lists is compared. Runs from before the frozen clock
-// (no "clock" in their manifest) differ in SUMO's dates, so only their
-// traces' content hashes are compared.
+// (no "clock" in their manifest) differ in SUMO's dates, and runs made
+// another way (another job key: SUMO compressed its FCD before v4), so
+// only their traces' content hashes are compared.
 void check_run_files(const fs::path& bag, const RunRecord& run, const fs::path& again, WorkDir& work, Findings& out) {
     const auto released = traffic::read_manifest(bag / run_path(run));
-    if (released.clock.empty()) return;
     const auto made = traffic::read_manifest(again);
+    if (released.clock.empty() || released.job != made.job) return;
     std::vector<std::string> differ;
     for (const auto& [file, digest] : released.files) {
         const auto f = made.files.find(file);

@@ -15,7 +15,7 @@ target_compile_definitions(davn_catch_main PRIVATE
 function(davn_add_test name)
   cmake_parse_arguments(T "" "" "LIBS;SOURCES" ${ARGN})
   add_executable(${name} ${T_SOURCES} $<TARGET_OBJECTS:davn_catch_main>)
-  target_link_libraries(${name} PRIVATE Catch2::Catch2 davn_flags davn_common ${T_LIBS})
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 davn_flags davn_common ZLIB::ZLIB ${T_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(${name} davn)
   catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}

@@ -6,6 +6,7 @@ add_library(davn_traffic STATIC
   routes.cpp
   sumo.cpp
   run.cpp
+  fcd_stream.cpp
   manifest.cpp)
 target_include_directories(davn_traffic PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(davn_traffic

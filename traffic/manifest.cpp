@@ -65,6 +65,9 @@ std::string manifest_text(const Manifest& m) {
     }
     j["collision_records"] = m.collision_records;
     j["clock"] = m.clock;
+    if (const auto& c = m.fcd_compression) {
+        j["fcd_compression"] = {{"library", c->library}, {"level", c->level}, {"member_bytes", c->member_bytes}};
+    }
     j["files"] = m.files;
     return j.dump(2) + "\n";
 }
@@ -90,7 +93,8 @@ Manifest read_manifest(const fs::path& run_dir) {
         throw Error(fmt::format("cannot use run folder '{}': its manifest says status '{}', not 'ok'",
                                 run_dir.string(), m.status));
     }
-    if (text(j, "format") != manifest_format && text(j, "format") != manifest_format_v1) {
+    const auto format = text(j, "format");
+    if (format != manifest_format && format != manifest_format_v2 && format != manifest_format_v1) {
         throw Error(fmt::format("cannot use run folder '{}': its manifest has format '{}', not '{}'",
                                 run_dir.string(), text(j, "format"), manifest_format));
     }
@@ -122,6 +126,11 @@ Manifest read_manifest(const fs::path& run_dir) {
         }
         m.collision_records = j.value("collision_records", std::uint64_t{0});
         m.clock = text(j, "clock");
+        if (j.contains("fcd_compression") && j["fcd_compression"].is_object()) {
+            const auto& c = j["fcd_compression"];
+            m.fcd_compression = Compression{text(c, "library"), c.value("level", 0),
+                                            c.value("member_bytes", std::uint64_t{0})};
+        }
         m.files = j.value("files", std::map<std::string, std::string>{});
     } catch (const json::exception& e) {
         throw Error(fmt::format("cannot read '{}': {}", path.string(), e.what()));

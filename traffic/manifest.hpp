@@ -18,8 +18,10 @@
 namespace davn::traffic {
 
 // v2: SUMO ran with its clock frozen ("clock"); no wall time, so the same
-// job gives the same manifest. Readers take v1 too.
-inline constexpr const char* manifest_format = "davn-traffic-run/2";
+// job gives the same manifest. v3: davn compressed the FCD
+// ("fcd_compression"). Readers take every version.
+inline constexpr const char* manifest_format = "davn-traffic-run/3";
+inline constexpr const char* manifest_format_v2 = "davn-traffic-run/2";
 inline constexpr const char* manifest_format_v1 = "davn-traffic-run/1";
 
 // What the run check found in the FCD (when it got that far).
@@ -29,6 +31,13 @@ struct Recording {
     std::uint64_t records = 0;
     std::uint64_t fcd_decompressed_bytes = 0;
     double radius_min_m = 0.0, radius_max_m = 0.0;
+};
+
+// How fcd.xml.gz was compressed (v3; SUMO's own zlib before).
+struct Compression {
+    std::string library;  // "libdeflate 1.14"
+    int level = 0;
+    std::uint64_t member_bytes = 0;
 };
 
 struct Manifest {
@@ -44,6 +53,7 @@ struct Manifest {
     std::optional<Recording> recording;
     std::uint64_t collision_records = 0;
     std::string clock;               // SUMO's frozen clock; empty in v1 manifests
+    std::optional<Compression> fcd_compression;  // absent before v3
     std::map<std::string, std::string> files;  // path in the folder -> sha256, the manifest excepted
 };
 

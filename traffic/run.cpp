@@ -11,6 +11,8 @@
 #include "ingest/collisions.hpp"
 #include "ingest/fcd_check.hpp"
 #include "ingest/fcd_reader.hpp"
+#include "ingest/gzip.hpp"
+#include "traffic/fcd_stream.hpp"
 #include "traffic/manifest.hpp"
 #include "traffic/scenario.hpp"
 #include "traffic/sumo.hpp"
@@ -57,7 +59,7 @@ std::string sumo_config(const Parameters& p) {
         <seed value="{seed}"/>
     </random_number>
     <output>
-        <fcd-output value="fcd.xml.gz"/>
+        <fcd-output value="{fcd}"/>
         <fcd-output.max-leader-distance value="100"/>
         <fcd-output.acceleration value="true"/>
         <fcd-output.attributes value="{attributes}"/>
@@ -72,20 +74,21 @@ std::string sumo_config(const Parameters& p) {
 )",
         fmt::arg("end", seconds_text(p.warmup_ms + p.duration_ms)), fmt::arg("step", seconds_text(step_ms)),
         fmt::arg("seed", p.seed), fmt::arg("begin", seconds_text(p.warmup_ms)),
-        fmt::arg("attributes", ingest::fcd_vehicle_attributes));
+        fmt::arg("attributes", ingest::fcd_vehicle_attributes), fmt::arg("fcd", fcd_fifo_name));
 }
 
-// Every regular file under `dir` except the manifest, by relative path.
-std::map<std::string, std::string> file_hashes(const fs::path& dir) {
+// Every regular file under `dir` except the manifest, by relative path;
+// `known` holds digests computed as the files were written.
+std::map<std::string, std::string> file_hashes(const fs::path& dir, const std::map<std::string, std::string>& known) {
     std::map<std::string, std::string> files;
     for (const auto& entry : fs::recursive_directory_iterator(dir)) {
         if (!entry.is_regular_file()) {
             continue;
         }
         const auto rel = fs::relative(entry.path(), dir).generic_string();
-        if (rel != "manifest.json") {
-            files[rel] = sha256_file(entry.path());
-        }
+        if (rel == "manifest.json") continue;
+        const auto k = known.find(rel);
+        files[rel] = k != known.end() ? k->second : sha256_file(entry.path());
     }
     return files;
 }
@@ -105,9 +108,6 @@ std::vector<std::string> last_lines(const fs::path& file, std::size_t n) {
 
 // Why the recorded FCD is not the complete run, or nothing.
 std::optional<std::string> check_fcd(const ingest::FcdScan& s, const Parameters& p, int vehicles) {
-    if (!s.intact) {
-        return "fcd.xml.gz is cut off (the gzip stream ends early)";
-    }
     if (!s.closed) {
         return "fcd.xml.gz is not closed (no </fcd-export>)";
     }
@@ -184,9 +184,10 @@ std::string job_key(const RunInputs& in) {
     // changes, so sweeps do not reuse runs made the old way.
     // v2: vehicles evenly spaced on each lane when the lanes do not divide N.
     // v3: SUMO's clock frozen; the FCD holds only the attributes ingest keeps.
+    // v4: SUMO writes plain FCD into a FIFO; davn compresses it.
     const auto& p = in.parameters;
     const auto text = fmt::format(
-        "davn traffic job v3\nsumo {}\nscenario {}\ndensity {:.17g}\nseed {}\nduration_ms {}\n"
+        "davn traffic job v4\nsumo {}\nscenario {}\ndensity {:.17g}\nseed {}\nduration_ms {}\n"
         "warmup_ms {}\nstep_ms {}\naggressive {:.17g}\nemergency {:.17g}\n",
         in.sumo_version, in.scenario_sha256, p.density_veh_per_km, p.seed, p.duration_ms, p.warmup_ms, step_ms,
         p.aggressive_share, p.emergency_share);
@@ -294,6 +295,7 @@ RunResult run_traffic(const RunOptions& o) {
     for (auto& v : frozen_clock_env()) env.push_back(std::move(v));
 
     std::optional<std::string> failure;
+    std::map<std::string, std::string> known_digests;
     try {
         fs::create_directory(dir / "scenario");
         for (const char* name : scenario_files) {
@@ -327,6 +329,11 @@ RunResult run_traffic(const RunOptions& o) {
             if (o.show_progress) {
                 progress.emplace("sumo", end_s, "s");
             }
+            // SUMO writes plain XML into a FIFO; davn stores it compressed,
+            // checks it and (with a tap) parses it, all as it passes.
+            FcdStream fcd(dir, o.fcd_tap);
+            manifest.fcd_compression = Compression{ingest::gzip_library(), ingest::fcd_gzip.level,
+                                                   ingest::fcd_gzip.member_bytes};
             Command run;
             run.program = sumo;
             run.args = {"-c", "run.sumocfg"};
@@ -352,9 +359,12 @@ RunResult run_traffic(const RunOptions& o) {
                     }
                 });
                 const auto status = child.wait();
+                result.sumo_ended = std::chrono::steady_clock::now();
                 manifest.sumo_exit_status = status.shell_code();
                 stop_signal = forward.received();
             }
+            const auto stored = fcd.finish();
+            if (!stored.sha256.empty()) known_digests[fcd_file_name] = stored.sha256;
             if (progress) {
                 progress->finish();
             }
@@ -366,10 +376,10 @@ RunResult run_traffic(const RunOptions& o) {
                 failure = fmt::format("stopped by {} while sumo ran", ExitStatus{-1, stop_signal}.text());
             } else if (manifest.sumo_exit_status != 0) {
                 failure = fmt::format("sumo exited with status {}", manifest.sumo_exit_status);
-            } else if (!fs::exists(dir / "fcd.xml.gz", ec)) {
-                failure = "sumo wrote no fcd.xml.gz";
+            } else if (stored.failure) {
+                failure = stored.failure;
             } else {
-                const auto scan = ingest::scan_fcd(dir / "fcd.xml.gz");
+                const auto& scan = stored.scan;
                 Recording r;
                 r.timesteps = scan.times_ms.size();
                 if (!scan.times_ms.empty()) {
@@ -403,7 +413,7 @@ RunResult run_traffic(const RunOptions& o) {
         manifest.failure = result.failure = *failure;
     }
     result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    manifest.files = file_hashes(dir);
+    manifest.files = file_hashes(dir, known_digests);
     write_file(dir / "manifest.json", manifest_text(manifest));
 
     if (result.ok) {

@@ -6,12 +6,18 @@
 
 #include "traffic/routes.hpp"
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+namespace davn::ingest {
+class ByteQueue;
+}
 
 namespace davn::traffic {
 
@@ -64,6 +70,9 @@ struct RunOptions {
     bool force = false;                     // replace an existing run_dir
     std::vector<std::string> command_line;  // recorded in the manifest as given
     bool show_progress = true;
+    // Also receives every byte of the FCD as SUMO writes it (a trace made
+    // during the run); closed with fcd.xml.gz's facts, or aborted.
+    std::shared_ptr<ingest::ByteQueue> fcd_tap;
 };
 
 struct RunResult {
@@ -74,12 +83,15 @@ struct RunResult {
     VehicleCounts counts;
     std::uint64_t collisions = 0;       // <collision> records in collisions.xml
     double wall_time_s = 0.0;
+    std::chrono::steady_clock::time_point sumo_ended;  // when SUMO was reaped
 };
 
 // Runs SUMO in a temporary sibling folder and renames it to run_dir when
 // SUMO exited 0 and the FCD is complete (closed, last timestep = last step
 // of the duration, every timestep holding every vehicle, every position on
 // the ring); otherwise keeps it as RUN_DIR.failed with status "failed".
+// SUMO writes the FCD into a FIFO; davn compresses it into fcd.xml.gz and
+// checks it as it passes (traffic/fcd_stream.hpp).
 // Throws davn::UsageError for bad options or an existing run_dir without
 // force, davn::Error when SUMO or netconvert cannot be found.
 RunResult run_traffic(const RunOptions& options);

@@ -1,13 +1,40 @@
 // SPDX-License-Identifier: MIT
 #include "tests/support/run.hpp"
 
+
 #include "common/process.hpp"
 
 #include <fstream>
+#include <vector>
+#include <zlib.h>
 #include <sstream>
 #include <stdexcept>
 
 namespace davn::test {
+
+std::string gunzip(const std::string& gz) {
+    z_stream z{};
+    if (inflateInit2(&z, 15 + 32) != Z_OK) throw std::runtime_error("gunzip: cannot start zlib");
+    std::string out;
+    std::vector<char> buf(1 << 16);
+    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(gz.data()));
+    z.avail_in = static_cast<uInt>(gz.size());
+    while (z.avail_in > 0) {
+        z.next_out = reinterpret_cast<Bytef*>(buf.data());
+        z.avail_out = static_cast<uInt>(buf.size());
+        const int rc = inflate(&z, Z_NO_FLUSH);
+        out.append(buf.data(), buf.size() - z.avail_out);
+        if (rc == Z_STREAM_END) {
+            inflateReset(&z);  // another member may follow
+        } else if (rc != Z_OK) {
+            inflateEnd(&z);
+            throw std::runtime_error("gunzip: corrupt gzip data");
+        }
+    }
+    inflateEnd(&z);
+    return out;
+}
+
 
 namespace fs = std::filesystem;
 

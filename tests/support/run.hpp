@@ -39,6 +39,8 @@ std::filesystem::path source_dir();  // the davn source tree
 std::filesystem::path davn_binary(); // the davn of this build
 std::string read_file(const std::filesystem::path& path);
 void write_file(const std::filesystem::path& path, const std::string& text);
+// The bytes a gzip file (every member) holds, as zcat gives them.
+std::string gunzip(const std::string& gz);
 
 // A sweep file of one 20 s SUMO run (10 veh/km, seed 3) replayed with the
 // report's config over `grid` (the lines of its [replay.grid]).

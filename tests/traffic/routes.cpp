@@ -262,7 +262,7 @@ TEST_CASE("job_key changes with every input", "[traffic]") {
     other.parameters.aggressive_share = 0.2;
     CHECK(k != job_key(other));
     // The definition in docs/TRAFFIC.md, written out.
-    CHECK(k == davn::sha256_hex("davn traffic job v3\nsumo SUMO 1.15.0\nscenario abc\ndensity 75\nseed 1\n"
+    CHECK(k == davn::sha256_hex("davn traffic job v4\nsumo SUMO 1.15.0\nscenario abc\ndensity 75\nseed 1\n"
                                 "duration_ms 3600000\nwarmup_ms 0\nstep_ms 400\naggressive 0.14999999999999999\n"
                                 "emergency 0.029999999999999999\n"));
 }
@@ -280,7 +280,7 @@ TEST_CASE("read_manifest refuses folders whose run did not succeed", "[traffic]"
     CHECK_THROWS_WITH(read_manifest(tmp.path()), Catch::StartsWith("cannot parse '"));
     davn::test::write_file(tmp / "manifest.json", R"({"status": "ok", "format": "other/2"})");
     CHECK_THROWS_WITH(read_manifest(tmp.path()), Catch::EndsWith("its manifest has format 'other/2', not "
-                                                                 "'davn-traffic-run/2'"));
+                                                                 "'davn-traffic-run/3'"));
     davn::test::write_file(tmp / "manifest.json", R"({"status": "ok", "format": "davn-traffic-run/1"})");
     CHECK_THROWS_WITH(read_manifest(tmp.path()), Catch::StartsWith("cannot read '"));
     // The recorded fixture is a good run: davn traffic --density 10 --seed 1 --duration 60.

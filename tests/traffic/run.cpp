@@ -13,7 +13,9 @@
 #include <algorithm>
 #include <chrono>
 #include <thread>
+#include <cstdlib>
 #include <sys/stat.h>
+#include <sys/wait.h>
 
 using davn::test::read_file;
 using davn::test::run_davn;
@@ -77,7 +79,11 @@ TEST_CASE("a short real run records a complete, checked run folder", "[traffic][
     }
     const auto m = manifest_of(run);
     CHECK(m["status"] == "ok");
-    CHECK(m["format"] == "davn-traffic-run/2");
+    CHECK(m["format"] == "davn-traffic-run/3");
+    // davn compressed the FCD (SUMO wrote plain XML into a FIFO, now gone).
+    CHECK(m["fcd_compression"]["library"] == "libdeflate 1.14");
+    CHECK(m["fcd_compression"]["level"] == 3);
+    CHECK_FALSE(fs::exists(fs::symlink_status(run / "fcd.xml")));
     CHECK(m["clock"] == "1970-01-01 00:00:00 UTC (libfaketime)");
     CHECK_THAT(m["sumo"]["version"].get<std::string>(), Catch::Contains("SUMO"));
     CHECK(m["sumo"]["exit_status"] == 0);
@@ -147,7 +153,18 @@ TEST_CASE("a short real run records a complete, checked run folder", "[traffic][
     CHECK_THAT(cfg, Catch::Contains(R"(<time-to-teleport value="-1"/>)"));
     CHECK_THAT(cfg, Catch::Contains(R"(<collision.mingap-factor value="0"/>)"));
     CHECK_THAT(cfg, Catch::Contains(R"(<fcd-output.max-leader-distance value="100"/>)"));
+    CHECK_THAT(cfg, Catch::Contains(R"(<fcd-output value="fcd.xml"/>)"));
     CHECK_THAT(read_file(run / "collisions.xml"), Catch::Contains("</collisions>"));
+    // A standard gzip file, as gzip itself reads it, holding SUMO's plain
+    // FCD as written: what SUMO writes when the configuration is run again.
+    CHECK(std::system(("gzip -t '" + (run / "fcd.xml.gz").string() + "'").c_str()) == 0);
+    // SUMO run again on the folder's configuration writes that XML (its
+    // "generated on" date aside, as this run is not under the frozen clock).
+    CHECK(std::system(("cd '" + tmp.path().string() + "' && rm -rf rerun && cp -r run rerun && cd rerun && "
+                       "SUMO_HOME=/usr/share/sumo sumo -c run.sumocfg >/dev/null 2>&1 && "
+                       "gzip -dc ../run/fcd.xml.gz | grep -v 'generated on' > want.xml && "
+                       "grep -v 'generated on' fcd.xml | cmp -s - want.xml")
+                          .c_str()) == 0);
 
     SECTION("the same seed gives the same routes") {
         const auto again = tmp / "again";
@@ -204,6 +221,64 @@ TEST_CASE("the same job run twice gives the same bytes in every file", "[traffic
     CHECK_THAT(davn::test::read_file(tmp / "a/run/collisions.xml"), Catch::Contains("generated on 1970-01-01 00:00:00"));
 }
 
+TEST_CASE("davn traffic --trace makes the trace davn ingest makes, byte for byte", "[traffic][sumo][trace]") {
+    TempDir tmp("davn-traffic");
+    const auto run = tmp / "run";
+    const auto trace = tmp / "live.h5";
+    const auto r = run_davn({"traffic", "--density", "10", "--seed", "3", "--duration", "20", "-o", run.string(),
+                             "--trace", trace.string()});
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, Catch::Contains("davn traffic: trace of 50 steps, 2000 records, 40 vehicles ready"));
+    CHECK_THAT(r.err, !Catch::Contains("read again"));
+    REQUIRE(run_davn({"ingest", run.string(), "-o", (tmp / "after.h5").string()}).status == 0);
+    CHECK(read_file(trace) == read_file(tmp / "after.h5"));
+    // The run is the one made without --trace.
+    const auto plain = tmp / "plain";
+    REQUIRE(run_davn({"traffic", "--density", "10", "--seed", "3", "--duration", "20", "-o", plain.string()}).status ==
+            0);
+    CHECK(manifest_of(plain)["files"] == manifest_of(run)["files"]);
+
+    SECTION("an existing trace is refused before SUMO runs") {
+        const auto again = run_davn({"traffic", "--density", "10", "--seed", "3", "--duration", "20", "-o",
+                                     (tmp / "other").string(), "--trace", trace.string()});
+        CHECK(again.status == 2);
+        CHECK_THAT(again.err, Catch::Contains(trace.string()));
+        CHECK_FALSE(fs::exists(tmp / "other"));
+    }
+}
+
+TEST_CASE("davn traffic --trace on a failed run or bad FCD leaves no trace", "[traffic][failure][trace]") {
+    TempDir tmp("davn-traffic");
+    const auto run = tmp / "run";
+    const auto trace = tmp / "t.h5";
+    SECTION("a failed run") {
+        const auto sumo = fake_sumo(tmp, "sumo-fail", "printf '<fcd-export>\\n<timestep time=\"0.00\">' > fcd.xml\nexit 134\n");
+        const auto r = run_davn({"traffic", "--density", "10", "--seed", "1", "--duration", "60", "-o", run.string(),
+                                 "--trace", trace.string()},
+                                {"DAVN_SUMO=" + sumo.string()});
+        check_failed_run(r, run, "sumo exited with status 134");
+        CHECK_FALSE(fs::exists(trace));
+    }
+    SECTION("an FCD that passes the run check but not the reader") {
+        // One record without its speed: the run is complete, the trace
+        // cannot be made; the stored file is read again for the exact place.
+        const auto sumo = fake_sumo(tmp, "sumo-nospeed",
+                                    "sumo \"$@\" --fcd-output real.xml || exit $?\n"
+                                    "sed '0,/<vehicle id=\"v3\"/s/\\(<vehicle id=\"v3\".*\\) speed=\"[^\"]*\"/\\1/' "
+                                    "real.xml > fcd.xml\nrm real.xml\n");
+        const auto r = run_davn({"traffic", "--density", "10", "--seed", "1", "--duration", "8", "-o", run.string(),
+                                 "--trace", trace.string()},
+                                {"DAVN_SUMO=" + sumo.string()});
+        CHECK(r.status == 1);
+        CHECK(fs::exists(run / "manifest.json"));
+        CHECK_THAT(r.err, Catch::Contains("cannot find attribute 'speed' of vehicle 'v3' at fcd.xml.gz:"));
+        CHECK_FALSE(fs::exists(trace));
+        for (const auto& e : fs::directory_iterator(tmp.path()))
+            CHECK_THAT(e.path().filename().string(), !Catch::Contains(".tmp-"));
+    }
+}
+
 TEST_CASE("a planned traffic job refuses another SUMO or scenario, saying which", "[traffic][sumo][errors]") {
     TempDir tmp("davn-traffic");
     const std::vector<std::string> job{"traffic", "--density", "10", "--seed", "3", "--duration", "4"};
@@ -256,7 +331,7 @@ TEST_CASE("a SUMO that aborts mid-run gives a failed run", "[traffic][failure]")
     const auto sumo = fake_sumo(
         tmp, "sumo-abort",
         "printf '<fcd-export>\\n<timestep time=\"0.00\">\\n<vehicle id=\"v0\" x=\"637.0\" "
-        "y=\"0.0\"/>\\n<vehicle id=\"v1\" x=' | gzip -c > fcd.xml.gz\n"
+        "y=\"0.0\"/>\\n<vehicle id=\"v1\" x=' > fcd.xml\n"
         "printf '<collisions>\\n' > collisions.xml\n"
         "echo \"sumo: MSLCM_LC2013.cpp:1188: Assertion 'curr.lane != nullptr' failed.\" >&2\n"
         "exit 134\n");
@@ -269,20 +344,47 @@ TEST_CASE("a SUMO that aborts mid-run gives a failed run", "[traffic][failure]")
     CHECK(manifest_of(fs::path(run.string() + ".failed"))["sumo"]["exit_status"] == 134);
 }
 
-TEST_CASE("a SUMO that exits 0 with a truncated gzip stream gives a failed run",
-          "[traffic][failure]") {
+TEST_CASE("a SUMO that exits 0 with its FCD cut short or missing gives a failed run", "[traffic][failure]") {
     TempDir tmp("davn-traffic");
-    const auto gz = read_file(davn::test::source_dir() / "data/fixtures/ring-small/fcd.xml.gz");
-    write_file(tmp / "half.gz", gz.substr(0, gz.size() / 2));
-    const auto sumo = fake_sumo(tmp, "sumo-cut",
-                                "cp '" + (tmp / "half.gz").string() +
-                                    "' fcd.xml.gz\nprintf '<collisions>\\n</collisions>\\n' > "
-                                    "collisions.xml\nexit 0\n");
     const auto run = tmp / "run";
-    const auto r = run_davn({"traffic", "--density", "10", "--seed", "1", "--duration", "60",
-                             "-o", run.string()},
-                            {"DAVN_SUMO=" + sumo.string()});
-    check_failed_run(r, run, "fcd.xml.gz is cut off");
+    const auto xml = davn::test::gunzip(read_file(davn::test::source_dir() / "data/fixtures/ring-small/fcd.xml.gz"));
+    write_file(tmp / "half.xml", xml.substr(0, xml.size() / 2));
+    const std::string collisions = "printf '<collisions>\\n</collisions>\\n' > collisions.xml\n";
+    SECTION("cut in the middle") {
+        const auto sumo =
+            fake_sumo(tmp, "sumo-cut", "cat '" + (tmp / "half.xml").string() + "' > fcd.xml\n" + collisions + "exit 0\n");
+        const auto r = run_davn({"traffic", "--density", "10", "--seed", "1", "--duration", "60", "-o", run.string()},
+                                {"DAVN_SUMO=" + sumo.string()});
+        check_failed_run(r, run, "fcd.xml.gz is not closed (no </fcd-export>)");
+        // What SUMO wrote is kept, compressed, for diagnosis.
+        CHECK(davn::test::gunzip(read_file(fs::path(run.string() + ".failed") / "fcd.xml.gz")) ==
+              xml.substr(0, xml.size() / 2));
+    }
+    SECTION("never written") {
+        const auto sumo = fake_sumo(tmp, "sumo-none", collisions + "exit 0\n");
+        const auto r = run_davn({"traffic", "--density", "10", "--seed", "1", "--duration", "60", "-o", run.string()},
+                                {"DAVN_SUMO=" + sumo.string()});
+        check_failed_run(r, run, "sumo wrote no FCD");
+    }
+}
+
+TEST_CASE("a full disk while the FCD is stored gives a failed run naming the file", "[traffic][failure]") {
+    // A file size limit stands in for a full disk: writes past it fail with
+    // EFBIG. SUMO (the real one, 60 s) writes its small files under it; the
+    // FCD, compressed, is above it.
+    TempDir tmp("davn-traffic");
+    const auto run = tmp / "run";
+    const auto davn = davn::test::davn_binary();
+    const auto cmd = "trap '' XFSZ; ulimit -f 500; exec '" + davn.string() +
+                     "' traffic --density 40 --seed 1 --duration 60 -o '" + run.string() + "' 2>'" +
+                     (tmp / "err").string() + "'";
+    const int status = std::system(("sh -c \"" + cmd + "\"").c_str());
+    CHECK(WEXITSTATUS(status) == 1);
+    const auto err = read_file(tmp / "err");
+    INFO(err);
+    CHECK_THAT(err, Catch::Contains("the run failed: cannot write '") && Catch::Contains("fcd.xml.gz': File too large"));
+    CHECK_FALSE(fs::exists(run));
+    CHECK(fs::exists(fs::path(run.string() + ".failed") / "manifest.json"));
 }
 
 TEST_CASE("a SUMO stopped early exits 0 but gives a failed run", "[traffic][failure]") {
@@ -320,24 +422,24 @@ TEST_CASE("a complete-looking FCD with a wrong record gives a failed run", "[tra
     // The real SUMO runs 8 s; then one thing of what it wrote is spoilt.
     TempDir tmp("davn-traffic");
     const auto run = tmp / "run";
+    // `edit` filters what SUMO wrote on its way into davn's FIFO.
     auto spoilt = [&](const std::string& name, const std::string& edit) {
-        const auto sumo = fake_sumo(tmp, name, "sumo \"$@\" || exit $?\n" + edit + "\nexit 0\n");
+        const auto sumo = fake_sumo(tmp, name, "sumo \"$@\" --fcd-output real.xml || exit $?\n" + edit +
+                                                   " < real.xml > fcd.xml\nrm real.xml\nexit 0\n");
         return run_davn({"traffic", "--density", "10", "--seed", "1", "--duration", "8", "-o", run.string()},
                         {"DAVN_SUMO=" + sumo.string()});
     };
     SECTION("a vehicle missing from one timestep") {
-        const auto r = spoilt("sumo-drop", "gzip -dc fcd.xml.gz | sed '/<timestep time=\"2.00\"/,/<\\/timestep>/{/id=\"v5\"/d}' "
-                                           "| gzip > f.gz && mv f.gz fcd.xml.gz");
+        const auto r = spoilt("sumo-drop", "sed '/<timestep time=\"2.00\"/,/<\\/timestep>/{/id=\"v5\"/d}'");
         check_failed_run(r, run, "holds 39 vehicles, not 40");
     }
     SECTION("positions off the ring") {
         // Vehicle v0 put 2000 m east of the centre in every timestep.
-        const auto r = spoilt("sumo-shift", "gzip -dc fcd.xml.gz | sed 's/\\(id=\"v0\" x=\"\\)[^\"]*/\\12000.00/' "
-                                            "| gzip > f.gz && mv f.gz fcd.xml.gz");
+        const auto r = spoilt("sumo-shift", "sed 's/\\(id=\"v0\" x=\"\\)[^\"]*/\\12000.00/'");
         check_failed_run(r, run, "outside the");
     }
     SECTION("a collision file left open") {
-        const auto r = spoilt("sumo-open", "printf '<collisions>\\n' > collisions.xml");
+        const auto r = spoilt("sumo-open", "printf '<collisions>\\n' > collisions.xml; cat");
         check_failed_run(r, run, "collisions.xml is missing or not closed");
     }
 }
