@@ -23,6 +23,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
 
 # Flags every davn target shares: C++20, warnings, and reproducible numerics
 # (no contraction into FMA, so results do not depend on the compiler's choice).

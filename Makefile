@@ -10,7 +10,7 @@ PREFIX ?= /usr/local
 # Debian 12 packages davn needs to build, test, package (dpkg-dev) and make
 # datasets, alone or as a Snakemake workflow on Slurm (workflow/).
 DEBIAN_PACKAGES := build-essential cmake pkg-config git \
-  libeigen3-dev libpugixml-dev libhdf5-dev zlib1g-dev libdeflate-dev libssl-dev \
+  libeigen3-dev libpugixml-dev libhdf5-dev zlib1g-dev libdeflate-dev libisal-dev libssl-dev \
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev catch2 \
   sumo sumo-tools libfaketime \
   python3-h5py python3-numpy python3-matplotlib \

@@ -5,6 +5,5 @@ add_executable(bench_models models.cpp)
 target_link_libraries(bench_models PRIVATE davn_models)
 
 add_executable(bench_ingest ingest.cpp)
-pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
 target_link_libraries(bench_ingest PRIVATE davn_pipeline davn_ingest davn_flags PkgConfig::LIBDEFLATE PkgConfig::ISAL
                       ZLIB::ZLIB)

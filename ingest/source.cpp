@@ -5,7 +5,7 @@
 #include "common/sha256.hpp"
 
 #include <fmt/format.h>
-#include <zlib.h>
+#include <isa-l/igzip_lib.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -54,6 +54,20 @@ private:
     int m_fd = -1;
 };
 
+// What an ISA-L inflate error means, in zlib's words where it has them.
+const char* isal_error(int rc) {
+    switch (rc) {
+    case ISAL_INVALID_BLOCK: return "invalid block type";
+    case ISAL_INVALID_SYMBOL: return "invalid code";
+    case ISAL_INVALID_LOOKBACK: return "invalid distance too far back";
+    case ISAL_INVALID_WRAPPER: return "incorrect header check";
+    case ISAL_UNSUPPORTED_METHOD: return "unknown compression method";
+    case ISAL_INCORRECT_CHECKSUM: return "incorrect data check";
+    case ISAL_NEED_DICT: return "need dictionary";
+    default: return "unknown error";
+    }
+}
+
 } // namespace
 
 std::string display_name(const std::filesystem::path& path) {
@@ -81,7 +95,7 @@ struct ByteStream::Impl {
     bool gz_truncated = false;
     bool gz_open = false;   // inside a gzip member
     bool eof = false;       // no more uncompressed bytes
-    z_stream z{};
+    inflate_state z{};  // ISA-L: several times zlib's speed (bench_ingest compress)
     std::vector<unsigned char> raw;
     std::size_t raw_pos = 0, raw_len = 0;
     bool raw_eof = false;
@@ -113,7 +127,6 @@ struct ByteStream::Impl {
             cv.notify_all();
             worker.join();
         }
-        if (gz) inflateEnd(&z);
     }
 
     bool fill_raw() {
@@ -135,8 +148,8 @@ struct ByteStream::Impl {
         fill_raw();
         gz = raw_len >= 2 && raw[0] == 0x1f && raw[1] == 0x8b;
         if (gz) {
-            if (inflateInit2(&z, 15 + 16) != Z_OK)
-                throw Error(fmt::format("cannot start gzip decompression of '{}'", path.string()));
+            isal_inflate_init(&z);
+            z.crc_flag = ISAL_GZIP;
             gz_open = true;
         }
     }
@@ -182,27 +195,23 @@ struct ByteStream::Impl {
                 break;
             }
             if (!gz_open) {
-                // Another gzip member may follow (concatenated .gz files).
+                // Another gzip member may follow (concatenated .gz files, davn's own).
                 if (raw[raw_pos] != 0x1f) corrupt("unexpected bytes after the gzip stream");
-                inflateReset(&z);
+                isal_inflate_reset(&z);
+                z.crc_flag = ISAL_GZIP;
                 gz_open = true;
             }
             z.next_in = raw.data() + raw_pos;
-            z.avail_in = static_cast<uInt>(raw_len - raw_pos);
-            z.next_out = reinterpret_cast<Bytef*>(dst + out);
-            z.avail_out = static_cast<uInt>(n - out);
-            const int rc = inflate(&z, Z_NO_FLUSH);
+            z.avail_in = static_cast<std::uint32_t>(raw_len - raw_pos);
+            z.next_out = reinterpret_cast<std::uint8_t*>(dst + out);
+            z.avail_out = static_cast<std::uint32_t>(n - out);
+            const int rc = isal_inflate(&z);
             const std::size_t used = (raw_len - raw_pos) - z.avail_in;
             const std::size_t made = (n - out) - z.avail_out;
             raw_pos += used;
             out += made;
-            if (rc == Z_STREAM_END) {
-                gz_open = false;
-            } else if (rc == Z_DATA_ERROR || rc == Z_NEED_DICT || rc == Z_STREAM_ERROR || rc == Z_MEM_ERROR) {
-                corrupt(z.msg);
-            } else if (rc == Z_BUF_ERROR && used == 0 && made == 0 && raw_pos < raw_len) {
-                corrupt(z.msg);
-            }
+            if (rc < 0 || rc == ISAL_NEED_DICT) corrupt(isal_error(rc));
+            if (z.block_state == ISAL_BLOCK_FINISH) gz_open = false;
         }
         return out;
     }
