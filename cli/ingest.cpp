@@ -22,6 +22,7 @@ struct IngestArgs {
     std::string out;
     bool allow_truncated = false;
     bool force = false;
+    unsigned threads = 0;
 };
 
 } // namespace
@@ -40,6 +41,10 @@ void add_ingest(CLI::App& app) {
     sub->add_flag("--allow-truncated", args->allow_truncated,
                   "keep the complete timesteps of a FCD that was cut short (marks the trace truncated)");
     sub->add_flag("--force", args->force, "replace an existing output file");
+    sub->add_option("--threads", args->threads,
+                    "parse the XML on this many threads (default 0: the cores beyond the two that read and write; the "
+                    "trace is the same)")
+        ->capture_default_str();
     sub->callback([args] {
         namespace fs = std::filesystem;
         pipeline::IngestOptions o;
@@ -57,6 +62,7 @@ void add_ingest(CLI::App& app) {
         o.output = args->out;
         o.allow_truncated = args->allow_truncated;
         o.force = args->force;
+        o.threads = args->threads;
         const auto r = pipeline::ingest_trace(o);
         const auto& s = r.summary;
         log("ingested {}: {} steps, {} records, {} vehicles, {} collisions in {:.2f} s ({:.0f} MB/s of XML){} -> {}",

@@ -12,8 +12,14 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <condition_variable>
 #include <cstring>
+#include <deque>
+#include <exception>
 #include <limits>
+#include <mutex>
+#include <pthread.h>
+#include <thread>
 #include <optional>
 #include <unordered_map>
 
@@ -55,6 +61,10 @@ public:
         return i;
     }
     const std::vector<std::string>& names() const noexcept { return m_names; }
+    void clear() {
+        m_index.clear();
+        m_names.clear();
+    }
 
 private:
     std::vector<std::string> m_names;
@@ -133,6 +143,21 @@ double pow10_int(int d) {
     return p;
 }
 
+// The difference of two steps' times rounded to the printed digits:
+// "1000.40" - "1000.00" is 0.4, not 0.40000000000009095.
+double step_difference(double t, const std::string& text, double previous, const std::string& previous_text) {
+    const int d = std::max(decimals(text.c_str()), decimals(previous_text.c_str()));
+    double diff = t - previous;
+    if (d >= 0 && d <= 9) diff = std::round(diff * pow10_int(d)) / pow10_int(d);
+    return diff;
+}
+
+void note_ignored(std::vector<std::string>& list, std::string_view what) {
+    for (const auto& s : list)
+        if (s == what) return;
+    list.emplace_back(what);
+}
+
 const char* find(const char* b, const char* e, std::string_view what) {
     const auto it = std::search(b, e, what.begin(), what.end());
     return it;
@@ -156,25 +181,73 @@ std::vector<std::string> attribute_names(unsigned present) {
     return out;
 }
 
-struct FcdReader::Impl {
-    std::filesystem::path path;
-    FcdOptions options;
-    FcdSummary summary;
-    std::shared_ptr<ByteSource> stream;
-    std::string_view memory;  // parse_fcd_text: the whole document
-    std::size_t memory_pos = 0;
-    bool read_done = false;
+// Names places of the uncompressed XML ("fcd.xml:1043:17"); safe to call
+// from any thread.
+struct Namer {
+    const std::filesystem::path* path = nullptr;
+    std::string_view memory;  // a document in memory: "<memory>:line:column"
+    std::string where(std::uint64_t offset) const {
+        return memory.data() ? place_in_text("<memory>", memory, offset) : ingest::where(*path, offset);
+    }
+};
 
-    std::vector<char> buf;
-    std::size_t len = 0;         // bytes in buf
-    std::uint64_t buf_offset = 0;  // offset of buf[0] in the uncompressed XML
-    bool input_eof = false;
-    const char* chunk_base = nullptr;  // buffer the current DOM points into
+// One chunk of complete timesteps, parsed on its own (on any thread): its
+// records with vehicles and lanes numbered within the chunk in order of
+// first appearance, and what the merge needs to go on with the file's
+// checks. Merged in file order, chunks give what one pass over the file
+// gives: the same numbers, batches, summary and first error.
+struct Chunk {
+    explicit Chunk(const Namer& n) : namer(n) {}
+    const Namer& namer;
 
-    pugi::xml_document doc;
-    FcdBatch batch;
+    // Input: [data, data + size), at `offset` in the XML; a worker's chunk
+    // is a copy held in `text`.
+    std::vector<char> text;
+    char* data = nullptr;
+    std::size_t size = 0;
+    std::uint64_t offset = 0;
+
+    // Results.
+    FcdBatch batch;  // vehicle, leader and lane hold the chunk's own numbers
     Interner vehicles, lanes;
-    std::vector<std::string> types;
+    std::vector<std::string> types;  // per vehicle: the first base type seen, "" for none
+    std::uint64_t steps = 0;
+    double first_time = 0.0, last_time = 0.0;
+    std::string first_time_text, last_time_text;
+    std::uint64_t first_step_offset = 0;
+    std::vector<double> diffs;  // between the chunk's consecutive steps (step_difference)
+    unsigned present_seen = 0;
+    std::vector<std::string> ignored_attributes, ignored_elements;
+    std::exception_ptr error;
+    bool error_after_boundary = false;  // thrown after the first step's time was read
+
+    // Parses the chunk; an error is kept in `error`, never thrown.
+    void parse() {
+        vehicles.clear();
+        lanes.clear();
+        types.clear();
+        seen_in_step.clear();
+        lane_cache.clear();
+        leader_cache.clear();
+        prev_order.clear();
+        diffs.clear();
+        ignored_attributes.clear();
+        ignored_elements.clear();
+        batch.clear();
+        steps = 0;
+        present_seen = 0;
+        error = nullptr;
+        at_boundary = false;
+        try {
+            parse_all();
+        } catch (...) {
+            error = std::current_exception();
+            error_after_boundary = at_boundary;
+        }
+    }
+
+private:
+    pugi::xml_document doc;
     std::vector<std::uint64_t> seen_in_step;  // per vehicle: 1 + last step number
     std::vector<std::int32_t> lane_cache, leader_cache;
     struct Pending {
@@ -184,130 +257,15 @@ struct FcdReader::Impl {
     std::vector<Pending> pending;
     std::vector<std::int32_t> order, prev_order;  // vehicles of this and the previous step
     std::size_t step_first = 0;
-    std::vector<std::string> ignored_attributes, ignored_elements;
-    std::string last_time_text;
-    bool have_time = false;
-    double last_time = 0.0;
-
-    // ---- places and messages
-    std::string name() const { return memory.data() ? std::string("<memory>") : display_name(path); }
-
-    std::string where_abs(std::uint64_t offset) const {
-        return memory.data() ? place_in_text("<memory>", memory, offset) : where(path, offset);
-    }
+    bool at_boundary = false;
 
     std::uint64_t offset_of(const char* p) const {
-        if (p >= buf.data() && p <= buf.data() + len)
-            return buf_offset + static_cast<std::uint64_t>(p - buf.data());
-        return buf_offset;
+        if (p >= data && p <= data + size) return offset + static_cast<std::uint64_t>(p - data);
+        return offset;
     }
-    std::string where_ptr(const char* p) const { return where_abs(offset_of(p)); }
+    std::string where_ptr(const char* p) const { return namer.where(offset_of(p)); }
     // An element's place: its '<', just before the name pugixml points at.
     std::string where_node(pugi::xml_node n) const { return where_ptr(n.name() - 1); }
-
-    // ---- input
-    std::size_t raw_read(char* dst, std::size_t n) {
-        if (memory.data()) {
-            const auto k = std::min(n, memory.size() - memory_pos);
-            std::memcpy(dst, memory.data() + memory_pos, k);
-            memory_pos += k;
-            return k;
-        }
-        return stream->read(dst, n);
-    }
-
-    // Reads until the buffer is full or the input ends.
-    void fill() {
-        while (!input_eof && len < buf.size()) {
-            const auto got = raw_read(buf.data() + len, buf.size() - len);
-            if (got == 0)
-                input_eof = true;
-            else
-                len += got;
-        }
-    }
-
-    // Grows the buffer for a timestep (or prolog) larger than it, up to a
-    // bound: memory stays bounded whatever the input.
-    void grow() {
-        if (buf.size() >= max_buffer_bytes) {
-            throw Error(fmt::format("cannot read {} as FCD: no timestep boundary within {} MiB from {}", name(),
-                                    max_buffer_bytes >> 20, where_abs(buf_offset)));
-        }
-        buf.resize(std::min(buf.size() * 2, max_buffer_bytes));
-        fill();
-    }
-
-    // Drops the first n bytes of the buffer.
-    void consume(std::size_t n) {
-        std::memmove(buf.data(), buf.data() + n, len - n);
-        len -= n;
-        buf_offset += n;
-    }
-
-    // ---- prolog: declaration, comments, root start tag
-    // Returns the offset just past the root start tag, or nullopt when the
-    // buffer ends inside the prolog. Sets `self_closed` for <fcd-export/>.
-    std::optional<std::size_t> parse_prolog(bool& self_closed) {
-        const char* b = buf.data();
-        const char* e = b + len;
-        const char* p = b;
-        if (e - p >= 3 && std::memcmp(p, "\xEF\xBB\xBF", 3) == 0) p += 3;
-        for (;;) {
-            while (p < e && is_space(*p)) ++p;
-            if (p == e) return std::nullopt;
-            if (*p != '<')
-                throw Error(fmt::format("cannot parse XML at {}: expected '<' before the root element", where_ptr(p)));
-            if (e - p < 4) return std::nullopt;
-            if (p[1] == '?') {
-                const char* q = find(p, e, "?>");
-                if (q == e) return std::nullopt;
-                p = q + 2;
-            } else if (std::memcmp(p, "<!--", 4) == 0) {
-                const char* q = find(p + 4, e, "-->");
-                if (q == e) return std::nullopt;
-                const std::string_view text(p + 4, static_cast<std::size_t>(q - p - 4));
-                if (summary.sumo_version.empty() && text.find("SUMO") != std::string_view::npos) {
-                    const auto v = text.find("Version ");
-                    if (v != std::string_view::npos) {
-                        auto s = text.substr(v + 8);
-                        std::size_t k = 0;
-                        while (k < s.size() && !is_space(s[k])) ++k;
-                        summary.sumo_version = std::string(s.substr(0, k));
-                    }
-                }
-                p = q + 3;
-            } else if (p[1] == '!') {
-                const char* q = std::find(p, e, '>');
-                if (q == e) return std::nullopt;
-                p = q + 1;
-            } else {
-                const char* n0 = p + 1;
-                const char* n1 = n0;
-                while (n1 < e && !is_space(*n1) && *n1 != '>' && *n1 != '/') ++n1;
-                if (n1 == e) return std::nullopt;
-                const std::string_view root(n0, static_cast<std::size_t>(n1 - n0));
-                if (root != "fcd-export")
-                    throw Error(fmt::format("cannot read {} as FCD: wrong root element <{}> at {} (expected <fcd-export>)",
-                                            name(), root, where_ptr(p)));
-                char quote = 0;
-                for (const char* q = n1; q < e; ++q) {
-                    if (quote) {
-                        if (*q == quote) quote = 0;
-                    } else if (*q == '"' || *q == '\'') {
-                        quote = *q;
-                    } else if (*q == '>') {
-                        self_closed = q[-1] == '/';
-                        return static_cast<std::size_t>(q + 1 - b);
-                    } else if (*q == '<') {
-                        throw Error(fmt::format("cannot parse XML at {}: unterminated start tag <fcd-export>",
-                                                where_ptr(q)));
-                    }
-                }
-                return std::nullopt;
-            }
-        }
-    }
 
     // ---- numbers
     double number(const char* value, const char* attr, pugi::xml_node v, const char* id) {
@@ -328,25 +286,18 @@ struct FcdReader::Impl {
         return d;
     }
 
-    void note_ignored(std::vector<std::string>& list, std::string_view what) {
-        for (const auto& s : list)
-            if (s == what) return;
-        list.emplace_back(what);
-    }
-
-    // ---- one parsed chunk of complete timesteps
-    void parse_chunk(char* b, std::size_t n, FcdHandler& handler) {
-        if (n == 0) return;
-        chunk_base = b;
+    // ---- the chunk's timesteps
+    void parse_all() {
+        if (size == 0) return;
         // Entity decoding costs time on every value; most FCD has no '&' at all.
-        const bool escapes = std::memchr(b, '&', n) != nullptr;
-        const auto res = doc.load_buffer_inplace(b, n, escapes ? parse_flags : parse_flags & ~pugi::parse_escapes,
+        const bool escapes = std::memchr(data, '&', size) != nullptr;
+        const auto res = doc.load_buffer_inplace(data, size,
+                                                 escapes ? parse_flags : parse_flags & ~pugi::parse_escapes,
                                                  pugi::encoding_utf8);
         if (!res)
             throw Error(fmt::format("cannot parse XML at {}: {}",
-                                    where_abs(offset_of(b) + static_cast<std::uint64_t>(res.offset)),
+                                    namer.where(offset + static_cast<std::uint64_t>(res.offset)),
                                     lower_first(res.description())));
-        batch.clear();
         for (pugi::xml_node ts = doc.first_child(); ts; ts = ts.next_sibling()) {
             if (ts.type() != pugi::node_element) continue;
             if (std::strcmp(ts.name(), "timestep") != 0) {
@@ -355,7 +306,6 @@ struct FcdReader::Impl {
             }
             timestep(ts);
         }
-        if (batch.steps() > 0) handler.on_batch(batch);
     }
 
     void timestep(pugi::xml_node ts) {
@@ -369,25 +319,23 @@ struct FcdReader::Impl {
         if (!time_text)
             throw Error(fmt::format("cannot find attribute 'time' of the timestep at {}", where_node(ts)));
         const double t = number(time_text, "time", ts, nullptr);
-        if (have_time && !(t > last_time))
-            throw Error(fmt::format("cannot accept the timestep t={} at {}: time does not increase (previous "
-                                    "timestep t={})",
-                                    time_text, where_node(ts), last_time_text));
-        if (summary.steps >= 1) {
-            // The difference rounded to the printed digits: "1000.40" - "1000.00"
-            // is 0.4, not 0.40000000000009095.
-            const int d = std::max(decimals(time_text), decimals(last_time_text.c_str()));
-            double diff = t - last_time;
-            if (d >= 0 && d <= 9) diff = std::round(diff * pow10_int(d)) / pow10_int(d);
-            if (summary.steps == 1) summary.step_length = diff;
-            else if (std::abs(diff - summary.step_length) > 1e-9) summary.uniform_steps = false;
+        if (steps == 0) {
+            // The first step's order against the previous chunk is checked
+            // when the chunks are merged, here in the file.
+            first_time = t;
+            first_time_text = time_text;
+            first_step_offset = offset_of(ts.name() - 1);
+            at_boundary = true;
+        } else {
+            if (!(t > last_time))
+                throw Error(fmt::format("cannot accept the timestep t={} at {}: time does not increase (previous "
+                                        "timestep t={})",
+                                        time_text, where_node(ts), last_time_text));
+            diffs.push_back(step_difference(t, std::string(time_text), last_time, last_time_text));
         }
-        if (summary.steps == 0) summary.first_time = t;
-        summary.last_time = t;
-        have_time = true;
         last_time = t;
         last_time_text = time_text;
-        const std::uint64_t step_no = ++summary.steps;  // 1-based mark for seen_in_step
+        const std::uint64_t step_no = ++steps;  // 1-based mark for seen_in_step
 
         const std::size_t first = batch.records();
         step_first = first;
@@ -413,7 +361,6 @@ struct FcdReader::Impl {
         std::swap(order, prev_order);
         batch.time.push_back(t);
         batch.count.push_back(static_cast<std::uint32_t>(n));
-        summary.records += n;
     }
 
     void add_vehicle_slot(std::string_view type) {
@@ -546,7 +493,351 @@ struct FcdReader::Impl {
         batch.leader.push_back(ldr);
         batch.leader_gap.push_back(gap);
         batch.leader_speed.push_back(lsp);
-        summary.present |= present;
+        present_seen |= present;
+    }
+
+};
+
+// Parses chunks on worker threads, a few ahead of the merge: chunks are
+// handed out and taken back in file order, and memory stays bounded by the
+// number of slots.
+class ChunkPool {
+public:
+    ChunkPool(const Namer& namer, unsigned workers) {
+        for (unsigned i = 0; i < 2 * workers + 1; ++i) m_slots.push_back({std::make_unique<Chunk>(namer), State::free});
+        for (unsigned i = 0; i < workers; ++i)
+            m_threads.emplace_back([this] {
+                pthread_setname_np(pthread_self(), "davn-parse");
+                work();
+            });
+    }
+    ~ChunkPool() {
+        {
+            std::lock_guard lock(m_mutex);
+            m_stop = true;
+        }
+        m_cv.notify_all();
+        for (auto& t : m_threads) t.join();
+    }
+    ChunkPool(const ChunkPool&) = delete;
+    ChunkPool& operator=(const ChunkPool&) = delete;
+
+    bool full() const { return m_held == m_slots.size(); }
+    bool empty() const { return m_held == 0; }
+
+    // Queues a copy of [b, b + n) at `offset`; the pool must not be full.
+    void submit(const char* b, std::size_t n, std::uint64_t offset) {
+        auto& slot = m_slots[m_next_in];
+        auto& c = *slot.chunk;
+        if (c.text.size() < n) c.text.resize(n);  // grows once, reused after
+        std::memcpy(c.text.data(), b, n);
+        c.data = c.text.data();
+        c.size = n;
+        c.offset = offset;
+        {
+            std::lock_guard lock(m_mutex);
+            slot.state = State::queued;
+            m_queue.push_back(m_next_in);
+        }
+        m_cv.notify_all();
+        m_next_in = (m_next_in + 1) % m_slots.size();
+        ++m_held;
+    }
+
+    // The oldest chunk, once parsed (`wait`), or nullptr when it is not yet.
+    Chunk* oldest(bool wait) {
+        if (m_held == 0) return nullptr;
+        std::unique_lock lock(m_mutex);
+        auto& slot = m_slots[m_next_out];
+        if (wait) m_cv.wait(lock, [&] { return slot.state == State::parsed; });
+        return slot.state == State::parsed ? slot.chunk.get() : nullptr;
+    }
+    // Frees the oldest chunk's slot, once merged.
+    void release() {
+        {
+            std::lock_guard lock(m_mutex);
+            m_slots[m_next_out].state = State::free;
+        }
+        m_next_out = (m_next_out + 1) % m_slots.size();
+        --m_held;
+    }
+
+private:
+    enum class State { free, queued, parsing, parsed };
+    struct Slot {
+        std::unique_ptr<Chunk> chunk;
+        State state;
+    };
+
+    void work() {
+        for (;;) {
+            std::unique_lock lock(m_mutex);
+            m_cv.wait(lock, [&] { return m_stop || !m_queue.empty(); });
+            if (m_stop) return;
+            const auto i = m_queue.front();
+            m_queue.pop_front();
+            m_slots[i].state = State::parsing;
+            lock.unlock();
+            m_slots[i].chunk->parse();
+            lock.lock();
+            m_slots[i].state = State::parsed;
+            m_cv.notify_all();
+        }
+    }
+
+    std::vector<Slot> m_slots;
+    std::size_t m_next_in = 0, m_next_out = 0, m_held = 0;  // the merging thread's alone
+    std::deque<std::size_t> m_queue;
+    std::mutex m_mutex;
+    std::condition_variable m_cv;
+    bool m_stop = false;
+    std::vector<std::thread> m_threads;
+};
+
+struct FcdReader::Impl {
+    std::filesystem::path path;
+    FcdOptions options;
+    FcdSummary summary;
+    std::shared_ptr<ByteSource> stream;
+    std::string_view memory;  // parse_fcd_text: the whole document
+    std::size_t memory_pos = 0;
+    bool read_done = false;
+
+    std::vector<char> buf;
+    std::size_t len = 0;         // bytes in buf
+    std::uint64_t buf_offset = 0;  // offset of buf[0] in the uncompressed XML
+    bool input_eof = false;
+
+    Namer namer;
+    std::optional<Chunk> here;        // a chunk parsed on this thread
+    std::unique_ptr<ChunkPool> pool;  // chunks parsed on workers
+    Interner vehicles, lanes;
+    std::vector<std::string> types;
+    std::vector<std::int32_t> vehicle_map, lane_map;  // a chunk's numbers -> the file's
+    bool merge_failed = false;
+    std::vector<std::string> ignored_attributes, ignored_elements;
+    std::string last_time_text;
+    bool have_time = false;
+    double last_time = 0.0;
+
+    // ---- places and messages
+    std::string name() const { return memory.data() ? std::string("<memory>") : display_name(path); }
+
+    std::string where_abs(std::uint64_t offset) const { return namer.where(offset); }
+
+    std::uint64_t offset_of(const char* p) const {
+        if (p >= buf.data() && p <= buf.data() + len)
+            return buf_offset + static_cast<std::uint64_t>(p - buf.data());
+        return buf_offset;
+    }
+    std::string where_ptr(const char* p) const { return where_abs(offset_of(p)); }
+
+    // ---- chunks
+    void start_chunks() {
+        namer.path = &path;
+        namer.memory = memory;
+        here.emplace(namer);
+        // By default the cores left over by the reading and writing threads.
+        const unsigned cores = std::thread::hardware_concurrency();
+        const unsigned threads = options.threads != 0 ? options.threads : (cores > 3 ? cores - 2 : 1);
+        if (threads > 1) pool = std::make_unique<ChunkPool>(namer, threads);
+    }
+
+    // Parses the complete timesteps [b, b + n) of the buffer and hands them
+    // on in file order: on the workers when there are, else here.
+    void parse_chunk(char* b, std::size_t n, FcdHandler& handler) {
+        if (n == 0) return;
+        if (pool) {
+            while (pool->full()) merge_oldest(handler, true);
+            pool->submit(b, n, offset_of(b));
+            while (merge_oldest(handler, false)) {
+            }
+            return;
+        }
+        auto& c = *here;
+        c.data = b;
+        c.size = n;
+        c.offset = offset_of(b);
+        c.parse();
+        merge(c, handler);
+    }
+
+    bool merge_oldest(FcdHandler& handler, bool wait) {
+        Chunk* c = pool->oldest(wait);
+        if (!c) return false;
+        pool->release();  // the slot is reused only by a later submit
+        merge(*c, handler);
+        return true;
+    }
+
+    // Merges every chunk handed out; the first error in the file is thrown.
+    void drain(FcdHandler& handler) {
+        if (!pool) return;
+        while (!pool->empty()) merge_oldest(handler, true);
+    }
+
+    void merge(Chunk& c, FcdHandler& handler) {
+        try {
+            merge_into(c, handler);
+        } catch (...) {
+            merge_failed = true;
+            throw;
+        }
+    }
+
+    void merge_into(Chunk& c, FcdHandler& handler) {
+        if (c.error && !c.error_after_boundary) std::rethrow_exception(c.error);
+        if (c.steps > 0 && have_time && !(c.first_time > last_time))
+            throw Error(fmt::format("cannot accept the timestep t={} at {}: time does not increase (previous "
+                                    "timestep t={})",
+                                    c.first_time_text, where_abs(c.first_step_offset), last_time_text));
+        if (c.error) std::rethrow_exception(c.error);
+        for (std::uint64_t j = 0; j < c.steps; ++j) {
+            if (summary.steps >= 1) {
+                const double diff =
+                    j == 0 ? step_difference(c.first_time, c.first_time_text, last_time, last_time_text)
+                           : c.diffs[j - 1];
+                if (summary.steps == 1) summary.step_length = diff;
+                else if (std::abs(diff - summary.step_length) > 1e-9) summary.uniform_steps = false;
+            }
+            if (summary.steps == 0) summary.first_time = c.first_time;
+            ++summary.steps;
+        }
+        if (c.steps > 0) {
+            summary.last_time = last_time = c.last_time;
+            last_time_text = c.last_time_text;
+            have_time = true;
+        }
+        // The chunk's numbers become the file's, in the chunk's order of
+        // first appearance: the order one pass over the file numbers them in.
+        vehicle_map.resize(c.vehicles.names().size());
+        for (std::size_t i = 0; i < vehicle_map.size(); ++i) {
+            bool added = false;
+            const auto g = vehicles.intern(c.vehicles.names()[i], added);
+            if (added) types.push_back(c.types[i]);
+            else if (types[g].empty() && !c.types[i].empty()) types[g] = c.types[i];
+            vehicle_map[i] = g;
+        }
+        lane_map.resize(c.lanes.names().size());
+        for (std::size_t i = 0; i < lane_map.size(); ++i) {
+            bool added = false;
+            lane_map[i] = lanes.intern(c.lanes.names()[i], added);
+        }
+        auto& batch = c.batch;
+        for (auto& v : batch.vehicle) v = vehicle_map[v];
+        for (auto& v : batch.leader)
+            if (v >= 0) v = vehicle_map[v];
+        for (auto& v : batch.lane)
+            if (v >= 0) v = lane_map[v];
+        summary.records += batch.records();
+        summary.present |= c.present_seen;
+        for (const auto& a : c.ignored_attributes) note_ignored(ignored_attributes, a);
+        for (const auto& e : c.ignored_elements) note_ignored(ignored_elements, e);
+        if (batch.steps() > 0) handler.on_batch(batch);
+    }
+
+    // ---- input
+    std::size_t raw_read(char* dst, std::size_t n) {
+        if (memory.data()) {
+            const auto k = std::min(n, memory.size() - memory_pos);
+            std::memcpy(dst, memory.data() + memory_pos, k);
+            memory_pos += k;
+            return k;
+        }
+        return stream->read(dst, n);
+    }
+
+    // Reads until the buffer is full or the input ends.
+    void fill() {
+        while (!input_eof && len < buf.size()) {
+            const auto got = raw_read(buf.data() + len, buf.size() - len);
+            if (got == 0)
+                input_eof = true;
+            else
+                len += got;
+        }
+    }
+
+    // Grows the buffer for a timestep (or prolog) larger than it, up to a
+    // bound: memory stays bounded whatever the input.
+    void grow() {
+        if (buf.size() >= max_buffer_bytes) {
+            throw Error(fmt::format("cannot read {} as FCD: no timestep boundary within {} MiB from {}", name(),
+                                    max_buffer_bytes >> 20, where_abs(buf_offset)));
+        }
+        buf.resize(std::min(buf.size() * 2, max_buffer_bytes));
+        fill();
+    }
+
+    // Drops the first n bytes of the buffer.
+    void consume(std::size_t n) {
+        std::memmove(buf.data(), buf.data() + n, len - n);
+        len -= n;
+        buf_offset += n;
+    }
+
+    // ---- prolog: declaration, comments, root start tag
+    // Returns the offset just past the root start tag, or nullopt when the
+    // buffer ends inside the prolog. Sets `self_closed` for <fcd-export/>.
+    std::optional<std::size_t> parse_prolog(bool& self_closed) {
+        const char* b = buf.data();
+        const char* e = b + len;
+        const char* p = b;
+        if (e - p >= 3 && std::memcmp(p, "\xEF\xBB\xBF", 3) == 0) p += 3;
+        for (;;) {
+            while (p < e && is_space(*p)) ++p;
+            if (p == e) return std::nullopt;
+            if (*p != '<')
+                throw Error(fmt::format("cannot parse XML at {}: expected '<' before the root element", where_ptr(p)));
+            if (e - p < 4) return std::nullopt;
+            if (p[1] == '?') {
+                const char* q = find(p, e, "?>");
+                if (q == e) return std::nullopt;
+                p = q + 2;
+            } else if (std::memcmp(p, "<!--", 4) == 0) {
+                const char* q = find(p + 4, e, "-->");
+                if (q == e) return std::nullopt;
+                const std::string_view text(p + 4, static_cast<std::size_t>(q - p - 4));
+                if (summary.sumo_version.empty() && text.find("SUMO") != std::string_view::npos) {
+                    const auto v = text.find("Version ");
+                    if (v != std::string_view::npos) {
+                        auto s = text.substr(v + 8);
+                        std::size_t k = 0;
+                        while (k < s.size() && !is_space(s[k])) ++k;
+                        summary.sumo_version = std::string(s.substr(0, k));
+                    }
+                }
+                p = q + 3;
+            } else if (p[1] == '!') {
+                const char* q = std::find(p, e, '>');
+                if (q == e) return std::nullopt;
+                p = q + 1;
+            } else {
+                const char* n0 = p + 1;
+                const char* n1 = n0;
+                while (n1 < e && !is_space(*n1) && *n1 != '>' && *n1 != '/') ++n1;
+                if (n1 == e) return std::nullopt;
+                const std::string_view root(n0, static_cast<std::size_t>(n1 - n0));
+                if (root != "fcd-export")
+                    throw Error(fmt::format("cannot read {} as FCD: wrong root element <{}> at {} (expected <fcd-export>)",
+                                            name(), root, where_ptr(p)));
+                char quote = 0;
+                for (const char* q = n1; q < e; ++q) {
+                    if (quote) {
+                        if (*q == quote) quote = 0;
+                    } else if (*q == '"' || *q == '\'') {
+                        quote = *q;
+                    } else if (*q == '>') {
+                        self_closed = q[-1] == '/';
+                        return static_cast<std::size_t>(q + 1 - b);
+                    } else if (*q == '<') {
+                        throw Error(fmt::format("cannot parse XML at {}: unterminated start tag <fcd-export>",
+                                                where_ptr(q)));
+                    }
+                }
+                return std::nullopt;
+            }
+        }
     }
 
     [[noreturn]] void truncated_error(std::uint64_t end_offset) {
@@ -562,6 +853,17 @@ struct FcdReader::Impl {
     void run(FcdHandler& handler) {
         if (read_done) throw Error("FcdReader::read called twice");
         read_done = true;
+        start_chunks();
+        try {
+            run_chunks(handler);
+        } catch (...) {
+            // A chunk handed out before holds an earlier error, if any: it comes first.
+            if (pool && !merge_failed) drain(handler);
+            throw;
+        }
+    }
+
+    void run_chunks(FcdHandler& handler) {
         buf.resize(std::max<std::size_t>(options.chunk_bytes, 4096));
         fill();
         if (len == 0) throw Error(fmt::format("cannot read {} as FCD: empty file", name()));
@@ -612,6 +914,9 @@ struct FcdReader::Impl {
                 continue;
             }
             // The end of the input: expect </fcd-export>, then only whitespace.
+            // What is left is parsed here, after every chunk handed out.
+            drain(handler);
+            pool.reset();
             const char* b = buf.data();
             const char* e = b + len;
             const char* t = e;

@@ -40,6 +40,9 @@ struct FcdOptions {
     std::size_t chunk_bytes = 512 << 10;    // XML parsed per chunk (grows for a bigger timestep);
                                             // small enough for the DOM to stay in cache
     bool prefetch = true;                   // read/decompress/hash on a second thread
+    unsigned threads = 0;                   // chunks parsed on this many workers, merged in order
+                                            // (0: the cores beyond the reading and writing
+                                            // threads'; 1: none, on the calling thread)
 };
 
 // Optional per-record attributes, as bits of FcdSummary::present.

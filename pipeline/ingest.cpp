@@ -91,6 +91,7 @@ ingest::FcdOptions fcd_options(const IngestOptions& options) {
     ingest::FcdOptions fo;
     fo.allow_truncated = options.allow_truncated;
     fo.chunk_bytes = options.chunk_bytes;
+    fo.threads = options.threads;
     return fo;
 }
 

@@ -31,6 +31,7 @@ struct IngestOptions {
     std::optional<traffic::RunInputs> traffic;         // the run's inputs, from its manifest
     formats::TraceStorage storage;
     std::size_t chunk_bytes = 512 << 10;  // XML per parsed chunk
+    unsigned threads = 0;                 // parsing workers (FcdOptions::threads); the trace is the same
 };
 
 struct IngestResult {

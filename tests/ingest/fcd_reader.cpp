@@ -36,18 +36,28 @@ CollectAll read_text(const std::string& text, FcdOptions o = {}) {
     return c;
 }
 
-// The message of the davn::Error reading `text` from a file named `name`.
-std::string error_of(const std::string& text, const std::string& name = "bad.xml", FcdOptions o = {}) {
-    davn::test::TempDir dir;
-    davn::test::write_file(dir / name, text);
+std::string error_in(const std::filesystem::path& file, FcdOptions o) {
     try {
-        FcdReader r(dir / name, o);
+        FcdReader r(file, o);
         CollectAll c;
         r.read(c);
     } catch (const davn::Error& e) {
         return e.what();
     }
     return "(no error)";
+}
+
+// The message of the davn::Error reading `text` from a file named `name`;
+// parsed on workers in small chunks too, which must say the same.
+std::string error_of(const std::string& text, const std::string& name = "bad.xml", FcdOptions o = {}) {
+    davn::test::TempDir dir;
+    davn::test::write_file(dir / name, text);
+    o.threads = 1;
+    const auto once = error_in(dir / name, o);
+    o.threads = 3;
+    o.chunk_bytes = 4096;
+    CHECK(error_in(dir / name, o) == once);
+    return once;
 }
 
 std::string gzip(const std::string& text) {
@@ -214,6 +224,143 @@ TEST_CASE("chunk boundaries do not change the result", "[ingest][fcd]") {
     CHECK(a.all.vehicle == b.all.vehicle);
     CHECK(a.all.x == b.all.x);
     CHECK(a.all.lane == b.all.lane);
+}
+
+namespace {
+
+// Everything a reader hands out and knows, NaN-aware.
+void check_same_reading(const std::filesystem::path& file, FcdOptions a, FcdOptions b) {
+    FcdReader ra(file, a), rb(file, b);
+    CollectAll ca, cb;
+    ra.read(ca);
+    rb.read(cb);
+    CHECK(ca.batches == cb.batches);
+    const auto same = [](const std::vector<double>& x, const std::vector<double>& y) {
+        return x.size() == y.size() &&
+               std::equal(x.begin(), x.end(), y.begin(), [](double p, double q) {
+                   return std::memcmp(&p, &q, sizeof p) == 0;
+               });
+    };
+    CHECK(ca.all.time == cb.all.time);
+    CHECK(ca.all.count == cb.all.count);
+    CHECK(ca.all.vehicle == cb.all.vehicle);
+    CHECK(ca.all.lane == cb.all.lane);
+    CHECK(ca.all.leader == cb.all.leader);
+    using Column = std::vector<double> davn::ingest::RecordColumns::*;
+    for (const Column m : {&davn::ingest::RecordColumns::x, &davn::ingest::RecordColumns::y,
+                           &davn::ingest::RecordColumns::speed, &davn::ingest::RecordColumns::angle,
+                           &davn::ingest::RecordColumns::pos, &davn::ingest::RecordColumns::acceleration,
+                           &davn::ingest::RecordColumns::leader_gap, &davn::ingest::RecordColumns::leader_speed})
+        CHECK(same(ca.all.*m, cb.all.*m));
+    CHECK(ra.vehicle_ids() == rb.vehicle_ids());
+    CHECK(ra.vehicle_types() == rb.vehicle_types());
+    CHECK(ra.lane_ids() == rb.lane_ids());
+    const auto &sa = ra.summary(), &sb = rb.summary();
+    CHECK(sa.sha256 == sb.sha256);
+    CHECK(sa.xml_bytes == sb.xml_bytes);
+    CHECK(sa.steps == sb.steps);
+    CHECK(sa.records == sb.records);
+    CHECK(sa.first_time == sb.first_time);
+    CHECK(sa.last_time == sb.last_time);
+    CHECK(std::memcmp(&sa.step_length, &sb.step_length, sizeof(double)) == 0);
+    CHECK(sa.uniform_steps == sb.uniform_steps);
+    CHECK(sa.present == sb.present);
+    CHECK(sa.ignored_attributes == sb.ignored_attributes);
+    CHECK(sa.ignored_elements == sb.ignored_elements);
+    CHECK(sa.truncated == sb.truncated);
+}
+
+} // namespace
+
+TEST_CASE("chunks parsed on workers and merged in order give what one pass gives", "[ingest][fcd][threads]") {
+    davn::test::TempDir dir;
+    FcdOptions one;
+    one.threads = 1;
+    SECTION("the recorded fixtures") {
+        for (const char* run : {"ring-small", "ring-collision"}) {
+            const auto file = davn::test::source_dir() / "data/fixtures" / run / "fcd.xml.gz";
+            for (unsigned threads : {2u, 5u})
+                for (std::size_t chunk : {std::size_t{4096}, std::size_t{64} << 10}) {
+                    FcdOptions par;
+                    par.threads = threads;
+                    par.chunk_bytes = chunk;
+                    INFO(run << " threads " << threads << " chunk " << chunk);
+                    one.chunk_bytes = chunk;
+                    check_same_reading(file, one, par);
+                }
+        }
+    }
+    SECTION("vehicles first seen as leaders, renamed types, lanes and steps that change, in any chunk") {
+        // Vehicles come and go; leaders are named before their own records
+        // (often in an earlier chunk), types appear late and carry
+        // bluelight suffixes, and one step length differs.
+        davn::test::SplitMix rng(7);
+        std::string body;
+        double t = 0.0;
+        for (int step = 0; step < 400; ++step) {
+            t += step == 250 ? 0.8 : 0.4;
+            char tt[32];
+            std::snprintf(tt, sizeof tt, "%.2f", t);
+            body += std::string("<timestep time=\"") + tt + "\">\n";
+            const auto n = rng.below(12);
+            for (std::uint64_t k = 0; k < n; ++k) {
+                const auto v = (rng.below(40) + static_cast<std::uint64_t>(step) / 20) % 60;
+                if (body.find("id=\"v" + std::to_string(v) + "\" x", body.rfind("<timestep")) != std::string::npos)
+                    continue;  // once per step
+                body += "  <vehicle id=\"v" + std::to_string(v) + "\" x=\"" + std::to_string(rng.below(1000)) +
+                        ".25\" y=\"1\" speed=\"" + std::to_string(rng.below(30)) + "\"";
+                if (rng.below(3) != 0) body += " type=\"" + std::string(rng.below(2) ? "car" : "car@v3") + "\"";
+                if (rng.below(4) != 0) body += " lane=\"e" + std::to_string(rng.below(7)) + "_0\"";
+                if (rng.below(2) != 0)
+                    body += " leaderID=\"v" + std::to_string(rng.below(80)) + "\" leaderGap=\"3.5\" leaderSpeed=\"9\"";
+                if (rng.below(9) == 0) body += " slope=\"0.00\"";
+                body += "/>\n";
+            }
+            if (step % 97 == 0) body += "  <person id=\"p\"/>\n";
+            body += "</timestep>\n";
+        }
+        davn::test::write_file(dir / "mixed.xml", doc(body));
+        for (unsigned threads : {2u, 3u, 8u}) {
+            FcdOptions par;
+            par.threads = threads;
+            par.chunk_bytes = one.chunk_bytes = 4096;
+            INFO("threads " << threads);
+            check_same_reading(dir / "mixed.xml", one, par);
+        }
+    }
+    SECTION("the first error in the file is the one reported") {
+        // 300 timesteps of 2 vehicles in 4096-byte chunks: an error in step
+        // 120 and another in step 250 lie in different chunks.
+        std::string body;
+        for (int step = 0; step < 300; ++step) {
+            body += "<timestep time=\"" + std::to_string(step) + "\">\n";
+            for (const char* v : {"a", "b"})
+                body += std::string("  <vehicle id=\"") + v + "\" x=\"1\" y=\"" +
+                        (step == 250 && *v == 'a' ? "oops" : "1") + "\" speed=\"" +
+                        (step == 120 && *v == 'b' ? "" : "1") + "\"/>\n";
+            body += "</timestep>\n";
+        }
+        const auto msg = error_of(doc(body), "bad.xml", [] {
+            FcdOptions o;
+            o.chunk_bytes = 4096;
+            return o;
+        }());
+        CHECK_THAT(msg, Catch::Matchers::StartsWith("cannot parse attribute 'speed' of vehicle 'b' at bad.xml:"));
+        // A time that goes back at a chunk's first step is seen at the merge.
+        std::string back;
+        for (int step = 0; step < 200; ++step) {
+            back += "<timestep time=\"" + std::to_string(step == 150 ? 10 : step) + "\">\n";
+            back += "  <vehicle id=\"a\" x=\"1\" y=\"1\" speed=\"1\" lane=\"a_long_lane_name_to_fill_chunks\"/>\n";
+            back += "</timestep>\n";
+        }
+        CHECK_THAT(error_of(doc(back), "bad.xml", [] {
+                       FcdOptions o;
+                       o.chunk_bytes = 4096;
+                       return o;
+                   }()),
+                   Catch::Matchers::StartsWith("cannot accept the timestep t=10 at bad.xml:") &&
+                       Catch::Matchers::EndsWith("time does not increase (previous timestep t=149)"));
+    }
 }
 
 TEST_CASE("gzip input is detected by its bytes, not its name", "[ingest][fcd][gzip]") {
