@@ -92,6 +92,12 @@ void add_traffic(CLI::App& app) {
         o.command_line = command_line();
         std::optional<pipeline::LiveIngest> live;
         if (!args->trace.empty()) {
+            namespace fs = std::filesystem;
+            const auto run = fs::absolute(args->out).lexically_normal();
+            const auto trace = fs::absolute(args->trace).lexically_normal();
+            if (trace.string().starts_with((run / "").string()))
+                throw UsageError(fmt::format("--trace '{}' lies inside RUN_DIR '{}': put it beside the run",
+                                             args->trace, args->out));
             o.fcd_tap = std::make_shared<ingest::ByteQueue>();
             live.emplace(args->trace, args->force, std::filesystem::path(args->out) / traffic::fcd_file_name, o.fcd_tap);
         }

@@ -639,7 +639,9 @@ struct FcdReader::Impl {
         here.emplace(namer);
         // By default the cores left over by the reading and writing threads.
         const unsigned cores = std::thread::hardware_concurrency();
-        const unsigned threads = options.threads != 0 ? options.threads : (cores > 3 ? cores - 2 : 1);
+        // At most 8: each slot may hold a timestep of up to max_buffer_bytes.
+        const unsigned threads =
+            std::min(8u, options.threads != 0 ? options.threads : (cores > 3 ? cores - 2 : 1));
         if (threads > 1) pool = std::make_unique<ChunkPool>(namer, threads);
     }
 

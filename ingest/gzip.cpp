@@ -23,6 +23,7 @@ std::string gzip_library() { return "libdeflate " LIBDEFLATE_VERSION_STRING; }
 
 struct GzipWriter::Impl {
     std::filesystem::path path;
+    std::string name;  // in messages
     GzipSettings settings;
     int fd = -1;
     libdeflate_compressor* compressor = nullptr;
@@ -47,11 +48,11 @@ struct GzipWriter::Impl {
     // One member: compressed whole, written, hashed (on the worker).
     void member(const char* data, std::size_t n) {
         const auto size = libdeflate_gzip_compress(compressor, data, n, out.data(), out.size());
-        if (size == 0) return fail(fmt::format("cannot compress into '{}'", path.string()));
+        if (size == 0) return fail(fmt::format("cannot compress into '{}'", name));
         for (std::size_t done = 0; done < size;) {
             const auto k = ::write(fd, out.data() + done, size - done);
             if (k < 0 && errno == EINTR) continue;
-            if (k < 0) return fail(fmt::format("cannot write '{}': {}", path.string(), std::strerror(errno)));
+            if (k < 0) return fail(fmt::format("cannot write '{}': {}", name, std::strerror(errno)));
             done += static_cast<std::size_t>(k);
         }
         sha.update(std::span(reinterpret_cast<const std::byte*>(out.data()), size));
@@ -93,12 +94,14 @@ struct GzipWriter::Impl {
     }
 };
 
-GzipWriter::GzipWriter(std::filesystem::path path, GzipSettings settings) : m_impl(std::make_unique<Impl>()) {
+GzipWriter::GzipWriter(std::filesystem::path path, GzipSettings settings, std::string name)
+    : m_impl(std::make_unique<Impl>()) {
     auto& m = *m_impl;
     m.path = std::move(path);
+    m.name = name.empty() ? m.path.string() : std::move(name);
     m.settings = settings;
     m.fd = ::open(m.path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (m.fd < 0) throw Error(fmt::format("cannot create '{}': {}", m.path.string(), std::strerror(errno)));
+    if (m.fd < 0) throw Error(fmt::format("cannot create '{}': {}", m.name, std::strerror(errno)));
     m.compressor = libdeflate_alloc_compressor(settings.level);
     if (m.compressor == nullptr) {
         ::close(m.fd);
@@ -137,7 +140,7 @@ void GzipWriter::finish() {
     // Empty input still makes a valid gzip file: one empty member.
     if (m.filling_len > 0 || m.input == 0) m.hand_over();
     m.stop();
-    if (::close(m.fd) != 0) m.fail(fmt::format("cannot write '{}': {}", m.path.string(), std::strerror(errno)));
+    if (::close(m.fd) != 0) m.fail(fmt::format("cannot write '{}': {}", m.name, std::strerror(errno)));
     m.fd = -1;
     if (!m.error.empty()) throw Error(m.error);
     m.digest = m.sha.hex_digest();

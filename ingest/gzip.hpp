@@ -33,7 +33,8 @@ std::string gzip_library();
 // read it as one stream. The same bytes give the same file.
 class GzipWriter {
 public:
-    GzipWriter(std::filesystem::path path, GzipSettings settings = fcd_gzip);
+    // `name` is the file's name in messages (default: the path).
+    GzipWriter(std::filesystem::path path, GzipSettings settings = fcd_gzip, std::string name = {});
     ~GzipWriter();  // an unfinished file is left as far as it got
     GzipWriter(const GzipWriter&) = delete;
     GzipWriter& operator=(const GzipWriter&) = delete;

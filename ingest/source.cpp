@@ -212,6 +212,7 @@ struct ByteStream::Impl {
             out += made;
             if (rc < 0 || rc == ISAL_NEED_DICT) corrupt(isal_error(rc));
             if (z.block_state == ISAL_BLOCK_FINISH) gz_open = false;
+            else if (used == 0 && made == 0 && raw_pos < raw_len) corrupt("no progress");
         }
         return out;
     }
@@ -358,6 +359,7 @@ void ByteQueue::close(FileFacts facts) {
 
 void ByteQueue::abort(std::string why) {
     std::lock_guard lock(m_impl->mutex);
+    if (m_impl->closed) return;  // the end came already
     m_impl->failure = std::move(why);
     m_impl->closed = true;
     m_impl->cv.notify_all();

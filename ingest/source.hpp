@@ -97,7 +97,7 @@ public:
         std::uint64_t bytes = 0;
     };
     void close(FileFacts facts);         // the end of the bytes
-    void abort(std::string why);         // read() throws davn::Error(why)
+    void abort(std::string why);         // read() throws davn::Error(why); nothing once closed
 
     // Consumer side.
     std::size_t read(char* dst, std::size_t n) override;

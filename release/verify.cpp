@@ -409,7 +409,14 @@ void regenerate_from_traces(const fs::path& bag, const ReleaseRecord& rec, const
 void check_run_files(const fs::path& bag, const RunRecord& run, const fs::path& again, WorkDir& work, Findings& out) {
     const auto released = traffic::read_manifest(bag / run_path(run));
     const auto made = traffic::read_manifest(again);
-    if (released.clock.empty() || released.job != made.job) return;
+    if (released.clock.empty() || released.job != made.job) {
+        out.ok(run_path(run), released.clock.empty()
+                                  ? "made before SUMO's clock was frozen: its files are not compared byte for byte"
+                                  : fmt::format("made another way (job {} here, {} in the release): its files are "
+                                                "not compared byte for byte",
+                                                short_digest(made.job), short_digest(released.job)));
+        return;
+    }
     std::vector<std::string> differ;
     for (const auto& [file, digest] : released.files) {
         const auto f = made.files.find(file);

@@ -9,6 +9,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <exception>
 #include <fcntl.h>
 #include <pthread.h>
 #include <sys/stat.h>
@@ -49,7 +50,19 @@ struct FcdStream::Impl {
     std::uint64_t bytes = 0;
 
     Impl(const fs::path& dir, std::shared_ptr<ingest::ByteQueue> q)
-        : fifo(dir / fcd_fifo_name), file(dir / fcd_file_name), scanner(fcd_file_name), parser(std::move(q)) {}
+        : fifo(dir / fcd_fifo_name), file(dir / fcd_file_name, ingest::fcd_gzip, fcd_file_name), scanner(fcd_file_name),
+          parser(std::move(q)) {}
+
+    void read_all() {
+        try {
+            run();
+        } catch (const std::exception& e) {
+            failure = fmt::format("cannot store SUMO's FCD: {}", e.what());
+        }
+        // SUMO must not wait on a pipe no one reads: it gets EPIPE instead.
+        ::close(read_fd);
+        read_fd = -1;
+    }
 
     void run() {
         std::vector<char> buf(read_bytes);
@@ -57,7 +70,7 @@ struct FcdStream::Impl {
             const auto n = ::read(read_fd, buf.data(), buf.size());
             if (n < 0 && errno == EINTR) continue;
             if (n < 0) {
-                failure = fmt::format("cannot read SUMO's FCD from '{}': {}", fifo.string(), std::strerror(errno));
+                failure = fmt::format("cannot read SUMO's FCD from '{}': {}", fcd_fifo_name, std::strerror(errno));
                 return;
             }
             if (n == 0) return;
@@ -80,20 +93,28 @@ FcdStream::FcdStream(const fs::path& dir, std::shared_ptr<ingest::ByteQueue> par
     : m_impl(std::make_unique<Impl>(dir, std::move(parser))) {
     auto& m = *m_impl;
     if (::mkfifo(m.fifo.c_str(), 0600) != 0)
-        throw Error(fmt::format("cannot make the FIFO '{}': {}", m.fifo.string(), std::strerror(errno)));
+        throw Error(fmt::format("cannot make the FIFO '{}': {}", fcd_fifo_name, std::strerror(errno)));
     // Without a writer yet, only a non-blocking open returns; then reads block.
     m.read_fd = open_or_throw(m.fifo, O_RDONLY | O_NONBLOCK);
-    m.hold_fd = open_or_throw(m.fifo, O_WRONLY | O_NONBLOCK);
+    try {
+        m.hold_fd = open_or_throw(m.fifo, O_WRONLY | O_NONBLOCK);
+    } catch (...) {
+        ::close(m.read_fd);
+        std::error_code ec;
+        fs::remove(m.fifo, ec);
+        throw;
+    }
     ::fcntl(m.read_fd, F_SETFL, ::fcntl(m.read_fd, F_GETFL) & ~O_NONBLOCK);
     ::fcntl(m.read_fd, F_SETPIPE_SZ, pipe_bytes);  // a smaller pipe only costs switches
     m.reader = std::thread([impl = m_impl.get()] {
         pthread_setname_np(pthread_self(), "davn-fcd");
-        impl->run();
+        impl->read_all();
     });
 }
 
 FcdStream::~FcdStream() {
     auto& m = *m_impl;
+    if (m.parser) m.parser->abort("the run ended before its FCD did");  // nothing after finish()
     if (m.hold_fd >= 0) ::close(m.hold_fd);
     if (m.reader.joinable()) m.reader.join();
     if (m.read_fd >= 0) ::close(m.read_fd);

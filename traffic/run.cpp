@@ -12,6 +12,7 @@
 #include "ingest/fcd_check.hpp"
 #include "ingest/fcd_reader.hpp"
 #include "ingest/gzip.hpp"
+#include "ingest/source.hpp"
 #include "traffic/fcd_stream.hpp"
 #include "traffic/manifest.hpp"
 #include "traffic/scenario.hpp"
@@ -406,6 +407,8 @@ RunResult run_traffic(const RunOptions& o) {
         failure = e.what();
     }
 
+    // A tap whose FCD never came (netconvert failed) learns the run ended.
+    if (o.fcd_tap) o.fcd_tap->abort(failure ? *failure : std::string("the run ended before its FCD did"));
     manifest.collision_records = result.collisions;
     result.ok = !failure.has_value();
     manifest.status = result.ok ? "ok" : "failed";

@@ -246,6 +246,12 @@ TEST_CASE("davn traffic --trace makes the trace davn ingest makes, byte for byte
         CHECK_THAT(again.err, Catch::Contains(trace.string()));
         CHECK_FALSE(fs::exists(tmp / "other"));
     }
+    SECTION("a trace inside the run folder is refused: the run's commit would take it") {
+        const auto again = run_davn({"traffic", "--density", "10", "--seed", "3", "--duration", "20", "-o",
+                                     run.string(), "--force", "--trace", (run / "t.h5").string()});
+        CHECK(again.status == 2);
+        CHECK_THAT(again.err, Catch::Contains("lies inside RUN_DIR"));
+    }
 }
 
 TEST_CASE("davn traffic --trace on a failed run or bad FCD leaves no trace", "[traffic][failure][trace]") {
