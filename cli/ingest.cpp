@@ -23,6 +23,7 @@ struct IngestArgs {
     bool allow_truncated = false;
     bool force = false;
     unsigned threads = 0;
+    bool if_missing = false;
 };
 
 } // namespace
@@ -41,12 +42,23 @@ void add_ingest(CLI::App& app) {
     sub->add_flag("--allow-truncated", args->allow_truncated,
                   "keep the complete timesteps of a FCD that was cut short (marks the trace truncated)");
     sub->add_flag("--force", args->force, "replace an existing output file");
+    sub->add_flag("--if-missing", args->if_missing,
+                  "keep an existing output and do nothing (a sweep's store, whose traces are named by the run "
+                  "they come from)");
     sub->add_option("--threads", args->threads,
                     "parse the XML on this many threads (default 0: the cores beyond the two that read and write; the "
                     "trace is the same)")
         ->capture_default_str();
     sub->callback([args] {
         namespace fs = std::filesystem;
+        if (args->if_missing) {
+            std::error_code ec;
+            if (args->force) throw UsageError("--if-missing and --force contradict each other");
+            if (fs::exists(args->out, ec)) {
+                log("davn ingest: keeping '{}'", args->out);
+                return;
+            }
+        }
         pipeline::IngestOptions o;
         if (fs::is_directory(args->input)) {
             if (!args->collisions.empty() || !args->emergency_types.empty())

@@ -31,6 +31,7 @@ struct TrafficArgs {
     std::string expect_sumo;
     std::string expect_scenario;
     std::string trace;
+    std::string trace_if_missing;
 };
 
 // The full command line, as the kernel holds it (main keeps argv to itself).
@@ -79,6 +80,11 @@ void add_traffic(CLI::App& app) {
                     "also make the trace of the run (.h5) from SUMO's FCD as it is written: the trace `davn "
                     "ingest RUN_DIR` would make, ready when SUMO ends (--force replaces it too)");
 
+    sub->add_option("--trace-if-missing", args->trace_if_missing,
+                    "as --trace, unless the file exists: then it is kept (a sweep's store, whose traces are named "
+                    "by the run they come from)")
+        ->excludes("--trace");
+
     sub->callback([args] {
         traffic::RunOptions o;
         o.parameters = args->parameters;
@@ -91,6 +97,14 @@ void add_traffic(CLI::App& app) {
         o.expect_scenario_sha256 = args->expect_scenario;
         o.command_line = command_line();
         std::optional<pipeline::LiveIngest> live;
+        if (!args->trace_if_missing.empty()) {
+            if (args->force) throw UsageError("--trace-if-missing and --force contradict each other");
+            std::error_code ec;
+            if (std::filesystem::exists(args->trace_if_missing, ec))
+                log("davn traffic: keeping the trace '{}'", args->trace_if_missing);
+            else
+                args->trace = args->trace_if_missing;
+        }
         if (!args->trace.empty()) {
             namespace fs = std::filesystem;
             const auto run = fs::absolute(args->out).lexically_normal();

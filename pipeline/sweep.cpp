@@ -363,6 +363,11 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
                     "--aggressive", number_text(aggressive), "--emergency", number_text(emergency),
                     "--expect-sumo", sumo_version, "--expect-scenario", scenario_sha256,
                     "-o", run.output.string()};
+        // The trace is content-addressed: one present under its name is this run's.
+        const auto ingest_key = sha256_hex(fmt::format("ingest\n{}\ncontent hash {}\n{}\n", formats::trace_layout,
+                                                       formats::content_hash_version, run.key));
+        const auto trace = in_store(store, fs::path("traces") / (short_digest(ingest_key) + ".h5"));
+        run.args.insert(run.args.end(), {"--trace-if-missing", trace.string()});
         run.label = fmt::format("traffic density {} seed {}", number_text(density), seed);
         run.parameters = traffic_params;
         const auto run_index = plan.jobs.size();
@@ -370,11 +375,12 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
 
         SweepJob ingest;
         ingest.kind = "ingest";
-        ingest.key = sha256_hex(fmt::format("ingest\n{}\ncontent hash {}\n{}\n", formats::trace_layout,
-                                            formats::content_hash_version, run.key));
+        ingest.key = ingest_key;
         ingest.group = run.group;
-        ingest.output = in_store(store, fs::path("traces") / (short_digest(ingest.key) + ".h5"));
-        ingest.args = {"ingest", run.output.string(), "-o", ingest.output.string()};
+        ingest.output = trace;
+        // The chain's traffic job made the trace already, unless the run was
+        // there before its trace: --if-missing keeps what is there.
+        ingest.args = {"ingest", run.output.string(), "-o", ingest.output.string(), "--if-missing"};
         ingest.inputs = {run.output};
         ingest.depends = {run_index};
         ingest.label = fmt::format("ingest density {} seed {}", number_text(density), seed);

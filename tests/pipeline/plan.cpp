@@ -191,6 +191,39 @@ TEST_CASE("sweeps share a store, keep their own index, and resolve paths against
     CHECK(davn::test::read_file(dir / "a/index.json") == index_a);
 }
 
+TEST_CASE("a chain's traffic job makes its trace as SUMO runs, and the ingest job keeps it", "[pipeline][sweep][trace]") {
+    davn::test::TempDir tmp("davn-sweep-trace");
+    const auto dir = tmp.path();
+    davn::test::write_file(dir / "s.toml", davn::test::short_sweep_text("\"seed\" = [1]\n"));
+    const auto out = dir / "out";
+    auto r = run_davn({"sweep", (dir / "s.toml").string(), "-o", out.string(), "-q"});
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const auto plan = read_json(out / "jobs.json");
+    std::string run, trace, ingest_log;
+    for (const auto& j : plan["jobs"]) {
+        if (j["kind"] == "traffic") run = j["outputs"][0];
+        if (j["kind"] == "ingest") {
+            trace = j["outputs"][0];
+            ingest_log = j["log"];
+            CHECK(j["command"].back() == "--if-missing");
+        }
+    }
+    REQUIRE_FALSE(trace.empty());
+    CHECK_THAT(davn::test::read_file(out / ingest_log), Catch::Contains("davn ingest: keeping '" + trace + "'"));
+    // The trace is the one davn ingest makes of the run.
+    REQUIRE(run_davn({"ingest", (out / run).string(), "-o", (dir / "again.h5").string()}).status == 0);
+    CHECK(davn::test::read_file(out / trace) == davn::test::read_file(dir / "again.h5"));
+
+    SECTION("a stored run without its trace is ingested by the ingest job") {
+        fs::remove(out / trace);
+        r = run_davn({"sweep", (dir / "s.toml").string(), "-o", out.string(), "-q"});
+        REQUIRE(r.status == 0);
+        CHECK_THAT(davn::test::read_file(out / ingest_log), !Catch::Contains("keeping"));
+        CHECK(davn::test::read_file(out / trace) == davn::test::read_file(dir / "again.h5"));
+    }
+}
+
 TEST_CASE("temporaries of killed jobs are removed, live ones are kept", "[pipeline][sweep][killed]") {
     TempDir dir;
     davn::test::write_file(dir / "s.toml", davn::test::short_sweep_text(grid));
