@@ -2,9 +2,9 @@
 #include "ingest/fcd_check.hpp"
 
 #include "common/error.hpp"
+#include "ingest/source.hpp"
 
 #include <fmt/format.h>
-#include <zlib.h>
 
 #include <charconv>
 #include <cmath>
@@ -174,31 +174,22 @@ void FcdScanner::feed(std::string_view text) { m_impl->scanner.feed(text); }
 const FcdScan& FcdScanner::finish() { return m_impl->summary; }
 
 FcdScan scan_fcd(const std::filesystem::path& path) {
-    gzFile gz = ::gzopen(path.c_str(), "rb");
-    if (gz == nullptr) {
-        throw Error(fmt::format("cannot open '{}': {}", path.string(), std::strerror(errno)));
-    }
-    ::gzbuffer(gz, 1 << 18);
+    ByteStream in(path, false);
     FcdScanner scanner(path.string());
     bool intact = true;
     std::string buf(1 << 20, '\0');
-    try {
-        for (;;) {
-            const int n = ::gzread(gz, buf.data(), static_cast<unsigned>(buf.size()));
-            if (n < 0) intact = false;
-            if (n <= 0) break;
-            scanner.feed(std::string_view(buf.data(), static_cast<std::size_t>(n)));
+    for (;;) {
+        std::size_t n = 0;
+        try {
+            n = in.read(buf.data(), buf.size());
+        } catch (const Error&) {
+            intact = false;  // corrupt gzip data: the scan ends where it became unreadable
         }
-        int err = Z_OK;
-        ::gzerror(gz, &err);
-        if (err != Z_OK && err != Z_STREAM_END) intact = false;
-    } catch (...) {
-        ::gzclose(gz);
-        throw;
+        if (n == 0) break;
+        scanner.feed(std::string_view(buf.data(), n));
     }
-    ::gzclose(gz);
     auto summary = scanner.finish();
-    summary.intact = intact;
+    summary.intact = intact && !(in.gzip() && in.gzip_truncated());
     return summary;
 }
 

@@ -44,8 +44,7 @@ private:
     std::unique_ptr<Impl> m_impl;
 };
 
-// Streams the file through zlib (which reads plain files too) into an
-// FcdScanner. Throws davn::Error when the file cannot be opened or its
+// Streams the file (ByteStream: plain or gzip) into an FcdScanner. Throws davn::Error when the file cannot be opened or its
 // text cannot be scanned.
 FcdScan scan_fcd(const std::filesystem::path& path);
 
