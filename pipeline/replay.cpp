@@ -44,6 +44,65 @@ std::vector<std::int32_t> collision_events_per_step(std::size_t steps, std::span
     return events;
 }
 
+void check_step_length(const formats::TraceReader& trace, std::string_view name, double step_s) {
+    const auto& info = trace.info();
+    if (trace.step_count() >= 2 && (std::abs(info.step_length - step_s) > 1e-9 || !info.uniform_steps)) {
+        throw Error(fmt::format("cannot replay '{}': its step is {} s{}, the configured period "
+                                "scenario.step_s is {} s",
+                                name, info.step_length, info.uniform_steps ? "" : " (not uniform)", step_s));
+    }
+}
+
+std::vector<std::int32_t> trace_collision_events(const formats::TraceReader& trace, double step_s) {
+    const auto T = trace.step_count();
+    const auto& times = trace.tables().time;
+    const auto& c = trace.tables().collisions;
+    std::vector<std::int32_t> collision_step(c.step.begin(), c.step.end());
+    for (std::size_t k = 0; k < collision_step.size(); ++k) {
+        if (collision_step[k] < 0) {
+            const bool just_before = T > 0 && std::abs(c.time[k] - (times[0] - step_s)) < 1e-6;
+            collision_step[k] = just_before ? -1 : -2;
+        }
+    }
+    return collision_events_per_step(T, collision_step, c.collider, c.victim);
+}
+
+StepTraffic::StepTraffic(const formats::TraceReader& trace, const models::SafetyParams& safety, double step_s)
+    : m_emergency(trace.tables().vehicle_emergency), m_safety(safety), m_step_s(step_s),
+      m_has_leader(trace.info().has_leader()) {}
+
+void StepTraffic::step(std::uint64_t t, const formats::TraceRecords& rec, std::size_t first, std::size_t n) {
+    m_vehicle.resize(n);
+    for (std::size_t j = 0; j < n; ++j) {
+        m_vehicle[j] = static_cast<std::uint32_t>(rec.vehicle[first + j]);
+    }
+    if (!m_has_leader) {
+        return;
+    }
+    m_risky.resize(n);
+    m_blocking.resize(n);
+    m_leader.resize(n);
+    m_step_emergency.resize(n);
+    for (std::size_t j = 0; j < n; ++j) {
+        m_leader[j] = rec.leader[first + j];
+        m_step_emergency[j] = m_emergency[m_vehicle[j]];
+    }
+    const models::SafetyInput in{m_vehicle,
+                                 std::span<const double>(rec.speed).subspan(first, n),
+                                 m_leader,
+                                 std::span<const double>(rec.leader_gap).subspan(first, n),
+                                 std::span<const double>(rec.leader_speed).subspan(first, n),
+                                 m_step_emergency};
+    models::safety_step(static_cast<std::int64_t>(t), in, m_safety, m_step_s, m_state, m_risky, m_blocking);
+}
+
+std::span<const double> StepTraffic::risky_time_s() const noexcept {
+    return m_has_leader ? std::span<const double>(m_risky) : std::span<const double>();
+}
+std::span<const double> StepTraffic::blocking_time_s() const noexcept {
+    return m_has_leader ? std::span<const double>(m_blocking) : std::span<const double>();
+}
+
 ingest::RecordSelection replay_columns(bool has_leader) {
     ingest::RecordSelection c{};
     c.vehicle = c.x = c.y = true;
@@ -64,31 +123,13 @@ ReplayResult replay_into(const ReplayOptions& opt, const std::filesystem::path& 
     const std::uint64_t T = trace.step_count();
     const auto& times = tables.time;
     const double step_s = params.scenario.step_s;
-    if (T >= 2) {
-        if (std::abs(info.step_length - step_s) > 1e-9 || !info.uniform_steps) {
-            throw Error(fmt::format("cannot replay '{}': its step is {} s{}, the configured period "
-                                    "scenario.step_s is {} s",
-                                    trace_name, info.step_length, info.uniform_steps ? "" : " (not uniform)", step_s));
-        }
-    }
+    check_step_length(trace, trace_name, step_s);
     const bool has_leader = info.has_leader();
     if (!has_leader) {
         warn("trace '{}' has no leader attributes: risky and blocking times are NaN", trace_name);
     }
 
-    const auto& emergency = tables.vehicle_emergency;
-    // A collision logged at the step just before the first recorded one (the
-    // end of a warm-up) is step -1, so that its event is not counted again at
-    // step 0; earlier ones are left out.
-    const auto& c = tables.collisions;
-    std::vector<std::int32_t> collision_step(c.step.begin(), c.step.end());
-    for (std::size_t k = 0; k < collision_step.size(); ++k) {
-        if (collision_step[k] < 0) {
-            const bool just_before = T > 0 && std::abs(c.time[k] - (times[0] - step_s)) < 1e-6;
-            collision_step[k] = just_before ? -1 : -2;
-        }
-    }
-    const auto collisions = collision_events_per_step(T, collision_step, c.collider, c.victim);
+    const auto collisions = trace_collision_events(trace, step_s);
 
     // The UAVs: a trajectory file, or the config's policy (D28, D29).
     std::unique_ptr<models::Placement> placement;
@@ -117,38 +158,14 @@ ReplayResult replay_into(const ReplayOptions& opt, const std::filesystem::path& 
     formats::DatasetWriter writer(path, prov, {U, opt.per_vehicle, opt.on_chunk});
 
     // Buffers reused for every step.
-    std::vector<std::uint32_t> step_vehicle;
-    std::vector<std::int64_t> step_leader;
-    std::vector<std::uint8_t> step_emergency;
-    std::vector<double> risky, blocking;
+    StepTraffic traffic(trace, params.safety, step_s);
     models::UavStates uav;
-    models::SafetyState safety;
     models::StepResult result;
 
     Progress progress("replay", static_cast<double>(T), "steps");
     ReplayResult rr;
     const auto on_step = [&](std::uint64_t t, const formats::TraceRecords& rec, std::size_t first, std::size_t n) {
-        step_vehicle.resize(n);
-        for (std::size_t j = 0; j < n; ++j) {
-            step_vehicle[j] = static_cast<std::uint32_t>(rec.vehicle[first + j]);
-        }
-        risky.resize(n);
-        blocking.resize(n);
-        if (has_leader) {
-            step_leader.resize(n);
-            step_emergency.resize(n);
-            for (std::size_t j = 0; j < n; ++j) {
-                step_leader[j] = rec.leader[first + j];
-                step_emergency[j] = emergency[step_vehicle[j]];
-            }
-            const models::SafetyInput sin{step_vehicle,
-                                          std::span<const double>(rec.speed).subspan(first, n),
-                                          step_leader,
-                                          std::span<const double>(rec.leader_gap).subspan(first, n),
-                                          std::span<const double>(rec.leader_speed).subspan(first, n),
-                                          step_emergency};
-            models::safety_step(static_cast<std::int64_t>(t), sin, params.safety, step_s, safety, risky, blocking);
-        }
+        traffic.step(t, rec, first, n);
         models::StepInput in;
         in.vehicle_x_m = std::span<const double>(rec.x).subspan(first, n);
         in.vehicle_y_m = std::span<const double>(rec.y).subspan(first, n);
@@ -157,15 +174,12 @@ ReplayResult replay_into(const ReplayOptions& opt, const std::filesystem::path& 
         in.uav_y_m = uav.y_m;
         in.uav_z_m = uav.z_m;
         in.move_energy_j = uav.move_energy_j;
-        if (has_leader) {
-            in.risky_time_s = risky;
-            in.blocking_time_s = blocking;
-        }
+        in.risky_time_s = traffic.risky_time_s();
+        in.blocking_time_s = traffic.blocking_time_s();
         models::evaluate_step(params, in, result);
         writer.add_step(times[t], {uav.x_m, uav.y_m, uav.z_m, uav.heading}, result, collisions[t],
-                        static_cast<std::uint32_t>(n), step_vehicle,
-                        has_leader ? std::span<const double>(risky) : std::span<const double>(),
-                        has_leader ? std::span<const double>(blocking) : std::span<const double>());
+                        static_cast<std::uint32_t>(n), traffic.vehicle(), traffic.risky_time_s(),
+                        traffic.blocking_time_s());
         rr.collisions += static_cast<std::uint64_t>(collisions[t]);
         rr.records += n;
     };

@@ -9,7 +9,9 @@
 // The output depends on the trace content, the effective config and the
 // seed only (and on the build, recorded as provenance).
 
+#include "formats/trace.hpp"
 #include "ingest/records.hpp"
+#include "models/safety.hpp"
 #include "pipeline/config.hpp"
 
 #include <cstdint>
@@ -17,6 +19,7 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace davn::pipeline {
@@ -54,5 +57,43 @@ ReplayResult replay(const ReplayOptions& options);
 std::vector<std::int32_t> collision_events_per_step(std::size_t steps, std::span<const std::int32_t> step,
                                                     std::span<const std::int32_t> collider,
                                                     std::span<const std::int32_t> victim);
+
+// davn::Error naming the trace (`name`) unless its steps are uniform and
+// scenario.step_s long.
+void check_step_length(const formats::TraceReader& trace, std::string_view name, double step_s);
+
+// D3 events of each of the trace's steps, from its collision rows. A row
+// logged at the step just before the first recorded one (the end of a
+// warm-up) is step -1, so that its event is not counted again at step 0;
+// earlier ones are left out.
+std::vector<std::int32_t> trace_collision_events(const formats::TraceReader& trace, double step_s);
+
+// The traffic side of a step, the same whatever the UAVs do: the trace
+// vehicle of each row and, with leader attributes, its D24-D26 risky and
+// blocking durations. Steps must come in order from step 0 (the durations
+// carry state). Buffers are reused across steps.
+class StepTraffic {
+public:
+    StepTraffic(const formats::TraceReader& trace, const models::SafetyParams& safety, double step_s);
+
+    void step(std::uint64_t t, const formats::TraceRecords& records, std::size_t first, std::size_t n);
+
+    bool has_leader() const noexcept { return m_has_leader; }
+    std::span<const std::uint32_t> vehicle() const noexcept { return m_vehicle; }
+    // Empty without leader attributes (the kernel's means are then NaN).
+    std::span<const double> risky_time_s() const noexcept;
+    std::span<const double> blocking_time_s() const noexcept;
+
+private:
+    const std::vector<std::uint8_t>& m_emergency;
+    const models::SafetyParams& m_safety;
+    double m_step_s;
+    bool m_has_leader;
+    std::vector<std::uint32_t> m_vehicle;
+    std::vector<std::int64_t> m_leader;
+    std::vector<std::uint8_t> m_step_emergency;
+    std::vector<double> m_risky, m_blocking;
+    models::SafetyState m_state;
+};
 
 } // namespace davn::pipeline
