@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <fstream>
 #include <cstring>
 #include <cerrno>
@@ -58,11 +59,24 @@ json parameters_json(const std::vector<std::pair<std::string, std::string>>& par
     return out;
 }
 
+json split_json(const Split& split) {
+    json out = json::object();
+    for (const auto& [name, seeds] : split) out[name] = seeds;
+    return out;
+}
+
 // A temporary older than this on another host belongs to a killed job: a
 // live SUMO run or ingest touches its files every few seconds.
 constexpr std::chrono::hours stale_after{6};
 
 } // namespace
+
+std::optional<std::string> split_of(const Split& split, std::uint64_t traffic_seed) {
+    for (const auto& [name, seeds] : split) {
+        if (std::find(seeds.begin(), seeds.end(), traffic_seed) != seeds.end()) return name;
+    }
+    return std::nullopt;
+}
 
 fs::path SweepJob::log() const { return fs::path("logs") / fmt::format("{}-{}.log", kind, short_digest(key)); }
 
@@ -116,7 +130,7 @@ void write_plan_json(std::ostream& to, const SweepPlan& plan, const fs::path& da
     // The header in a fixed order, then one job per line: a 100 000-job plan
     // stays readable with grep and diff. Each line is made, written and
     // dropped in turn: the plan's text never stands whole in memory.
-    const std::vector<std::pair<std::string, json>> header{
+    std::vector<std::pair<std::string, json>> header{
         {"format", plan_format},
         {"sweep", plan.name},
         {"davn", davn.string()},
@@ -125,6 +139,8 @@ void write_plan_json(std::ostream& to, const SweepPlan& plan, const fs::path& da
         {"scenario_sha256", plan.scenario_sha256},
         {"sweep_file", plan.sweep_file.string()},
         {"base_config", plan.base_config.empty() ? json(nullptr) : json(plan.base_config.string())}};
+    // Only a sweep with a [split] has one: older plans read the same.
+    if (!plan.split.empty()) header.emplace_back("split", split_json(plan.split));
     to << "{\n";
     for (const auto& [k, v] : header) to << fmt::format("  {}: {},\n", json(k).dump(), v.dump());
     to << "  \"jobs\": [\n";
@@ -228,6 +244,13 @@ SweepPlan read_plan(const fs::path& jobs_json) {
         plan.scenario_sha256 = j.at("scenario_sha256").get<std::string>();
         plan.sweep_file = j.at("sweep_file").get<std::string>();
         if (!j.at("base_config").is_null()) plan.base_config = j.at("base_config").get<std::string>();
+        if (j.contains("split")) {
+            for (const char* name : {"train", "val", "test"}) {
+                if (j.at("split").contains(name)) {
+                    plan.split.emplace_back(name, j.at("split").at(name).get<std::vector<std::uint64_t>>());
+                }
+            }
+        }
     } catch (const json::exception& e) {
         throw Error(fmt::format("cannot read {}: {}", jobs_json.string(), lower_first(e.what())));
     }
@@ -285,17 +308,25 @@ std::vector<fs::path> write_index(const fs::path& output_dir, const SweepPlan& p
         if (status.jobs[i] != Found::done) continue;
         const auto& ingest = plan.jobs[j.depends.front()];
         const auto& run = plan.jobs[ingest.depends.front()];
-        datasets.push_back({{"dataset", j.output.string()},
-                            {"key", j.key},
-                            {"config", j.inputs.at(1).string()},
-                            {"trace", ingest.output.string()},
-                            {"run", run.output.string()},
-                            {"parameters", parameters_json(j.parameters)}});
+        json entry{{"dataset", j.output.string()},
+                   {"key", j.key},
+                   {"config", j.inputs.at(1).string()},
+                   {"trace", ingest.output.string()},
+                   {"run", run.output.string()},
+                   {"parameters", parameters_json(j.parameters)}};
+        if (!plan.split.empty()) {
+            // Null for a traffic seed the split leaves out.
+            const auto seed = parameters_json(run.parameters).at("traffic_seed").get<std::uint64_t>();
+            const auto name = split_of(plan.split, seed);
+            entry["split"] = name ? json(*name) : json(nullptr);
+        }
+        datasets.push_back(std::move(entry));
         listed.push_back(output_dir / j.output);
     }
     json index = {{"sweep", plan.name}, {"sweep_file", plan.sweep_file.string()}};
     if (!plan.base_config.empty()) index["base_config"] = plan.base_config.string();
     index["store"] = plan.store.string();
+    if (!plan.split.empty()) index["split"] = split_json(plan.split);
     index["complete"] = listed.size() == replays;
     index["datasets"] = datasets;
     write_file_atomically(output_dir / "index.json", index.dump(2) + "\n");

@@ -8,6 +8,7 @@
 // may be that folder or a folder shared by several sweeps.
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <iosfwd>
 #include <optional>
@@ -20,6 +21,14 @@ namespace davn::pipeline {
 
 // The format of jobs.json; a change that readers must know about is a new name.
 inline constexpr std::string_view plan_format = "davn-jobs/1";
+
+// A sweep's [split]: traffic seeds by use, in the order train, val, test
+// (only the names given). A split says how datasets are used, not what they
+// hold, so it enters no key.
+using Split = std::vector<std::pair<std::string, std::vector<std::uint64_t>>>;
+
+// The split that lists `traffic_seed`, or nullopt when none does.
+std::optional<std::string> split_of(const Split& split, std::uint64_t traffic_seed);
 
 struct SweepJob {
     std::string kind;                   // "traffic", "ingest" or "replay"
@@ -49,6 +58,7 @@ struct SweepPlan {
     std::string scenario_sha256;
     std::filesystem::path sweep_file;   // the copies under sweep/, relative
     std::filesystem::path base_config;  // empty: the built-in defaults
+    Split split;                        // empty: the sweep declares none
     std::vector<SweepJob> jobs;         // in dependency order
     // The replays' effective configs, (path, text), each once: named by
     // their content, shared by every chain that replays with them.

@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -162,6 +163,59 @@ UsageError traffic_problem(const SweepSpec& spec, const traffic::Problem& p) {
                                   p.rule));
 }
 
+std::string seeds_text(const std::vector<std::uint64_t>& seeds) {
+    std::string out;
+    for (auto v : seeds) out += (out.empty() ? "" : ", ") + std::to_string(v);
+    return "[" + out + "]";
+}
+
+// [split] train/val/test: lists of traffic seeds, each one of traffic.seeds,
+// no seed in two lists. Seeds in no list belong to no split.
+Split load_split(const toml::table& doc, const std::vector<std::uint64_t>& seeds, const fs::path& file) {
+    const auto* node = doc.get("split");
+    if (node == nullptr) return {};
+    const auto* table = node->as_table();
+    if (table == nullptr) {
+        throw UsageError(fmt::format("wrong type for 'split' at {}: expected a table, e.g. [split] train = [1, 2]",
+                                     place(file, node->source())));
+    }
+    check_keys(*table, {"train", "val", "test"}, "split.", file);
+    Split split;
+    std::map<std::uint64_t, std::pair<std::string, std::string>> taken;  // seed -> (key, place)
+    for (const char* name : {"train", "val", "test"}) {
+        const auto* list = table->get(name);
+        if (list == nullptr) continue;
+        const auto at = place(file, list->source());
+        const auto* arr = list->as_array();
+        if (arr == nullptr) {
+            throw UsageError(fmt::format("wrong type for 'split.{}' at {}: expected a list of traffic seeds", name, at));
+        }
+        std::vector<std::uint64_t> mine;
+        for (const auto& e : *arr) {
+            const auto i = e.as_integer();
+            const auto where = place(file, e.source());
+            if (i == nullptr || i->get() < 0) {
+                throw UsageError(fmt::format("wrong type for 'split.{}' at {}: expected whole traffic seeds >= 0",
+                                             name, where));
+            }
+            const auto seed = static_cast<std::uint64_t>(i->get());
+            if (std::find(seeds.begin(), seeds.end(), seed) == seeds.end()) {
+                throw UsageError(fmt::format("invalid seed {} in 'split.{}' at {}: not one of 'traffic.seeds' {}", seed,
+                                             name, where, seeds_text(seeds)));
+            }
+            if (const auto it = taken.find(seed); it != taken.end()) {
+                throw UsageError(fmt::format("seed {} in 'split.{}' at {} is also in 'split.{}' at {}: a traffic seed "
+                                             "belongs to one split",
+                                             seed, name, where, it->second.first, it->second.second));
+            }
+            taken.emplace(seed, std::pair{std::string(name), where});
+            mine.push_back(seed);
+        }
+        split.emplace_back(name, std::move(mine));
+    }
+    return split;
+}
+
 } // namespace
 
 SweepSpec load_sweep(const fs::path& path) {
@@ -175,7 +229,7 @@ SweepSpec load_sweep(const fs::path& path) {
     } catch (const toml::parse_error& e) {
         throw UsageError(fmt::format("cannot parse {}: {}", place(path, e.source()), e.description()));
     }
-    check_keys(doc, {"name", "output", "store", "traffic", "replay"}, "", path);
+    check_keys(doc, {"name", "output", "store", "traffic", "replay", "split"}, "", path);
     SweepSpec s;
     s.source = path;
     s.name = doc["name"].value_or(path.stem().string());
@@ -210,6 +264,7 @@ SweepSpec load_sweep(const fs::path& path) {
     for (const auto& [k, node] : tr) {
         s.traffic_places[std::string(k.str())] = place(path, node.source());
     }
+    s.split = load_split(doc, s.seeds, path);
 
     const auto* replay = doc["replay"].as_table();
     const auto& rp = replay != nullptr ? *replay : empty;
@@ -270,6 +325,7 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
     plan.store = store_from_output(spec);
     plan.sumo_version = sumo_version;
     plan.scenario_sha256 = scenario_sha256;
+    plan.split = spec.split;  // the index's record; no key depends on it
     plan.sweep_file = fs::path("sweep") / spec.source.filename();
     if (!spec.base_config.empty()) {
         // Beside the sweep file's copy, under another name if they share one.

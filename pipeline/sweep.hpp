@@ -46,6 +46,9 @@ struct SweepSpec {
     std::vector<Axis> grid;
     std::vector<std::uint64_t> dataset_seeds;  // empty: the config's seed
     bool per_vehicle = false;
+
+    // [split]: which traffic seeds are for training, validation and testing.
+    Split split;
 };
 
 // Reads a sweep file; errors (davn::UsageError) name the key and place.

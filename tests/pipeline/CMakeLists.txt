@@ -44,3 +44,8 @@ add_test(NAME damage_campaign
 davn_add_test(test_identity
   LIBS davn_formats fmt::fmt
   SOURCES identity.cpp)
+
+davn_add_test(test_split
+  LIBS davn_pipeline nlohmann_json::nlohmann_json
+  SOURCES split.cpp)
+
