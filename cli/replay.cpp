@@ -41,7 +41,7 @@ pipeline::Config effective_config(const std::string& file, const std::vector<std
 
 void add_replay(CLI::App& app) {
     auto a = std::make_shared<ReplayArgs>();
-    auto* sub = app.add_subcommand("replay", "replay a trace against the UAVs and write a dataset (schemas/dataset-v1)");
+    auto* sub = app.add_subcommand("replay", "replay a trace against the UAVs and write a dataset (schemas/dataset-v2)");
     sub->add_option("TRACE", a->trace, "trace file made by 'davn ingest'")->required();
     sub->add_option("-o,--output", a->output, "dataset file to write (.h5)")->required();
     sub->add_option("--config", a->config, "TOML config (default: the report's values, data/configs/report.toml)");

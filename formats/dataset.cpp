@@ -12,14 +12,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
 #include <pthread.h>
 #include <thread>
-#include <map>
 #include <cmath>
+#include <map>
 
 namespace davn::formats {
 
@@ -31,22 +32,49 @@ namespace {
 constexpr std::uint64_t chunk_steps = 1024;
 constexpr std::uint64_t chunk_records = 65536;
 
-// The layout, its tables checked against it at the first use.
-const Layout& dataset_description() {
-    static const Layout& l = checked_layout(dataset_layout, dataset_table());
-    return l;
+// Each layout the reader reads (the writer's first), its tables checked
+// against it at the first use.
+const Layout& dataset_description(std::string_view version = dataset_layout) {
+    static const auto checked = [] {
+        std::vector<const Layout*> out;
+        for (const auto v : dataset_layouts) out.push_back(&checked_layout(v, dataset_table(v)));
+        return out;
+    }();
+    for (const auto* l : checked) {
+        if (l->version == version) return *l;
+    }
+    throw Error(fmt::format("'{}' is not a dataset layout", version));
 }
 
 bool per_vehicle_column(Axes a) { return a == Axes::n || a == Axes::t_plus_1; }
 bool fixed_axis(Axes a) { return a == Axes::u || a == Axes::f; }
+
+// A root attribute the layout stores as a flag (int8 0/1) rather than a bool.
+bool flag_attribute(const Layout& l, std::string_view name) {
+    return std::any_of(l.attributes.begin(), l.attributes.end(),
+                       [&](const AttributeSpec& a) { return a.name == name && a.type == "flag"; });
+}
+
+// The digest of `n` elements that are all zero bytes: a dimension without
+// values reads as its fill value 0.
+std::string zeros_digest(std::uint64_t bytes) {
+    static const std::array<std::byte, 65536> zeros{};
+    Sha256 h;
+    for (std::uint64_t left = bytes; left > 0;) {
+        const auto n = std::min<std::uint64_t>(left, zeros.size());
+        h.update(std::span<const std::byte>(zeros.data(), n));
+        left -= n;
+    }
+    return h.hex_digest();
+}
 
 // A dataset fed value by value and written in whole rows, hashed on the way
 // so its digest (h5::digest_attribute) and the file's content hash need not
 // read it back. `buf` fills while `out`, the previous rows, is written.
 template <typename T> struct ColumnWriter {
     h5::Dataset ds;
+    std::vector<h5::Dataset> copies;  // scales of other groups that hold the same values
     std::vector<T> buf, out;
-    bool boolean = false;
     Sha256 sha;
 
     void write_out() {
@@ -54,20 +82,15 @@ template <typename T> struct ColumnWriter {
             return;
         }
         sha.update(std::as_bytes(std::span<const T>(out)));
-        if constexpr (std::is_same_v<T, std::uint8_t>) {
-            if (boolean) {
-                ds.append_bools(out);
-                out.clear();
-                return;
-            }
-        }
         ds.append(std::span<const T>(out));
+        for (auto& c : copies) c.append(std::span<const T>(out));
         out.clear();  // keeps the capacity: the swap brings it back to `buf`
     }
-    // Stores the digest of all values; returns it.
+    // Stores the digest of all values (on the copies too); returns it.
     std::string finish() {
         auto digest = sha.hex_digest();
         ds.set_attr(h5::digest_attribute, digest);
+        for (auto& c : copies) c.set_attr(h5::digest_attribute, digest);
         return digest;
     }
 };
@@ -95,7 +118,26 @@ std::span<const std::string> feature_names() {
     return names;
 }
 
-Table dataset_table() {
+void observation_row(const UavStep& uavs, const models::StepResult& r, std::size_t i, std::span<double> out) {
+    const std::array<double, feature_count> o{uavs.x_m[i],
+                                              uavs.y_m[i],
+                                              uavs.z_m[i],
+                                              static_cast<double>(uavs.heading[i]),
+                                              static_cast<double>(r.vehicles[i]),
+                                              r.mean_delay_s[i],
+                                              r.mean_energy_j[i],
+                                              r.mean_risky_time_s[i],
+                                              r.mean_blocking_time_s[i]};
+    std::copy(o.begin(), o.end(), out.begin());
+}
+
+bool is_dataset_layout(std::string_view version) {
+    return std::find(std::begin(dataset_layouts), std::end(dataset_layouts), version) != std::end(dataset_layouts);
+}
+
+Table dataset_table(std::string_view version) {
+    // dataset-v1 has no scales beyond the root's, and stores bools as bools.
+    const bool v1 = version == "dataset-v1";
     Table out;
     DatasetColumns c;
     for_each_dataset_column(
@@ -103,9 +145,22 @@ Table dataset_table() {
             out.columns.push_back({col.path, column_type<T>()});
         },
         c);
+    if (!v1) {
+        for_each_dataset_scale([&](const DatasetScale& s) {
+            h5::Type t = h5::Type::float32;  // what h5::Group::create_dimension makes
+            for (const auto& col : out.columns) {
+                if (s.copy_of != nullptr && col.path == s.copy_of) t = col.type;
+            }
+            out.columns.push_back({s.path, t});
+        });
+    }
     DatasetInfo info;
     for_each_dataset_attribute(
-        [&]<class T>(const char* name, const T&) { out.attributes.push_back({name, attribute_type<T>()}); }, info);
+        [&]<class T>(const char* name, const T&) {
+            const std::string type = std::is_same_v<T, bool> && !v1 ? "flag" : attribute_type<T>();
+            out.attributes.push_back({name, type});
+        },
+        info);
     out.attributes.push_back({content_hash_attribute, attribute_type<std::string>()});
     out.attributes.push_back({provenance_hash_attribute, attribute_type<std::string>()});
     detail::append_traffic_attributes(out);
@@ -218,8 +273,36 @@ DatasetWriter::DatasetWriter(const std::filesystem::path& path, DatasetInfo prov
     prov.config_sha256 = sha256_hex(prov.config);
     prov.uav_count = static_cast<std::int64_t>(U);
     prov.per_vehicle = m.options.per_vehicle;
-    for_each_dataset_attribute([&](const char* name, const auto& value) { root.set_attr(name, value); }, prov);
+    for_each_dataset_attribute(
+        [&]<class T>(const char* name, const T& value) {
+            if constexpr (std::is_same_v<T, bool>) {
+                if (flag_attribute(d, name)) {
+                    root.set_flag(name, value);
+                    return;
+                }
+            }
+            root.set_attr(name, value);
+        },
+        prov);
     detail::write_traffic_attributes(root, prov.traffic);
+
+    // The shape and storage of a dataset of those axes.
+    auto storage = [&](Axes axes, std::vector<std::uint64_t>& dims, h5::DatasetOptions& o) {
+        o.extensible = true;
+        o.gzip_level = 1;
+        o.shuffle = true;
+        o.fletcher32 = true;
+        dims = {0};
+        o.chunk = {per_vehicle_column(axes) ? chunk_records : chunk_steps};
+        if (axes == Axes::t_u || axes == Axes::t_u_f) {
+            dims.push_back(U);
+            o.chunk.push_back(U);
+        }
+        if (axes == Axes::t_u_f) {
+            dims.push_back(F);
+            o.chunk.push_back(F);
+        }
+    };
 
     root.create_group("details");
     bool per_vehicle_group = false;
@@ -235,7 +318,6 @@ DatasetWriter::DatasetWriter(const std::filesystem::path& path, DatasetInfo prov
                 }
             }
             const auto& spec = d.dataset(c.path);
-            w.boolean = spec.dtype == h5::Type::boolean;
             if constexpr (std::is_same_v<T, std::string>) {
                 w.ds = create_described(root, spec, {F}, {});
                 w.ds.write_strings(feature_names());
@@ -253,26 +335,41 @@ DatasetWriter::DatasetWriter(const std::filesystem::path& path, DatasetInfo prov
                 return;
             }
             h5::DatasetOptions o;
-            o.extensible = true;
-            o.gzip_level = 1;
-            o.shuffle = true;
-            o.fletcher32 = true;
-            std::vector<std::uint64_t> dims{0};
-            o.chunk = {per_vehicle_column(c.axes) ? chunk_records : chunk_steps};
-            if (c.axes == Axes::t_u || c.axes == Axes::t_u_f) {
-                dims.push_back(U);
-                o.chunk.push_back(U);
-            }
-            if (c.axes == Axes::t_u_f) {
-                dims.push_back(F);
-                o.chunk.push_back(F);
-            }
+            std::vector<std::uint64_t> dims;
+            storage(c.axes, dims, o);
             w.ds = create_described(root, spec, std::move(dims), o);
             if (c.axes == Axes::t_u_f) {
                 w.ds.set_attr("features", feature_names());
             }
         },
         m.columns);
+    // The coordinates' copies, stored as their originals and fed the same
+    // values; the dimensions without values are made by finish().
+    for_each_dataset_scale([&](const DatasetScale& s) {
+        if (s.copy_of == nullptr || (std::string_view(s.path).starts_with("/per_vehicle/") && !per_vehicle_group)) {
+            return;
+        }
+        const auto& spec = d.dataset(s.path);
+        for_each_dataset_column(
+            [&]<class T>(const DatasetColumn& c, ColumnWriter<T>& w) {
+                if constexpr (!std::is_same_v<T, std::string>) {
+                    if (std::string_view(c.path) != s.copy_of) {
+                        return;
+                    }
+                    if (c.axes == Axes::u) {
+                        auto copy = create_described(root, spec, w.ds.dims(), {});
+                        copy.write(std::span<const T>(w.ds.template read<T>()));
+                        w.copies.push_back(std::move(copy));
+                        return;
+                    }
+                    h5::DatasetOptions o;
+                    std::vector<std::uint64_t> dims;
+                    storage(c.axes, dims, o);
+                    w.copies.push_back(create_described(root, spec, std::move(dims), o));
+                }
+            },
+            m.columns);
+    });
     if (m.options.per_vehicle) {
         m.columns.pv_offset.buf.push_back(0);
     }
@@ -300,16 +397,8 @@ void DatasetWriter::add_step(double time_s, const UavStep& uavs, const models::S
     c.vehicles.buf.push_back(static_cast<std::int32_t>(vehicles));
     c.uncovered_vehicles.buf.push_back(static_cast<std::int32_t>(r.uncovered));
     for (std::size_t i = 0; i < U; ++i) {
-        // D27, in the order of feature_names().
-        const std::array<double, feature_count> o{uavs.x_m[i],
-                                                  uavs.y_m[i],
-                                                  uavs.z_m[i],
-                                                  static_cast<double>(uavs.heading[i]),
-                                                  static_cast<double>(r.vehicles[i]),
-                                                  r.mean_delay_s[i],
-                                                  r.mean_energy_j[i],
-                                                  r.mean_risky_time_s[i],
-                                                  r.mean_blocking_time_s[i]};
+        std::array<double, feature_count> o;
+        observation_row(uavs, r, i, o);
         c.observations.buf.insert(c.observations.buf.end(), o.begin(), o.end());
         c.vehicles_in_range.buf.push_back(static_cast<std::int32_t>(r.in_range[i]));
         c.energy_d2v_mean.buf.push_back(r.d2v_energy_mean_j[i]);
@@ -358,36 +447,31 @@ void DatasetWriter::finish() {
     m.wait_idle();
     m.stop();
     auto& c = m.columns;
-    c.time.ds.make_scale("time");
-    c.uav.ds.make_scale("uav");
-    c.feature.ds.make_scale("feature");
-    // Time first on every time-indexed dataset, then the other axes.
-    for_each_dataset_column(
-        [&](const DatasetColumn& col, auto& w) {
-            if ((col.axes == Axes::t && &w.ds != &c.time.ds) || col.axes == Axes::t_u_f) w.ds.attach_scale(c.time.ds, 0);
-        },
-        c);
-    for_each_dataset_column(
-        [&](const DatasetColumn& col, auto& w) {
-            if (col.axes == Axes::t_u_f) {
-                w.ds.attach_scale(c.uav.ds, 1);
-                w.ds.attach_scale(c.feature.ds, 2);
-            } else if (col.axes == Axes::t_u) {
-                w.ds.attach_scale(c.time.ds, 0);
-                w.ds.attach_scale(c.uav.ds, 1);
-            }
-        },
-        c);
-    // Every column's digest, then the content hash from them.
+    const auto& d = dataset_description();
+    auto& root = m.file.root();
     std::map<std::string, std::string> known;
+    // The dimensions without values, now that their sizes are known.
+    if (m.options.per_vehicle) {
+        for_each_dataset_scale([&](const DatasetScale& s) {
+            if (s.copy_of != nullptr) return;
+            const auto n = s.axes == Axes::t_plus_1 ? m.steps + 1 : m.records;
+            auto ds = create_described(root, d.dataset(s.path), {n}, {});
+            known[s.path] = zeros_digest(n * sizeof(float));
+            ds.set_attr(h5::digest_attribute, known[s.path]);
+        });
+    }
+    attach_dimensions(root, d);
+    // Every column's digest, then the content hash from them.
     for_each_dataset_column(
         [&](const DatasetColumn& col, auto& w) {
             if (w.ds.valid()) known[col.path] = w.finish();
         },
         c);
+    for_each_dataset_scale([&](const DatasetScale& s) {
+        if (s.copy_of != nullptr && root.exists(s.path)) known[s.path] = known.at(s.copy_of);
+    });
     // Release every handle before the file closes, so close() sees no open objects.
     m.columns = {};
-    const auto& d = dataset_description();
     store_hashes(m.file, d, known);
     m.file.close();
 }
@@ -402,9 +486,22 @@ struct DatasetReader::Impl {
 DatasetReader::DatasetReader(const std::filesystem::path& path) : m_impl(std::make_unique<Impl>()) {
     auto& m = *m_impl;
     dataset_description();
-    m.file = open_layout(path, dataset_layout);
+    m.file = open_layout(path, dataset_layouts);
     const auto& root = m.file.root();
-    for_each_dataset_attribute([&](const char* name, auto& value) { root.read_attr(name, value); }, m.info);
+    std::string version;
+    root.read_attr("schema_version", version);
+    const auto& d = dataset_description(version);
+    for_each_dataset_attribute(
+        [&]<class T>(const char* name, T& value) {
+            if constexpr (std::is_same_v<T, bool>) {
+                if (flag_attribute(d, name)) {
+                    root.read_flag(name, value);
+                    return;
+                }
+            }
+            root.read_attr(name, value);
+        },
+        m.info);
     root.read_attr(content_hash_attribute, m.info.content_hash);
     m.info.traffic = detail::read_traffic_attributes(root);
     verify_hashes(m.file);

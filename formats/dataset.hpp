@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// Dataset files, layout dataset-v1 (schemas/dataset-v1.json,
+// Dataset files, layout dataset-v2 (schemas/dataset-v2.json,
 // docs/DATASET.md): the writer the replay feeds one step at a time, and the
-// reader the validator and later stages take whole columns from.
+// reader the validator and later stages take whole columns from. The reader
+// also reads dataset-v1, whose columns are the same.
 
 #include "models/step.hpp"
 #include "traffic/run.hpp"
@@ -15,11 +16,15 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace davn::formats {
 
-inline constexpr const char* dataset_layout = "dataset-v1";
+// The layout the writer writes, and every layout the reader reads, newest first.
+inline constexpr const char* dataset_layout = "dataset-v2";
+inline constexpr std::string_view dataset_layouts[] = {"dataset-v2", "dataset-v1"};
+bool is_dataset_layout(std::string_view version);
 
 // The observation features, in the order of /observations' last axis (D27).
 inline constexpr std::size_t feature_count = 9;
@@ -49,9 +54,10 @@ struct DatasetInfo {
     std::optional<traffic::RunInputs> traffic;
 };
 
-// Calls f(name, info.member...) for every root attribute of dataset-v1 that
-// every dataset has, in the order they are written (the traffic attributes:
-// formats/trace.hpp's for_each_traffic_attribute).
+// Calls f(name, info.member...) for every root attribute that every dataset
+// has, in the order they are written (the traffic attributes:
+// formats/trace.hpp's for_each_traffic_attribute). dataset-v1 stores the
+// bools as HDF5 bools, dataset-v2 as flags (int8 0/1), which netCDF reads.
 template <class F, class... I> void for_each_dataset_attribute(F&& f, I&&... i) {
     f("schema_version", i.schema_version...);
     f("davn_version", i.davn_version...);
@@ -74,7 +80,8 @@ template <class F, class... I> void for_each_dataset_attribute(F&& f, I&&... i) 
 // How a dataset's axes run: T steps, U UAVs, F features, N trace records.
 enum class Axes { u, f, t, t_u, t_u_f, t_plus_1, n };
 
-// Every dataset of dataset-v1, each with the element type of its values.
+// Every column of a dataset (the same in dataset-v1 and -v2), each with the
+// element type of its values.
 template <template <class> class Slot> struct DatasetColumnsOf {
     Slot<std::int32_t> uav;               // [U] 1..U
     Slot<std::string> feature;            // [F]
@@ -87,7 +94,7 @@ template <template <class> class Slot> struct DatasetColumnsOf {
     Slot<double> energy_d2v_mean, energy_d2v_sum, energy_d2d, energy_move;  // [T, U]
     Slot<double> delay_safety_mean, delay_state_mean, deadline_miss_share;  // [T, U]
     Slot<double> queue_sojourn_safety, queue_sojourn_state;                 // [T, U]
-    Slot<std::uint8_t> queue_unstable;    // [T, U] bool
+    Slot<std::int8_t> queue_unstable;     // [T, U] flag 0/1 (dataset-v1: bool)
     // Only with --per-vehicle.
     Slot<std::uint64_t> pv_offset;        // [T + 1]
     Slot<std::int32_t> pv_vehicle, pv_serving_uav;                          // [N]
@@ -99,8 +106,8 @@ struct DatasetColumn {
     Axes axes;
 };
 
-// The one table of dataset-v1: calls f(column, c.member...) for every
-// dataset, in the order they are written.
+// The one column table: calls f(column, c.member...) for every column, in
+// the order they are written.
 template <class F, class... C> void for_each_dataset_column(F&& f, C&&... c) {
     f(DatasetColumn{"/uav", Axes::u}, c.uav...);
     f(DatasetColumn{"/feature", Axes::f}, c.feature...);
@@ -130,6 +137,25 @@ template <class F, class... C> void for_each_dataset_column(F&& f, C&&... c) {
     f(DatasetColumn{"/per_vehicle/blocking_time", Axes::n}, c.pv_blocking_time...);
 }
 
+// What dataset-v2 holds beyond the columns: netCDF names a group's
+// dimensions after the dimension scales in it, and xarray shows a group
+// opened alone with its own variables only. So each group holds a scale for
+// every dimension its datasets use: a copy of the coordinate (/time, /uav),
+// or for an axis without values netCDF-4's dimension that is not a variable,
+// which takes no storage. dataset-v1 has none of these.
+struct DatasetScale {
+    const char* path;
+    Axes axes;
+    const char* copy_of;  // the column whose values it holds; nullptr: a dimension without values
+};
+template <class F> void for_each_dataset_scale(F&& f) {
+    f(DatasetScale{"/details/time", Axes::t, "/time"});
+    f(DatasetScale{"/details/uav", Axes::u, "/uav"});
+    f(DatasetScale{"/per_vehicle/time", Axes::t, "/time"});
+    f(DatasetScale{"/per_vehicle/time_edge", Axes::t_plus_1, nullptr});
+    f(DatasetScale{"/per_vehicle/record", Axes::n, nullptr});
+}
+
 template <class T> using DatasetValues = std::vector<T>;
 // A dataset's values, row-major ([T, U, F] is (t * U + u) * F + f).
 using DatasetColumns = DatasetColumnsOf<DatasetValues>;
@@ -139,6 +165,10 @@ struct UavStep {
     std::span<const double> x_m, y_m, z_m;
     std::span<const std::int8_t> heading;
 };
+
+// D27: UAV i's row of /observations (feature_count values, in the order of
+// feature_names()) for a step's UAV states and kernel results.
+void observation_row(const UavStep& uavs, const models::StepResult& result, std::size_t i, std::span<double> out);
 
 struct DatasetWriterOptions {
     std::size_t uav_count = 0;
@@ -175,7 +205,8 @@ private:
 
 class DatasetReader {
 public:
-    // davn::Error when the file is not a dataset-v1 file, saying what it is.
+    // A file of any of dataset_layouts; davn::Error when it is not,
+    // saying what it is.
     explicit DatasetReader(const std::filesystem::path& path);
     ~DatasetReader();
     DatasetReader(DatasetReader&&) noexcept;
@@ -195,8 +226,9 @@ private:
     std::unique_ptr<Impl> m_impl;
 };
 
-// The dataset layout's tables as declarations, for check_table().
+// A dataset layout's tables as declarations, for check_table(): the
+// columns, and for dataset-v2 the scales; the bools as that layout stores them.
 struct Table;
-Table dataset_table();
+Table dataset_table(std::string_view version = dataset_layout);
 
 } // namespace davn::formats

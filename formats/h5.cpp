@@ -126,6 +126,7 @@ Id file_type(Type t) {
     case Type::int64: return H5Tcopy(H5T_STD_I64LE);
     case Type::uint64: return H5Tcopy(H5T_STD_U64LE);
     case Type::uint8: return H5Tcopy(H5T_STD_U8LE);
+    case Type::int8: return H5Tcopy(H5T_STD_I8LE);
     case Type::boolean: return bool_type();
     case Type::string: return string_type();
     }
@@ -140,6 +141,7 @@ Id memory_type(Type t) {
     case Type::int64: return H5Tcopy(H5T_NATIVE_INT64);
     case Type::uint64: return H5Tcopy(H5T_NATIVE_UINT64);
     case Type::uint8: return H5Tcopy(H5T_NATIVE_UINT8);
+    case Type::int8: return H5Tcopy(H5T_NATIVE_INT8);
     case Type::boolean: return bool_type();
     case Type::string: return string_type();
     }
@@ -154,6 +156,7 @@ std::size_t type_size(Type t) {
     case Type::float32:
     case Type::int32: return 4;
     case Type::uint8:
+    case Type::int8:
     case Type::boolean: return 1;
     case Type::string: return sizeof(char*);
     }
@@ -172,6 +175,7 @@ Type classify(Id type, const std::string& where) {
         if (is_signed && size == 8) return Type::int64;
         if (!is_signed && size == 8) return Type::uint64;
         if (!is_signed && size == 1) return Type::uint8;
+        if (is_signed && size == 1) return Type::int8;
     } else if (cls == H5T_STRING) {
         return Type::string;
     } else if (cls == H5T_ENUM && size == 1 && H5Tget_nmembers(type) == 2) {
@@ -235,6 +239,7 @@ std::string_view type_name(Type t) noexcept {
     case Type::int64: return "int64";
     case Type::uint64: return "uint64";
     case Type::uint8: return "uint8";
+    case Type::int8: return "int8";
     case Type::boolean: return "bool";
     case Type::string: return "string";
     }
@@ -242,7 +247,7 @@ std::string_view type_name(Type t) noexcept {
 }
 
 Type type_from_name(std::string_view name) {
-    for (Type t : {Type::float64, Type::float32, Type::int32, Type::int64, Type::uint64, Type::uint8,
+    for (Type t : {Type::float64, Type::float32, Type::int32, Type::int64, Type::uint64, Type::uint8, Type::int8,
                    Type::boolean, Type::string}) {
         if (type_name(t) == name) {
             return t;
@@ -348,6 +353,17 @@ void Object::set_attr(const std::string& name, std::span<const std::string> valu
 void Object::set_attr(const std::string& name, std::span<const double> values) {
     const auto lock = lock_library();
     write_attribute(id(), where(), name, Type::float64, {values.size()}, values.data());
+}
+
+void Object::set_attr(const std::string& name, std::span<const std::int8_t> values) {
+    const auto lock = lock_library();
+    write_attribute(id(), where(), name, Type::int8, {values.size()}, values.data());
+}
+
+void Object::set_flag(const std::string& name, bool value) {
+    const auto lock = lock_library();
+    const std::int8_t v = value ? 1 : 0;
+    write_attribute(id(), where(), name, Type::int8, {}, &v);
 }
 
 bool Object::has_attr(const std::string& name) const {
@@ -502,6 +518,14 @@ void Object::read_attr(const std::string& name, bool& out) const {
     out = v.integers.front() != 0;
 }
 
+void Object::read_flag(const std::string& name, bool& out) const {
+    const auto v = attr(name);
+    if (v.type != Type::int8 || !v.dims.empty() || (v.integers.front() != 0 && v.integers.front() != 1)) {
+        throw Error(fmt::format("attribute '{}' of {} is not a flag (int8 0 or 1)", name, where()));
+    }
+    out = v.integers.front() != 0;
+}
+
 // --- datasets -----------------------------------------------------------------
 
 Type Dataset::type() const {
@@ -628,8 +652,9 @@ void Dataset::read_rows_raw(Type t, std::uint64_t first, std::uint64_t count, vo
     Temp fspace(H5Dget_space(id()));
     check(H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start.data(), nullptr, cnt.data(), nullptr), what);
     Temp mspace(H5Screate_simple(static_cast<int>(cnt.size()), cnt.data(), nullptr));
-    // A boolean file type reads into uint8 memory through the same enum.
-    const Type mem = (t == Type::uint8 && type() == Type::boolean) ? Type::boolean : t;
+    // A boolean file type reads into uint8 or int8 memory through the same
+    // enum (HDF5 converts no enum to integers): a flag as 0/1 either way.
+    const Type mem = ((t == Type::uint8 || t == Type::int8) && type() == Type::boolean) ? Type::boolean : t;
     Temp mt(memory_type(mem));
     check(H5Dread(id(), mt, mspace, fspace, H5P_DEFAULT, out), what);
 }
@@ -701,6 +726,36 @@ void Dataset::attach_scale(const Dataset& scale, unsigned dim) {
     const auto lock = lock_library();
     check(H5DSattach_scale(id(), scale.id(), dim),
           fmt::format("cannot attach {} as scale {} of {}", scale.where(), dim, where()));
+}
+
+bool Dataset::is_scale() const {
+    const auto lock = lock_library();
+    const auto yes = H5DSis_scale(id());
+    check(static_cast<herr_t>(yes < 0 ? -1 : 0), "cannot inspect the dimension scales of " + where());
+    return yes > 0;
+}
+
+std::vector<std::string> Dataset::attached_scales(unsigned dim) const {
+    const auto lock = lock_library();
+    const auto what = fmt::format("cannot list the scales of dimension {} of {}", dim, where());
+    std::vector<std::string> out;
+    if (H5DSget_num_scales(id(), dim) <= 0) {
+        H5Eclear2(H5E_DEFAULT);  // none attached (or no such dimension)
+        return out;
+    }
+    int index = 0;
+    check(H5DSiterate_scales(
+              id(), dim, &index,
+              [](hid_t, unsigned, hid_t scale, void* data) -> herr_t {
+                  const auto len = H5Iget_name(scale, nullptr, 0);
+                  std::string name(static_cast<std::size_t>(std::max<ssize_t>(len, 0)), '\0');
+                  H5Iget_name(scale, name.data(), name.size() + 1);
+                  static_cast<std::vector<std::string>*>(data)->push_back(std::move(name));
+                  return 0;
+              },
+              &out),
+          what);
+    return out;
 }
 
 // --- groups -------------------------------------------------------------------
@@ -801,6 +856,27 @@ Dataset Group::open_dataset(const std::string& path) const {
         throw Error(fmt::format("missing dataset {}", w));
     }
     return Dataset(detail::Handle(check(H5Dopen2(id(), path.c_str(), H5P_DEFAULT), "cannot open dataset " + w), w));
+}
+
+std::string dimension_only_name(std::uint64_t size) {
+    return fmt::format("{}{:10}", dimension_only_prefix, size);
+}
+
+Dataset Group::create_dimension(const std::string& name, std::uint64_t size) {
+    const auto lock = lock_library();
+    const auto w = join_path(where(), name);
+    const auto what = "cannot create dimension " + w;
+    const hsize_t d = size;
+    Temp space(check(H5Screate_simple(1, &d, nullptr), what));
+    Temp dcpl(H5Pcreate(H5P_DATASET_CREATE));
+    H5Pset_obj_track_times(dcpl, false);
+    // Contiguous and allocated late: never written, it has no storage (and
+    // reads as its fill value, 0).
+    check(H5Pset_alloc_time(dcpl, H5D_ALLOC_TIME_LATE), what);
+    Temp ft(file_type(Type::float32));
+    Dataset ds(detail::Handle(check(H5Dcreate2(id(), name.c_str(), ft, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), what), w));
+    ds.make_scale(dimension_only_name(size));
+    return ds;
 }
 
 Dataset Group::write_strings(const std::string& name, std::span<const std::string> values,

@@ -24,8 +24,9 @@ namespace davn::formats::h5 {
 using Id = std::int64_t;  // hid_t
 
 // `boolean` is stored as h5py stores numpy bool (an int8 enum FALSE/TRUE), in
-// memory as std::uint8_t 0/1.
-enum class Type { float64, float32, int32, int64, uint64, uint8, boolean, string };
+// memory as std::uint8_t 0/1. netCDF cannot read that enum: layouts for
+// netCDF tools store flags as `int8` 0/1 instead.
+enum class Type { float64, float32, int32, int64, uint64, uint8, int8, boolean, string };
 
 std::string_view type_name(Type t) noexcept;  // "float64", ...
 Type type_from_name(std::string_view name);   // throws davn::Error
@@ -37,6 +38,7 @@ template <> constexpr Type type_of<std::int32_t>() { return Type::int32; }
 template <> constexpr Type type_of<std::int64_t>() { return Type::int64; }
 template <> constexpr Type type_of<std::uint64_t>() { return Type::uint64; }
 template <> constexpr Type type_of<std::uint8_t>() { return Type::uint8; }
+template <> constexpr Type type_of<std::int8_t>() { return Type::int8; }
 
 namespace detail {
 
@@ -87,6 +89,10 @@ public:
     void set_attr(const std::string& name, bool value);
     void set_attr(const std::string& name, std::span<const std::string> values);
     void set_attr(const std::string& name, std::span<const double> values);
+    void set_attr(const std::string& name, std::span<const std::int8_t> values);
+    // A flag as netCDF reads it: a scalar int8 0 or 1 (HDF5's bool enum is
+    // invisible to netCDF).
+    void set_flag(const std::string& name, bool value);
 
     bool has_attr(const std::string& name) const;
     std::vector<std::string> attr_names() const;  // in name order
@@ -104,6 +110,7 @@ public:
     void read_attr(const std::string& name, std::int64_t& out) const;
     void read_attr(const std::string& name, std::uint64_t& out) const;
     void read_attr(const std::string& name, bool& out) const;
+    void read_flag(const std::string& name, bool& out) const;  // an int8 0 or 1
     void set_attr(const std::string& name, const std::vector<std::string>& values) {
         set_attr(name, std::span<const std::string>(values));
     }
@@ -172,6 +179,9 @@ public:
     // Dimension scales (hdf5_hl).
     void make_scale(const std::string& name);
     void attach_scale(const Dataset& scale, unsigned dim);
+    bool is_scale() const;
+    // The paths of the scales attached to dimension `dim`.
+    std::vector<std::string> attached_scales(unsigned dim) const;
 
 private:
     friend class Group;
@@ -193,6 +203,12 @@ public:
     Dataset create_dataset(const std::string& name, Type type, std::vector<std::uint64_t> dims,
                            const DatasetOptions& options = {});
     Dataset open_dataset(const std::string& path) const;
+
+    // A dimension without values, as netCDF-4 writes one: a float32
+    // dimension scale `name` of `size` elements that is never written, so it
+    // takes no storage, and whose NAME attribute (dimension_only_name) tells
+    // netCDF that it is a dimension but not a variable.
+    Dataset create_dimension(const std::string& name, std::uint64_t size);
 
     // One-shot writes of a whole 1-D (or shaped) array.
     template <typename T>
@@ -245,6 +261,11 @@ private:
     detail::Handle m_file;
     Group m_root;
 };
+
+// The NAME netCDF-4 gives a dimension scale that is not a variable (its own
+// text, then the size as %10d); netCDF hides a scale whose NAME begins so.
+inline constexpr const char* dimension_only_prefix = "This is a netCDF dimension but not a netCDF variable.";
+std::string dimension_only_name(std::uint64_t size);
 
 // Calls on_group(path, group) and on_dataset(path, dataset) for every
 // object below `root`, depth first in name order: the one tree walk.

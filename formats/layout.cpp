@@ -80,7 +80,11 @@ Layout parse_layout(std::string_view name, const char* text) {
                 ds.checks.nondecreasing = c.value("nondecreasing", false);
                 ds.checks.index_into = str(c, "index_into");
                 ds.checks.allow_minus_one = c.value("allow_minus_one", false);
+                ds.checks.equal_to = str(c, "equal_to");
             }
+            ds.dims = d.value("dims", std::vector<std::string>{});
+            ds.dimension_only = d.value("dimension_only", false);
+            ds.flags = d.value("flags", std::vector<std::string>{});
             for (const auto& a : d.value("attributes", json::array())) {
                 ds.attributes.push_back(parse_attribute(a));
             }
@@ -119,7 +123,9 @@ bool attribute_matches(const h5::AttributeValue& v, std::string_view type) {
     if (type == "float64[]") return (v.type == h5::Type::float64) && list;
     if (type == "int64") return (v.type == h5::Type::int64) && scalar;
     if (type == "uint64") return (v.type == h5::Type::uint64) && scalar;
+    if (type == "int8[]") return v.type == h5::Type::int8 && list;
     if (type == "bool") return v.type == h5::Type::boolean && scalar;
+    if (type == "flag") return v.type == h5::Type::int8 && scalar;
     return false;
 }
 
@@ -141,6 +147,8 @@ void check_attributes(const h5::Object& obj, const std::string& where, const std
             const auto v = obj.attr(a.name);
             if (!attribute_matches(v, a.type)) {
                 out.push_back({at, fmt::format("has type {}, expected {}", type_of_value(v), a.type)});
+            } else if (a.type == "flag" && v.integers.front() != 0 && v.integers.front() != 1) {
+                out.push_back({at, fmt::format("is {}, a flag is 0 or 1", v.integers.front())});
             }
         } catch (const Error& e) {
             out.push_back({at, e.what()});
@@ -180,7 +188,18 @@ private:
 
 void check_values(const h5::File& file, const DatasetSpec& spec, const h5::Dataset& ds, std::vector<Violation>& out) {
     const auto& c = spec.checks;
-    const bool any = c.min || c.max || !c.allowed.empty() || c.finite || c.increasing || c.nondecreasing ||
+    if (!c.equal_to.empty()) {
+        if (!file.root().exists(c.equal_to)) {
+            out.push_back({spec.path, fmt::format("copies {}, which is missing", c.equal_to)});
+        } else if (const auto other = file.root().open_dataset(c.equal_to);
+                   other.type() != ds.type() || other.dims() != ds.dims() || other.read_bytes() != ds.read_bytes()) {
+            out.push_back({spec.path, fmt::format("differs from {}, which it copies", c.equal_to)});
+        }
+    }
+    // A flag's values are its flag_values.
+    std::vector<double> allowed = c.allowed;
+    for (std::size_t k = 0; k < spec.flags.size(); ++k) allowed.push_back(static_cast<double>(k));
+    const bool any = c.min || c.max || !allowed.empty() || c.finite || c.increasing || c.nondecreasing ||
                      !c.index_into.empty();
     if (!any || spec.dtype == h5::Type::string) {
         return;
@@ -218,8 +237,8 @@ void check_values(const h5::File& file, const DatasetSpec& spec, const h5::Datas
         if (c.finite && !std::isfinite(v)) note("is not finite", i, v);
         if (c.min && v < *c.min) note(fmt::format("is below the minimum {}", *c.min), i, v);
         if (c.max && v > *c.max) note(fmt::format("is above the maximum {}", *c.max), i, v);
-        if (!c.allowed.empty() && std::find(c.allowed.begin(), c.allowed.end(), v) == c.allowed.end()) {
-            note(fmt::format("is not one of {}", fmt::join(c.allowed, ", ")), i, v);
+        if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+            note(fmt::format("is not one of {}", fmt::join(allowed, ", ")), i, v);
         }
         if (i > 0 && c.increasing && !(v > values[i - 1])) note("does not increase", i, v);
         if (i > 0 && c.nondecreasing && v < values[i - 1]) note("decreases", i, v);
@@ -233,6 +252,76 @@ void check_values(const h5::File& file, const DatasetSpec& spec, const h5::Datas
     for (const auto& [rule, f] : found) {
         out.push_back({spec.path, fmt::format("element {} = {} {}{}", f.first, f.value, rule,
                                               f.count > 1 ? fmt::format(" ({} elements in all)", f.count) : "")});
+    }
+}
+
+} // namespace
+
+namespace {
+
+std::vector<std::int8_t> flag_values(const DatasetSpec& spec) {
+    std::vector<std::int8_t> v(spec.flags.size());
+    for (std::size_t k = 0; k < v.size(); ++k) v[k] = static_cast<std::int8_t>(k);
+    return v;
+}
+
+std::string parent_group(const std::string& path) {
+    const auto slash = path.rfind('/');
+    return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+std::string base_name(const std::string& path) { return path.substr(path.rfind('/') + 1); }
+
+std::string scale_path(const DatasetSpec& spec, const std::string& dim) {
+    const auto g = parent_group(spec.path);
+    return (g == "/" ? "" : g) + "/" + dim;
+}
+
+// A dimension of its group: the dataset is the scale its one axis names.
+bool is_dimension(const DatasetSpec& spec) { return spec.dims.size() == 1 && spec.dims[0] == base_name(spec.path); }
+
+// The flag attributes' values, and each axis's netCDF dimension: the scale
+// of that name in the dataset's group, attached (or, for a dimension, the
+// dataset itself a scale, named as netCDF wants a dimension without values).
+void check_flags_and_dims(const h5::Group& root, const DatasetSpec& spec, const h5::Dataset& ds,
+                          std::vector<Violation>& out) {
+    if (!spec.flags.empty() && ds.has_attr("flag_values") && ds.has_attr("flag_meanings")) {
+        const auto v = ds.attr("flag_values");
+        const auto want = flag_values(spec);
+        if (v.type != h5::Type::int8 || !std::equal(v.integers.begin(), v.integers.end(), want.begin(), want.end())) {
+            out.push_back({spec.path + "@flag_values", fmt::format("is not [{}]", fmt::join(want, ", "))});
+        }
+        const auto meanings = fmt::format("{}", fmt::join(spec.flags, " "));
+        if (ds.attr("flag_meanings").strings != std::vector<std::string>{meanings}) {
+            out.push_back({spec.path + "@flag_meanings", fmt::format("is not \"{}\"", meanings)});
+        }
+    }
+    if (spec.dims.empty()) {
+        return;
+    }
+    if (ds.dims().size() != spec.dims.size()) {
+        return;  // the rank is reported already
+    }
+    if (is_dimension(spec)) {
+        if (!ds.is_scale()) {
+            out.push_back({spec.path, fmt::format("is not a dimension scale (netCDF dimension {})", spec.dims[0])});
+        } else if (spec.dimension_only) {
+            const auto name = ds.has_attr("NAME") ? ds.attr_string("NAME") : std::string();
+            if (!name.starts_with(h5::dimension_only_prefix)) {
+                out.push_back({spec.path, "is not marked as a netCDF dimension without values (its NAME)"});
+            }
+        }
+        return;
+    }
+    for (std::size_t i = 0; i < spec.dims.size(); ++i) {
+        const auto want = scale_path(spec, spec.dims[i]);
+        const auto got = ds.attached_scales(static_cast<unsigned>(i));
+        if (std::find(got.begin(), got.end(), want) == got.end()) {
+            out.push_back({spec.path, fmt::format("axis {} is not attached to {} (netCDF dimension {})", i, want,
+                                                  spec.dims[i])});
+        } else if (!root.exists(want)) {
+            out.push_back({spec.path, fmt::format("axis {} names {}, which is missing", i, want)});
+        }
     }
 }
 
@@ -267,14 +356,38 @@ std::vector<std::string> layout_versions() {
 
 h5::Dataset create_described(h5::Group& root, const DatasetSpec& spec, std::vector<std::uint64_t> dims,
                              const h5::DatasetOptions& options) {
-    auto ds = root.create_dataset(spec.path, spec.dtype, std::move(dims), options);
+    if (spec.dimension_only && (dims.size() != 1 || !is_dimension(spec))) {
+        throw Error(fmt::format("layout {}: a dimension without values needs one axis named after it", spec.path));
+    }
+    auto ds = spec.dimension_only ? root.create_dimension(spec.path, dims.front())
+                                  : root.create_dataset(spec.path, spec.dtype, std::move(dims), options);
     if (!spec.units_list.empty()) {
         ds.set_attr("units", std::span<const std::string>(spec.units_list));
     } else {
         ds.set_attr("units", spec.units);
     }
     ds.set_attr("long_name", spec.long_name);
+    if (!spec.flags.empty()) {
+        const auto values = flag_values(spec);
+        ds.set_attr("flag_values", std::span<const std::int8_t>(values));
+        ds.set_attr("flag_meanings", fmt::format("{}", fmt::join(spec.flags, " ")));
+    }
     return ds;
+}
+
+void attach_dimensions(h5::Group& root, const Layout& layout) {
+    for (const auto& spec : layout.datasets) {
+        if (!is_dimension(spec) || !root.exists(spec.path)) continue;
+        auto ds = root.open_dataset(spec.path);
+        if (!ds.is_scale()) ds.make_scale(spec.dims[0]);
+    }
+    for (const auto& spec : layout.datasets) {
+        if (spec.dims.empty() || is_dimension(spec) || !root.exists(spec.path)) continue;
+        auto ds = root.open_dataset(spec.path);
+        for (std::size_t i = 0; i < spec.dims.size(); ++i) {
+            ds.attach_scale(root.open_dataset(scale_path(spec, spec.dims[i])), static_cast<unsigned>(i));
+        }
+    }
 }
 
 std::vector<Violation> check_layout(const h5::File& file, bool values) {
@@ -343,7 +456,16 @@ std::vector<Violation> check_layout(const h5::File& file, bool values) {
         std::vector<AttributeSpec> attrs = spec.attributes;
         attrs.push_back({"units", spec.units_list.empty() ? "string" : "string[]", true, "", ""});
         attrs.push_back({"long_name", "string", true, "", ""});
+        if (!spec.flags.empty()) {
+            attrs.push_back({"flag_values", "int8[]", true, "", ""});
+            attrs.push_back({"flag_meanings", "string", true, "", ""});
+        }
         check_attributes(ds, spec.path, attrs, out);
+        try {
+            check_flags_and_dims(root, spec, ds, out);
+        } catch (const Error& e) {
+            out.push_back({spec.path, e.what()});
+        }
         if (values && t == spec.dtype) {
             try {
                 check_values(file, spec, ds, out);
@@ -363,7 +485,10 @@ void check_table(const Layout& l, const Table& table) {
             problems.push_back(fmt::format("{} is in the table but not described", c.path));
             continue;
         }
-        const bool boolean_as_bytes = c.type == h5::Type::uint8 && it->dtype == h5::Type::boolean;
+        // Flags held as bytes read a layout's bool datasets (h5::Dataset's enum
+        // reads), so one table serves the layouts that store them either way.
+        const bool boolean_as_bytes =
+            (c.type == h5::Type::uint8 || c.type == h5::Type::int8) && it->dtype == h5::Type::boolean;
         if (it->dtype != c.type && !boolean_as_bytes) {
             problems.push_back(fmt::format("{} is {} in the table but {} in the description", c.path,
                                            h5::type_name(c.type), h5::type_name(it->dtype)));
@@ -426,7 +551,12 @@ std::string what_it_is(const std::filesystem::path& path) {
 } // namespace
 
 h5::File open_layout(const std::filesystem::path& path, std::string_view version) {
+    return open_layout(path, std::span<const std::string_view>(&version, 1));
+}
+
+h5::File open_layout(const std::filesystem::path& path, std::span<const std::string_view> versions) {
     const auto name = path.string();
+    const auto version = versions.front();
     const auto kind = std::string_view(version).substr(0, version.find("-v"));  // "trace", "dataset"
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) {
@@ -448,7 +578,7 @@ h5::File open_layout(const std::filesystem::path& path, std::string_view version
     if (root.has_attr("schema_version")) {
         root.read_attr("schema_version", declared);
     }
-    if (declared == version) {
+    if (std::find(versions.begin(), versions.end(), declared) != versions.end()) {
         return file;
     }
     if (declared.empty()) {
@@ -463,7 +593,7 @@ h5::File open_layout(const std::filesystem::path& path, std::string_view version
                                 declared));
     }
     throw Error(fmt::format("cannot read '{}' as a {}: its layout is {}, this build reads {}", name, kind, declared,
-                            version));
+                            fmt::join(versions, ", ")));
 }
 
 std::string read_isolated(const std::filesystem::path& file, const std::function<std::string()>& work) {

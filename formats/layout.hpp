@@ -30,11 +30,14 @@ struct ValueChecks {
     bool nondecreasing = false;
     std::string index_into;      // values index the first dimension of that dataset
     bool allow_minus_one = false;  // with index_into: -1 means "none"
+    std::string equal_to;        // the same values as that dataset (a coordinate's copy)
 };
 
 struct AttributeSpec {
     std::string name;
-    std::string type;  // string, string[], float64, float64[], int64, uint64, bool
+    // string, string[], float64, float64[], int64, uint64, int8[], bool, or
+    // flag: a scalar int8 0 or 1 (what netCDF reads of a boolean)
+    std::string type;
     bool required = true;
     std::string units;
     std::string description;
@@ -52,6 +55,15 @@ struct DatasetSpec {
     bool required = true;
     ValueChecks checks;
     std::vector<AttributeSpec> attributes;  // beyond units and long_name
+    // The netCDF dimension of each axis: a dimension scale of that name in the
+    // dataset's own group, attached to the axis. A dataset whose dims are its
+    // own name is that scale (a coordinate variable). Empty: not described.
+    std::vector<std::string> dims;
+    // A scale without values: netCDF-4's dimension that is not a variable.
+    bool dimension_only = false;
+    // An int8 flag dataset: the meanings of values 0, 1, ..., stored as the
+    // CF attributes flag_values (int8[]) and flag_meanings (space-separated).
+    std::vector<std::string> flags;
 };
 
 struct Layout {
@@ -75,7 +87,8 @@ const Layout& layout(std::string_view version);
 std::vector<std::string> layout_versions();
 
 // Creates the dataset `spec.path` with its dtype, `dims` and storage options,
-// and sets its units and long_name from the description.
+// and sets its units, long_name and flag attributes from the description. A
+// dimension_only dataset is h5::Group::create_dimension of dims[0] elements.
 h5::Dataset create_described(h5::Group& root, const DatasetSpec& spec, std::vector<std::uint64_t> dims,
                              const h5::DatasetOptions& options);
 
@@ -83,6 +96,11 @@ struct Violation {
     std::string where;  // "/records/x" or "/@schema_version"
     std::string what;
 };
+
+// Makes each described dataset of `root` that is a dimension of its group
+// (dims naming itself) a scale, then attaches the scales to the axes of the
+// others as their dims say. Datasets absent from the file are skipped.
+void attach_dimensions(h5::Group& root, const Layout& layout);
 
 // Checks `file` against the layout its root attribute schema_version names:
 // required groups, datasets, attributes, dtypes, shapes and, with `values`,
@@ -119,7 +137,7 @@ template <typename T> constexpr h5::Type column_type() {
 // One root attribute of a layout's C++ attribute table.
 struct AttributeDecl {
     std::string name;
-    std::string type;  // as in the description: string, string[], float64, int64, uint64, bool
+    std::string type;  // as in the description: string, string[], float64, int64, uint64, bool, flag
     bool required = true;
 };
 template <typename T> constexpr const char* attribute_type() {
@@ -128,7 +146,7 @@ template <typename T> constexpr const char* attribute_type() {
     else if constexpr (std::is_same_v<T, double>) return "float64";
     else if constexpr (std::is_same_v<T, std::int64_t>) return "int64";
     else if constexpr (std::is_same_v<T, std::uint64_t>) return "uint64";
-    else if constexpr (std::is_same_v<T, bool>) return "bool";
+    else if constexpr (std::is_same_v<T, bool>) return "bool";  // or "flag", as a layout stores it
 }
 
 // A layout's C++ tables, checked against its description by check_table.
@@ -138,8 +156,9 @@ struct Table {
 };
 
 // Checks a layout's C++ tables against its description: the same dataset
-// paths with matching dtypes, the same root attributes with matching types
-// and required-ness. davn::Error listing every difference (a bug in davn,
+// paths with matching dtypes (an int8 column may read a layout's bool
+// dataset, a uint8 one a bool or uint8 dataset), the same root attributes
+// with matching types and required-ness. davn::Error listing every difference (a bug in davn,
 // caught by the readers and writers at their first use and by a test).
 void check_table(const Layout& layout, const Table& table);
 
@@ -151,6 +170,8 @@ const Layout& checked_layout(std::string_view version, const Table& table);
 // dataset given where a trace is expected, SUMO FCD XML not yet ingested, a
 // file that is not HDF5.
 h5::File open_layout(const std::filesystem::path& path, std::string_view version);
+// The same for a file of any of `versions` (of one kind, newest first).
+h5::File open_layout(const std::filesystem::path& path, std::span<const std::string_view> versions);
 
 // The two root attributes every layout's writer stores last: the canonical
 // content hash (what the file holds: equal for equal data whatever made it)

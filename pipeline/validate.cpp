@@ -135,7 +135,7 @@ ValidationReport validate_file(const std::filesystem::path& path, bool quick) {
     // The invariants read what the layout check has vouched for.
     if (r.violations.empty() && !quick) {
         try {
-            if (r.schema_version == formats::dataset_layout) {
+            if (formats::is_dataset_layout(r.schema_version)) {
                 check_dataset_invariants(path, r.violations);
             } else if (r.schema_version == formats::trace_layout) {
                 check_trace_invariants(path, r.violations);

@@ -22,7 +22,7 @@ json describe_file(const std::filesystem::path& path) {
         for (const auto& v : report.violations) j["violations"].push_back(v.where + ": " + v.what);
         if (!report.violations.empty()) return j.dump();
         j["content_hash"] = report.content_hash;
-        if (report.schema_version == formats::dataset_layout) {
+        if (formats::is_dataset_layout(report.schema_version)) {
             const formats::DatasetReader r(path);
             const auto& i = r.info();
             j["trace_content_hash"] = i.trace_content_hash;

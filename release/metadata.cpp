@@ -157,7 +157,7 @@ std::string datasheet(const ReleaseRecord& r, const fs::path& bag) {
     o += "## Contents\n\nThis folder is a BagIt bag (RFC 8493): the payload under `data/`, checksummed in "
          "`manifest-sha256.txt`, and tag files beside it.\n\n";
     o += "| path | what |\n|---|---|\n";
-    o += "| `data/datasets/NAME.h5` | the datasets, HDF5 layout `dataset-v1` |\n";
+    o += fmt::format("| `data/datasets/NAME.h5` | the datasets, HDF5 layout `{}` |\n", formats::dataset_layout);
     o += "| `data/configs/NAME.toml` | the effective replay configuration of each dataset |\n";
     o += "| `data/traces/NAME.h5` | the traffic traces they were replayed from, HDF5 layout `trace-v1` (stored "
          "compressed) |\n";
@@ -200,10 +200,14 @@ std::string datasheet(const ReleaseRecord& r, const fs::path& bag) {
          "|---|---|---|\n";
     for (const auto& ds : layout.datasets) {
         if (!ds.path.starts_with("/details/") && ds.path != "/collisions") continue;
+        // A group's copy of a coordinate (dataset-v2's /details/time) is no term.
+        if (ds.dims.size() == 1 && ds.path.ends_with("/" + ds.dims[0])) continue;
         o += fmt::format("| `{}` | {} | {} |\n", ds.path, ds.units, ds.long_name);
     }
-    o += "\nMeans over zero served vehicles are NaN (mask on `vehicles` = 0). The decisions D1-D30 and every equation "
-         "are in davn's `docs/MODEL.md`; the layout in its `docs/DATASET.md` and `schemas/dataset-v1.json`.\n\n";
+    o += fmt::format("\nMeans over zero served vehicles are NaN (mask on `vehicles` = 0). The decisions D1-D30 and "
+                     "every equation are in davn's `docs/MODEL.md`; the layout in its `docs/DATASET.md` and "
+                     "`schemas/{}.json`.\n\n",
+                     formats::dataset_layout);
 
     o += "## How it was produced\n\n";
     std::set<std::string> sumo, builds;
@@ -394,9 +398,9 @@ std::string datacite_json(const ReleaseRecord& r) {
         {"rightsList", {rights}},
         {"descriptions",
          {{{"description", abstract(r)}, {"descriptionType", "Abstract"}},
-          {{"description", fmt::format("{} HDF5 datasets (layout dataset-v1) with their traces (trace-v1), SUMO runs "
+          {{"description", fmt::format("{} HDF5 datasets (layout {}) with their traces ({}), SUMO runs "
                                        "and configs, made with davn {}; see README.md.",
-                                       sets, r.davn_version)},
+                                       sets, formats::dataset_layout, formats::trace_layout, r.davn_version)},
            {"descriptionType", "TechnicalInfo"}}}},
         {"formats", {"application/x-hdf5", "application/json", "text/plain"}},
         {"subjects", {{{"subject", "UAV placement"}}, {{"subject", "vehicular networks"}}, {{"subject", "SUMO"}}}},

@@ -317,10 +317,15 @@ json inspect_file(const fs::path& path, bool dataset) {
         for (const auto& v : j.at("violations")) list += "\n  " + v.get<std::string>();
         throw Error(fmt::format("cannot release '{}': it does not validate:{}", path.string(), list));
     }
+    // Only the layouts this build writes: verify --regenerate remakes them.
     const auto want = dataset ? formats::dataset_layout : formats::trace_layout;
-    if (j.at("schema_version") != want) {
-        throw Error(fmt::format("cannot release '{}' as a {}: it is a {}", path.string(),
-                                dataset ? "dataset" : "trace", j.at("schema_version").get<std::string>()));
+    const auto is = j.at("schema_version").get<std::string>();
+    if (is != want) {
+        throw Error(fmt::format("cannot release '{}' as a {}: it is a {}{}", path.string(),
+                                dataset ? "dataset" : "trace", is,
+                                dataset && formats::is_dataset_layout(is)
+                                    ? fmt::format(", and this build releases {} (replay its trace again)", want)
+                                    : ""));
     }
     return j;
 }

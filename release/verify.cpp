@@ -229,7 +229,8 @@ void check_contents(const fs::path& bag, const ReleaseRecord& rec, const std::se
         const auto described_file = described(bag, path, out);
         if (!described_file) continue;
         const auto& j = *described_file;
-        if (j.at("schema_version") != formats::dataset_layout) {
+        // A dataset of any layout this build reads (a release of an older davn).
+        if (!formats::is_dataset_layout(j.at("schema_version").get<std::string>())) {
             out.mismatch(path, fmt::format("is a {}, not a dataset", j.at("schema_version").get<std::string>()));
             continue;
         }
@@ -282,8 +283,8 @@ void check_contents(const fs::path& bag, const ReleaseRecord& rec, const std::se
         } catch (const Error& e) {
             wrong.push_back(fmt::format("its config {} cannot be read: {}", config_path(d), e.what()));
         }
-        report(out, path, wrong, fmt::format("{}, content hash {}, trace and config match", formats::dataset_layout,
-                                             short_digest(d.content_hash)));
+        report(out, path, wrong, fmt::format("{}, content hash {}, trace and config match",
+                                             j.at("schema_version").get<std::string>(), short_digest(d.content_hash)));
     }
 
     for (const auto& f : files_below(bag / "data")) {

@@ -16,6 +16,17 @@ using namespace davn::formats;
 TEST_CASE("each layout's column table matches its JSON description", "[formats][layout]") {
     CHECK_NOTHROW(check_table(layout(trace_layout), trace_table()));
     CHECK_NOTHROW(check_table(layout(dataset_layout), dataset_table()));
+    // The layouts the reader reads: dataset-v1 with its bools, no scale copies.
+    for (const auto v : dataset_layouts) {
+        INFO(v);
+        CHECK_NOTHROW(check_table(layout(v), dataset_table(v)));
+        CHECK(dataset_table(v).columns.size() == layout(v).datasets.size());
+    }
+    CHECK(dataset_layout == std::string("dataset-v2"));
+    CHECK(dataset_table("dataset-v2").columns.size() == dataset_table("dataset-v1").columns.size() + 5);
+    CHECK_THROWS_WITH(check_table(layout("dataset-v1"), dataset_table("dataset-v2")),
+                      Catch::Contains("/details/time is in the table but not described") &&
+                          Catch::Contains("@per_vehicle is flag in the table but bool in the description"));
     CHECK(trace_table().columns.size() == layout(trace_layout).datasets.size());
     CHECK(dataset_table().columns.size() == layout(dataset_layout).datasets.size());
     CHECK(trace_table().attributes.size() == layout(trace_layout).attributes.size());
@@ -65,5 +76,9 @@ TEST_CASE("opening a file of the wrong kind says what it is", "[formats][layout]
     CHECK_THROWS_WITH(open_layout(dir / "plain.h5", trace_layout),
                       "cannot read '" + (dir / "plain.h5").string() + "' as a trace: it is HDF5 but declares no davn "
                       "layout");
-    CHECK_NOTHROW(open_layout(dir / "ds.h5", dataset_layout));
+    // A dataset-v1 file is a dataset the reader reads, though not of the layout written now.
+    CHECK_NOTHROW(open_layout(dir / "ds.h5", dataset_layouts));
+    CHECK_THROWS_WITH(open_layout(dir / "ds.h5", dataset_layout),
+                      "cannot read '" + (dir / "ds.h5").string() + "' as a dataset: its layout is dataset-v1, this "
+                      "build reads dataset-v2");
 }

@@ -109,7 +109,7 @@ TEST_CASE("replay writes a valid dataset whose content follows the trace", "[pip
     REQUIRE(r.status == 0);
     const auto report = davn::pipeline::validate_file(out);
     CHECK(report.violations.empty());
-    CHECK(report.schema_version == "dataset-v1");
+    CHECK(report.schema_version == "dataset-v2");
 
     const davn::formats::DatasetReader dataset(out);
     const auto c = dataset.read();
@@ -302,7 +302,7 @@ TEST_CASE("replay says what it was given when that is not a trace", "[pipeline][
     REQUIRE(run_davn({"replay", trace.string(), "-o", (dir / "d.h5").string(), "-q"}).status == 0);
     auto r = run_davn({"replay", (dir / "d.h5").string(), "-o", (dir / "e.h5").string(), "-q"});
     CHECK(r.status == 1);
-    CHECK_THAT(r.err, Catch::Contains("is a dataset (dataset-v1), not a trace: replay takes a trace made by 'davn "
+    CHECK_THAT(r.err, Catch::Contains("is a dataset (dataset-v2), not a trace: replay takes a trace made by 'davn "
                                       "ingest'"));
     r = run_davn({"replay", (dir / "fcd.xml").string(), "-o", (dir / "e.h5").string(), "-q"});
     CHECK(r.status == 1);

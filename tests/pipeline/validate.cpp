@@ -97,7 +97,7 @@ TEST_CASE("validate accepts a well-formed dataset", "[pipeline][validate]") {
     CHECK(r.content_hash.size() == 64);
     const auto cli = davn::test::run_davn({"validate", (dir / "ok.h5").string()});
     CHECK(cli.status == 0);
-    CHECK_THAT(cli.out, Catch::Contains("ok.h5: ok (dataset-v1)") && Catch::Contains("content_hash " + r.content_hash));
+    CHECK_THAT(cli.out, Catch::Contains("ok.h5: ok (dataset-v2)") && Catch::Contains("content_hash " + r.content_hash));
 }
 
 TEST_CASE("validate lists every broken invariant of a dataset", "[pipeline][validate][errors]") {
@@ -113,7 +113,7 @@ TEST_CASE("validate lists every broken invariant of a dataset", "[pipeline][vali
               "served vehicles plus uncovered differ from the step's vehicles at step 3: 8 served + 5 uncovered != 10"));
     const auto cli = davn::test::run_davn({"validate", (dir / "bad.h5").string()});
     CHECK(cli.status == 1);
-    CHECK_THAT(cli.err, Catch::Contains("does not conform to dataset-v1: 3 violations"));
+    CHECK_THAT(cli.err, Catch::Contains("does not conform to dataset-v2: 3 violations"));
 }
 
 TEST_CASE("validate reports missing parts, wrong types and shapes", "[pipeline][validate][errors]") {
@@ -220,7 +220,7 @@ TEST_CASE("validate proves the content against the hash stored at writing", "[pi
     CHECK(davn::pipeline::validate_file(dir / "ds.h5", true).violations.empty());
     const auto quick = davn::test::run_davn({"validate", "--quick", (dir / "ds.h5").string()});
     CHECK(quick.status == 0);
-    CHECK_THAT(quick.out, Catch::Contains("ds.h5: ok (dataset-v1, structure only)"));
+    CHECK_THAT(quick.out, Catch::Contains("ds.h5: ok (dataset-v2, structure only)"));
     const auto full = davn::test::run_davn({"validate", (dir / "ds.h5").string()});
     CHECK(full.status == 1);
     CHECK_THAT(full.out, Catch::Contains("ds.h5: /@content_hash: is "));
@@ -241,5 +241,5 @@ TEST_CASE("every streamed dataset stores the digest of its values", "[pipeline][
                                                                ds.read_bytes().size())));
             ++checked;
         });
-    CHECK(checked == 18);  // every dataset of dataset-v1 but /per_vehicle
+    CHECK(checked == 20);  // every dataset of dataset-v2 but /per_vehicle: the columns, /details/time and /details/uav
 }

@@ -173,7 +173,7 @@ TEST_CASE("a release is a BagIt bag that verifies and that sha256sum checks", "[
             // The tag manifest is what checks the others.
             if (path != "tagmanifest-sha256.txt") CHECK(status_of(r.out, path) == "ok");
         }
-        CHECK_THAT(r.out, Catch::Contains("ok       data/datasets/d010-s3-range_m400.h5: dataset-v1"));
+        CHECK_THAT(r.out, Catch::Contains("ok       data/datasets/d010-s3-range_m400.h5: dataset-v2"));
         CHECK_THAT(r.out, !Catch::Contains("MISMATCH"));
     }
     SECTION("the traces are stored compressed with their content hash") {
