@@ -3,6 +3,7 @@
 # dataset, the replay config, validation and sweeps.
 add_library(davn_pipeline STATIC
   config.cpp
+  env.cpp
   ingest.cpp
   replay.cpp
   score.cpp

@@ -49,3 +49,6 @@ davn_add_test(test_split
   LIBS davn_pipeline nlohmann_json::nlohmann_json
   SOURCES split.cpp)
 
+davn_add_test(test_env
+  LIBS davn_pipeline
+  SOURCES env.cpp)

@@ -1,0 +1,241 @@
+// SPDX-License-Identifier: MIT
+#include "pipeline/env.hpp"
+
+#include "common/error.hpp"
+#include "formats/dataset.hpp"
+#include "formats/trace.hpp"
+#include "models/energy.hpp"
+#include "models/rng.hpp"
+#include "pipeline/replay.hpp"
+#include "pipeline/steps.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace davn::pipeline {
+
+Environment::Environment(const std::filesystem::path& trace_path, Config config, EnvOptions options)
+    : m_config(std::move(config)), m_options(options) {
+    validate(m_config);
+    const auto& p = m_config.params;
+    if (m_options.episode_steps == 0) {
+        throw UsageError("an episode needs at least one step (episode_steps >= 1)");
+    }
+    if (!(m_options.grid_half_width_m > 0.0)) {
+        throw UsageError(fmt::format("the density grid's half width must be > 0 m, not {}", m_options.grid_half_width_m));
+    }
+
+    const formats::TraceReader trace(trace_path);
+    const auto name = trace_path.filename().string();
+    check_step_length(trace, name, p.scenario.step_s);
+    m_steps = trace.step_count();
+    if (m_steps < 2) {
+        throw Error(fmt::format("trace '{}' has {} step(s): an episode needs two at least", name, m_steps));
+    }
+    m_time = trace.tables().time;
+    m_collisions = trace_collision_events(trace, p.scenario.step_s);
+
+    // The traffic side of every step, as the replay computes it.
+    StepTraffic traffic(trace, p.safety, p.scenario.step_s);
+    const bool leader = m_has_leader = traffic.has_leader();
+    const auto records = trace.record_count();
+    m_offset.reserve(m_steps + 1);
+    m_offset.push_back(0);
+    m_x.reserve(records);
+    m_y.reserve(records);
+    if (leader) {
+        m_risky.reserve(records);
+        m_blocking.reserve(records);
+    }
+    for_each_step(trace, replay_columns(leader),
+                  [&](std::uint64_t t, const formats::TraceRecords& rec, std::size_t first, std::size_t n) {
+                      traffic.step(t, rec, first, n);
+                      m_x.insert(m_x.end(), rec.x.begin() + first, rec.x.begin() + first + n);
+                      m_y.insert(m_y.end(), rec.y.begin() + first, rec.y.begin() + first + n);
+                      const auto r = traffic.risky_time_s();
+                      const auto b = traffic.blocking_time_s();
+                      m_risky.insert(m_risky.end(), r.begin(), r.end());
+                      m_blocking.insert(m_blocking.end(), b.begin(), b.end());
+                      m_offset.push_back(m_x.size());
+                  });
+
+    // The UAVs are those of the config's policy (D29), whose states at every
+    // step are the episodes' starts (advanced from step 0, as the replay does).
+    const auto placement = models::make_placement(p, m_config.seed, m_steps);
+    m_uavs = placement->uavs();
+    m_policy.resize(m_steps * m_uavs);
+    models::UavStates at;
+    for (std::uint64_t t = 0; t < m_steps; ++t) {
+        const auto a = m_offset[t], n = m_offset[t + 1] - a;
+        placement->next(t, std::span<const double>(m_x).subspan(a, n), std::span<const double>(m_y).subspan(a, n), at);
+        for (std::size_t i = 0; i < m_uavs; ++i) {
+            m_policy[t * m_uavs + i] = {at.x_m[i], at.y_m[i], at.z_m[i], at.move_energy_j[i], at.heading[i]};
+        }
+    }
+    if (p.uav.speeds_kmh.size() != m_uavs) {
+        throw UsageError(fmt::format("the environment's {} UAVs need one speed each in uav.speeds_kmh, which has {}",
+                                     m_uavs, p.uav.speeds_kmh.size()));
+    }
+    for (const double v : p.uav.speeds_kmh) {
+        m_max_horizontal_mps.push_back(v / 3.6);
+    }
+    m_reference_energy_j = models::propulsion_power_w(0.0, p.energy) * p.scenario.step_s;
+    m_observation.resize(m_uavs * formats::feature_count);
+    m_density.resize(m_options.density_grid * m_options.density_grid);
+    m_clipped.resize(m_uavs);
+}
+
+double Environment::max_vertical_mps() const noexcept {
+    return m_config.params.trajectory.vertical_speed_kmh / 3.6;
+}
+
+std::uint64_t Environment::start_for_seed(std::uint64_t seed) const {
+    // Starts 0 .. T-1-L leave L steps after the start; a shorter trace has one episode, from 0.
+    const auto L = m_options.episode_steps;
+    if (m_steps - 1 <= L) {
+        return 0;
+    }
+    const auto starts = m_steps - L;
+    models::Xoshiro256ss rng(splitmix64_mix(seed));
+    return std::min(starts - 1, static_cast<std::uint64_t>(rng.next_double() * static_cast<double>(starts)));
+}
+
+double Environment::time_s() const { return m_time.at(m_t); }
+
+std::int32_t Environment::collisions() const { return m_collisions.at(m_t); }
+
+void Environment::reset(std::uint64_t start, std::span<const double> positions) {
+    if (start >= m_steps - 1) {
+        throw UsageError(fmt::format("an episode cannot start at step {}: the trace's last step is {}", start,
+                                     m_steps - 1));
+    }
+    const auto& p = m_config.params;
+    if (!positions.empty()) {
+        if (positions.size() != m_uavs * 3) {
+            throw UsageError(fmt::format("start positions: {} values given, {} UAVs need {} (x, y, z each)",
+                                         positions.size(), m_uavs, m_uavs * 3));
+        }
+        m_uav.resize(m_uavs);
+        for (std::size_t i = 0; i < m_uavs; ++i) {
+            m_uav.x_m[i] = positions[3 * i];
+            m_uav.y_m[i] = positions[3 * i + 1];
+            m_uav.z_m[i] = positions[3 * i + 2];
+            if (!std::isfinite(m_uav.x_m[i]) || !std::isfinite(m_uav.y_m[i]) || !(m_uav.z_m[i] >= p.trajectory.z_min_m) ||
+                !(m_uav.z_m[i] <= p.trajectory.z_max_m)) {
+                throw UsageError(fmt::format("start position of UAV {} ({}, {}, {}) must be finite with z in [{}, {}] m",
+                                             i + 1, m_uav.x_m[i], m_uav.y_m[i], m_uav.z_m[i], p.trajectory.z_min_m,
+                                             p.trajectory.z_max_m));
+            }
+        }
+        models::account_motion(nullptr, m_uav, p.scenario.step_s, p);
+    } else {
+        m_uav.resize(m_uavs);
+        for (std::size_t i = 0; i < m_uavs; ++i) {
+            const auto& at = m_policy[start * m_uavs + i];
+            m_uav.x_m[i] = at.x_m;
+            m_uav.y_m[i] = at.y_m;
+            m_uav.z_m[i] = at.z_m;
+            m_uav.heading[i] = at.heading;
+            m_uav.move_energy_j[i] = at.move_energy_j;
+        }
+    }
+    m_t = start;
+    m_k = 0;
+    m_started = true;
+    m_truncated = false;
+    std::fill(m_clipped.begin(), m_clipped.end(), std::uint8_t{0});
+    evaluate();
+}
+
+void Environment::step(std::span<const double> action) {
+    if (!m_started || m_truncated) {
+        throw UsageError(m_started ? "the episode has ended: call reset() to start another"
+                                   : "call reset() before step()");
+    }
+    if (action.size() != m_uavs * 3) {
+        throw UsageError(fmt::format("action: {} values given, {} UAVs need {} (vx, vy, vz each)", action.size(),
+                                     m_uavs, m_uavs * 3));
+    }
+    const auto& p = m_config.params;
+    const double dt = p.scenario.step_s;
+    const double vz_max = max_vertical_mps();
+    m_before = m_uav;
+    for (std::size_t i = 0; i < m_uavs; ++i) {
+        double vx = action[3 * i], vy = action[3 * i + 1], vz = action[3 * i + 2];
+        if (!std::isfinite(vx) || !std::isfinite(vy) || !std::isfinite(vz)) {
+            throw UsageError(fmt::format("action of UAV {} ({}, {}, {}) is not finite", i + 1, vx, vy, vz));
+        }
+        // A command at the limit computed from positions may exceed it by a
+        // rounding error; only what exceeds it by more is clipped.
+        constexpr double rounding = 1.0 + 1e-12;
+        bool clipped = false;
+        const double h = std::hypot(vx, vy);
+        if (h > m_max_horizontal_mps[i] * rounding) {
+            const double s = m_max_horizontal_mps[i] / h;
+            vx *= s;
+            vy *= s;
+            clipped = true;
+        }
+        if (std::abs(vz) > vz_max * rounding) {
+            vz = std::copysign(vz_max, vz);
+            clipped = true;
+        }
+        m_clipped[i] = clipped ? 1 : 0;
+        m_uav.x_m[i] = m_before.x_m[i] + vx * dt;
+        m_uav.y_m[i] = m_before.y_m[i] + vy * dt;
+        m_uav.z_m[i] = std::clamp(m_before.z_m[i] + vz * dt, p.trajectory.z_min_m, p.trajectory.z_max_m);
+    }
+    models::account_motion(&m_before, m_uav, dt, p);
+    ++m_t;
+    ++m_k;
+    evaluate();
+}
+
+void Environment::evaluate() {
+    const auto& p = m_config.params;
+    const auto a = m_offset[m_t];
+    const auto n = m_offset[m_t + 1] - a;
+    models::StepInput in;
+    in.vehicle_x_m = std::span<const double>(m_x).subspan(a, n);
+    in.vehicle_y_m = std::span<const double>(m_y).subspan(a, n);
+    in.uav_x_m = m_uav.x_m;
+    in.uav_y_m = m_uav.y_m;
+    in.uav_z_m = m_uav.z_m;
+    in.move_energy_j = m_uav.move_energy_j;
+    if (m_has_leader) {
+        in.risky_time_s = std::span<const double>(m_risky).subspan(a, n);
+        in.blocking_time_s = std::span<const double>(m_blocking).subspan(a, n);
+    }
+    models::evaluate_step(p, in, m_result);
+    m_vehicles = static_cast<std::uint32_t>(n);
+
+    const formats::UavStep uavs{m_uav.x_m, m_uav.y_m, m_uav.z_m, m_uav.heading};
+    const auto F = formats::feature_count;
+    m_reward = 0.0;
+    for (std::size_t i = 0; i < m_uavs; ++i) {
+        formats::observation_row(uavs, m_result, i, std::span<double>(m_observation).subspan(i * F, F));
+        const double served = n > 0 ? static_cast<double>(m_result.vehicles[i]) / static_cast<double>(n) : 0.0;
+        m_reward += m_options.reward.coverage * served -
+                    m_options.reward.energy * m_result.mean_energy_j[i] / m_reference_energy_j;
+    }
+
+    if (const auto G = m_options.density_grid; G > 0) {
+        std::fill(m_density.begin(), m_density.end(), 0.0);
+        const double w = m_options.grid_half_width_m;
+        const double cell = 2.0 * w / static_cast<double>(G);
+        for (std::size_t j = 0; j < n; ++j) {
+            const double x = in.vehicle_x_m[j], y = in.vehicle_y_m[j];
+            if (x < -w || x > w || y < -w || y > w) {
+                continue;
+            }
+            const auto ix = std::min(G - 1, static_cast<std::size_t>((x + w) / cell));
+            const auto iy = std::min(G - 1, static_cast<std::size_t>((y + w) / cell));
+            m_density[iy * G + ix] += 1.0;
+        }
+    }
+    m_truncated = m_k >= m_options.episode_steps || m_t + 1 >= m_steps;
+}
+
+} // namespace davn::pipeline

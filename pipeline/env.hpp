@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// A control environment over a stored trace (D30): the UAVs are moved by
+// velocity commands, one step at a time, and observe what the replay's
+// dataset would hold for them (D27). The traffic is the trace's, so a step
+// is the replay's kernel and nothing else: no SUMO runs.
+//
+// The traffic side (vehicle positions, D24-D26 safety durations, D3
+// collision events) depends on the trace alone and is computed once, for
+// every step, when the environment is made. An episode is a window of
+// the trace starting at a seeded step (docs/ENV.md).
+
+#include "models/placement.hpp"
+#include "models/step.hpp"
+#include "pipeline/config.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace davn::pipeline {
+
+// D30: reward of a step = sum over UAVs of
+//   coverage * (vehicles served / vehicles on the road) - energy * E_i / E_ref
+// with E_i the UAV's D18 energy observation and E_ref = P(0) * step_s.
+struct RewardWeights {
+    double coverage = 1.0;
+    double energy = 0.1;  // w_E
+};
+
+struct EnvOptions {
+    // step() calls per episode; an episode also ends at the trace's last step.
+    std::uint64_t episode_steps = 750;  // 300 s of 0.4 s steps
+    RewardWeights reward;
+    // Cells per side of the optional vehicle-count grid over |x|, |y| <=
+    // grid_half_width_m (row-major, y rows, x columns); 0 for none.
+    std::size_t density_grid = 0;
+    double grid_half_width_m = 700.0;
+};
+
+class Environment {
+public:
+    // Reads the trace and computes its traffic side. davn::Error for a trace
+    // that cannot be replayed with `config` (the replay's checks).
+    Environment(const std::filesystem::path& trace, Config config, EnvOptions options);
+
+    std::size_t uavs() const noexcept { return m_uavs; }
+    std::uint64_t trace_steps() const noexcept { return m_steps; }
+    const Config& config() const noexcept { return m_config; }
+    const EnvOptions& options() const noexcept { return m_options; }
+    double step_s() const noexcept { return m_config.params.scenario.step_s; }
+    double max_horizontal_mps(std::size_t uav) const { return m_max_horizontal_mps.at(uav); }
+    double max_vertical_mps() const noexcept;
+    // E_ref of the reward, J.
+    double reference_energy_j() const noexcept { return m_reference_energy_j; }
+
+    // The episode's first step for a seed: uniform over the steps that
+    // leave a whole episode, by xoshiro256** seeded with splitmix64_mix(seed).
+    std::uint64_t start_for_seed(std::uint64_t seed) const;
+
+    // Starts an episode at step `start`, with the UAVs where the config's
+    // policy has them at that step (heading and move energy as the policy
+    // gives them), or at `positions` (U * 3: x, y, z per UAV; heading and
+    // move energy 0, as at a trajectory's first step). Evaluates that step.
+    void reset(std::uint64_t start, std::span<const double> positions = {});
+
+    // Moves each UAV by its velocity command (U * 3: vx, vy, vz in m/s),
+    // clipped to |(vx, vy)| <= its horizontal speed and |vz| <= the vertical
+    // speed (when over by more than 1e-12 relative), for one step; heights clamped to [z_min, z_max]. Then evaluates
+    // the next step of the trace. davn::UsageError after the episode ended
+    // or for a command of the wrong size or not finite.
+    void step(std::span<const double> action);
+
+    // What the last reset() or step() gave.
+    std::uint64_t step_index() const noexcept { return m_t; }     // trace step
+    std::uint64_t episode_step() const noexcept { return m_k; }   // step() calls since reset
+    bool truncated() const noexcept { return m_truncated; }
+    double time_s() const;
+    double reward() const noexcept { return m_reward; }
+    std::uint32_t vehicles() const noexcept { return m_vehicles; }  // on the road at this step
+    std::int32_t collisions() const;                              // D3 events beginning at this step
+    std::span<const double> observation() const noexcept { return m_observation; }  // U * F, D27
+    std::span<const double> density() const noexcept { return m_density; }          // density_grid^2
+    std::span<const std::uint8_t> clipped() const noexcept { return m_clipped; }     // per UAV, last command
+    const models::UavStates& uav_states() const noexcept { return m_uav; }
+    const models::StepResult& result() const noexcept { return m_result; }
+
+private:
+    void evaluate();
+
+    Config m_config;
+    EnvOptions m_options;
+    std::size_t m_uavs = 0;
+    std::uint64_t m_steps = 0;
+    std::vector<double> m_max_horizontal_mps;
+    double m_reference_energy_j = 0.0;
+
+    // The traffic side, per step t: rows [m_offset[t], m_offset[t + 1]).
+    std::vector<double> m_time;
+    std::vector<std::uint64_t> m_offset;
+    bool m_has_leader = false;
+    std::vector<double> m_x, m_y, m_risky, m_blocking;  // risky/blocking only with leader attributes
+    std::vector<std::int32_t> m_collisions;
+    // The config's policy at every step, [t * U + i].
+    struct PolicyState {
+        double x_m, y_m, z_m, move_energy_j;
+        std::int8_t heading;
+    };
+    std::vector<PolicyState> m_policy;
+
+    std::uint64_t m_t = 0, m_k = 0;
+    bool m_started = false, m_truncated = false;
+    double m_reward = 0.0;
+    std::uint32_t m_vehicles = 0;
+    models::UavStates m_uav, m_before;
+    models::StepResult m_result;
+    std::vector<double> m_observation, m_density;
+    std::vector<std::uint8_t> m_clipped;
+};
+
+} // namespace davn::pipeline
