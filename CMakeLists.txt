@@ -4,6 +4,8 @@ project(davn VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "UAV placement datasets from recorded highway traffic")
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The libraries are linked into the Python module (python/) as well.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -47,6 +49,7 @@ add_subdirectory(formats)
 add_subdirectory(pipeline)
 add_subdirectory(release)
 add_subdirectory(cli)
+add_subdirectory(python)
 add_subdirectory(bench)
 if(DAVN_FUZZ)
   add_subdirectory(fuzz)
@@ -93,8 +96,8 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 # frozen clock), not linked.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "sumo, libfaketime")
-# SUMO's XML schemas, for SUMO_HOME=/usr/share/sumo.
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "sumo-tools")
+# SUMO's XML schemas, for SUMO_HOME=/usr/share/sumo; what the Python package imports.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "sumo-tools, python3-numpy, python3-h5py, python3-xarray")
 include(CPack)
 
 if(DAVN_TESTS)

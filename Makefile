@@ -8,12 +8,14 @@ JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
 PREFIX ?= /usr/local
 
 # Debian 12 packages davn needs to build, test, package (dpkg-dev) and make
-# datasets, alone or as a Snakemake workflow on Slurm (workflow/).
+# datasets, alone or as a Snakemake workflow on Slurm (workflow/), and its
+# Python package (python/: xarray, netCDF4, PyTorch, pybind11, pytest).
 DEBIAN_PACKAGES := build-essential cmake pkg-config git \
   libeigen3-dev libpugixml-dev libhdf5-dev zlib1g-dev libdeflate-dev libisal-dev libssl-dev \
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev catch2 \
   sumo sumo-tools libfaketime \
   python3-h5py python3-numpy python3-matplotlib \
+  python3-dev pybind11-dev python3-xarray python3-netcdf4 python3-pytest python3-torch \
   clang-14 libclang-rt-14-dev time dpkg-dev \
   snakemake slurm-wlm munge
 
@@ -28,13 +30,14 @@ endif
 
 export SUMO_HOME ?= /usr/share/sumo
 
-.PHONY: all deps configure build davn test dataset dataset-quick bench fuzz install package clean help
+.PHONY: all deps configure build davn python test dataset dataset-quick bench fuzz install package clean help
 
 all: build
 
 help:
 	@echo "make               install missing Debian packages, configure and build ($(BUILD))"
 	@echo "make test          build and run every test (config=sanitize for ASan+UBSan)"
+	@echo "make python        build the Python package davn in $(BUILD)/python (PYTHONPATH=$(BUILD)/python)"
 	@echo "make dataset       build, then run data/configs/default-sweep.toml (the report's sweep)"
 	@echo "make dataset-quick a short sweep for a quick look"
 	@echo "make bench         run the benchmarks in bench/"
@@ -67,6 +70,11 @@ build: configure
 # Only the davn binary: what the dataset targets need.
 davn: configure
 	cmake --build $(BUILD) -j $(JOBS) --target davn
+
+# The Python package: davn/ and its native module, for Debian's python3.
+python: configure
+	cmake --build $(BUILD) -j $(JOBS) --target _davn
+	@echo "davn: export PYTHONPATH=$(CURDIR)/$(BUILD)/python"
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 1500

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: MIT
-"""Load a davn dataset (layout dataset-v1) with h5py and numpy.
+"""Load a davn dataset (layout dataset-v1 or dataset-v2) with h5py and numpy alone.
 
     /usr/bin/python3 examples/load_dataset.py out/report/datasets/KEY.h5
 
@@ -8,6 +8,14 @@ Prints what the file holds and a per-UAV summary of each feature, and shows
 the two things every consumer needs: the feature axis is named by the
 `features` attribute, and means over zero served vehicles are NaN (mask on
 vehicles == 0).
+
+This is the layout read by hand, to show it. The davn package
+(python/davn, PYTHONPATH=python) reads the same as an xarray.Dataset,
+lazily, and whole sweeps at once:
+
+    import davn
+    ds = davn.open_dataset(path, delay_unit="us")
+    ds["observations"].sel(feature="mean_delay")
 """
 import sys
 import tomllib
@@ -20,21 +28,39 @@ def text(value):
     return value.decode() if isinstance(value, bytes) else str(value)
 
 
+LAYOUTS = ("dataset-v1", "dataset-v2")
+
+
+def values(dset):
+    """A dataset's values; dataset-v2's flags (int8 with flag_values [0, 1])
+    as booleans, as dataset-v1's HDF5 enums read."""
+    flags = dset.attrs.get("flag_values")
+    if flags is not None and list(np.asarray(flags).ravel()) == [0, 1]:
+        return dset[...] != 0
+    return dset[...]
+
+
+def data(group):
+    """The data of a group by name, without dataset-v2's dimension scales
+    (copies of /time and /uav, and the bare dimensions of /per_vehicle)."""
+    return {name: values(d) for name, d in group.items() if text(d.attrs.get("CLASS", b"")) != "DIMENSION_SCALE"}
+
+
 def load(path):
     """Returns a dict of numpy arrays and metadata from one dataset file."""
     with h5py.File(path, "r") as f:
-        version = text(f.attrs["schema_version"])
-        if version != "dataset-v1":
-            raise ValueError(f"{path}: layout {version}, this loader reads dataset-v1")
+        version = text(f.attrs["schema_version"]) if "schema_version" in f.attrs else "unknown"
+        if version not in LAYOUTS:
+            raise ValueError(f"{path}: layout {version}, this loader reads {' and '.join(LAYOUTS)}")
         obs = f["observations"]
-        data = {
+        out = {
             "time": f["time"][...],                              # [T] s
             "uav": f["uav"][...],                                # [U] UAV numbers 1..U
             "observations": obs[...],                            # [T, U, F]
             "features": [text(s) for s in obs.attrs["features"]],
             "units": [text(s) for s in obs.attrs["units"]],
             "collisions": f["collisions"][...],                  # [T] events beginning at t
-            "details": {name: f["details"][name][...] for name in f["details"]},
+            "details": data(f["details"]),
             "config": tomllib.loads(text(f.attrs["config"])),   # every parameter used
             "seed": int(f.attrs["seed"]),
             "trace_content_hash": text(f.attrs["trace_content_hash"]),
@@ -43,8 +69,8 @@ def load(path):
                         for k, v in f.attrs.items() if k.startswith("traffic_")},
         }
         if "per_vehicle" in f:
-            data["per_vehicle"] = {name: f["per_vehicle"][name][...] for name in f["per_vehicle"]}
-    return data
+            out["per_vehicle"] = data(f["per_vehicle"])
+    return out
 
 
 def feature(data, name):

@@ -2,11 +2,16 @@
 # SPDX-License-Identifier: MIT
 """Plot a davn dataset: the scenario at one step and each UAV's features over time.
 
-    /usr/bin/python3 examples/plot_dataset.py DATASET.h5 [--trace TRACE.h5] [--step 100] [--out PREFIX]
+    /usr/bin/python3 examples/plot_dataset.py DATASET.h5 [--trace TRACE.h5] [--step 100]
+        [--smooth 30] [--out PREFIX]
 
 Writes PREFIX-scenario.png (ring, UAV ellipses and positions, coverage, and,
 with --trace, the vehicles coloured by kind and by serving UAV) and
-PREFIX-features.png (time series of the nine features per UAV).
+PREFIX-features.png (time series of the nine features per UAV; heading and
+mean_energy, which change sign or spike every step, as a rolling mean over
+--smooth seconds). PREFIX defaults to the dataset's name in the current
+folder: nothing is written beside the datasets. Reads the file with
+davn.open_dataset (python/davn).
 """
 import argparse
 import os
@@ -18,8 +23,15 @@ matplotlib.use("Agg")  # files only; no display needed
 import matplotlib.pyplot as plt
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from load_dataset import load, text  # noqa: E402
+try:
+    import davn
+except ImportError:  # run from a source tree without PYTHONPATH
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+    import davn
+
+# Features that flip or spike from step to step: drawn raw over an hour
+# they fill the panel; their rolling mean shows the trend.
+SMOOTHED = ("heading", "mean_energy")
 
 UAV_COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown", "tab:pink"]
 
@@ -37,6 +49,7 @@ def ellipse(cfg, i):
 def trace_step(path, step):
     """Vehicle x, y, kind and trace-wide index at one step of a trace file."""
     import h5py
+    from davn.dataset import text
     with h5py.File(path, "r") as f:
         lo, hi = f["steps/offset"][step], f["steps/offset"][step + 1]
         vehicle = f["records/vehicle"][lo:hi]
@@ -51,28 +64,35 @@ def trace_step(path, step):
 RING_RADIUS_M = 637.0
 
 
-def plot_scenario(d, args, path):
-    cfg = d["config"]
+def title(ds):
+    """The dataset's traffic and trajectories, for plot titles."""
+    t = davn.traffic(ds)
+    where = f"{t['density_veh_per_km']:g} veh/km, traffic seed {t['seed']}" if t else "FCD recorded elsewhere"
+    return f"{where}, {ds.attrs['trajectory_source']}"
+
+
+def plot_scenario(ds, args, path):
+    cfg = davn.config(ds)
     step = args.step
     fig, ax = plt.subplots(figsize=(8, 8))
     r = RING_RADIUS_M
     phi = np.linspace(0, 2 * np.pi, 600)
     for offset in (-5.0, 5.0):  # the carriageway's edges, 3 lanes of about 3.2 m
         ax.plot((r + offset) * np.cos(phi), (r + offset) * np.sin(phi), color="0.6", lw=0.8)
-    obs = d["observations"][step]
-    fx, fy, fv = (d["features"].index(n) for n in ("x", "y", "vehicles"))
-    for i in range(obs.shape[0]):
+    obs = ds["observations"].isel(time=step)
+    uavs = ds["uav"].values
+    for i in range(len(uavs)):
         c = UAV_COLOURS[i % len(UAV_COLOURS)]
         ex, ey = ellipse(cfg, i)
         ax.plot(ex, ey, color=c, lw=0.8, ls="--")
-        ax.add_patch(plt.Circle((obs[i, fx], obs[i, fy]), cfg["uav"]["range_m"], color=c, alpha=0.07))
-        ax.plot(obs[i, fx], obs[i, fy], marker="^", ms=12, color=c,
-                label=f"UAV {d['uav'][i]}: {int(obs[i, fv])} served")
+        x, y, served = (float(obs.isel(uav=i).sel(feature=n)) for n in ("x", "y", "vehicles"))
+        ax.add_patch(plt.Circle((x, y), cfg["uav"]["range_m"], color=c, alpha=0.07))
+        ax.plot(x, y, marker="^", ms=12, color=c, label=f"UAV {uavs[i]}: {int(served)} served")
     if args.trace:
         x, y, kind, lo, hi = trace_step(args.trace, step)
         styles = {"ordinary": ("0.3", 10), "aggressive": ("gold", 18), "emergency": ("red", 30)}
-        if "per_vehicle" in d:
-            serving = d["per_vehicle"]["serving_uav"][lo:hi]
+        if "per_vehicle_serving_uav" in ds:
+            serving = ds["per_vehicle_serving_uav"][lo:hi].values
             edge = [UAV_COLOURS[s % len(UAV_COLOURS)] if s >= 0 else "none" for s in serving]
         else:
             edge = ["none"] * len(x)
@@ -83,24 +103,42 @@ def plot_scenario(d, args, path):
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
-    ax.set_title(f"step {step}, t = {d['time'][step]:.1f} s")
+    ax.set_title(f"{title(ds)}\nstep {step}, t = {float(ds['time'][step]):.1f} s", fontsize=10)
     ax.legend(loc="upper right", fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
 
-def plot_features(d, path):
+def rolling_mean(values, steps):
+    """Mean over the last `steps` steps (fewer at the start), NaN ignored."""
+    ok = np.isfinite(values)
+    total = np.cumsum(np.where(ok, values, 0.0))
+    count = np.cumsum(ok)
+    total[steps:] = total[steps:] - total[:-steps]
+    count[steps:] = count[steps:] - count[:-steps]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(count > 0, total / np.maximum(count, 1), np.nan)
+
+
+def plot_features(ds, path, smooth_s):
     fig, axes = plt.subplots(3, 3, figsize=(14, 9), sharex=True)
-    t = d["time"]
+    t = ds["time"].values
+    obs = ds["observations"].values  # one read of the whole variable
+    steps = max(1, int(round(smooth_s / float(ds.attrs["step_length"]))))
+    uavs = ds["uav"].values
     for k, ax in enumerate(axes.flat):
-        for i in range(d["observations"].shape[1]):
-            ax.plot(t, d["observations"][:, i, k], lw=0.7, color=UAV_COLOURS[i % len(UAV_COLOURS)],
-                    label=f"UAV {d['uav'][i]}")
-        ax.set_title(f"{d['features'][k]} [{d['units'][k]}]", fontsize=10)
+        name, unit = str(ds["feature"].values[k]), str(ds["feature_units"].values[k])
+        smoothed = name in SMOOTHED and steps > 1
+        for i in range(len(uavs)):
+            v = obs[:, i, k]
+            ax.plot(t, rolling_mean(v, steps) if smoothed else v, lw=0.7,
+                    color=UAV_COLOURS[i % len(UAV_COLOURS)], label=f"UAV {uavs[i]}")
+        ax.set_title(f"{name} [{unit}]" + (f", mean over {smooth_s:g} s" if smoothed else ""), fontsize=10)
     for ax in axes[-1]:
         ax.set_xlabel("time [s]")
     axes[0, 0].legend(fontsize=7)
+    fig.suptitle(title(ds), fontsize=11)
     fig.tight_layout()
     fig.savefig(path, dpi=90)
     plt.close(fig)
@@ -111,14 +149,17 @@ def main():
     p.add_argument("dataset")
     p.add_argument("--trace", help="the trace the dataset was replayed from, to draw the vehicles")
     p.add_argument("--step", type=int, default=0)
-    p.add_argument("--out", default=None, help="output prefix (default: the dataset's name)")
+    p.add_argument("--smooth", type=float, default=30.0,
+                   help="seconds of the rolling mean of heading and mean_energy (0: raw)")
+    p.add_argument("--out", default=None,
+                   help="output prefix (default: the dataset's name, in the current folder)")
     args = p.parse_args()
-    d = load(args.dataset)
-    if not 0 <= args.step < len(d["time"]):
-        p.error(f"--step must be in 0..{len(d['time']) - 1}")
-    prefix = args.out or os.path.splitext(args.dataset)[0]
-    plot_scenario(d, args, prefix + "-scenario.png")
-    plot_features(d, prefix + "-features.png")
+    ds = davn.open_dataset(args.dataset, delay_unit="us")  # delays of ~3e-5 s read better in us
+    if not 0 <= args.step < ds.sizes["time"]:
+        p.error(f"--step must be in 0..{ds.sizes['time'] - 1}")
+    prefix = args.out or os.path.splitext(os.path.basename(args.dataset))[0]
+    plot_scenario(ds, args, prefix + "-scenario.png")
+    plot_features(ds, prefix + "-features.png", args.smooth)
     print(prefix + "-scenario.png")
     print(prefix + "-features.png")
     return 0

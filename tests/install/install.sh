@@ -86,4 +86,22 @@ cmp "$tmp/installed/dataset.h5" "$tmp/alone-run/dataset.h5" \
 mkdir "$tmp/empty"
 DAVN_DATA_DIR=$tmp/empty expect_data_error "$prefix/bin/davn"
 grep -q "cannot use DAVN_DATA_DIR '$tmp/empty'" "$tmp/log" || { cat "$tmp/log" >&2; fail "the message does not name the folder"; }
-echo "ok: the installed davn runs without the source tree"
+# The installed Python package, where Debian's python3 looks under PREFIX:
+# it opens the installed davn's dataset and runs an environment episode.
+pydir=$prefix/lib/$(/usr/bin/python3 -c 'import sys; print(f"python{sys.version_info[0]}.{sys.version_info[1]}")')/dist-packages
+[[ -f $pydir/davn/__init__.py ]] || fail "cmake --install left out the Python package in $pydir"
+cd "$tmp"
+PYTHONPATH=$pydir run /usr/bin/python3 -c '
+import sys, numpy as np, davn, _davn
+prefix = sys.argv[1]
+for m in (davn, _davn):
+    assert m.__file__.startswith(prefix), f"{m.__name__} imported from {m.__file__}"
+ds = davn.open_dataset(sys.argv[2])
+assert ds.sizes["uav"] == 4, ds
+env = davn.Env(sys.argv[3], episode_steps=5)
+obs, info = env.reset(seed=1)
+for _ in range(5):
+    obs, reward, terminated, truncated, info = env.step(np.zeros((4, 3)))
+assert truncated and np.isfinite(reward)
+' "$prefix" "$tmp/installed/dataset.h5" "$tmp/installed/trace.h5"
+echo "ok: the installed davn runs without the source tree, and so does its Python package"

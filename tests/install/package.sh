@@ -18,9 +18,11 @@ for p in sumo libfaketime libhdf5 libssl3 libfmt9 libstdc++6; do
 done
 contents=$(dpkg-deb -c "$deb")
 for f in ./usr/bin/davn ./usr/share/davn/scenarios/ring/ring.edg.xml ./usr/share/davn/configs/report.toml \
-         ./usr/share/davn/workflow/Snakefile ./usr/share/doc/davn/README.md; do
+         ./usr/share/davn/workflow/Snakefile ./usr/share/doc/davn/README.md \
+         "./usr/lib/$(/usr/bin/python3 -c 'import sys; print(f"python{sys.version_info[0]}.{sys.version_info[1]}")')/dist-packages/davn/__init__.py"; do
   grep -q " $f\$" <<<"$contents" || fail "the package lacks $f"
 done
+grep -q "dist-packages/_davn\..*\.so\$" <<<"$contents" || fail "the package lacks the native module _davn"
 # Unpacked, its davn finds its data beside itself.
 dpkg-deb -x "$deb" "$tmp/root"
 "$tmp/root/usr/bin/davn" traffic --help >/dev/null || fail "the packaged davn does not run"

@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: MIT
+// The native part of the Python package: pipeline::Environment for
+// davn.Env (python/davn/env.py), which adds the Gym-style API around it.
+// Observations and info are fresh numpy arrays each call (a caller may keep
+// them); the step itself runs without the GIL.
+
+#include "common/error.hpp"
+#include "formats/dataset.hpp"
+#include "pipeline/config.hpp"
+#include "pipeline/env.hpp"
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace py = pybind11;
+using davn::pipeline::Environment;
+
+namespace {
+
+// info["uav"]: one record per UAV.
+struct UavDetail {
+    bool clipped;  // the command was clipped to the UAV's speeds
+    std::int32_t vehicles_in_range;
+    double energy_d2v_mean, energy_d2v_sum, energy_d2d, energy_move;
+    double delay_safety_mean, delay_state_mean, deadline_miss_share;
+    double queue_sojourn_safety, queue_sojourn_state, queue_load;
+    bool queue_unstable;
+};
+
+class Core {
+public:
+    Core(const std::string& trace, const std::optional<std::string>& config, const std::vector<std::string>& overrides,
+         std::uint64_t episode_steps, double coverage_weight, double energy_weight, std::size_t density_grid,
+         double grid_half_width_m)
+        : m_env(trace, make_config(config, overrides),
+                davn::pipeline::EnvOptions{episode_steps, {coverage_weight, energy_weight}, density_grid,
+                                           grid_half_width_m}) {}
+
+    const Environment& env() const { return m_env; }
+
+    py::tuple reset(std::uint64_t start, const std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>>& positions) {
+        if (positions) {
+            const auto& a = *positions;
+            const std::span<const double> p(a.data(), static_cast<std::size_t>(a.size()));
+            py::gil_scoped_release unlocked;
+            m_env.reset(start, p);
+        } else {
+            py::gil_scoped_release unlocked;
+            m_env.reset(start);
+        }
+        return py::make_tuple(observation(), info());
+    }
+
+    py::tuple step(const py::array_t<double, py::array::c_style | py::array::forcecast>& action) {
+        {
+            const std::span<const double> a(action.data(), static_cast<std::size_t>(action.size()));
+            py::gil_scoped_release unlocked;
+            m_env.step(a);
+        }
+        // Episodes end by the time limit or the trace's end, never in a terminal state.
+        return py::make_tuple(observation(), m_env.reward(), false, m_env.truncated(), info());
+    }
+
+private:
+    static davn::pipeline::Config make_config(const std::optional<std::string>& path,
+                                              const std::vector<std::string>& overrides) {
+        auto c = path ? davn::pipeline::load_config(*path) : davn::pipeline::Config{};
+        for (const auto& o : overrides) davn::pipeline::apply_override(c, o);
+        davn::pipeline::validate(c);
+        return c;
+    }
+
+    py::dict observation() const {
+        const auto U = static_cast<py::ssize_t>(m_env.uavs());
+        const auto F = static_cast<py::ssize_t>(davn::formats::feature_count);
+        py::array_t<double> uav({U, F});
+        const auto o = m_env.observation();
+        std::copy(o.begin(), o.end(), uav.mutable_data());
+        py::dict d;
+        d["uav"] = std::move(uav);
+        d["collisions"] = m_env.collisions();
+        if (const auto G = static_cast<py::ssize_t>(m_env.options().density_grid); G > 0) {
+            py::array_t<double> grid({G, G});
+            const auto g = m_env.density();
+            std::copy(g.begin(), g.end(), grid.mutable_data());
+            d["density"] = std::move(grid);
+        }
+        return d;
+    }
+
+    // The step, and its details per UAV as one record array whose fields are
+    // named as the dataset's /details (one allocation, not one per field).
+    py::dict info() const {
+        const auto& r = m_env.result();
+        const auto U = m_env.uavs();
+        py::array_t<UavDetail> uav(static_cast<py::ssize_t>(U));
+        auto* d = uav.mutable_data();
+        const auto clipped = m_env.clipped();
+        for (std::size_t i = 0; i < U; ++i) {
+            d[i] = {clipped[i] != 0,        static_cast<std::int32_t>(r.in_range[i]),
+                    r.d2v_energy_mean_j[i], r.d2v_energy_sum_j[i],
+                    r.d2d_energy_sum_j[i],  r.move_energy_j[i],
+                    r.mean_delay1_s[i],     r.mean_delay2_s[i],
+                    r.miss_share[i],        r.sojourn1_s[i],
+                    r.sojourn2_s[i],        r.load[i],
+                    r.unstable[i] != 0};
+        }
+        py::dict out;
+        out["step"] = m_env.step_index();
+        out["episode_step"] = m_env.episode_step();
+        out["time"] = m_env.time_s();
+        out["vehicles"] = m_env.vehicles();
+        out["uncovered_vehicles"] = r.uncovered;
+        out["uav"] = std::move(uav);
+        return out;
+    }
+
+    Environment m_env;
+};
+
+} // namespace
+
+PYBIND11_MODULE(_davn, m) {
+    m.doc() = "davn's native environment core; use davn.Env";
+    PYBIND11_NUMPY_DTYPE(UavDetail, clipped, vehicles_in_range, energy_d2v_mean, energy_d2v_sum, energy_d2d,
+                         energy_move, delay_safety_mean, delay_state_mean, deadline_miss_share,
+                         queue_sojourn_safety, queue_sojourn_state, queue_load, queue_unstable);
+    py::register_exception_translator([](std::exception_ptr e) {
+        try {
+            if (e) std::rethrow_exception(e);
+        } catch (const davn::UsageError& u) {
+            PyErr_SetString(PyExc_ValueError, u.what());
+        } catch (const davn::Error& x) {
+            PyErr_SetString(PyExc_RuntimeError, x.what());
+        }
+    });
+    m.attr("feature_names") = std::vector<std::string>(davn::formats::feature_names().begin(),
+                                                       davn::formats::feature_names().end());
+    py::class_<Core>(m, "Core")
+        .def(py::init<const std::string&, const std::optional<std::string>&, const std::vector<std::string>&,
+                      std::uint64_t, double, double, std::size_t, double>(),
+             py::arg("trace"), py::arg("config"), py::arg("overrides"), py::arg("episode_steps"),
+             py::arg("coverage_weight"), py::arg("energy_weight"), py::arg("density_grid"),
+             py::arg("grid_half_width_m"))
+        .def("reset", &Core::reset, py::arg("start"), py::arg("positions") = py::none())
+        .def("step", &Core::step, py::arg("action"))
+        .def("start_for_seed", [](const Core& c, std::uint64_t seed) { return c.env().start_for_seed(seed); })
+        .def_property_readonly("uavs", [](const Core& c) { return c.env().uavs(); })
+        .def_property_readonly("trace_steps", [](const Core& c) { return c.env().trace_steps(); })
+        .def_property_readonly("step_s", [](const Core& c) { return c.env().step_s(); })
+        .def_property_readonly("max_horizontal_mps",
+                               [](const Core& c) {
+                                   std::vector<double> v;
+                                   for (std::size_t i = 0; i < c.env().uavs(); ++i) v.push_back(c.env().max_horizontal_mps(i));
+                                   return v;
+                               })
+        .def_property_readonly("max_vertical_mps", [](const Core& c) { return c.env().max_vertical_mps(); })
+        .def_property_readonly("z_range_m",
+                               [](const Core& c) {
+                                   const auto& t = c.env().config().params.trajectory;
+                                   return std::make_pair(t.z_min_m, t.z_max_m);
+                               })
+        .def_property_readonly("dataset_seed", [](const Core& c) { return c.env().config().seed; })
+        .def_property_readonly("reference_energy_j", [](const Core& c) { return c.env().reference_energy_j(); })
+        .def_property_readonly("config_text",
+                               [](const Core& c) { return davn::pipeline::normalised_text(c.env().config()); });
+}

@@ -1,0 +1,24 @@
+# SPDX-License-Identifier: MIT
+"""davn datasets in Python: one file or a whole sweep as xarray Datasets,
+lazily read through h5py, and (davn.torch) windows of them for PyTorch.
+
+    import davn
+    ds = davn.open_dataset("out/report/datasets/KEY.h5", delay_unit="us")
+    sweep = davn.open_sweep("out/report/index.json", split="train")
+"""
+from davn.dataset import DELAY_UNITS, LAYOUTS, config, open_dataset, traffic, variable
+from davn.sweep import open_sweep, read_index
+
+__all__ = ["DELAY_UNITS", "LAYOUTS", "config", "open_dataset", "open_sweep", "read_index", "traffic", "variable"]
+
+# The environment needs the native module _davn (built with davn); the data
+# loaders do not, so it is imported on first use.
+__all__ += ["Env", "FEATURES"]
+
+
+def __getattr__(name):
+    if name in ("Env", "FEATURES"):
+        from davn import env
+
+        return getattr(env, name)
+    raise AttributeError(f"module 'davn' has no attribute {name!r}")

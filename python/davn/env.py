@@ -1,0 +1,206 @@
+# SPDX-License-Identifier: MIT
+"""A Gym-style environment over a stored trace (D30, docs/ENV.md).
+
+    env = davn.Env("out/report/traces/KEY.h5", episode_steps=750, seed=1)
+    obs, info = env.reset()
+    obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+
+The traffic is the trace's; each step is the replay's kernel (the native
+module _davn), so no SUMO runs and a step takes microseconds. The API is
+Gymnasium's; when gymnasium imports, Env subclasses gymnasium.Env and the
+spaces are gymnasium's, otherwise the small Box and Dict below stand in.
+"""
+from __future__ import annotations
+
+import os
+import tomllib
+
+import numpy as np
+
+import _davn
+
+try:  # Debian 12 does not package gymnasium
+    import gymnasium as _gym
+    from gymnasium import spaces as _spaces
+except ImportError:
+    _gym = None
+    _spaces = None
+
+FEATURES = tuple(_davn.feature_names)
+
+
+class Box:
+    """A box of values, as gymnasium.spaces.Box: low <= x <= high."""
+
+    def __init__(self, low, high, shape=None, dtype=np.float64, seed=None):
+        self.dtype = np.dtype(dtype)
+        shape = tuple(shape) if shape is not None else np.shape(low)
+        self.shape = shape
+        self.low = np.broadcast_to(np.asarray(low, dtype=self.dtype), shape).copy()
+        self.high = np.broadcast_to(np.asarray(high, dtype=self.dtype), shape).copy()
+        self._rng = np.random.default_rng(seed)
+
+    def seed(self, seed=None):
+        self._rng = np.random.default_rng(seed)
+
+    def sample(self):
+        low = np.where(np.isfinite(self.low), self.low, -1.0)
+        high = np.where(np.isfinite(self.high), self.high, 1.0)
+        return self._rng.uniform(low, high).astype(self.dtype)
+
+    def contains(self, x):
+        """NaN is in the box: it marks a mean over no served vehicle (D27)."""
+        x = np.asarray(x, dtype=np.float64)
+        return x.shape == self.shape and bool(np.all(((x >= self.low) & (x <= self.high)) | np.isnan(x)))
+
+    def __repr__(self):
+        return f"Box({self.low.min()}, {self.high.max()}, {self.shape}, {self.dtype})"
+
+
+class Dict(dict):
+    """Named spaces, as gymnasium.spaces.Dict."""
+
+    def sample(self):
+        return {k: v.sample() for k, v in self.items()}
+
+    def seed(self, seed=None):
+        for i, v in enumerate(self.values()):
+            v.seed(None if seed is None else seed + i)
+
+    def contains(self, x):
+        return set(x) == set(self) and all(self[k].contains(x[k]) for k in self)
+
+
+def _box(low, high, shape, dtype):
+    if _spaces is not None:
+        return _spaces.Box(low=low, high=high, shape=shape, dtype=dtype)
+    return Box(low, high, shape, dtype)
+
+
+def _dict(spaces):
+    return _spaces.Dict(spaces) if _spaces is not None else Dict(spaces)
+
+
+def _toml_value(value):
+    """A Python value as TOML text, for one config override."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (int, float, np.integer, np.floating)):
+        return repr(float(value)) if isinstance(value, (float, np.floating)) else str(int(value))
+    if isinstance(value, str):
+        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(value, (list, tuple, np.ndarray)):
+        return "[" + ", ".join(_toml_value(v) for v in value) + "]"
+    raise TypeError(f"config value {value!r}: use a number, string, bool or list")
+
+
+_Base = _gym.Env if _gym is not None else object
+
+
+class Env(_Base):
+    """UAVs moved by velocity commands over a stored trace.
+
+    trace: a trace file (davn ingest). config: None (the report's values),
+    a replay config file (TOML), or a dict of config keys to values
+    ({"uav.range_m": 400}); `config_overrides` applies such a dict on top of
+    a file. seed: the first reset()'s episode seed (default: the config's
+    dataset seed); the k-th reset after reset(seed=s) starts where seed
+    s + k says. reward: weights {"coverage": 1.0, "energy": 0.1} (D30).
+    density_grid: cells per side of an optional vehicle-count grid in the
+    observation.
+
+    Observation: {"uav": [U, 9] of the dataset's features (FEATURES, D27),
+    "collisions": events beginning at the step, "density": [G, G] counts}.
+    Action: [U, 3] velocity commands (vx, vy, vz) in m/s, clipped to each
+    UAV's horizontal speed and the vertical speed (info["uav"]["clipped"] says
+    which were). Means over zero served vehicles are NaN (D27).
+    """
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, trace, config=None, seed=None, episode_steps=750, reward=None, density_grid=0,
+                 grid_half_width_m=700.0, config_overrides=None):
+        weights = {"coverage": 1.0, "energy": 0.1}
+        for key, value in (reward or {}).items():
+            if key not in weights:
+                raise ValueError(f"unknown reward weight {key!r}: use {sorted(weights)}")
+            weights[key] = float(value)
+        path = None
+        overrides = dict(config_overrides or {})
+        if isinstance(config, dict):
+            overrides = {**config, **overrides}
+        elif config is not None:
+            path = os.fspath(config)
+        self._core = _davn.Core(os.fspath(trace), path, [f"{k}={_toml_value(v)}" for k, v in overrides.items()],
+                                int(episode_steps), weights["coverage"], weights["energy"], int(density_grid),
+                                float(grid_half_width_m))
+        self.reward_weights = weights
+        self.episode_steps = int(episode_steps)
+        self.trace = os.fspath(trace)
+        self.features = FEATURES
+        U = self._core.uavs
+        self.uavs = U
+        self.step_s = self._core.step_s
+        self.config_text = self._core.config_text  # the effective config, normalised TOML
+        self.config = tomllib.loads(self.config_text)
+        self.reference_energy_j = self._core.reference_energy_j
+        h = np.asarray(self._core.max_horizontal_mps)
+        v = self._core.max_vertical_mps
+        z_min, z_max = self._core.z_range_m
+        # Per axis; the horizontal norm is clipped too, so a corner of the box is clipped.
+        self.action_space = _box(np.stack([-h, -h, np.full(U, -v)], axis=1), np.stack([h, h, np.full(U, v)], axis=1),
+                                 (U, 3), np.float64)
+        low = np.full((U, len(FEATURES)), -np.inf)
+        high = np.full((U, len(FEATURES)), np.inf)
+        low[:, FEATURES.index("z")], high[:, FEATURES.index("z")] = z_min, z_max
+        low[:, FEATURES.index("heading")], high[:, FEATURES.index("heading")] = -1, 1
+        low[:, FEATURES.index("vehicles")] = 0
+        spaces = {"uav": _box(low, high, (U, len(FEATURES)), np.float64),
+                  "collisions": _box(0, np.iinfo(np.int32).max, (), np.int32)}
+        if density_grid:
+            spaces["density"] = _box(0, np.inf, (int(density_grid),) * 2, np.float64)
+        self.observation_space = _dict(spaces)
+        self._seed = None if seed is None else int(seed)
+
+    @property
+    def trace_steps(self):
+        return self._core.trace_steps
+
+    def start_for_seed(self, seed):
+        """The trace step an episode of this seed starts at."""
+        return self._core.start_for_seed(int(seed))
+
+    def reset(self, seed=None, options=None):
+        """Starts an episode. options: {"start": step} to choose the step,
+        {"positions": [U, 3]} to place the UAVs (else where the config's
+        policy has them at that step)."""
+        if seed is not None:
+            self._seed = int(seed)
+        elif self._seed is None:
+            self._seed = self._core.dataset_seed
+        options = dict(options or {})
+        unknown = set(options) - {"start", "positions"}
+        if unknown:
+            raise ValueError(f"unknown reset options {sorted(unknown)}: use 'start' and 'positions'")
+        start = options.get("start")
+        if start is None:
+            start = self._core.start_for_seed(self._seed)
+            self._seed += 1
+        positions = options.get("positions")
+        if positions is not None:
+            positions = np.asarray(positions, dtype=np.float64)
+            if positions.shape != (self.uavs, 3):
+                raise ValueError(f"positions must have shape ({self.uavs}, 3), not {positions.shape}")
+        return self._core.reset(int(start), positions)
+
+    def step(self, action):
+        action = np.asarray(action, dtype=np.float64)
+        if action.shape != (self.uavs, 3):
+            raise ValueError(f"action must have shape ({self.uavs}, 3), not {action.shape}")
+        return self._core.step(action)
+
+    def render(self):
+        return None
+
+    def close(self):
+        pass

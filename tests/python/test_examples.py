@@ -1,0 +1,71 @@
+# SPDX-License-Identifier: MIT
+"""The examples run on a small sweep and print what they say they do."""
+import importlib.util
+import os
+import re
+import subprocess
+
+import numpy as np
+
+import davn
+from conftest import PYTHON, SOURCE
+
+EXAMPLES = os.path.join(SOURCE, "examples")
+
+
+def example(name, *args, cwd=None):
+    return subprocess.run([PYTHON, os.path.join(EXAMPLES, name), *map(str, args)], cwd=cwd,
+                          capture_output=True, text=True)
+
+
+def test_train_baseline_scores_the_test_seeds(split_sweep):
+    r = example("train_baseline.py", split_sweep)
+    assert r.returncode == 0, r.stderr
+    assert "target mean_delay [us]" in r.stdout
+    assert "train split 'train': 2 datasets" in r.stdout and "test split 'test': 2 datasets" in r.stdout
+    model = re.search(r"ridge regression\s+RMSE\s+(\S+) us\s+R2\s+(\S+)", r.stdout)
+    base = re.search(r"train mean\s+\S+\s+RMSE\s+(\S+) us\s+R2\s+(\S+)", r.stdout)
+    assert model and base, r.stdout
+    # The served count explains much of the delay: the model beats the mean.
+    assert float(model.group(1)) < float(base.group(1))
+    assert float(model.group(2)) > float(base.group(2))
+
+
+def test_train_baseline_needs_a_split(ragged_sweep):
+    r = example("train_baseline.py", ragged_sweep)
+    assert r.returncode == 2
+    assert "the sweep declares no [split]" in r.stderr
+
+
+def test_plot_dataset_writes_into_the_current_folder(split_sweep, tmp_path):
+    ds = davn.open_sweep(split_sweep)
+    path, trace = ds["path"].values[0], os.path.join(os.path.dirname(split_sweep), str(ds["trace"].values[0]))
+    before = sorted(os.listdir(os.path.dirname(path)))
+    r = example("plot_dataset.py", path, "--trace", trace, "--step", 20, cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    stem = os.path.basename(path)[:-3]
+    assert r.stdout.split() == [f"{stem}-scenario.png", f"{stem}-features.png"]
+    for f in r.stdout.split():
+        assert os.path.getsize(tmp_path / f) > 10000
+    assert sorted(os.listdir(os.path.dirname(path))) == before  # nothing beside the datasets
+    r = example("plot_dataset.py", path, "--out", tmp_path / "p", "--smooth", 0)
+    assert r.returncode == 0, r.stderr
+    assert os.path.exists(tmp_path / "p-features.png")
+
+
+def test_plot_title_names_the_traffic(split_sweep):
+    spec = importlib.util.spec_from_file_location("plot_dataset", os.path.join(EXAMPLES, "plot_dataset.py"))
+    plot = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(plot)
+    ds = davn.open_dataset(davn.open_sweep(split_sweep)["path"].values[1])
+    assert plot.title(ds) == "50 veh/km, traffic seed 1, policy hover"
+    v = np.array([1.0, -1.0, np.nan, 1.0, 1.0])
+    np.testing.assert_allclose(plot.rolling_mean(v, 2), [1.0, 0.0, -1.0, 1.0, 1.0])
+
+
+def test_load_dataset(split_sweep):
+    path = davn.open_sweep(split_sweep)["path"].values[0]
+    r = example("load_dataset.py", path)
+    assert r.returncode == 0, r.stderr
+    assert "150 steps of 0.4 s, 4 UAVs, 9 features" in r.stdout
+    assert "traffic: 50 veh/km, seed 1" in r.stdout
