@@ -161,12 +161,16 @@ void Environment::step(std::span<const double> action) {
     const auto& p = m_config.params;
     const double dt = p.scenario.step_s;
     const double vz_max = max_vertical_mps();
-    m_before = m_uav;
+    // The whole command is checked before any UAV moves: a refused step changes nothing.
     for (std::size_t i = 0; i < m_uavs; ++i) {
-        double vx = action[3 * i], vy = action[3 * i + 1], vz = action[3 * i + 2];
+        const double vx = action[3 * i], vy = action[3 * i + 1], vz = action[3 * i + 2];
         if (!std::isfinite(vx) || !std::isfinite(vy) || !std::isfinite(vz)) {
             throw UsageError(fmt::format("action of UAV {} ({}, {}, {}) is not finite", i + 1, vx, vy, vz));
         }
+    }
+    m_before = m_uav;
+    for (std::size_t i = 0; i < m_uavs; ++i) {
+        double vx = action[3 * i], vy = action[3 * i + 1], vz = action[3 * i + 2];
         // A command at the limit computed from positions may exceed it by a
         // rounding error; only what exceeds it by more is clipped.
         constexpr double rounding = 1.0 + 1e-12;

@@ -13,6 +13,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,25 +44,25 @@ public:
 
     const Environment& env() const { return m_env; }
 
+    // The GIL is released while the kernel runs, so that environments in
+    // other threads step meanwhile; the lock keeps one environment's calls
+    // apart if two threads share it.
     py::tuple reset(std::uint64_t start, const std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>>& positions) {
-        if (positions) {
-            const auto& a = *positions;
-            const std::span<const double> p(a.data(), static_cast<std::size_t>(a.size()));
-            py::gil_scoped_release unlocked;
-            m_env.reset(start, p);
-        } else {
-            py::gil_scoped_release unlocked;
-            m_env.reset(start);
-        }
+        std::span<const double> p;
+        if (positions) p = std::span<const double>(positions->data(), static_cast<std::size_t>(positions->size()));
+        py::gil_scoped_release unlocked;
+        std::lock_guard lock(m_mutex);
+        m_env.reset(start, p);
+        py::gil_scoped_acquire locked;
         return py::make_tuple(observation(), info());
     }
 
     py::tuple step(const py::array_t<double, py::array::c_style | py::array::forcecast>& action) {
-        {
-            const std::span<const double> a(action.data(), static_cast<std::size_t>(action.size()));
-            py::gil_scoped_release unlocked;
-            m_env.step(a);
-        }
+        const std::span<const double> a(action.data(), static_cast<std::size_t>(action.size()));
+        py::gil_scoped_release unlocked;
+        std::lock_guard lock(m_mutex);
+        m_env.step(a);
+        py::gil_scoped_acquire locked;
         // Episodes end by the time limit or the trace's end, never in a terminal state.
         return py::make_tuple(observation(), m_env.reward(), false, m_env.truncated(), info());
     }
@@ -121,6 +122,7 @@ private:
     }
 
     Environment m_env;
+    std::mutex m_mutex;
 };
 
 } // namespace

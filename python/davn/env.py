@@ -83,7 +83,7 @@ def _dict(spaces):
 
 def _toml_value(value):
     """A Python value as TOML text, for one config override."""
-    if isinstance(value, bool):
+    if isinstance(value, (bool, np.bool_)):
         return "true" if value else "false"
     if isinstance(value, (int, float, np.integer, np.floating)):
         return repr(float(value)) if isinstance(value, (float, np.floating)) else str(int(value))
@@ -120,6 +120,10 @@ class Env(_Base):
 
     def __init__(self, trace, config=None, seed=None, episode_steps=750, reward=None, density_grid=0,
                  grid_half_width_m=700.0, config_overrides=None):
+        for name, value in (("episode_steps", episode_steps), ("density_grid", density_grid)):
+            if int(value) != value or value < (1 if name == "episode_steps" else 0):
+                raise ValueError(f"{name} must be a whole number >= {1 if name == 'episode_steps' else 0}, "
+                                 f"not {value!r}")
         weights = {"coverage": 1.0, "energy": 0.1}
         for key, value in (reward or {}).items():
             if key not in weights:
@@ -174,6 +178,8 @@ class Env(_Base):
         """Starts an episode. options: {"start": step} to choose the step,
         {"positions": [U, 3]} to place the UAVs (else where the config's
         policy has them at that step)."""
+        if _gym is not None:
+            super().reset(seed=seed)  # seeds gymnasium's np_random
         if seed is not None:
             self._seed = int(seed)
         elif self._seed is None:
@@ -182,10 +188,13 @@ class Env(_Base):
         unknown = set(options) - {"start", "positions"}
         if unknown:
             raise ValueError(f"unknown reset options {sorted(unknown)}: use 'start' and 'positions'")
+        # Every reset takes the next seed, whether it uses it or not.
+        episode_seed, self._seed = self._seed, self._seed + 1
         start = options.get("start")
         if start is None:
-            start = self._core.start_for_seed(self._seed)
-            self._seed += 1
+            start = self._core.start_for_seed(episode_seed)
+        elif int(start) != start or start < 0:
+            raise ValueError(f"options['start'] must be a step >= 0, not {start!r}")
         positions = options.get("positions")
         if positions is not None:
             positions = np.asarray(positions, dtype=np.float64)

@@ -189,9 +189,14 @@ TEST_CASE("env: bad commands and positions are refused with what is wrong", "[en
     CHECK_THROWS_WITH(env.step(std::vector<double>(12, 0.0)), Catch::Contains("reset()"));
     env.reset(0);
     CHECK_THROWS_WITH(env.step(std::vector<double>(11, 0.0)), Catch::Contains("11 values given, 4 UAVs need 12"));
-    std::vector<double> cmd(12, 0.0);
+    std::vector<double> cmd(12, 1.0);
     cmd[4] = std::nan("");
+    const auto x = env.uav_states().x_m;
     CHECK_THROWS_WITH(env.step(cmd), Catch::Contains("UAV 2") && Catch::Contains("not finite"));
+    // Refused, the step changed nothing: not UAV 1 before the bad command either.
+    CHECK(env.uav_states().x_m == x);
+    CHECK(env.step_index() == 0);
+    CHECK(env.episode_step() == 0);
     std::vector<double> low{0, 0, 50, 0, 0, 125, 0, 0, 125, 0, 0, 125};
     CHECK_THROWS_WITH(env.reset(0, low), Catch::Contains("UAV 1") && Catch::Contains("[100, 150]"));
 }

@@ -130,10 +130,37 @@ def test_spaces_seeds_and_determinism(replayed):
     np.testing.assert_array_equal(ra, rb)
     assert len(ra) == 20 and ia["episode_step"] == 20
     assert ia["uav"]["clipped"].any()  # +-10 m/s exceeds UAV 1's 1.39 m/s
-    # reset() without a seed goes on with seed + 1.
+    # reset() without a seed goes on with seed + 1, also after a given start.
     env.reset(seed=9)
     _, info = env.reset()
     assert info["step"] == env.start_for_seed(10)
+    env.reset(seed=4, options={"start": 3})
+    _, info = env.reset()
+    assert info["step"] == env.start_for_seed(5)
+
+
+def test_threads_step_environments_alike(replayed):
+    # The step runs without the GIL: environments in threads give what they
+    # give one after the other, and so does one environment two threads share.
+    import threading
+
+    trace = replayed[0]
+    commands = np.random.default_rng(3).uniform(-3, 3, size=(40, 4, 3))
+
+    def run_one(env, out):
+        env.reset(options={"start": 10})
+        out.extend(env.step(c)[0]["uav"] for c in commands)
+
+    alone = []
+    run_one(davn.Env(trace, episode_steps=50), alone)
+    results = [[], []]
+    threads = [threading.Thread(target=run_one, args=(davn.Env(trace, episode_steps=50), r)) for r in results]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for r in results:
+        np.testing.assert_array_equal(np.array(r), np.array(alone))
 
 
 def test_config_and_reward_weights(replayed):
@@ -152,6 +179,13 @@ def test_config_and_reward_weights(replayed):
         davn.Env(trace, config={"uav.no_such_key": 1})
     with pytest.raises(ValueError, match=r"shape \(4, 3\)"):
         env.step(np.zeros(3))
+    with pytest.raises(ValueError, match=r"options\['start'\] must be a step >= 0"):
+        env.reset(options={"start": -1})
+    with pytest.raises(ValueError, match="episode_steps must be a whole number >= 1"):
+        davn.Env(trace, episode_steps=0)
+    with pytest.raises(ValueError, match="is not finite"):
+        env.reset(options={"start": 0})
+        env.step(np.full((4, 3), np.nan))
     with pytest.raises(RuntimeError, match="no such file|cannot open"):
         davn.Env(os.path.join(str(replayed[2]) + ".missing"))
 
