@@ -315,12 +315,14 @@ void check_flags_and_dims(const h5::Group& root, const DatasetSpec& spec, const 
     }
     for (std::size_t i = 0; i < spec.dims.size(); ++i) {
         const auto want = scale_path(spec, spec.dims[i]);
+        if (!root.exists(want)) {
+            out.push_back({spec.path, fmt::format("axis {} needs the scale {}, which is missing", i, want)});
+            continue;
+        }
         const auto got = ds.attached_scales(static_cast<unsigned>(i));
         if (std::find(got.begin(), got.end(), want) == got.end()) {
             out.push_back({spec.path, fmt::format("axis {} is not attached to {} (netCDF dimension {})", i, want,
                                                   spec.dims[i])});
-        } else if (!root.exists(want)) {
-            out.push_back({spec.path, fmt::format("axis {} names {}, which is missing", i, want)});
         }
     }
 }

@@ -3,7 +3,8 @@
 
 Nothing is read when an array is made: indexing one opens its file, reads
 the selected part and closes the file, so a Dataset over many files holds
-no open handle and a selection reads only what it selects.
+no open handle. A selection reads its bounding box when that is at most
+four times its size, else only what it selects.
 """
 import h5py
 import numpy as np

@@ -129,12 +129,14 @@ def open_sweep(index_json, split=None, delay_unit="s", pad=True, cache=True):
     for name, it in first["items"].items():
         if name.startswith("per_vehicle_"):
             continue
-        dtype = it.dtype
+        dtype, attrs = it.dtype, it.attrs
         if padded and dtype.kind not in "fc":
             dtype = np.dtype(np.float64)  # NaN marks the padding
+            # CF flags describe 0/1 values, not floats with NaN.
+            attrs = {k: v for k, v in attrs.items() if k not in ("flag_values", "flag_meanings")}
         parts = [d["items"][name].array(e["path"], dtype) for e, d in zip(entries, described)]
         stacked = StackedArray(parts, dtype, np.nan if dtype.kind in "fc" else 0)
-        data_vars[name] = xr.Variable(("dataset",) + it.dims, lazy(stacked, cache), it.attrs)
+        data_vars[name] = xr.Variable(("dataset",) + it.dims, lazy(stacked, cache), attrs)
 
     coords = {
         "dataset": ("dataset", np.array([os.path.splitext(os.path.basename(e["path"]))[0] for e in entries],

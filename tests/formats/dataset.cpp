@@ -157,6 +157,19 @@ TEST_CASE("dataset-v2 names every axis by a scale in its own group and stores fl
         CHECK_THAT(all, Catch::Contains("/details/queue_unstable@flag_values: is not [0, 1]"));
         CHECK_THAT(all, Catch::Contains("/details/time: differs from /time, which it copies"));
     }
+
+    SECTION("the validator finds an axis whose scale is gone") {
+        // HDF5's own API here cannot unlink; h5py (Debian's python3-h5py) can.
+        const auto py = davn::test::run("/usr/bin/python3",
+                                       {"-c", "import h5py, sys; f = h5py.File(sys.argv[1], 'r+'); del f['details/uav']",
+                                        path.string()});
+        REQUIRE(py.status == 0);
+        const auto bad = davn::pipeline::validate_file(path);
+        std::string all;
+        for (const auto& v : bad.violations) all += v.where + ": " + v.what + "\n";
+        INFO(all);
+        CHECK_THAT(all, Catch::Contains("/details/energy_move: axis 1 needs the scale /details/uav, which is missing"));
+    }
 }
 
 TEST_CASE("davn release takes datasets of the layout written now and says so for a dataset-v1 file",
