@@ -142,3 +142,19 @@ def test_mismatched_datasets_are_refused(split_sweep, tmp_path):
     (tmp_path / "index.json").write_text(json.dumps(index))
     with pytest.raises(ValueError, match=f"cannot stack {odd}: it has other step times"):
         davn.open_sweep(tmp_path / "index.json")
+
+
+def test_list_valued_grid_parameters_become_their_json_text(split_sweep, tmp_path):
+    # The quick sweep's grid is over trajectory.rotation_deg, a list per dataset.
+    index = index_of(split_sweep)
+    base = os.path.dirname(split_sweep)
+    for k, d in enumerate(index["datasets"]):
+        d["dataset"] = os.path.join(base, d["dataset"])
+        d["parameters"]["trajectory.rotation_deg"] = [0.0, 90.0 * (k % 2), 0.0, 90.0 * (k % 2)]
+    (tmp_path / "index.json").write_text(json.dumps(index))
+    ds = davn.open_sweep(tmp_path / "index.json")
+    values = list(ds["trajectory.rotation_deg"].values)
+    assert values[:2] == ["[0.0, 0.0, 0.0, 0.0]", "[0.0, 90.0, 0.0, 90.0]"]
+    assert json.loads(values[3]) == index["datasets"][3]["parameters"]["trajectory.rotation_deg"]
+    sel = ds.where(ds["trajectory.rotation_deg"] == "[0.0, 90.0, 0.0, 90.0]", drop=True)
+    assert sel.sizes["dataset"] == 3
