@@ -22,6 +22,16 @@ function(davn_add_test name)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# With sanitizers the native Python module is instrumented and python3 is
+# not: its runtimes must be preloaded (tests/python, tests/install), and
+# Python's own allocations are not leaks.
+set(DAVN_PYTHON_PRELOAD "")
+if(DAVN_SANITIZE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE ubsan OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(DAVN_PYTHON_PRELOAD "${asan} ${ubsan}")
+endif()
+
 add_subdirectory(common)
 add_subdirectory(ingest)
 add_subdirectory(models)

@@ -3,7 +3,8 @@
 # outside the source tree (needs SUMO, like the traffic tests).
 add_test(NAME install.prefix
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} $<TARGET_FILE:davn>)
-set_tests_properties(install.prefix PROPERTIES TIMEOUT 120)
+set_tests_properties(install.prefix PROPERTIES TIMEOUT 120
+  ENVIRONMENT "DAVN_PYTHON_PRELOAD=${DAVN_PYTHON_PRELOAD}")
 
 # `make package`: the .deb, its Depends and contents (needs dpkg-dev).
 add_test(NAME install.package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package.sh ${PROJECT_BINARY_DIR})

@@ -91,7 +91,8 @@ grep -q "cannot use DAVN_DATA_DIR '$tmp/empty'" "$tmp/log" || { cat "$tmp/log" >
 pydir=$prefix/lib/$(/usr/bin/python3 -c 'import sys; print(f"python{sys.version_info[0]}.{sys.version_info[1]}")')/dist-packages
 [[ -f $pydir/davn/__init__.py ]] || fail "cmake --install left out the Python package in $pydir"
 cd "$tmp"
-PYTHONPATH=$pydir run /usr/bin/python3 -c '
+# DAVN_PYTHON_PRELOAD: the sanitizer runtimes of a sanitizer build (tests/CMakeLists.txt).
+PYTHONPATH=$pydir LD_PRELOAD=${DAVN_PYTHON_PRELOAD:-} ASAN_OPTIONS=detect_leaks=0 run /usr/bin/python3 -c '
 import sys, numpy as np, davn, _davn
 prefix = sys.argv[1]
 for m in (davn, _davn):

@@ -23,8 +23,10 @@ std::string sweep_text(const std::string& split) {
 }
 
 std::vector<std::string> job_keys(const fs::path& jobs_json) {
+    // Held here: a range-for over read_json(...)["jobs"] would outlive the parsed plan.
+    const auto plan = read_json(jobs_json);
     std::vector<std::string> keys;
-    for (const auto& j : read_json(jobs_json)["jobs"]) keys.push_back(j["key"].get<std::string>());
+    for (const auto& j : plan["jobs"]) keys.push_back(j["key"].get<std::string>());
     return keys;
 }
 

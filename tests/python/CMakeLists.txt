@@ -9,10 +9,6 @@ add_test(NAME python_package
 set(env "PYTHONPATH=${PROJECT_BINARY_DIR}/python:${PROJECT_SOURCE_DIR}/python"
         "DAVN=$<TARGET_FILE:davn>" PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg)
 if(DAVN_SANITIZE)
-  # The native module is instrumented; python3 is not, so the sanitizer
-  # runtimes must be loaded first. Python's own allocations are not leaks.
-  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan OUTPUT_STRIP_TRAILING_WHITESPACE)
-  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE ubsan OUTPUT_STRIP_TRAILING_WHITESPACE)
-  list(APPEND env "LD_PRELOAD=${asan} ${ubsan}" ASAN_OPTIONS=detect_leaks=0)
+  list(APPEND env "LD_PRELOAD=${DAVN_PYTHON_PRELOAD}" ASAN_OPTIONS=detect_leaks=0)
 endif()
 set_tests_properties(python_package PROPERTIES ENVIRONMENT "${env}" TIMEOUT 900)
