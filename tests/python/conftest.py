@@ -19,6 +19,10 @@ def davn_binary():
 
 
 def run(args, cwd=None, env=None):
+    if args and str(args[0]) == os.environ.get("DAVN"):
+        # A sanitizer build preloads its runtimes into python3 (tests/CMakeLists.txt);
+        # davn links them itself, and SUMO, which davn runs, must not get them.
+        env = {k: v for k, v in (env or os.environ).items() if k != "LD_PRELOAD"}
     r = subprocess.run(args, cwd=cwd, env=env, capture_output=True, text=True)
     if r.returncode != 0:
         raise RuntimeError(f"{' '.join(map(str, args))} exited {r.returncode}:\n{r.stdout}\n{r.stderr}")
