@@ -67,9 +67,17 @@ snakemake-local)
 	"$davn" sweep s.toml --plan -o smk >/dev/null
 	snakemake -s "$src/workflow/Snakefile" -d smk -j 2 -q >smk.log 2>&1 || { cat smk.log >&2; fail "snakemake failed"; }
 	same_as_ref smk
+	# The traffic jobs made the traces as SUMO ran: no ingest job ran.
+	[[ -z $(find smk/logs -name 'ingest-*') ]] || fail "snakemake ran ingest jobs: $(ls smk/logs)"
 	# A second run has nothing to do.
 	snakemake -s "$src/workflow/Snakefile" -d smk -j 2 -n >again.log 2>&1
 	grep -q "Nothing to be done" again.log || { cat again.log >&2; fail "a second snakemake run had work"; }
+	# A run stored without its trace is ingested, not run again.
+	rm "$(find smk/traces -name '*.h5' | sort | head -1)"
+	snakemake -s "$src/workflow/Snakefile" -d smk -j 2 >notrace.log 2>&1 || { cat notrace.log >&2; fail "snakemake failed to ingest"; }
+	grep -Eq "^ingest +1( |$)" notrace.log || { cat notrace.log >&2; fail "snakemake did not ingest the run"; }
+	! grep -Eq "^traffic[_0-9a-f]* +[0-9]" notrace.log || { cat notrace.log >&2; fail "snakemake ran traffic again"; }
+	same_as_ref smk
 
 	# Failed jobs leave their logs and no output; the rerun does only them.
 	# One config is broken: both chains' replays with it fail.
@@ -96,7 +104,7 @@ for j in json.load(open("broken/jobs.json"))["jobs"]:
 	snakemake -s "$src/workflow/Snakefile" -d broken -j 2 >rerun.log 2>&1 || { cat rerun.log >&2; fail "the rerun failed"; }
 	# Its job counts: the two replays and the index, no traffic or ingest.
 	grep -Eq "^replay +2( |$)" rerun.log || { cat rerun.log >&2; fail "the rerun did not redo the 2 replays"; }
-	! grep -Eq "^(traffic|ingest) +[0-9]" rerun.log || { cat rerun.log >&2; fail "the rerun redid traffic or ingest"; }
+	! grep -Eq "^(traffic|ingest)[_0-9a-f]* +[0-9]" rerun.log || { cat rerun.log >&2; fail "the rerun redid traffic or ingest"; }
 	same_as_ref broken
 	;;
 slurm-snakemake)
