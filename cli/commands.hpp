@@ -31,4 +31,9 @@ void add_verify(CLI::App& app);
 pipeline::Config effective_config(const std::string& file, const std::vector<std::string>& sets,
                                   std::optional<std::uint64_t> seed);
 
+// For a flag that keeps an existing output (a sweep's store names its
+// outputs by what they come from): true when `path` exists, logged as
+// "KEEPING 'PATH'". `flag` and --force contradict each other.
+bool keep_existing(const std::string& path, bool force, const char* flag, const char* keeping);
+
 } // namespace davn::cli

@@ -28,6 +28,14 @@ struct IngestArgs {
 
 } // namespace
 
+bool keep_existing(const std::string& path, bool force, const char* flag, const char* keeping) {
+    if (force) throw UsageError(fmt::format("{} and --force contradict each other", flag));
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) return false;
+    log("{} '{}'", keeping, path);
+    return true;
+}
+
 void add_ingest(CLI::App& app) {
     auto args = std::make_shared<IngestArgs>();
     auto* sub = app.add_subcommand(
@@ -51,14 +59,7 @@ void add_ingest(CLI::App& app) {
         ->capture_default_str();
     sub->callback([args] {
         namespace fs = std::filesystem;
-        if (args->if_missing) {
-            std::error_code ec;
-            if (args->force) throw UsageError("--if-missing and --force contradict each other");
-            if (fs::exists(args->out, ec)) {
-                log("davn ingest: keeping '{}'", args->out);
-                return;
-            }
-        }
+        if (args->if_missing && keep_existing(args->out, args->force, "--if-missing", "davn ingest: keeping")) return;
         pipeline::IngestOptions o;
         if (fs::is_directory(args->input)) {
             if (!args->collisions.empty() || !args->emergency_types.empty())

@@ -97,14 +97,9 @@ void add_traffic(CLI::App& app) {
         o.expect_scenario_sha256 = args->expect_scenario;
         o.command_line = command_line();
         std::optional<pipeline::LiveIngest> live;
-        if (!args->trace_if_missing.empty()) {
-            if (args->force) throw UsageError("--trace-if-missing and --force contradict each other");
-            std::error_code ec;
-            if (std::filesystem::exists(args->trace_if_missing, ec))
-                log("davn traffic: keeping the trace '{}'", args->trace_if_missing);
-            else
-                args->trace = args->trace_if_missing;
-        }
+        if (!args->trace_if_missing.empty() &&
+            !keep_existing(args->trace_if_missing, args->force, "--trace-if-missing", "davn traffic: keeping the trace"))
+            args->trace = args->trace_if_missing;
         if (!args->trace.empty()) {
             namespace fs = std::filesystem;
             const auto run = fs::absolute(args->out).lexically_normal();

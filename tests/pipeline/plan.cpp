@@ -215,6 +215,16 @@ TEST_CASE("a chain's traffic job makes its trace as SUMO runs, and the ingest jo
     REQUIRE(run_davn({"ingest", (out / run).string(), "-o", (dir / "again.h5").string()}).status == 0);
     CHECK(davn::test::read_file(out / trace) == davn::test::read_file(dir / "again.h5"));
 
+    SECTION("keeping an existing output contradicts --force") {
+        r = run_davn({"ingest", (out / run).string(), "-o", (out / trace).string(), "--if-missing", "--force"});
+        CHECK(r.status == 2);
+        CHECK_THAT(r.err, Catch::Contains("--if-missing and --force contradict each other"));
+        r = run_davn({"traffic", "--density", "10", "--seed", "1", "--duration", "1", "-o", (dir / "run").string(),
+                      "--trace-if-missing", (out / trace).string(), "--force"});
+        CHECK(r.status == 2);
+        CHECK_THAT(r.err, Catch::Contains("--trace-if-missing and --force contradict each other"));
+        CHECK_FALSE(fs::exists(dir / "run"));
+    }
     SECTION("a stored run without its trace is ingested by the ingest job") {
         fs::remove(out / trace);
         r = run_davn({"sweep", (dir / "s.toml").string(), "-o", out.string(), "-q"});
