@@ -7,7 +7,7 @@
 Prints each policy's mean return over the same seeded episodes and the
 environment's steps per second. The greedy policy flies each UAV toward the
 centroid of the vehicles no UAV serves (as the replay's greedy policy does,
-D29), but from the environment's own observation of where the UAVs are.
+D29), from the environment's own UAV positions and env.vehicle_positions().
 """
 import argparse
 import time
@@ -18,7 +18,7 @@ import davn
 
 
 def random_policy(env, rng):
-    def act(obs, info, vehicles_xy):
+    def act(obs, info):
         return rng.uniform(env.action_space.low, env.action_space.high)
     return act
 
@@ -26,8 +26,9 @@ def random_policy(env, rng):
 def greedy_policy(env, range_m):
     speeds = env.action_space.high[:, 0]
 
-    def act(obs, info, vehicles_xy):
+    def act(obs, info):
         uav_xy = obs["uav"][:, :2]
+        vehicles_xy = env.vehicle_positions()
         d = np.linalg.norm(vehicles_xy[:, None, :] - uav_xy[None, :, :], axis=2)
         unserved = vehicles_xy[(d > range_m).all(axis=1)]
         action = np.zeros((env.uavs, 3))
@@ -41,14 +42,14 @@ def greedy_policy(env, range_m):
     return act
 
 
-def run(env, policy, seeds, vehicles_at):
+def run(env, policy, seeds):
     returns, steps = [], 0
     start = time.perf_counter()
     for seed in seeds:
         obs, info = env.reset(seed=seed)
         total, truncated = 0.0, False
         while not truncated:
-            obs, reward, terminated, truncated, info = env.step(policy(obs, info, vehicles_at(info["step"])))
+            obs, reward, terminated, truncated, info = env.step(policy(obs, info))
             total += reward
             steps += 1
         returns.append(total)
@@ -64,24 +65,12 @@ def main():
     args = ap.parse_args()
 
     env = davn.Env(args.trace, episode_steps=args.episode_steps)
-    # The greedy policy needs the vehicles' positions, which the trace holds.
-    import h5py
-    with h5py.File(args.trace, "r") as f:
-        offset = f["steps/offset"][...] if "steps/offset" in f else None
-        x, y = f["records/x"][...], f["records/y"][...]
-    if offset is None:
-        raise SystemExit(f"{args.trace}: no /steps/offset; is it a davn trace?")
-
-    def vehicles_at(step):
-        a, b = offset[step], offset[step + 1]
-        return np.stack([x[a:b], y[a:b]], axis=1)
-
     seeds = range(args.seed, args.seed + args.episodes)
     range_m = env.config["uav"]["range_m"]
     print(f"{args.trace}: {env.trace_steps} steps, {env.uavs} UAVs, episodes of {args.episode_steps} steps")
     for name, policy in (("random", random_policy(env, np.random.default_rng(args.seed))),
                          ("greedy", greedy_policy(env, range_m))):
-        returns, rate = run(env, policy, seeds, vehicles_at)
+        returns, rate = run(env, policy, seeds)
         print(f"{name:>6}: mean return {returns.mean():9.3f} (min {returns.min():.3f}, max {returns.max():.3f}) "
               f"over {len(returns)} episodes, {rate:8.0f} steps/s")
 

@@ -199,20 +199,19 @@ void Environment::step(std::span<const double> action) {
 
 void Environment::evaluate() {
     const auto& p = m_config.params;
-    const auto a = m_offset[m_t];
-    const auto n = m_offset[m_t + 1] - a;
     models::StepInput in;
-    in.vehicle_x_m = std::span<const double>(m_x).subspan(a, n);
-    in.vehicle_y_m = std::span<const double>(m_y).subspan(a, n);
+    in.vehicle_x_m = vehicle_x();
+    in.vehicle_y_m = vehicle_y();
     in.uav_x_m = m_uav.x_m;
     in.uav_y_m = m_uav.y_m;
     in.uav_z_m = m_uav.z_m;
     in.move_energy_j = m_uav.move_energy_j;
     if (m_has_leader) {
-        in.risky_time_s = std::span<const double>(m_risky).subspan(a, n);
-        in.blocking_time_s = std::span<const double>(m_blocking).subspan(a, n);
+        in.risky_time_s = step_rows(m_risky);
+        in.blocking_time_s = step_rows(m_blocking);
     }
     models::evaluate_step(p, in, m_result);
+    const auto n = in.vehicle_x_m.size();
     m_vehicles = static_cast<std::uint32_t>(n);
 
     const formats::UavStep uavs{m_uav.x_m, m_uav.y_m, m_uav.z_m, m_uav.heading};

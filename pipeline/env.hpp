@@ -76,7 +76,8 @@ public:
     // or for a command of the wrong size or not finite.
     void step(std::span<const double> action);
 
-    // What the last reset() or step() gave.
+    // What the last reset() or step() gave (nothing before the first reset()).
+    bool started() const noexcept { return m_started; }
     std::uint64_t step_index() const noexcept { return m_t; }     // trace step
     std::uint64_t episode_step() const noexcept { return m_k; }   // step() calls since reset
     bool truncated() const noexcept { return m_truncated; }
@@ -87,11 +88,17 @@ public:
     std::span<const double> observation() const noexcept { return m_observation; }  // U * F, D27
     std::span<const double> density() const noexcept { return m_density; }          // density_grid^2
     std::span<const std::uint8_t> clipped() const noexcept { return m_clipped; }     // per UAV, last command
+    // The vehicles on the road at this step, as the step saw them (m).
+    std::span<const double> vehicle_x() const { return step_rows(m_x); }
+    std::span<const double> vehicle_y() const { return step_rows(m_y); }
     const models::UavStates& uav_states() const noexcept { return m_uav; }
     const models::StepResult& result() const noexcept { return m_result; }
 
 private:
     void evaluate();
+    std::span<const double> step_rows(const std::vector<double>& column) const {
+        return std::span<const double>(column).subspan(m_offset[m_t], m_offset[m_t + 1] - m_offset[m_t]);
+    }
 
     Config m_config;
     EnvOptions m_options;

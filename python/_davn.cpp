@@ -67,6 +67,20 @@ public:
         return py::make_tuple(observation(), m_env.reward(), false, m_env.truncated(), info());
     }
 
+    // (n, 2): x and y of the vehicles on the road at this step.
+    py::array_t<double> vehicle_positions() const {
+        std::lock_guard lock(m_mutex);
+        if (!m_env.started()) throw davn::UsageError("call reset() before vehicle_positions()");
+        const auto x = m_env.vehicle_x(), y = m_env.vehicle_y();
+        py::array_t<double> xy({static_cast<py::ssize_t>(x.size()), py::ssize_t{2}});
+        auto* d = xy.mutable_data();
+        for (std::size_t j = 0; j < x.size(); ++j) {
+            d[2 * j] = x[j];
+            d[2 * j + 1] = y[j];
+        }
+        return xy;
+    }
+
 private:
     static davn::pipeline::Config make_config(const std::optional<std::string>& path,
                                               const std::vector<std::string>& overrides) {
@@ -122,7 +136,7 @@ private:
     }
 
     Environment m_env;
-    std::mutex m_mutex;
+    mutable std::mutex m_mutex;
 };
 
 } // namespace
@@ -151,6 +165,7 @@ PYBIND11_MODULE(_davn, m) {
              py::arg("grid_half_width_m"))
         .def("reset", &Core::reset, py::arg("start"), py::arg("positions") = py::none())
         .def("step", &Core::step, py::arg("action"))
+        .def("vehicle_positions", &Core::vehicle_positions)
         .def("start_for_seed", [](const Core& c, std::uint64_t seed) { return c.env().start_for_seed(seed); })
         .def_property_readonly("uavs", [](const Core& c) { return c.env().uavs(); })
         .def_property_readonly("trace_steps", [](const Core& c) { return c.env().trace_steps(); })

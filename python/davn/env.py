@@ -208,6 +208,11 @@ class Env(_Base):
             raise ValueError(f"action must have shape ({self.uavs}, 3), not {action.shape}")
         return self._core.step(action)
 
+    def vehicle_positions(self):
+        """(n, 2): x and y in m of the n vehicles on the road at the current
+        step, the positions the step was evaluated with (the trace's)."""
+        return self._core.vehicle_positions()
+
     def render(self):
         return None
 

@@ -190,6 +190,24 @@ def test_config_and_reward_weights(replayed):
         davn.Env(os.path.join(str(replayed[2]) + ".missing"))
 
 
+def test_vehicle_positions_are_the_traces_at_the_step(replayed):
+    trace = replayed[0]
+    with h5py.File(trace, "r") as f:
+        offset, x, y = f["steps/offset"][...], f["records/x"][...], f["records/y"][...]
+    env = davn.Env(trace, episode_steps=5)
+    with pytest.raises(ValueError, match="reset"):
+        env.vehicle_positions()
+    obs, info = env.reset(options={"start": 40})
+    for _ in range(4):
+        t = info["step"]
+        got = env.vehicle_positions()
+        a, b = offset[t], offset[t + 1]
+        assert got.shape == (b - a, 2) == (info["vehicles"], 2)
+        np.testing.assert_array_equal(got, np.stack([x[a:b], y[a:b]], axis=1))
+        obs, reward, terminated, truncated, info = env.step(np.zeros((env.uavs, 3)))
+    assert info["step"] == 44
+
+
 def test_random_agent_example_runs(replayed):
     trace = replayed[0]
     r = subprocess.run([PYTHON, os.path.join(SOURCE, "examples/random_agent.py"), str(trace), "--episodes", "2",
