@@ -7,10 +7,18 @@
 
 #include <fmt/format.h>
 
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
 
 int main(int argc, char** argv) {
+    // Past a file-size limit (ulimit -f) a write then fails with EFBIG, which
+    // names the file, instead of the signal ending davn with nothing said.
+    // Programs davn starts get the default back (common/process.cpp).
+    std::signal(SIGXFSZ, SIG_IGN);
+
     CLI::App app{"davn: machine-learning datasets for UAV placement over a highway, "
                  "generated from recorded SUMO traffic traces"};
     app.name("davn");
@@ -53,7 +61,11 @@ int main(int argc, char** argv) {
         return 2;
     } catch (const std::exception& e) {
         davn::log_line(fmt::format("davn: error: {}", e.what()));
-        return davn::exit_code_for(e);
+        // HDF5 1.10 crashes in its exit-time cleanup of a file whose writes
+        // failed (a full disk). Every output is removed or kept by now, so
+        // that cleanup has nothing left to do: skip it.
+        std::fflush(nullptr);
+        std::_Exit(davn::exit_code_for(e));
     }
     return 0;
 }

@@ -94,6 +94,7 @@ Process Process::start(const Command& c) {
         if (::getppid() != parent) {
             ::_exit(127);  // the parent died before prctl took effect
         }
+        ::signal(SIGXFSZ, SIG_DFL);  // davn ignores it (cli/main.cpp); exec keeps an ignored signal ignored
         const int devnull = ::open("/dev/null", O_RDONLY);
         if (devnull >= 0) {
             ::dup2(devnull, 0);

@@ -19,19 +19,21 @@ namespace davn::formats::h5 {
 
 namespace {
 
-// The HDF5 build is not thread-safe: every call into it holds this lock, so
-// a reader's prefetch thread and a writer's thread may share the library.
+// HDF5 prints its error stack to stderr by default; we report errors
+// ourselves. A thread-safe build (Debian's) keeps that setting per thread.
+void quiet() {
+    thread_local const bool done = [] { return H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr) >= 0; }();
+    (void)done;
+}
+
+// Every call into HDF5 holds this lock, so a reader's prefetch thread and a
+// writer's thread may share a library built without thread safety too.
 // Recursive, since the wrappers call each other.
 std::unique_lock<std::recursive_mutex> lock_library() {
     static std::recursive_mutex m;
-    return std::unique_lock(m);
-}
-
-// HDF5 prints its error stack to stderr by default; we report errors
-// ourselves. Every file is opened or created through File, which calls this.
-void quiet() {
-    static std::once_flag once;
-    std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+    std::unique_lock lock(m);
+    quiet();
+    return lock;
 }
 
 // What HDF5's error stack says: the outermost description and, when it
@@ -50,7 +52,15 @@ std::string hdf5_reason() {
         },
         &outer_inner);
     H5Eclear2(H5E_DEFAULT);
-    const auto& [outer, inner] = outer_inner;
+    auto& [outer, inner] = outer_inner;
+    // A failed system call is described with its time, file and buffer
+    // ("file write failed: time = ..., error message = 'No space left on
+    // device', buf = ..."): only the system's message says why.
+    constexpr std::string_view system = "error message = '";
+    if (const auto at = inner.find(system); at != std::string::npos) {
+        const auto from = at + system.size();
+        inner = inner.substr(from, inner.find('\'', from) - from);
+    }
     return inner.empty() || inner == outer ? outer : fmt::format("{} ({})", outer, inner);
 }
 
@@ -908,7 +918,6 @@ std::vector<Group::Member> Group::members() const {
 
 File File::create(const std::filesystem::path& path) {
     const auto lock = lock_library();
-    quiet();
     Temp fcpl(H5Pcreate(H5P_FILE_CREATE));
     H5Pset_obj_track_times(fcpl, false);
     Temp fapl(H5Pcreate(H5P_FILE_ACCESS));
@@ -924,7 +933,6 @@ File File::create(const std::filesystem::path& path) {
 
 bool is_hdf5(const std::filesystem::path& path) {
     const auto lock = lock_library();
-    quiet();
     const bool yes = H5Fis_hdf5(path.c_str()) > 0;
     H5Eclear2(H5E_DEFAULT);
     return yes;
@@ -932,7 +940,6 @@ bool is_hdf5(const std::filesystem::path& path) {
 
 File File::open_with(const std::filesystem::path& path, unsigned flags) {
     const auto lock = lock_library();
-    quiet();
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) {
         throw Error(fmt::format("cannot open '{}': no such file", path.string()));
