@@ -104,7 +104,7 @@ void add_traffic(CLI::App& app) {
             namespace fs = std::filesystem;
             const auto run = fs::absolute(args->out).lexically_normal();
             const auto trace = fs::absolute(args->trace).lexically_normal();
-            if (trace.string().starts_with((run / "").string()))
+            if (trace == run || trace.string().starts_with((run / "").string()))
                 throw UsageError(fmt::format("--trace '{}' lies inside RUN_DIR '{}': put it beside the run",
                                              args->trace, args->out));
             o.fcd_tap = std::make_shared<ingest::ByteQueue>();

@@ -354,6 +354,8 @@ SignalForward::~SignalForward() {
 
 int SignalForward::received() const noexcept { return g_received; }
 
+void SignalForward::child_ended() noexcept { g_forward_pid = 0; }
+
 // --- programs -----------------------------------------------------------------
 
 fs::path find_program(std::string_view name, const char* override_env) {

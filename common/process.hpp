@@ -106,6 +106,8 @@ public:
     SignalForward& operator=(const SignalForward&) = delete;
 
     int received() const noexcept;  // the last signal passed on, 0 when none
+    // Once the child is reaped: signals are still recorded, and passed on to no one.
+    void child_ended() noexcept;
 };
 
 // A job of a graph of commands: it runs once every job it depends on ended

@@ -297,6 +297,9 @@ RunResult run_traffic(const RunOptions& o) {
 
     std::optional<std::string> failure;
     std::map<std::string, std::string> known_digests;
+    // From SUMO's start until the run is recorded: a signal then (a
+    // scheduler's time-out) ends the run as failed, with the reason.
+    std::optional<SignalForward> forward;
     try {
         fs::create_directory(dir / "scenario");
         for (const char* name : scenario_files) {
@@ -346,7 +349,7 @@ RunResult run_traffic(const RunOptions& o) {
             std::string console;
             int stop_signal = 0;
             {
-                SignalForward forward(child);
+                forward.emplace(child);
                 child.read_lines([&](std::string_view line) {
                     if (line.starts_with("Step #")) {
                         if (progress) {
@@ -362,17 +365,14 @@ RunResult run_traffic(const RunOptions& o) {
                 const auto status = child.wait();
                 result.sumo_ended = std::chrono::steady_clock::now();
                 manifest.sumo_exit_status = status.shell_code();
-                stop_signal = forward.received();
+                stop_signal = forward->received();
+                forward->child_ended();
             }
             const auto stored = fcd.finish();
             if (!stored.sha256.empty()) known_digests[fcd_file_name] = stored.sha256;
             if (progress) {
                 progress->finish();
             }
-            if (const auto extra = console_extra(console, dir); !extra.empty()) {
-                write_file(dir / "sumo-console.log", extra);
-            }
-
             if (stop_signal != 0) {
                 failure = fmt::format("stopped by {} while sumo ran", ExitStatus{-1, stop_signal}.text());
             } else if (manifest.sumo_exit_status != 0) {
@@ -394,6 +394,10 @@ RunResult run_traffic(const RunOptions& o) {
                 manifest.recording = r;
                 failure = check_fcd(scan, p, result.counts.total);
             }
+            // After the reason above, which a failure to write this must not hide.
+            if (const auto extra = console_extra(console, dir); !extra.empty()) {
+                write_file(dir / "sumo-console.log", extra);
+            }
             // SUMO writes the collision file as it goes; a run cut short
             // may leave it without its root's end tag.
             const auto collisions = check_collisions(dir / "collisions.xml", result.collisions);
@@ -401,10 +405,13 @@ RunResult run_traffic(const RunOptions& o) {
                 failure = collisions;
             }
         }
-    } catch (const Error& e) {
-        failure = e.what();
-    } catch (const fs::filesystem_error& e) {
-        failure = e.what();
+    } catch (const std::exception& e) {
+        failure = failure ? fmt::format("{}; {}", *failure, e.what()) : e.what();
+    }
+
+    if (forward && !failure) {
+        if (const int s = forward->received(); s != 0)
+            failure = fmt::format("stopped by {} after sumo ended", ExitStatus{-1, s}.text());
     }
 
     // A tap whose FCD never came (netconvert failed) learns the run ended.
@@ -416,8 +423,17 @@ RunResult run_traffic(const RunOptions& o) {
         manifest.failure = result.failure = *failure;
     }
     result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    manifest.files = file_hashes(dir, known_digests);
-    write_file(dir / "manifest.json", manifest_text(manifest));
+    try {
+        manifest.files = file_hashes(dir, known_digests);
+        write_file(dir / "manifest.json", manifest_text(manifest));
+    } catch (const std::exception& e) {
+        // A full disk: the run's own reason comes first, and what it left is
+        // kept, without a manifest.
+        const auto why = fmt::format("cannot record the run: {}", e.what());
+        result.failure = failure ? fmt::format("{}; {}", *failure, why) : why;
+        result.ok = false;
+        fs::remove(dir / "manifest.json", ec);
+    }
 
     if (result.ok) {
         out.commit();

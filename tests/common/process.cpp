@@ -114,6 +114,16 @@ TEST_CASE("signals sent to davn are passed on to the child", "[common][process]"
     CHECK(lines == std::vector<std::string>{"ready", "got TERM"});
 }
 
+TEST_CASE("once the child has ended, signals are recorded and passed on to no one", "[common][process]") {
+    auto p = Process::start(shell("exit 0"));
+    davn::SignalForward forward(p);
+    CHECK(p.wait().ok());
+    forward.child_ended();
+    CHECK(forward.received() == 0);
+    ::kill(::getpid(), SIGTERM);  // would end this test program without the handler
+    CHECK(forward.received() == SIGTERM);
+}
+
 TEST_CASE("programs are found on PATH or through an override variable", "[common][process]") {
     CHECK(davn::find_program("sh").filename() == "sh");
     CHECK(davn::find_program("davn-no-such-program").empty());

@@ -252,6 +252,14 @@ TEST_CASE("davn traffic --trace makes the trace davn ingest makes, byte for byte
         CHECK(again.status == 2);
         CHECK_THAT(again.err, Catch::Contains("lies inside RUN_DIR"));
     }
+    SECTION("a trace that is the run folder itself is refused") {
+        const auto other = tmp / "other";
+        const auto again = run_davn({"traffic", "--density", "10", "--seed", "3", "--duration", "20", "-o",
+                                     other.string(), "--trace", other.string()});
+        CHECK(again.status == 2);
+        CHECK_THAT(again.err, Catch::Contains("lies inside RUN_DIR"));
+        CHECK_FALSE(fs::exists(other));
+    }
 }
 
 TEST_CASE("davn traffic --trace on a failed run or bad FCD leaves no trace", "[traffic][failure][trace]") {
