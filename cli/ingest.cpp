@@ -52,7 +52,7 @@ void add_ingest(CLI::App& app) {
     sub->add_flag("--force", args->force, "replace an existing output file");
     sub->add_flag("--if-missing", args->if_missing,
                   "keep an existing output and do nothing (a sweep's store, whose traces are named by the run "
-                  "they come from)");
+                  "they come from); not with --force");
     sub->add_option("--threads", args->threads,
                     "parse the XML on this many threads (default 0: the cores beyond the two that read and write; the "
                     "trace is the same)")

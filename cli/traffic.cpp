@@ -82,7 +82,7 @@ void add_traffic(CLI::App& app) {
 
     sub->add_option("--trace-if-missing", args->trace_if_missing,
                     "as --trace, unless the file exists: then it is kept (a sweep's store, whose traces are named "
-                    "by the run they come from)")
+                    "by the run they come from); not with --force")
         ->excludes("--trace");
 
     sub->callback([args] {

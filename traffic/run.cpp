@@ -348,6 +348,7 @@ RunResult run_traffic(const RunOptions& o) {
             auto child = Process::start(run);
             std::string console;
             int stop_signal = 0;
+            ExitStatus sumo_status;
             {
                 forward.emplace(child);
                 child.read_lines([&](std::string_view line) {
@@ -362,9 +363,9 @@ RunResult run_traffic(const RunOptions& o) {
                         console.push_back('\n');
                     }
                 });
-                const auto status = child.wait();
+                sumo_status = child.wait();
                 result.sumo_ended = std::chrono::steady_clock::now();
-                manifest.sumo_exit_status = status.shell_code();
+                manifest.sumo_exit_status = sumo_status.shell_code();
                 stop_signal = forward->received();
                 forward->child_ended();
             }
@@ -376,7 +377,8 @@ RunResult run_traffic(const RunOptions& o) {
             if (stop_signal != 0) {
                 failure = fmt::format("stopped by {} while sumo ran", ExitStatus{-1, stop_signal}.text());
             } else if (manifest.sumo_exit_status != 0) {
-                failure = fmt::format("sumo exited with status {}", manifest.sumo_exit_status);
+                failure = sumo_status.signal != 0 ? fmt::format("sumo was killed by {}", sumo_status.text())
+                                                  : fmt::format("sumo exited with status {}", sumo_status.code);
             } else if (stored.failure) {
                 failure = stored.failure;
             } else {

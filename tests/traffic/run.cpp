@@ -358,6 +358,17 @@ TEST_CASE("a SUMO that aborts mid-run gives a failed run", "[traffic][failure]")
     CHECK(manifest_of(fs::path(run.string() + ".failed"))["sumo"]["exit_status"] == 134);
 }
 
+TEST_CASE("a SUMO killed by a signal gives a failed run naming the signal", "[traffic][failure]") {
+    TempDir tmp("davn-traffic");
+    // The real SUMO, killed outright (an out-of-memory killer) after its first steps.
+    const auto sumo = fake_sumo(tmp, "sumo-killed", "sumo \"$@\" & s=$!\nsleep 0.3\nkill -KILL $s $$\n");
+    const auto run = tmp / "run";
+    const auto r = run_davn({"traffic", "--density", "10", "--seed", "1", "--duration", "60", "-o", run.string()},
+                            {"DAVN_SUMO=" + sumo.string()});
+    check_failed_run(r, run, "sumo was killed by signal 9 (SIGKILL)");
+    CHECK(manifest_of(fs::path(run.string() + ".failed"))["sumo"]["exit_status"] == 137);
+}
+
 TEST_CASE("a SUMO that exits 0 with its FCD cut short or missing gives a failed run", "[traffic][failure]") {
     TempDir tmp("davn-traffic");
     const auto run = tmp / "run";
