@@ -70,6 +70,24 @@ Process Process::start(const Command& c) {
         argv.push_back(w.data());
     }
     argv.push_back(nullptr);
+    // The child's environment: ours with c.env applied (a later entry for a
+    // name wins), for execve: setenv after fork may allocate, and another
+    // thread may hold the allocator's lock at the fork.
+    std::vector<std::string> env_words;
+    auto overridden = [&](std::string_view name) {
+        return std::any_of(c.env.begin(), c.env.end(), [&](const auto& v) { return v.first == name; });
+    };
+    for (char** e = environ; *e != nullptr; ++e) {
+        const std::string_view word(*e);
+        if (!overridden(word.substr(0, word.find('=')))) env_words.emplace_back(word);
+    }
+    for (auto it = c.env.begin(); it != c.env.end(); ++it) {
+        const bool last = std::none_of(std::next(it), c.env.end(), [&](const auto& v) { return v.first == it->first; });
+        if (last && it->second) env_words.push_back(it->first + "=" + *it->second);
+    }
+    std::vector<char*> envp;
+    for (auto& w : env_words) envp.push_back(w.data());
+    envp.push_back(nullptr);
 
     std::fflush(stdout);
     std::fflush(stderr);
@@ -117,14 +135,7 @@ Process Process::start(const Command& c) {
         if (!c.cwd.empty() && ::chdir(c.cwd.c_str()) != 0) {
             child_fail("enter", c.cwd.c_str());
         }
-        for (const auto& [name, value] : c.env) {
-            if (value) {
-                ::setenv(name.c_str(), value->c_str(), 1);
-            } else {
-                ::unsetenv(name.c_str());
-            }
-        }
-        ::execv(argv[0], argv.data());
+        ::execve(argv[0], argv.data(), envp.data());
         child_fail("run", argv[0]);
     }
     if (c.pipe_output) {

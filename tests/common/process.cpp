@@ -58,19 +58,21 @@ TEST_CASE("a program that cannot run ends with 127 and says why", "[common][proc
 TEST_CASE("environment, folder and output files reach the child", "[common][process]") {
     davn::test::TempDir dir;
     ::setenv("DAVN_TEST_UNSET_ME", "x", 1);
-    auto c = shell("pwd; echo \"$DAVN_TEST_SET\" \"${DAVN_TEST_UNSET_ME-unset}\"; echo to-err >&2");
+    ::setenv("DAVN_TEST_KEPT", "kept", 1);
+    auto c = shell("pwd; echo \"$DAVN_TEST_SET\" \"${DAVN_TEST_UNSET_ME-unset}\" \"$DAVN_TEST_KEPT\"; echo to-err >&2");
     c.cwd = dir.path();
-    c.env = {{"DAVN_TEST_SET", "set"}, {"DAVN_TEST_UNSET_ME", std::nullopt}};
+    // The later of two entries for a name wins.
+    c.env = {{"DAVN_TEST_SET", "first"}, {"DAVN_TEST_UNSET_ME", std::nullopt}, {"DAVN_TEST_SET", "set"}};
     c.stdout_file = dir / "out.txt";
     c.stderr_file = dir / "err.txt";
     CHECK(Process::start(c).wait().ok());
-    CHECK(davn::read_file(dir / "out.txt") == std::filesystem::canonical(dir.path()).string() + "\nset unset\n");
+    CHECK(davn::read_file(dir / "out.txt") == std::filesystem::canonical(dir.path()).string() + "\nset unset kept\n");
     CHECK(davn::read_file(dir / "err.txt") == "to-err\n");
 
     SECTION("one file for both streams keeps their order") {
         c.stderr_file = c.stdout_file;
         CHECK(Process::start(c).wait().ok());
-        CHECK(davn::read_file(dir / "out.txt").ends_with("set unset\nto-err\n"));
+        CHECK(davn::read_file(dir / "out.txt").ends_with("set unset kept\nto-err\n"));
     }
 }
 
