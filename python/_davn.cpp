@@ -69,7 +69,10 @@ public:
 
     // (n, 2): x and y of the vehicles on the road at this step.
     py::array_t<double> vehicle_positions() const {
+        // The lock before the GIL, as in step(): the other order could deadlock with it.
+        py::gil_scoped_release unlocked;
         std::lock_guard lock(m_mutex);
+        py::gil_scoped_acquire locked;
         if (!m_env.started()) throw davn::UsageError("call reset() before vehicle_positions()");
         const auto x = m_env.vehicle_x(), y = m_env.vehicle_y();
         py::array_t<double> xy({static_cast<py::ssize_t>(x.size()), py::ssize_t{2}});
