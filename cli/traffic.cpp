@@ -3,16 +3,15 @@
 #include "common/error.hpp"
 #include "common/log.hpp"
 #include "common/text.hpp"
-#include "ingest/source.hpp"
-#include "pipeline/ingest.hpp"
-#include "traffic/fcd_stream.hpp"
-#include "traffic/run.hpp"
+#include "pipeline/traffic.hpp"
+#include "traffic/parameters.hpp"
 
 #include <fmt/format.h>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,9 +21,8 @@ namespace davn::cli {
 namespace {
 
 struct TrafficArgs {
-    traffic::Parameters parameters;
-    std::string duration = "3600";
-    std::string warmup = "0";
+    // Each parameter's flag as given (the table's text form), by name.
+    std::map<std::string, std::string, std::less<>> values;
     bool force = false;
     std::string out;
     std::string scenario;
@@ -32,6 +30,17 @@ struct TrafficArgs {
     std::string expect_scenario;
     std::string trace;
     std::string trace_if_missing;
+
+    traffic::Parameters parameters() const {
+        traffic::Parameters p;
+        traffic::for_each_parameter(
+            [&](const traffic::ParameterInfo& info, auto& v) {
+                if (const auto it = values.find(info.name); it != values.end() && !it->second.empty())
+                    traffic::parse_value(info, it->second, v);
+            },
+            p);
+        return p;
+    }
 };
 
 // The full command line, as the kernel holds it (main keeps argv to itself).
@@ -52,21 +61,19 @@ void add_traffic(CLI::App& app) {
     auto* sub = app.add_subcommand(
         "traffic", "run SUMO on the ring scenario for one density and seed; record the run "
                    "(fcd.xml.gz, collisions.xml, manifest.json) in RUN_DIR");
-    sub->add_option("--density", args->parameters.density_veh_per_km, "vehicles per km of road, all lanes together")
-        ->required();
-    sub->add_option("--seed", args->parameters.seed, "seed for SUMO and for the placement of vehicle kinds")
-        ->required();
-    sub->add_option("--duration", args->duration,
-                    "recorded seconds, a multiple of the 0.4 s step")
-        ->capture_default_str();
-    sub->add_option("--warmup", args->warmup,
-                    "seconds simulated before recording starts (the FCD then begins at this "
-                    "time), a multiple of 0.4")
-        ->capture_default_str();
-    sub->add_option("--aggressive", args->parameters.aggressive_share, "share of aggressive drivers")
-        ->capture_default_str();
-    sub->add_option("--emergency", args->parameters.emergency_share, "share of emergency vehicles")
-        ->capture_default_str();
+    const traffic::Parameters defaults;
+    traffic::for_each_parameter(
+        [&](const traffic::ParameterInfo& info, const auto& fallback) {
+            auto& value = args->values[std::string(info.name)];
+            auto* option = sub->add_option(fmt::format("--{}", info.name), value, std::string(info.help));
+            if (info.required) {
+                option->required();
+            } else {
+                value = traffic::value_text(fallback);
+                option->capture_default_str();
+            }
+        },
+        defaults);
     sub->add_flag("--force", args->force, "replace an existing RUN_DIR");
     sub->add_option("--scenario", args->scenario,
                     "scenario folder (default: scenarios/ring of davn's data folder, see DAVN_DATA_DIR)");
@@ -86,31 +93,20 @@ void add_traffic(CLI::App& app) {
         ->excludes("--trace");
 
     sub->callback([args] {
-        traffic::RunOptions o;
-        o.parameters = args->parameters;
-        o.parameters.duration_ms = parse_seconds_ms(args->duration, "--duration");
-        o.parameters.warmup_ms = parse_seconds_ms(args->warmup, "--warmup");
-        o.force = args->force;
-        o.run_dir = args->out;
-        o.scenario_dir = args->scenario;
-        o.expect_sumo_version = args->expect_sumo;
-        o.expect_scenario_sha256 = args->expect_scenario;
-        o.command_line = command_line();
-        std::optional<pipeline::LiveIngest> live;
+        pipeline::TrafficOptions o;
+        o.run.parameters = args->parameters();
+        o.run.force = args->force;
+        o.run.run_dir = args->out;
+        o.run.scenario_dir = args->scenario;
+        o.run.expect_sumo_version = args->expect_sumo;
+        o.run.expect_scenario_sha256 = args->expect_scenario;
+        o.run.command_line = command_line();
         if (!args->trace_if_missing.empty() &&
             !keep_existing(args->trace_if_missing, args->force, "--trace-if-missing", "davn traffic: keeping the trace"))
             args->trace = args->trace_if_missing;
-        if (!args->trace.empty()) {
-            namespace fs = std::filesystem;
-            const auto run = fs::absolute(args->out).lexically_normal();
-            const auto trace = fs::absolute(args->trace).lexically_normal();
-            if (trace == run || trace.string().starts_with((run / "").string()))
-                throw UsageError(fmt::format("--trace '{}' lies inside RUN_DIR '{}': put it beside the run",
-                                             args->trace, args->out));
-            o.fcd_tap = std::make_shared<ingest::ByteQueue>();
-            live.emplace(args->trace, args->force, std::filesystem::path(args->out) / traffic::fcd_file_name, o.fcd_tap);
-        }
-        const auto r = traffic::run_traffic(o);
+        o.trace = args->trace;
+        const auto result = pipeline::run_traffic(o);
+        const auto& r = result.run;
         if (!r.ok) {
             log("davn traffic: the run failed: {}", r.failure);
             if (!r.log_tail.empty()) {
@@ -126,12 +122,11 @@ void add_traffic(CLI::App& app) {
             "records, {:.1f} s wall; run in '{}'",
             r.counts.total, r.counts.ordinary, r.counts.aggressive, r.counts.emergency,
             r.collisions, r.wall_time_s, r.run_dir.string());
-        if (live) {
-            const auto t = live->finish(r.run_dir);
-            const auto after = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.sumo_ended).count();
+        if (const auto& t = result.trace) {
             log("davn traffic: trace of {} steps, {} records, {} vehicles{} ready {:.2f} s after sumo ended -> {}",
-                t.summary.steps, t.summary.records, t.vehicles,
-                live->read_again() ? " (read again from the stored FCD)" : "", after, args->trace);
+                t->summary.steps, t->summary.records, t->vehicles,
+                result.trace_read_again ? " (read again from the stored FCD)" : "", result.trace_latency_s,
+                args->trace);
         }
     });
 }

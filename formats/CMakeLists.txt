@@ -13,5 +13,5 @@ target_include_directories(davn_formats PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(davn_formats PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(davn_formats PRIVATE ${HDF5_DEFINITIONS})
 target_link_libraries(davn_formats
-  PUBLIC davn_traffic davn_ingest davn_models davn_schemas davn_common
+  PUBLIC davn_ingest davn_models davn_schemas davn_common
   PRIVATE ${HDF5_CXX_LIBRARIES} ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json)

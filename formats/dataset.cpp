@@ -163,7 +163,7 @@ Table dataset_table(std::string_view version) {
         info);
     out.attributes.push_back({content_hash_attribute, attribute_type<std::string>()});
     out.attributes.push_back({provenance_hash_attribute, attribute_type<std::string>()});
-    detail::append_traffic_attributes(out);
+    detail::append_run_attributes(out, layout(version));
     return out;
 }
 
@@ -284,7 +284,7 @@ DatasetWriter::DatasetWriter(const std::filesystem::path& path, DatasetInfo prov
             root.set_attr(name, value);
         },
         prov);
-    detail::write_traffic_attributes(root, prov.traffic);
+    detail::write_run_record(root, d, prov.traffic);
 
     // The shape and storage of a dataset of those axes.
     auto storage = [&](Axes axes, std::vector<std::uint64_t>& dims, h5::DatasetOptions& o) {
@@ -503,7 +503,7 @@ DatasetReader::DatasetReader(const std::filesystem::path& path) : m_impl(std::ma
         },
         m.info);
     root.read_attr(content_hash_attribute, m.info.content_hash);
-    m.info.traffic = detail::read_traffic_attributes(root);
+    m.info.traffic = detail::read_run_record(root, d);
     verify_hashes(m.file);
 }
 

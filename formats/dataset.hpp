@@ -6,8 +6,8 @@
 // reader the validator and later stages take whole columns from. The reader
 // also reads dataset-v1, whose columns are the same.
 
+#include "formats/run_record.hpp"
 #include "models/step.hpp"
-#include "traffic/run.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -50,13 +50,13 @@ struct DatasetInfo {
     // Where the UAVs' positions came from: "policy NAME" (trajectory.policy
     // of the config, D29) or "file NAME sha256 HEX" (a trajectory file, D28).
     std::string trajectory_source;
-    // The traffic run of the trace (traffic_* attributes), when it had one.
-    std::optional<traffic::RunInputs> traffic;
+    // The traffic run of the trace (its traffic_* attributes), when it had one.
+    RunRecord traffic;
 };
 
 // Calls f(name, info.member...) for every root attribute that every dataset
-// has, in the order they are written (the traffic attributes:
-// formats/trace.hpp's for_each_traffic_attribute). dataset-v1 stores the
+// has, in the order they are written (the traffic_* attributes are the run
+// record's: formats/run_record.hpp). dataset-v1 stores the
 // bools as HDF5 bools, dataset-v2 as flags (int8 0/1), which netCDF reads.
 template <class F, class... I> void for_each_dataset_attribute(F&& f, I&&... i) {
     f("schema_version", i.schema_version...);

@@ -2,21 +2,20 @@
 #pragma once
 
 // What the trace and dataset layouts share inside formats/: their optional
-// traffic_* attributes. Not for use outside formats/.
+// traffic_* attributes (formats/run_record.hpp). Not for use outside
+// formats/.
 
 #include "formats/h5.hpp"
 #include "formats/layout.hpp"
-#include "traffic/run.hpp"
-
-#include <optional>
+#include "formats/run_record.hpp"
 
 namespace davn::formats::detail {
 
-// The traffic_* attributes (formats/trace.hpp, for_each_traffic_attribute),
-// optional in both layouts: added to a table, written when there is a run,
-// read back when the file has them.
-void append_traffic_attributes(Table& table);
-void write_traffic_attributes(h5::Object& root, const std::optional<traffic::RunInputs>& traffic);
-std::optional<traffic::RunInputs> read_traffic_attributes(const h5::Object& root);
+// The run record's attributes as `layout` describes them: added to a table,
+// written (each must be described, with its type: davn::Error otherwise),
+// read back in the description's order when the file has them.
+void append_run_attributes(Table& table, const Layout& layout);
+void write_run_record(h5::Object& root, const Layout& layout, const RunRecord& record);
+RunRecord read_run_record(const h5::Object& root, const Layout& layout);
 
 } // namespace davn::formats::detail

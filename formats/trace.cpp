@@ -137,29 +137,50 @@ Table trace_table() {
                              info);
     out.attributes.push_back({content_hash_attribute, attribute_type<std::string>()});
     out.attributes.push_back({provenance_hash_attribute, attribute_type<std::string>()});
-    detail::append_traffic_attributes(out);
+    detail::append_run_attributes(out, layout(trace_layout));
     return out;
 }
 
-void detail::append_traffic_attributes(Table& table) {
-    traffic::RunInputs in;
-    for_each_traffic_attribute(
-        [&]<class T>(const char* name, const T&) { table.attributes.push_back({name, attribute_type<T>(), false}); }, in);
-}
-
-void detail::write_traffic_attributes(h5::Object& root, const std::optional<traffic::RunInputs>& traffic) {
-    if (traffic) {
-        for_each_traffic_attribute([&](const char* name, const auto& value) { root.set_attr(name, value); }, *traffic);
+void detail::append_run_attributes(Table& table, const Layout& layout) {
+    for (const auto& a : layout.attributes) {
+        if (a.name.starts_with(run_attribute_prefix)) table.attributes.push_back({a.name, a.type, a.required});
     }
 }
 
-std::optional<traffic::RunInputs> detail::read_traffic_attributes(const h5::Object& root) {
-    if (!root.has_attr("traffic_seed")) {
-        return std::nullopt;
+namespace {
+
+const char* run_attribute_type(const RunAttribute::Value& v) {
+    return std::visit([]<class T>(const T&) { return attribute_type<T>(); }, v);
+}
+
+} // namespace
+
+void detail::write_run_record(h5::Object& root, const Layout& layout, const RunRecord& record) {
+    for (const auto& a : record) {
+        const auto it = std::find_if(layout.attributes.begin(), layout.attributes.end(),
+                                     [&](const auto& d) { return d.name == a.name; });
+        if (!a.name.starts_with(run_attribute_prefix) || it == layout.attributes.end() ||
+            it->type != run_attribute_type(a.value)) {
+            throw Error(fmt::format("cannot write @{} ({}) into a {} file: its layout does not describe it so",
+                                    a.name, run_attribute_type(a.value), layout.version));
+        }
+        std::visit([&](const auto& v) { root.set_attr(a.name, v); }, a.value);
     }
-    traffic::RunInputs in;
-    for_each_traffic_attribute([&](const char* name, auto& value) { root.read_attr(name, value); }, in);
-    return in;
+}
+
+RunRecord detail::read_run_record(const h5::Object& root, const Layout& layout) {
+    RunRecord out;
+    for (const auto& d : layout.attributes) {
+        if (!d.name.starts_with(run_attribute_prefix) || !root.has_attr(d.name)) continue;
+        RunAttribute a{d.name, {}};
+        if (d.type == "float64") a.value = 0.0;
+        else if (d.type == "int64") a.value = std::int64_t{0};
+        else if (d.type == "uint64") a.value = std::uint64_t{0};
+        else a.value = std::string();
+        std::visit([&](auto& v) { root.read_attr(d.name, v); }, a.value);
+        out.push_back(std::move(a));
+    }
+    return out;
 }
 
 // --- writing -----------------------------------------------------------------
@@ -279,9 +300,7 @@ void TraceWriter::on_batch(ingest::FcdBatch& b) {
     m.next_in ^= 1;
 }
 
-std::string TraceWriter::finish(const ingest::FcdReader& reader, const ingest::CollisionLog* collisions,
-                                std::vector<std::string> emergency_types, std::string manifest_sha256,
-                                const std::optional<traffic::RunInputs>& traffic) {
+std::string TraceWriter::finish(const ingest::FcdReader& reader, Ending ending) {
     auto& m = *m_impl;
     if (m.finished) throw Error("TraceWriter::finish called twice");
     m.finished = true;
@@ -294,6 +313,7 @@ std::string TraceWriter::finish(const ingest::FcdReader& reader, const ingest::C
     for_each_record_column([&](const char* name, auto& column) { known[record_path(name)] = column.finish(); },
                            m.records);
 
+    auto& emergency_types = ending.emergency_types;
     std::sort(emergency_types.begin(), emergency_types.end());
     emergency_types.erase(std::unique(emergency_types.begin(), emergency_types.end()), emergency_types.end());
 
@@ -305,39 +325,7 @@ std::string TraceWriter::finish(const ingest::FcdReader& reader, const ingest::C
     const std::unordered_set<std::string> etypes(emergency_types.begin(), emergency_types.end());
     for (const auto& type : t.vehicle_type) t.vehicle_emergency.push_back(etypes.count(type) ? 1 : 0);
     t.lane_id = reader.lane_ids();
-    if (collisions) {
-        auto& c = t.collisions;
-        double previous = -std::numeric_limits<double>::infinity();
-        for (const auto& row : collisions->rows) {
-            // SUMO logs collisions in time order; the layout relies on it.
-            if (row.time < previous) {
-                throw Error(fmt::format("cannot use the collision at {}: its time {} is before the previous "
-                                        "collision's {}",
-                                        row.where, row.time, previous));
-            }
-            previous = row.time;
-            const auto ci = reader.find_vehicle(row.collider);
-            const auto vi = reader.find_vehicle(row.victim);
-            if (ci < 0 || vi < 0) {
-                const bool col = ci < 0;
-                throw Error(fmt::format("cannot resolve {} '{}' of the collision at {}: {} never lists that vehicle",
-                                        col ? "collider" : "victim", col ? row.collider : row.victim, row.where,
-                                        sum.file_name));
-            }
-            // The step of that time; times are printed with the same digits in both files.
-            const auto it = std::lower_bound(t.time.begin(), t.time.end(), row.time - 1e-9);
-            const bool hit = it != t.time.end() && std::abs(*it - row.time) <= 1e-9;
-            c.time.push_back(row.time);
-            c.step.push_back(hit ? static_cast<std::int32_t>(it - t.time.begin()) : -1);
-            c.collider.push_back(ci);
-            c.victim.push_back(vi);
-            c.type.push_back(row.type);
-            c.lane.push_back(row.lane);
-            c.pos.push_back(row.pos);
-            c.collider_speed.push_back(row.collider_speed);
-            c.victim_speed.push_back(row.victim_speed);
-        }
-    }
+    t.collisions = std::move(ending.collisions);
     // Small tables: written whole, contiguous.
     for_each_table_column([&](const char* path, const auto& values) { write_whole(root, d.dataset(path), values); },
                           t);
@@ -350,9 +338,9 @@ std::string TraceWriter::finish(const ingest::FcdReader& reader, const ingest::C
                    sum.sha256,
                    sum.file_bytes,
                    sum.xml_bytes,
-                   collisions ? collisions->file_name : std::string(),
-                   collisions ? collisions->sha256 : std::string(),
-                   std::move(manifest_sha256),
+                   std::move(ending.collisions_file),
+                   std::move(ending.collisions_sha256),
+                   std::move(ending.manifest_sha256),
                    sum.sumo_version};
     info.step_length = sum.step_length;
     info.uniform_steps = sum.uniform_steps;
@@ -368,7 +356,7 @@ std::string TraceWriter::finish(const ingest::FcdReader& reader, const ingest::C
     info.ignored_attributes = sum.ignored_attributes;
     info.emergency_types = std::move(emergency_types);
     for_each_trace_attribute([&](const char* name, const auto& value) { root.set_attr(name, value); }, info);
-    detail::write_traffic_attributes(root, traffic);
+    detail::write_run_record(root, d, ending.traffic);
 
     const auto hash = store_hashes(m.file, d, known);
     m.file.close();
@@ -391,7 +379,7 @@ TraceReader::TraceReader(const std::filesystem::path& path) : m_impl(std::make_u
     const auto& root = m.file.root();
     for_each_trace_attribute([&](const char* name, auto& value) { root.read_attr(name, value); }, m.info);
     root.read_attr(content_hash_attribute, m.info.content_hash);
-    m.info.traffic = detail::read_traffic_attributes(root);
+    m.info.traffic = detail::read_run_record(root, trace_description());
     for_each_table_column([&](const char* p, auto& values) { read_whole(root, p, values); }, m.tables);
     for_each_record_column([&](const char* name, h5::Dataset& ds) { ds = root.open_dataset(record_path(name)); },
                            m.records);

@@ -7,9 +7,10 @@
 // handle or an attribute name: a trace is a TraceInfo, its small tables and
 // its record columns.
 
+#include "formats/run_record.hpp"
+#include "ingest/collisions.hpp"
 #include "ingest/fcd_reader.hpp"
 #include "ingest/records.hpp"
-#include "traffic/run.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -18,10 +19,6 @@
 #include <span>
 #include <string>
 #include <vector>
-
-namespace davn::ingest {
-struct CollisionLog;
-}
 
 namespace davn::formats {
 
@@ -63,8 +60,8 @@ struct TraceInfo {
     std::vector<std::string> ignored_attributes;
     std::vector<std::string> emergency_types;
     // The run that recorded the FCD (its manifest), for traces ingested from
-    // a davn traffic run folder; absent for FCD recorded elsewhere.
-    std::optional<traffic::RunInputs> traffic;
+    // a davn traffic run folder; empty for FCD recorded elsewhere.
+    RunRecord traffic;
 
     bool has_leader() const;
     // The source files as "name sha256" lines (what datasets record).
@@ -72,8 +69,8 @@ struct TraceInfo {
 };
 
 // Calls f(name, info.member...) for every root attribute of trace-v1 that
-// every trace has, in the order they are written; the traffic attributes
-// are for_each_traffic_attribute's.
+// every trace has, in the order they are written; the traffic_* attributes
+// are the run record's (formats/run_record.hpp).
 template <class F, class... I> void for_each_trace_attribute(F&& f, I&&... i) {
     f("schema_version", i.schema_version...);
     f("davn_version", i.davn_version...);
@@ -101,29 +98,6 @@ template <class F, class... I> void for_each_trace_attribute(F&& f, I&&... i) {
     f("emergency_types", i.emergency_types...);
 }
 
-// The traffic run's inputs as attributes (traffic_*), in traces and in the
-// datasets made from them, in the order they are written.
-template <class F, class... R> void for_each_traffic_attribute(F&& f, R&&... r) {
-    f("traffic_density_veh_per_km", r.parameters.density_veh_per_km...);
-    f("traffic_seed", r.parameters.seed...);
-    f("traffic_duration_ms", r.parameters.duration_ms...);
-    f("traffic_warmup_ms", r.parameters.warmup_ms...);
-    f("traffic_aggressive_share", r.parameters.aggressive_share...);
-    f("traffic_emergency_share", r.parameters.emergency_share...);
-    f("traffic_sumo_version", r.sumo_version...);
-    f("traffic_scenario_sha256", r.scenario_sha256...);
-}
-
-struct TraceCollisions {
-    std::vector<double> time;
-    std::vector<std::int32_t> step;  // index into the steps, -1 when no step has that time
-    std::vector<std::int32_t> collider, victim;  // vehicle indices
-    std::vector<std::string> type, lane;
-    std::vector<double> pos, collider_speed, victim_speed;
-
-    std::size_t size() const noexcept { return time.size(); }
-};
-
 // Everything of a trace but its record columns: small, held whole.
 struct TraceTables {
     std::vector<double> time;            // T
@@ -131,7 +105,7 @@ struct TraceTables {
     std::vector<std::string> vehicle_id, vehicle_type;
     std::vector<std::uint8_t> vehicle_emergency;  // 0/1
     std::vector<std::string> lane_id;
-    TraceCollisions collisions;
+    ingest::CollisionColumns collisions;
 };
 
 // The one table of trace-v1's datasets beside /records: calls f(path,
@@ -164,13 +138,18 @@ public:
 
     void on_batch(ingest::FcdBatch& batch) override;  // takes the batch by swapping
 
-    // Writes the steps, vehicles, lanes and collisions (collider and victim
-    // must be vehicles of the FCD: davn::Error naming the collision's place
-    // otherwise), the root attributes and the content hash, then closes the
-    // file. Returns the content hash.
-    std::string finish(const ingest::FcdReader& reader, const ingest::CollisionLog* collisions,
-                       std::vector<std::string> emergency_types, std::string manifest_sha256,
-                       const std::optional<traffic::RunInputs>& traffic);
+    // What finish() records beside the records.
+    struct Ending {
+        ingest::CollisionColumns collisions;  // joined to the FCD (ingest::join_collisions)
+        std::string collisions_file;          // its file name and sha256; "" when none
+        std::string collisions_sha256;
+        std::vector<std::string> emergency_types;
+        std::string manifest_sha256;          // "" unless from a run folder
+        RunRecord traffic;
+    };
+    // Writes the steps, vehicles, lanes and collisions, the root attributes
+    // and the content hash, then closes the file. Returns the content hash.
+    std::string finish(const ingest::FcdReader& reader, Ending ending);
 
 private:
     struct Impl;

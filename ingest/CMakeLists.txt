@@ -7,6 +7,7 @@ add_library(davn_ingest STATIC
   fcd_reader.cpp
   collisions.cpp
   fcd_check.cpp
+  fcd_stream.cpp
   net.cpp)
 target_include_directories(davn_ingest PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(davn_ingest PUBLIC davn_common PRIVATE pugixml::static ZLIB::ZLIB PkgConfig::LIBDEFLATE PkgConfig::ISAL)

@@ -3,6 +3,7 @@
 
 #include "common/error.hpp"
 #include "common/text.hpp"
+#include "ingest/fcd_reader.hpp"
 #include "ingest/source.hpp"
 
 #include <fmt/format.h>
@@ -130,6 +131,42 @@ std::vector<std::string> emergency_types(const std::vector<std::filesystem::path
         }
     }
     return out;
+}
+
+CollisionColumns join_collisions(const CollisionLog& log, const FcdReader& fcd) {
+    const auto& times = fcd.step_times();
+    CollisionColumns c;
+    double previous = -std::numeric_limits<double>::infinity();
+    for (const auto& row : log.rows) {
+        // SUMO logs collisions in time order; the layout relies on it.
+        if (row.time < previous) {
+            throw Error(fmt::format("cannot use the collision at {}: its time {} is before the previous "
+                                    "collision's {}",
+                                    row.where, row.time, previous));
+        }
+        previous = row.time;
+        const auto ci = fcd.find_vehicle(row.collider);
+        const auto vi = fcd.find_vehicle(row.victim);
+        if (ci < 0 || vi < 0) {
+            const bool col = ci < 0;
+            throw Error(fmt::format("cannot resolve {} '{}' of the collision at {}: {} never lists that vehicle",
+                                    col ? "collider" : "victim", col ? row.collider : row.victim, row.where,
+                                    fcd.summary().file_name));
+        }
+        // The step of that time; times are printed with the same digits in both files.
+        const auto it = std::lower_bound(times.begin(), times.end(), row.time - 1e-9);
+        const bool hit = it != times.end() && std::abs(*it - row.time) <= 1e-9;
+        c.time.push_back(row.time);
+        c.step.push_back(hit ? static_cast<std::int32_t>(it - times.begin()) : -1);
+        c.collider.push_back(ci);
+        c.victim.push_back(vi);
+        c.type.push_back(row.type);
+        c.lane.push_back(row.lane);
+        c.pos.push_back(row.pos);
+        c.collider_speed.push_back(row.collider_speed);
+        c.victim_speed.push_back(row.victim_speed);
+    }
+    return c;
 }
 
 } // namespace davn::ingest

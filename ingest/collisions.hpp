@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 namespace davn::ingest {
+
+class FcdReader;
 
 // One <collision> of SUMO's collision output, as written.
 struct Collision {
@@ -27,6 +31,23 @@ struct CollisionLog {
 // throws davn::Error naming file:line:column.
 CollisionLog read_collisions(const std::filesystem::path& path);
 CollisionLog parse_collisions(std::string text, const std::string& name);
+
+// The collisions of a log joined to the FCD they happened in, as a trace
+// stores them (/collisions).
+struct CollisionColumns {
+    std::vector<double> time;
+    std::vector<std::int32_t> step;  // index into the steps, -1 when no step has that time
+    std::vector<std::int32_t> collider, victim;  // vehicle indices
+    std::vector<std::string> type, lane;
+    std::vector<double> pos, collider_speed, victim_speed;
+
+    std::size_t size() const noexcept { return time.size(); }
+};
+
+// Joins each collision to the FCD that `fcd` has read: its collider and
+// victim to the vehicles, its time to the steps. davn::Error naming the
+// collision's place when a vehicle is not in the FCD or times decrease.
+CollisionColumns join_collisions(const CollisionLog& log, const FcdReader& fcd);
 
 // Ids of the vehicle types declared with vClass="emergency" in SUMO route or
 // additional files, in file order.

@@ -613,6 +613,7 @@ struct FcdReader::Impl {
     std::unique_ptr<ChunkPool> pool;  // chunks parsed on workers
     Interner vehicles, lanes;
     std::vector<std::string> types;
+    std::vector<double> step_times;
     std::vector<std::int32_t> vehicle_map, lane_map;  // a chunk's numbers -> the file's
     bool merge_failed = false;
     std::vector<std::string> ignored_attributes, ignored_elements;
@@ -735,6 +736,7 @@ struct FcdReader::Impl {
         summary.present |= c.present_seen;
         for (const auto& a : c.ignored_attributes) note_ignored(ignored_attributes, a);
         for (const auto& e : c.ignored_elements) note_ignored(ignored_elements, e);
+        step_times.insert(step_times.end(), batch.time.begin(), batch.time.end());
         if (batch.steps() > 0) handler.on_batch(batch);
     }
 
@@ -1041,6 +1043,7 @@ const FcdSummary& FcdReader::summary() const noexcept { return m_impl->summary; 
 const std::vector<std::string>& FcdReader::vehicle_ids() const noexcept { return m_impl->vehicles.names(); }
 const std::vector<std::string>& FcdReader::vehicle_types() const noexcept { return m_impl->types; }
 const std::vector<std::string>& FcdReader::lane_ids() const noexcept { return m_impl->lanes.names(); }
+const std::vector<double>& FcdReader::step_times() const noexcept { return m_impl->step_times; }
 std::int32_t FcdReader::find_vehicle(std::string_view id) const { return m_impl->vehicles.find(id); }
 
 } // namespace davn::ingest

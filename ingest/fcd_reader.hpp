@@ -112,6 +112,8 @@ public:
     // first seen; "" for a vehicle seen only as a leader or without type.
     const std::vector<std::string>& vehicle_types() const noexcept;
     const std::vector<std::string>& lane_ids() const noexcept;
+    // The time of each step handed out, in order.
+    const std::vector<double>& step_times() const noexcept;
     // Index of a vehicle id, -1 when the FCD never named it.
     std::int32_t find_vehicle(std::string_view id) const;
 

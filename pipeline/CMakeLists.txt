@@ -8,6 +8,7 @@ add_library(davn_pipeline STATIC
   replay.cpp
   score.cpp
   steps.cpp
+  traffic.cpp
   trajectories.cpp
   plan.cpp
   slurm.cpp

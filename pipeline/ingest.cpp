@@ -7,6 +7,7 @@
 #include "common/sha256.hpp"
 #include "ingest/collisions.hpp"
 #include "ingest/source.hpp"
+#include "pipeline/traffic.hpp"
 #include "traffic/manifest.hpp"
 
 #include <fmt/format.h>
@@ -100,8 +101,16 @@ IngestResult complete(const IngestOptions& options, const std::vector<std::strin
                       const std::optional<ingest::CollisionLog>& collisions, ingest::FcdReader& reader,
                       formats::TraceWriter& writer, AtomicOutput& out) {
     IngestResult r;
-    r.content_hash = writer.finish(reader, collisions ? &*collisions : nullptr, types, options.manifest_sha256,
-                                   options.traffic);
+    formats::TraceWriter::Ending ending;
+    if (collisions) {
+        ending.collisions = ingest::join_collisions(*collisions, reader);
+        ending.collisions_file = collisions->file_name;
+        ending.collisions_sha256 = collisions->sha256;
+    }
+    ending.emergency_types = types;
+    ending.manifest_sha256 = options.manifest_sha256;
+    if (options.traffic) ending.traffic = run_record(*options.traffic);
+    r.content_hash = writer.finish(reader, std::move(ending));
     out.commit();
     if (types.empty()) {
         warn_no_emergency_types(reader);

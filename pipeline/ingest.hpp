@@ -5,7 +5,7 @@
 
 #include "ingest/fcd_reader.hpp"
 #include "formats/trace.hpp"
-#include "traffic/run.hpp"
+#include "traffic/parameters.hpp"
 
 #include <filesystem>
 #include <memory>

@@ -5,6 +5,7 @@
 #include "common/files.hpp"
 #include "common/sha256.hpp"
 #include "common/text.hpp"
+#include "traffic/parameters.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -316,7 +317,8 @@ std::vector<fs::path> write_index(const fs::path& output_dir, const SweepPlan& p
                    {"parameters", parameters_json(j.parameters)}};
         if (!plan.split.empty()) {
             // Null for a traffic seed the split leaves out.
-            const auto seed = parameters_json(run.parameters).at("traffic_seed").get<std::uint64_t>();
+            const auto seed =
+                parameters_json(run.parameters).at(std::string(traffic::parameter::seed.index_key)).get<std::uint64_t>();
             const auto name = split_of(plan.split, seed);
             entry["split"] = name ? json(*name) : json(nullptr);
         }

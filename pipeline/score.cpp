@@ -2,6 +2,7 @@
 #include "pipeline/score.hpp"
 
 #include "formats/dataset.hpp"
+#include "pipeline/traffic.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -49,7 +50,7 @@ Score score_dataset(const std::filesystem::path& path) {
     s.dataset = path.filename().string();
     s.trajectory_source = info.trajectory_source;
     s.trace_content_hash = info.trace_content_hash;
-    s.traffic = info.traffic;
+    s.traffic = run_inputs(info.traffic, path);
     s.steps = c.time.size();
     s.uavs = static_cast<std::size_t>(info.uav_count);
     s.duration_s = static_cast<double>(s.steps) * info.step_length;
@@ -97,11 +98,12 @@ std::string score_table(std::span<const Score> scores) {
         source_width = std::max(source_width, source_of(s).size());
     }
     std::string out = fmt::format("{:<{}} {:>7} {:>5} {:<{}} {:>8} {:>10} {:>7} {:>10} {:>9} {:>9} {:>6} {:>10}\n",
-                                  "dataset", name_width, "veh/km", "seed", "trajectories", source_width, "coverage", "delay us", "miss",
+                                  "dataset", name_width, traffic::parameter::density.heading,
+                                  traffic::parameter::seed.heading, "trajectories", source_width, "coverage", "delay us", "miss",
                                   "kJ/h/UAV", "risky s", "block s", "coll.", "trace");
     for (const auto& s : scores) {
-        const auto density = s.traffic ? fmt::format("{:g}", s.traffic->parameters.density_veh_per_km) : "-";
-        const auto seed = s.traffic ? fmt::format("{}", s.traffic->parameters.seed) : "-";
+        const auto density = s.traffic ? traffic::value_text(s.traffic->parameters.density_veh_per_km) : "-";
+        const auto seed = s.traffic ? traffic::value_text(s.traffic->parameters.seed) : "-";
         out += fmt::format("{:<{}} {:>7} {:>5} {:<{}} {:>8.4f} {:>10.3f} {:>7.4f} {:>10.1f} {:>9.3f} {:>9.3f} {:>6} {:>10}\n",
                            s.dataset, name_width, density, seed, source_of(s), source_width, s.coverage, s.mean_delay_s * 1e6, s.deadline_miss_share,
                            s.energy_j_per_hour / 1e3, s.mean_risky_time_s, s.mean_blocking_time_s, s.collisions,
@@ -117,14 +119,7 @@ std::string score_json(std::span<const Score> scores) {
         r["dataset"] = s.dataset;
         r["trajectory_source"] = s.trajectory_source;
         r["trace_content_hash"] = s.trace_content_hash;
-        if (s.traffic) {
-            const auto& p = s.traffic->parameters;
-            r["traffic"] = {{"density_veh_per_km", p.density_veh_per_km}, {"seed", p.seed},
-                            {"duration_ms", p.duration_ms}, {"warmup_ms", p.warmup_ms},
-                            {"aggressive_share", p.aggressive_share}, {"emergency_share", p.emergency_share}};
-        } else {
-            r["traffic"] = nullptr;
-        }
+        r["traffic"] = s.traffic ? traffic::parameters_json(s.traffic->parameters) : nlohmann::json(nullptr);
         r["steps"] = s.steps;
         r["uavs"] = s.uavs;
         r["duration_s"] = s.duration_s;
@@ -149,11 +144,8 @@ Score score_from_json(const std::string& text) {
     s.trajectory_source = r.at("trajectory_source").get<std::string>();
     s.trace_content_hash = r.at("trace_content_hash").get<std::string>();
     if (!r.at("traffic").is_null()) {
-        const auto& t = r.at("traffic");
         traffic::RunInputs in;
-        in.parameters = {t.at("density_veh_per_km").get<double>(), t.at("seed").get<std::uint64_t>(),
-                         t.at("duration_ms").get<std::int64_t>(), t.at("warmup_ms").get<std::int64_t>(),
-                         t.at("aggressive_share").get<double>(), t.at("emergency_share").get<double>()};
+        in.parameters = traffic::parameters_from_json(r.at("traffic"));
         s.traffic = in;
     }
     s.steps = r.at("steps").get<std::uint64_t>();

@@ -4,7 +4,7 @@
 // `davn score`: what a placement achieved over its trace, from the dataset
 // a replay made of it. Datasets of one trace side by side rank placements.
 
-#include "traffic/run.hpp"
+#include "traffic/parameters.hpp"
 
 #include <cstdint>
 #include <filesystem>

@@ -1,31 +1,29 @@
 // SPDX-License-Identifier: MIT
 #include "pipeline/sweep.hpp"
 
-#include "common/files.hpp"
-#include "common/process.hpp"
 #include "common/error.hpp"
+#include "common/files.hpp"
 #include "common/log.hpp"
+#include "common/process.hpp"
 #include "common/sha256.hpp"
-#include "pipeline/config.hpp"
+#include "common/text.hpp"
 #include "formats/dataset.hpp"
 #include "formats/layout.hpp"
 #include "formats/trace.hpp"
 #include "models/version.hpp"
-#include "common/text.hpp"
-#include "traffic/run.hpp"
-#include "traffic/scenario.hpp"
+#include "pipeline/config.hpp"
+#include "traffic/parameters.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <map>
 #include <optional>
-#include <sstream>
-#include <cmath>
 
 namespace davn::pipeline {
 
@@ -34,91 +32,86 @@ using json = nlohmann::json;
 
 namespace {
 
-
-
 std::string place(const fs::path& file, const toml::source_region& r) {
     return r.begin.line == 0 ? file.string() : fmt::format("{}:{}:{}", file.string(), r.begin.line, r.begin.column);
 }
 
-std::string number_text(double v) {
-    auto s = fmt::format("{}", v);
-    return s;
-}
-
-// A number or a list of numbers, as a list.
-std::vector<double> numbers(const toml::table& t, const char* key, const fs::path& file, std::vector<double> fallback) {
+// A value of `key` or each of its list, as given; nothing when absent.
+// davn::Error for an empty list.
+std::vector<const toml::node*> value_nodes(const toml::table& t, const std::string& key, const std::string& prefix,
+                                           const fs::path& file) {
     const auto* n = t.get(key);
-    if (n == nullptr) {
-        return fallback;
-    }
-    std::vector<double> out;
-    auto one = [&](const toml::node& e) {
-        if (auto f = e.as_floating_point()) {
-            out.push_back(f->get());
-        } else if (auto i = e.as_integer()) {
-            out.push_back(static_cast<double>(i->get()));
-        } else {
-            throw UsageError(fmt::format("wrong type for '{}' at {}: expected a number or a list of numbers", key,
-                                         place(file, e.source())));
-        }
-    };
+    if (n == nullptr) return {};
+    std::vector<const toml::node*> out;
     if (const auto* arr = n->as_array()) {
-        for (const auto& e : *arr) {
-            one(e);
-        }
-        if (out.empty()) {
-            throw UsageError(fmt::format("empty list for '{}' at {}", key, place(file, n->source())));
-        }
+        for (const auto& e : *arr) out.push_back(&e);
+        if (out.empty()) throw Error(fmt::format("empty list for '{}{}' at {}", prefix, key, place(file, n->source())));
     } else {
-        one(*n);
+        out.push_back(n);
     }
     return out;
 }
 
-std::vector<std::uint64_t> whole_numbers(const toml::table& t, const char* key, const fs::path& file,
-                                         std::vector<std::uint64_t> fallback) {
-    if (t.get(key) == nullptr) {
-        return fallback;
+std::optional<double> number_of(const toml::node& n) {
+    if (auto f = n.as_floating_point()) return f->get();
+    if (auto i = n.as_integer()) return static_cast<double>(i->get());
+    return std::nullopt;
+}
+
+// One value as a parameter of type T holds it: a number; a whole number >= 0
+// (seeds); seconds, exactly in milliseconds (durations).
+template <class T> T value_as(const toml::node& n, const std::string& key, const fs::path& file) {
+    const auto at = place(file, n.source());
+    const auto v = number_of(n);
+    if (!v) {
+        throw Error(fmt::format("wrong type for '{}' at {}: expected a number or a list of numbers", key, at));
     }
-    std::vector<std::uint64_t> out;
-    for (double v : numbers(t, key, file, {})) {
-        if (v < 0 || v != std::floor(v)) {
-            throw UsageError(fmt::format("invalid value {} for '{}' in {}: must be a whole number >= 0", v, key,
-                                         file.string()));
+    if constexpr (std::is_same_v<T, double>) {
+        return *v;
+    } else if constexpr (std::is_same_v<T, std::uint64_t>) {
+        if (*v < 0 || *v != std::floor(*v) || *v >= 18446744073709551616.0) {
+            throw Error(fmt::format("invalid value {} for '{}' at {}: must be a whole number >= 0", *v, key, at));
         }
-        out.push_back(static_cast<std::uint64_t>(v));
-    }
-    return out;
-}
-
-// Seconds (a number or a list) as milliseconds, exactly.
-std::vector<std::int64_t> seconds_ms(const toml::table& t, const char* key, const fs::path& file,
-                                     std::int64_t fallback_ms) {
-    if (t.get(key) == nullptr) {
-        return {fallback_ms};
-    }
-    std::vector<std::int64_t> out;
-    for (double v : numbers(t, key, file, {})) {
-        const double ms = v * 1000.0;
+        return static_cast<std::uint64_t>(*v);
+    } else {
+        static_assert(std::is_same_v<T, std::int64_t>, "durations are whole milliseconds");
+        if (!std::isfinite(*v) || *v < 0) {
+            throw Error(fmt::format("invalid value {} for '{}' at {}: must be seconds >= 0", *v, key, at));
+        }
+        const double ms = *v * 1000.0;
         const auto whole = static_cast<std::int64_t>(std::llround(ms));
-        const auto at = place(file, t.get(key)->source());
-        if (!std::isfinite(v) || v < 0) {
-            throw UsageError(fmt::format("invalid value {} for 'traffic.{}' at {}: must be seconds >= 0", v, key, at));
-        }
         if (std::abs(ms - static_cast<double>(whole)) > 1e-6 * std::max(1.0, ms)) {
-            throw UsageError(
-                fmt::format("invalid value {} for 'traffic.{}' at {}: finer than a millisecond", v, key, at));
+            throw Error(fmt::format("invalid value {} for '{}' at {}: finer than a millisecond", *v, key, at));
         }
-        out.push_back(whole);
+        return whole;
     }
+}
+
+// Runs `f`: a config's UsageError is, in a sweep, the sweep file's content
+// (davn::Error, exit 1).
+template <class F> void as_file_content(F&& f) {
+    try {
+        f();
+    } catch (const UsageError& e) {
+        throw Error(e.what());
+    }
+}
+
+std::vector<std::uint64_t> whole_numbers(const toml::table& t, const std::string& key, const std::string& prefix,
+                                         const fs::path& file) {
+    std::vector<std::uint64_t> out;
+    for (const auto* n : value_nodes(t, key, prefix, file)) out.push_back(value_as<std::uint64_t>(*n, prefix + key, file));
     return out;
 }
 
-void check_keys(const toml::table& t, std::initializer_list<std::string_view> allowed, const std::string& prefix,
+// davn::Error for a key not in `allowed`, with the nearest one.
+void check_keys(const toml::table& t, const std::vector<std::string>& allowed, const std::string& prefix,
                 const fs::path& file) {
     for (const auto& [k, v] : t) {
         if (std::find(allowed.begin(), allowed.end(), k.str()) == allowed.end()) {
-            throw UsageError(fmt::format("unknown sweep key '{}{}' at {}", prefix, k.str(), place(file, k.source())));
+            const auto near = nearest(k.str(), allowed);
+            throw Error(fmt::format("unknown sweep key '{}{}' at {}{}", prefix, k.str(), place(file, k.source()),
+                                    near.empty() ? std::string() : fmt::format("; did you mean '{}{}'?", prefix, near)));
         }
     }
 }
@@ -144,23 +137,55 @@ std::string value_toml(const toml::node& n) {
 
 // A traffic parameter outside what a run accepts, as the sweep file's key
 // and place: "invalid value 3600.1 s for 'traffic.duration' at s.toml:5:12: ...".
-UsageError traffic_problem(const SweepSpec& spec, const traffic::Problem& p) {
-    const auto key = [](std::string_view field) {
-        return field == "density" ? std::string("densities") : field == "seed" ? std::string("seeds")
-                                                                                : std::string(field);
-    };
-    const auto at = [&](std::string_view field) {
-        const auto it = spec.traffic_places.find(key(field));
+Error traffic_problem(const SweepSpec& spec, const traffic::Problem& p) {
+    const auto at = [&](const traffic::ParameterInfo& info) {
+        const auto it = spec.traffic_places.find(std::string(info.sweep_key));
         return it != spec.traffic_places.end() ? it->second
                                                : fmt::format("{} (the default)", spec.source.string());
     };
-    if (p.other_field.empty()) {
-        return UsageError(
-            fmt::format("invalid value {} for 'traffic.{}' at {}: {}", p.value, key(p.field), at(p.field), p.rule));
+    if (p.other == nullptr) {
+        return Error(fmt::format("invalid value {} for 'traffic.{}' at {}: {}", p.value, p.parameter->sweep_key,
+                                 at(*p.parameter), p.rule));
     }
-    return UsageError(fmt::format("invalid value {} for 'traffic.{}' at {} with 'traffic.{}' = {} at {}: {}", p.value,
-                                  key(p.field), at(p.field), key(p.other_field), p.other_value, at(p.other_field),
-                                  p.rule));
+    return Error(fmt::format("invalid value {} for 'traffic.{}' at {} with 'traffic.{}' = {} at {}: {}", p.value,
+                             p.parameter->sweep_key, at(*p.parameter), p.other->sweep_key, p.other_value,
+                             at(*p.other), p.rule));
+}
+
+// [traffic]: every combination of the parameters' values, the table's first
+// parameter varying slowest; a missing key is the parameter's default.
+std::vector<traffic::Parameters> traffic_runs(const toml::table& tr, const fs::path& file) {
+    std::vector<std::string> keys;
+    for (const auto& info : traffic::parameter_infos()) keys.emplace_back(info.sweep_key);
+    check_keys(tr, keys, "traffic.", file);
+    std::vector<traffic::Parameters> runs{traffic::Parameters{}};
+    traffic::for_each_parameter(
+        [&]<class T>(const traffic::Parameter<T>& info, const T&) {
+            const std::string key(info.sweep_key);
+            const auto nodes = value_nodes(tr, key, "traffic.", file);
+            if (nodes.empty()) {
+                if (info.required) throw Error(fmt::format("missing 'traffic.{}' in {}", key, file.string()));
+                return;
+            }
+            std::vector<traffic::Parameters> next;
+            for (const auto& run : runs) {
+                for (const auto* n : nodes) {
+                    const T value = value_as<T>(*n, "traffic." + key, file);
+                    auto q = run;
+                    traffic::for_each_parameter(
+                        [&](const traffic::ParameterInfo& i, auto& member) {
+                            if constexpr (std::is_same_v<std::decay_t<decltype(member)>, T>) {
+                                if (&i == &info) member = value;
+                            }
+                        },
+                        q);
+                    next.push_back(q);
+                }
+            }
+            runs = std::move(next);
+        },
+        traffic::Parameters{});
+    return runs;
 }
 
 std::string seeds_text(const std::vector<std::uint64_t>& seeds) {
@@ -176,7 +201,7 @@ Split load_split(const toml::table& doc, const std::vector<std::uint64_t>& seeds
     if (node == nullptr) return {};
     const auto* table = node->as_table();
     if (table == nullptr) {
-        throw UsageError(fmt::format("wrong type for 'split' at {}: expected a table, e.g. [split] train = [1, 2]",
+        throw Error(fmt::format("wrong type for 'split' at {}: expected a table, e.g. [split] train = [1, 2]",
                                      place(file, node->source())));
     }
     check_keys(*table, {"train", "val", "test"}, "split.", file);
@@ -188,23 +213,23 @@ Split load_split(const toml::table& doc, const std::vector<std::uint64_t>& seeds
         const auto at = place(file, list->source());
         const auto* arr = list->as_array();
         if (arr == nullptr) {
-            throw UsageError(fmt::format("wrong type for 'split.{}' at {}: expected a list of traffic seeds", name, at));
+            throw Error(fmt::format("wrong type for 'split.{}' at {}: expected a list of traffic seeds", name, at));
         }
         std::vector<std::uint64_t> mine;
         for (const auto& e : *arr) {
             const auto i = e.as_integer();
             const auto where = place(file, e.source());
             if (i == nullptr || i->get() < 0) {
-                throw UsageError(fmt::format("wrong type for 'split.{}' at {}: expected whole traffic seeds >= 0",
+                throw Error(fmt::format("wrong type for 'split.{}' at {}: expected whole traffic seeds >= 0",
                                              name, where));
             }
             const auto seed = static_cast<std::uint64_t>(i->get());
             if (std::find(seeds.begin(), seeds.end(), seed) == seeds.end()) {
-                throw UsageError(fmt::format("invalid seed {} in 'split.{}' at {}: not one of 'traffic.seeds' {}", seed,
+                throw Error(fmt::format("invalid seed {} in 'split.{}' at {}: not one of 'traffic.seeds' {}", seed,
                                              name, where, seeds_text(seeds)));
             }
             if (const auto it = taken.find(seed); it != taken.end()) {
-                throw UsageError(fmt::format("seed {} in 'split.{}' at {} is also in 'split.{}' at {}: a traffic seed "
+                throw Error(fmt::format("seed {} in 'split.{}' at {} is also in 'split.{}' at {}: a traffic seed "
                                              "belongs to one split",
                                              seed, name, where, it->second.first, it->second.second));
             }
@@ -221,13 +246,13 @@ Split load_split(const toml::table& doc, const std::vector<std::uint64_t>& seeds
 SweepSpec load_sweep(const fs::path& path) {
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) {
-        throw UsageError(fmt::format("cannot read sweep '{}': no such file", path.string()));
+        throw Error(fmt::format("cannot read sweep '{}': no such file", path.string()));
     }
     toml::table doc;
     try {
         doc = toml::parse_file(path.string());
     } catch (const toml::parse_error& e) {
-        throw UsageError(fmt::format("cannot parse {}: {}", place(path, e.source()), e.description()));
+        throw Error(fmt::format("cannot parse {}: {}", place(path, e.source()), e.description()));
     }
     check_keys(doc, {"name", "output", "store", "traffic", "replay", "split"}, "", path);
     SweepSpec s;
@@ -237,7 +262,7 @@ SweepSpec load_sweep(const fs::path& path) {
     if (s.name.empty() || s.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") !=
                               std::string::npos || s.name.front() == '.') {
         const auto* n = doc.get("name");
-        throw UsageError(fmt::format("invalid sweep name '{}' at {}: use letters, digits, '.', '_' and '-'", s.name,
+        throw Error(fmt::format("invalid sweep name '{}' at {}: use letters, digits, '.', '_' and '-'", s.name,
                                      n ? place(path, n->source()) : path.string()));
     }
     // Paths in the file are the file's: they resolve against its folder.
@@ -250,21 +275,14 @@ SweepSpec load_sweep(const fs::path& path) {
     const toml::table empty;
     const auto* traffic = doc["traffic"].as_table();
     const auto& tr = traffic != nullptr ? *traffic : empty;
-    check_keys(tr, {"densities", "seeds", "duration", "warmup", "aggressive", "emergency"}, "traffic.", path);
-    s.densities = numbers(tr, "densities", path, {});
-    if (s.densities.empty()) {
-        throw UsageError(fmt::format("missing 'traffic.densities' in {}", path.string()));
-    }
-    const traffic::Parameters defaults;
-    s.seeds = whole_numbers(tr, "seeds", path, {1});
-    s.durations_ms = seconds_ms(tr, "duration", path, defaults.duration_ms);
-    s.warmups_ms = seconds_ms(tr, "warmup", path, defaults.warmup_ms);
-    s.aggressive_shares = numbers(tr, "aggressive", path, {defaults.aggressive_share});
-    s.emergency_shares = numbers(tr, "emergency", path, {defaults.emergency_share});
+    s.runs = traffic_runs(tr, path);
     for (const auto& [k, node] : tr) {
         s.traffic_places[std::string(k.str())] = place(path, node.source());
     }
-    s.split = load_split(doc, s.seeds, path);
+    std::vector<std::uint64_t> seeds;
+    for (const auto& run : s.runs)
+        if (std::find(seeds.begin(), seeds.end(), run.seed) == seeds.end()) seeds.push_back(run.seed);
+    s.split = load_split(doc, seeds, path);
 
     const auto* replay = doc["replay"].as_table();
     const auto& rp = replay != nullptr ? *replay : empty;
@@ -272,34 +290,41 @@ SweepSpec load_sweep(const fs::path& path) {
     if (auto c = rp["config"].value<std::string>()) {
         s.base_config = path.parent_path() / *c;
     }
-    s.dataset_seeds = whole_numbers(rp, "seeds", path, {});
+    s.dataset_seeds = whole_numbers(rp, "seeds", "replay.", path);
     s.per_vehicle = rp["per_vehicle"].value_or(false);
 
-    // Every value of the grid is checked against a config now, not when its job runs.
-    Config base = s.base_config.empty() ? Config{} : load_config(s.base_config);
-    if (const auto* grid = rp["grid"].as_table()) {
-        for (const auto& [k, node] : *grid) {
-            const std::string key(k.str());
-            const auto where = place(path, k.source());
-            const auto* list = node.as_array();
-            if (list == nullptr || list->empty()) {
-                throw UsageError(fmt::format("'replay.grid.\"{}\"' at {} needs a non-empty list of values", key, where));
-            }
-            const bool list_valued = value_text(base, key).starts_with('[');
-            SweepSpec::Axis axis{key, {}, fmt::format("{} (replay.grid)", where)};
-            for (const auto& v : *list) {
-                if (list_valued && !v.is_array()) {
-                    throw UsageError(fmt::format(
-                        "'replay.grid.\"{}\"' at {}: the key holds a list, so give a list of lists", key, where));
+    // Every value of the grid is checked against a config now, not when its
+    // job runs.
+    as_file_content([&] {
+        Config base = s.base_config.empty() ? Config{} : load_config(s.base_config);
+        if (const auto* grid = rp["grid"].as_table()) {
+            for (const auto& [k, node] : *grid) {
+                const std::string key(k.str());
+                const auto where = place(path, k.source());
+                const auto* list = node.as_array();
+                if (list == nullptr || list->empty()) {
+                    throw Error(fmt::format("'replay.grid.\"{}\"' at {} needs a non-empty list of values", key, where));
                 }
-                const auto text = value_toml(v);
-                Config probe = base;
-                apply_value_text(probe, key, text, axis.where);  // the key and the value's type
-                axis.values.push_back(text);
+                SweepSpec::Axis axis{key, {}, fmt::format("{} (replay.grid)", where)};
+                if (const auto keys = config_keys(); std::find(keys.begin(), keys.end(), key) == keys.end()) {
+                    Config probe = base;
+                    apply_value_text(probe, key, value_toml(*list->get(0)), axis.where);  // names the key and its place
+                }
+                const bool list_valued = value_text(base, key).starts_with('[');
+                for (const auto& v : *list) {
+                    if (list_valued && !v.is_array()) {
+                        throw Error(fmt::format(
+                            "'replay.grid.\"{}\"' at {}: the key holds a list, so give a list of lists", key, where));
+                    }
+                    const auto text = value_toml(v);
+                    Config probe = base;
+                    apply_value_text(probe, key, text, axis.where);  // the key and the value's type
+                    axis.values.push_back(text);
+                }
+                s.grid.push_back(std::move(axis));
             }
-            s.grid.push_back(std::move(axis));
         }
-    }
+    });
     return s;
 }
 
@@ -368,14 +393,17 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
     for (const auto& variant : variants) {
         for (const auto& dataset_seed : seeds) {
             Config c = base;
-            for (const auto& [k, v] : variant) {
-                const auto axis = std::find_if(spec.grid.begin(), spec.grid.end(), [&](const auto& a) { return a.key == k; });
-                apply_value_text(c, k, v, axis->where);
-            }
-            if (dataset_seed) {
-                c.seed = *dataset_seed;
-            }
-            validate(c);  // the combination, once every grid value is in
+            as_file_content([&] {
+                for (const auto& [k, v] : variant) {
+                    const auto axis =
+                        std::find_if(spec.grid.begin(), spec.grid.end(), [&](const auto& a) { return a.key == k; });
+                    apply_value_text(c, k, v, axis->where);
+                }
+                if (dataset_seed) {
+                    c.seed = *dataset_seed;
+                }
+                validate(c);  // the combination, once every grid value is in
+            });
             Replay r;
             r.text = normalised_text(c);
             r.config_file = in_store(store, fs::path("configs") / (short_digest(sha256_hex(r.text)) + ".toml"));
@@ -391,21 +419,19 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
     std::sort(plan.configs.begin(), plan.configs.end());
     plan.configs.erase(std::unique(plan.configs.begin(), plan.configs.end()), plan.configs.end());
 
-    for (double density : spec.densities)
-    for (auto seed : spec.seeds)
-    for (auto duration : spec.durations_ms)
-    for (auto warmup : spec.warmups_ms)
-    for (double aggressive : spec.aggressive_shares)
-    for (double emergency : spec.emergency_shares) {
-        traffic::RunInputs inputs{{density, seed, duration, warmup, aggressive, emergency}, sumo_version,
-                                  scenario_sha256};
-        if (const auto problem = traffic::check(inputs.parameters)) {
+    for (const auto& parameters : spec.runs) {
+        traffic::RunInputs inputs{parameters, sumo_version, scenario_sha256};
+        if (const auto problem = traffic::check(parameters)) {
             throw traffic_problem(spec, *problem);
         }
-        const std::vector<std::pair<std::string, std::string>> traffic_params{
-            {"density", number_text(density)},      {"traffic_seed", std::to_string(seed)},
-            {"duration_s", seconds_text(duration)}, {"warmup_s", seconds_text(warmup)},
-            {"aggressive", number_text(aggressive)}, {"emergency", number_text(emergency)}};
+        std::vector<std::pair<std::string, std::string>> traffic_params;
+        traffic::for_each_parameter(
+            [&](const traffic::ParameterInfo& info, const auto& v) {
+                traffic_params.emplace_back(info.index_key, traffic::value_text(v));
+            },
+            parameters);
+        const auto chain = fmt::format("density {} seed {}", traffic::value_text(parameters.density_veh_per_km),
+                                       parameters.seed);
 
         SweepJob run;
         run.kind = "traffic";
@@ -414,17 +440,16 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
         run.output = in_store(store, fs::path("runs") / short_digest(run.key));
         // The planned SUMO and scenario travel with the job: a node that has
         // others exits 1 saying which, instead of making a run under this key.
-        run.args = {"traffic", "--density", number_text(density), "--seed", std::to_string(seed),
-                    "--duration", seconds_text(duration), "--warmup", seconds_text(warmup),
-                    "--aggressive", number_text(aggressive), "--emergency", number_text(emergency),
-                    "--expect-sumo", sumo_version, "--expect-scenario", scenario_sha256,
-                    "-o", run.output.string()};
+        run.args = {"traffic"};
+        for (auto& a : traffic::command_args(parameters)) run.args.push_back(std::move(a));
+        run.args.insert(run.args.end(), {"--expect-sumo", sumo_version, "--expect-scenario", scenario_sha256, "-o",
+                                         run.output.string()});
         // The trace is content-addressed: one present under its name is this run's.
         const auto ingest_key = sha256_hex(fmt::format("ingest\n{}\ncontent hash {}\n{}\n", formats::trace_layout,
                                                        formats::content_hash_version, run.key));
         const auto trace = in_store(store, fs::path("traces") / (short_digest(ingest_key) + ".h5"));
         run.args.insert(run.args.end(), {"--trace-if-missing", trace.string()});
-        run.label = fmt::format("traffic density {} seed {}", number_text(density), seed);
+        run.label = "traffic " + chain;
         run.parameters = traffic_params;
         const auto run_index = plan.jobs.size();
         plan.jobs.push_back(run);
@@ -439,7 +464,7 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
         ingest.args = {"ingest", run.output.string(), "-o", ingest.output.string(), "--if-missing"};
         ingest.inputs = {run.output};
         ingest.depends = {run_index};
-        ingest.label = fmt::format("ingest density {} seed {}", number_text(density), seed);
+        ingest.label = "ingest " + chain;
         ingest.parameters = traffic_params;
         const auto ingest_index = plan.jobs.size();
         plan.jobs.push_back(ingest);
@@ -460,7 +485,7 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
             r.depends = {ingest_index};
             r.parameters = traffic_params;
             r.parameters.insert(r.parameters.end(), replay.parameters.begin(), replay.parameters.end());
-            r.label = fmt::format("replay density {} seed {}{}", number_text(density), seed, replay.label);
+            r.label = fmt::format("replay {}{}", chain, replay.label);
             plan.jobs.push_back(std::move(r));
         }
     }

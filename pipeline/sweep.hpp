@@ -9,6 +9,7 @@
 // local process pool; Snakemake or Slurm through jobs.json) runs the plan.
 
 #include "pipeline/plan.hpp"
+#include "traffic/parameters.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -26,14 +27,11 @@ struct SweepSpec {
     std::filesystem::path output_dir;  // jobs.json, index.json, sweep/, logs/
     std::filesystem::path store_dir;   // runs/, traces/, configs/, datasets/; empty: output_dir
 
-    // [traffic]: every combination is one SUMO run.
-    std::vector<double> densities;
-    std::vector<std::uint64_t> seeds;
-    std::vector<std::int64_t> durations_ms;
-    std::vector<std::int64_t> warmups_ms;
-    std::vector<double> aggressive_shares;
-    std::vector<double> emergency_shares;
-    std::map<std::string, std::string> traffic_places;  // key -> "file:line:column" of its value
+    // [traffic]: a value or a list of values for each traffic parameter
+    // (traffic/parameters.hpp); every combination is one SUMO run, the
+    // table's first parameter varying slowest.
+    std::vector<traffic::Parameters> runs;
+    std::map<std::string, std::string> traffic_places;  // sweep key -> "file:line:column" of its value
 
     // [replay]: the base config and the grid of keys given lists of values
     // (each value kept as TOML text, e.g. "500.0" or "[0.0, 90.0, 0.0, 90.0]").

@@ -5,6 +5,7 @@
 #include "formats/layout.hpp"
 #include "formats/trace.hpp"
 #include "pipeline/score.hpp"
+#include "pipeline/traffic.hpp"
 #include "pipeline/validate.hpp"
 #include "release/release.hpp"
 #include "traffic/manifest.hpp"
@@ -44,7 +45,7 @@ json describe_file(const std::filesystem::path& path) {
             j["steps"] = i.step_count;
             j["records"] = i.record_count;
             j["vehicles"] = i.vehicle_count;
-            if (i.traffic) j["traffic"] = traffic::parameters_json(i.traffic->parameters);
+            if (const auto run = pipeline::run_inputs(i.traffic, path)) j["traffic"] = traffic::parameters_json(run->parameters);
         }
         return j.dump();
     }));

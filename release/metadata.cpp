@@ -8,8 +8,10 @@
 #include "formats/layout.hpp"
 #include "formats/trace.hpp"
 #include "models/version.hpp"
+#include "traffic/parameters.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
@@ -71,7 +73,7 @@ std::string abstract(const ReleaseRecord& r) {
     std::set<double> densities;
     for (const auto& run : r.runs) densities.insert(run.inputs.parameters.density_veh_per_km);
     std::string d;
-    for (const auto v : densities) d += (d.empty() ? "" : ", ") + fmt::format("{:g}", v);
+    for (const auto v : densities) d += (d.empty() ? "" : ", ") + traffic::value_text(v);
     return fmt::format(
         "Machine-learning datasets for placing UAVs (drones) over a highway: {} datasets of the observations of "
         "each UAV every 0.4 s (position, vehicles served, mean request delay, energy, risky and blocking time) and "
@@ -114,11 +116,8 @@ std::string number(const json& v, const char* format = "{:.4g}") {
 }
 
 std::string run_command(const RunRecord& run) {
-    const auto& p = run.inputs.parameters;
-    return fmt::format("davn traffic --density {} --seed {} --duration {} --warmup {} --aggressive {} --emergency "
-                       "{} -o {}",
-                       p.density_veh_per_km, p.seed, seconds_text(p.duration_ms), seconds_text(p.warmup_ms),
-                       p.aggressive_share, p.emergency_share, run_path(run));
+    return fmt::format("davn traffic {} -o {}", fmt::join(traffic::command_args(run.inputs.parameters), " "),
+                       run_path(run));
 }
 
 } // namespace
@@ -174,8 +173,8 @@ std::string datasheet(const ReleaseRecord& r, const fs::path& bag) {
     for (const auto& d : r.datasets) {
         const auto* run = r.run_of(r.trace(d.trace));
         o += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} | {} | `{}` |\n", d.name,
-                         run ? fmt::format("{:g}", run->inputs.parameters.density_veh_per_km) : "-",
-                         run ? fmt::format("{}", run->inputs.parameters.seed) : "-", d.trajectory_source, d.steps,
+                         run ? traffic::value_text(run->inputs.parameters.density_veh_per_km) : "-",
+                         run ? traffic::value_text(run->inputs.parameters.seed) : "-", d.trajectory_source, d.steps,
                          d.uavs, number(d.score.value("coverage", json())),
                          d.score.value("mean_delay_s", json()).is_number()
                              ? fmt::format("{:.3f}", d.score.at("mean_delay_s").get<double>() * 1e6)
@@ -218,17 +217,24 @@ std::string datasheet(const ReleaseRecord& r, const fs::path& bag) {
                                                 "folder.\n", s);
     for (const auto& b : builds) o += fmt::format("- Datasets: {}.\n", b);
     if (!r.runs.empty()) {
-        o += "\n| run | veh/km | seed | duration (s) | warm-up (s) | aggressive | emergency | vehicles | steps |\n"
-             "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        // One column per traffic parameter, then what the run made.
+        std::string head = "\n| run |", rule = "|---|";
+        traffic::for_each_parameter(
+            [&](const traffic::ParameterInfo& info, const auto&) {
+                head += fmt::format(" {} |", info.heading);
+                rule += "---:|";
+            },
+            traffic::Parameters{});
+        o += head + " vehicles | steps |\n" + rule + "---:|---:|\n";
         for (const auto& run : r.runs) {
-            const auto& p = run.inputs.parameters;
             const TraceRecord* t = nullptr;
             for (const auto& x : r.traces) {
                 if (x.run == run.name) t = &x;
             }
-            o += fmt::format("| `{}` | {:g} | {} | {} | {} | {:g} | {:g} | {} | {} |\n", run.name, p.density_veh_per_km,
-                             p.seed, seconds_text(p.duration_ms), seconds_text(p.warmup_ms), p.aggressive_share,
-                             p.emergency_share, t ? t->vehicles : 0, t ? t->steps : 0);
+            o += fmt::format("| `{}` |", run.name);
+            traffic::for_each_parameter([&](const traffic::ParameterInfo&, const auto& v) { o += fmt::format(" {} |", traffic::value_text(v)); },
+                                        run.inputs.parameters);
+            o += fmt::format(" {} | {} |\n", t ? t->vehicles : 0, t ? t->steps : 0);
         }
     }
     // Replay parameters: those every dataset shares, then those that vary.

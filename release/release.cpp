@@ -330,16 +330,23 @@ json inspect_file(const fs::path& path, bool dataset) {
     return j;
 }
 
-// d075-s1: density (three digits before the point) and traffic seed, and
-// the other traffic parameters where the release's runs differ in them.
+// d075-s1: each traffic parameter's label and value (a whole density with
+// three digits before the point), the density and seed always, the others
+// where the release's runs differ in them.
 std::string run_label(const traffic::Parameters& p, const std::set<std::string>& varying) {
-    const auto d = p.density_veh_per_km;
-    auto label = d == std::floor(d) && d < 1000 ? fmt::format("d{:03}", static_cast<int>(d)) : fmt::format("d{:g}", d);
-    label += fmt::format("-s{}", p.seed);
-    if (varying.contains("duration")) label += fmt::format("-t{}", seconds_text(p.duration_ms));
-    if (varying.contains("warmup")) label += fmt::format("-w{}", seconds_text(p.warmup_ms));
-    if (varying.contains("aggressive")) label += fmt::format("-a{:g}", p.aggressive_share);
-    if (varying.contains("emergency")) label += fmt::format("-e{:g}", p.emergency_share);
+    std::string label;
+    traffic::for_each_parameter(
+        [&]<class T>(const traffic::ParameterInfo& info, const T& v) {
+            const bool always = &info == &traffic::parameter::density || &info == &traffic::parameter::seed;
+            if (!always && !varying.contains(std::string(info.name))) return;
+            auto text = traffic::value_text(v);
+            if constexpr (std::is_same_v<T, double>) {
+                if (&info == &traffic::parameter::density && v == std::floor(v) && v < 1000)
+                    text = fmt::format("{:03}", static_cast<int>(v));
+            }
+            label += fmt::format("{}{}{}", label.empty() ? "" : "-", info.label, text);
+        },
+        p);
     return label;
 }
 
@@ -355,10 +362,15 @@ std::string slug(const std::string& s) {
     return out;
 }
 
-// The parameters of a sweep's index that are not traffic parameters: the
-// replay grid (and the dataset seed).
-const std::set<std::string> traffic_keys = {"density", "traffic_seed", "duration_s", "warmup_s", "aggressive",
-                                            "emergency", "seed"};
+// The parameters of a sweep's index that are not the replay grid: the
+// traffic parameters and the dataset seed.
+bool grid_key(const std::string& key) {
+    if (key == "seed") return false;
+    for (const auto& info : traffic::parameter_infos()) {
+        if (info.index_key == key) return false;
+    }
+    return true;
+}
 
 // The variant part of each dataset's name: the values of the replay grid
 // (a word as it is, a number with its key's last part, a list by its place
@@ -367,7 +379,7 @@ std::vector<std::string> variant_labels(const std::vector<Source>& sources, cons
     std::map<std::string, std::vector<std::string>> values;  // grid key -> distinct values, in first-seen order
     for (const auto& s : sources) {
         for (const auto& [k, v] : s.parameters.items()) {
-            if (traffic_keys.contains(k)) continue;
+            if (!grid_key(k)) continue;
             auto& list = values[k];
             if (std::find(list.begin(), list.end(), v.dump()) == list.end()) list.push_back(v.dump());
         }
@@ -575,14 +587,14 @@ ReleaseResult make_release(const ReleaseOptions& options) {
     // Names.
     std::set<std::string> varying;
     {
-        std::map<std::string, std::set<std::string>> seen;
+        std::map<std::string, std::set<std::string>> seen;  // parameter -> its values' texts
         for (const auto& m : manifests) {
             if (!m) continue;
-            const auto& p = m->inputs.parameters;
-            seen["duration"].insert(std::to_string(p.duration_ms));
-            seen["warmup"].insert(std::to_string(p.warmup_ms));
-            seen["aggressive"].insert(fmt::format("{}", p.aggressive_share));
-            seen["emergency"].insert(fmt::format("{}", p.emergency_share));
+            traffic::for_each_parameter(
+                [&](const traffic::ParameterInfo& info, const auto& v) {
+                    seen[std::string(info.name)].insert(traffic::value_text(v));
+                },
+                m->inputs.parameters);
         }
         for (const auto& [k, v] : seen) {
             if (v.size() > 1) varying.insert(k);

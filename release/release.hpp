@@ -7,7 +7,7 @@
 // what it holds, data/release.json (format davn-release/1), which
 // `davn verify` checks the files against and regenerates from.
 
-#include "traffic/run.hpp"
+#include "traffic/parameters.hpp"
 
 #include <nlohmann/json.hpp>
 

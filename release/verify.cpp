@@ -261,22 +261,28 @@ void check_contents(const fs::path& bag, const ReleaseRecord& rec, const std::se
             // config keys against the config, traffic against the trace.
             const auto values = config_values(text);
             const json traffic = t != traces.end() ? t->second.value("traffic", json()) : json();
-            const std::map<std::string, std::pair<std::string, double>> traffic_keys{
-                {"density", {"density_veh_per_km", 1.0}}, {"traffic_seed", {"seed", 1.0}},
-                {"duration_s", {"duration_ms", 1000.0}},   {"warmup_s", {"warmup_ms", 1000.0}},
-                {"aggressive", {"aggressive_share", 1.0}}, {"emergency", {"emergency_share", 1.0}}};
+            // The trace's parameters as the record writes them (a sweep's index).
+            std::map<std::string, std::pair<std::string, std::string>> traffic_values;  // index key -> (json key, text)
+            if (traffic.is_object()) {
+                const auto p = traffic::parameters_from_json(traffic);
+                traffic::for_each_parameter(
+                    [&](const traffic::ParameterInfo& info, const auto& v) {
+                        traffic_values[std::string(info.index_key)] = {std::string(info.json_key),
+                                                                       traffic::value_text(v)};
+                    },
+                    p);
+            }
             for (const auto& [k, v] : d.parameters.items()) {
                 if (const auto c = values.find(k); c != values.end()) {
                     if (json_text(v) != c->second) {
                         wrong.push_back(fmt::format("data/release.json gives {} = {}, its config {}", k, json_text(v),
                                                     c->second));
                     }
-                } else if (const auto tk = traffic_keys.find(k); tk != traffic_keys.end() && traffic.is_object()) {
-                    if (!v.is_number() || v.get<double>() * tk->second.second !=
-                                              traffic.at(tk->second.first).get<double>()) {
+                } else if (const auto tv = traffic_values.find(k); tv != traffic_values.end()) {
+                    if (json_text(v) != tv->second.second) {
                         wrong.push_back(fmt::format("data/release.json gives {} = {}, its trace {} = {}", k,
-                                                    json_text(v), tk->second.first,
-                                                    json_text(traffic.at(tk->second.first))));
+                                                    json_text(v), tv->second.first,
+                                                    json_text(traffic.at(tv->second.first))));
                     }
                 }
             }
@@ -462,13 +468,10 @@ void regenerate_from_scratch(const fs::path& bag, const ReleaseRecord& rec, cons
         const auto run_dir = work.path / "runs" / run->name;
         fs::create_directories(run_dir.parent_path());
         fs::create_directories(work.path / "traces");
-        jobs.push_back(davn_job(o.davn_binary,
-                                {"traffic", "--density", fmt::format("{}", p.density_veh_per_km), "--seed",
-                                 std::to_string(p.seed), "--duration", seconds_text(p.duration_ms), "--warmup",
-                                 seconds_text(p.warmup_ms), "--aggressive", fmt::format("{}", p.aggressive_share),
-                                 "--emergency", fmt::format("{}", p.emergency_share), "--scenario",
-                                 (bag / run_path(*run) / "scenario").string(), "-o", run_dir.string()},
-                                work.path / ("traffic-" + run->name + ".log"), run_path(*run)));
+        std::vector<std::string> args{"traffic"};
+        for (auto& a : traffic::command_args(p)) args.push_back(std::move(a));
+        args.insert(args.end(), {"--scenario", (bag / run_path(*run) / "scenario").string(), "-o", run_dir.string()});
+        jobs.push_back(davn_job(o.davn_binary, args, work.path / ("traffic-" + run->name + ".log"), run_path(*run)));
         jobs.push_back(davn_job(o.davn_binary,
                                 {"ingest", run_dir.string(), "-o", (work.path / "traces" / (t.name + ".h5")).string()},
                                 work.path / ("ingest-" + t.name + ".log"), trace_path(t), {jobs.size() - 1}));

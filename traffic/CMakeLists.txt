@@ -1,13 +1,14 @@
 # SPDX-License-Identifier: MIT
-# The traffic stage: SUMO runs of the ring scenario, their routes, the run
-# check and the manifest.
+# The traffic stage: SUMO runs of the ring scenario, their parameters,
+# routes, the run check and the manifest. It reads SUMO's files through
+# RunReader (run.hpp), which pipeline/ gives it: traffic/ needs common/ only.
 add_library(davn_traffic STATIC
+  parameters.cpp
   scenario.cpp
   routes.cpp
   sumo.cpp
   run.cpp
-  fcd_stream.cpp
   manifest.cpp)
 target_include_directories(davn_traffic PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(davn_traffic
-  PUBLIC davn_ingest davn_common nlohmann_json::nlohmann_json)
+  PUBLIC davn_common nlohmann_json::nlohmann_json)

@@ -15,23 +15,6 @@ namespace davn::traffic {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-json parameters_json(const Parameters& p) {
-    return {{"density_veh_per_km", p.density_veh_per_km}, {"seed", p.seed},
-            {"duration_ms", p.duration_ms},               {"warmup_ms", p.warmup_ms},
-            {"aggressive_share", p.aggressive_share},     {"emergency_share", p.emergency_share}};
-}
-
-Parameters parameters_from_json(const json& j) {
-    Parameters p;
-    p.density_veh_per_km = j.at("density_veh_per_km").get<double>();
-    p.seed = j.at("seed").get<std::uint64_t>();
-    p.duration_ms = j.at("duration_ms").get<std::int64_t>();
-    p.warmup_ms = j.at("warmup_ms").get<std::int64_t>();
-    p.aggressive_share = j.at("aggressive_share").get<double>();
-    p.emergency_share = j.at("emergency_share").get<double>();
-    return p;
-}
-
 std::string manifest_text(const Manifest& m) {
     const auto& p = m.inputs.parameters;
     json j;

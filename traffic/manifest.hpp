@@ -1,12 +1,10 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// A run folder's manifest.json, format davn-traffic-run/1 (docs/TRAFFIC.md):
+// A run folder's manifest.json, format davn-traffic-run/3 (docs/TRAFFIC.md):
 // the record of one traffic run. Written by run_traffic, read by ingest.
 
 #include "traffic/run.hpp"
-
-#include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <filesystem>
@@ -33,13 +31,6 @@ struct Recording {
     double radius_min_m = 0.0, radius_max_m = 0.0;
 };
 
-// How fcd.xml.gz was compressed (v3; SUMO's own zlib before).
-struct Compression {
-    std::string library;  // "libdeflate 1.14"
-    int level = 0;
-    std::uint64_t member_bytes = 0;
-};
-
 struct Manifest {
     std::string status = "running";  // "ok" or "failed" once written
     std::string failure;             // why, when failed
@@ -53,14 +44,9 @@ struct Manifest {
     std::optional<Recording> recording;
     std::uint64_t collision_records = 0;
     std::string clock;               // SUMO's frozen clock; empty in v1 manifests
-    std::optional<Compression> fcd_compression;  // absent before v3
+    std::optional<Compression> fcd_compression;  // absent before v3 (SUMO's own zlib)
     std::map<std::string, std::string> files;  // path in the folder -> sha256, the manifest excepted
 };
-
-// A run's parameters as the manifest's "parameters" hold them (step_ms
-// aside), and back; davn::Error (through nlohmann) on a missing key.
-nlohmann::json parameters_json(const Parameters& p);
-Parameters parameters_from_json(const nlohmann::json& j);
 
 // The manifest as JSON text (keys sorted, two-space indent, final newline).
 std::string manifest_text(const Manifest& m);

@@ -8,12 +8,6 @@
 #include "common/sha256.hpp"
 #include "common/text.hpp"
 #include "common/version.hpp"
-#include "ingest/collisions.hpp"
-#include "ingest/fcd_check.hpp"
-#include "ingest/fcd_reader.hpp"
-#include "ingest/gzip.hpp"
-#include "ingest/source.hpp"
-#include "traffic/fcd_stream.hpp"
 #include "traffic/manifest.hpp"
 #include "traffic/scenario.hpp"
 #include "traffic/sumo.hpp"
@@ -32,10 +26,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string share_text(double v) { return fmt::format("{}", v); }
-
 // The exact SUMO configuration of a run (its run.sumocfg).
-std::string sumo_config(const Parameters& p) {
+std::string sumo_config(const Parameters& p, const std::string& fcd_attributes) {
     return fmt::format(
         R"(<?xml version="1.0" encoding="UTF-8"?>
 <!-- Written by davn traffic: the exact SUMO configuration of this run. -->
@@ -75,7 +67,7 @@ std::string sumo_config(const Parameters& p) {
 )",
         fmt::arg("end", seconds_text(p.warmup_ms + p.duration_ms)), fmt::arg("step", seconds_text(step_ms)),
         fmt::arg("seed", p.seed), fmt::arg("begin", seconds_text(p.warmup_ms)),
-        fmt::arg("attributes", ingest::fcd_vehicle_attributes), fmt::arg("fcd", fcd_fifo_name));
+        fmt::arg("attributes", fcd_attributes), fmt::arg("fcd", fcd_fifo_name));
 }
 
 // Every regular file under `dir` except the manifest, by relative path;
@@ -108,7 +100,7 @@ std::vector<std::string> last_lines(const fs::path& file, std::size_t n) {
 }
 
 // Why the recorded FCD is not the complete run, or nothing.
-std::optional<std::string> check_fcd(const ingest::FcdScan& s, const Parameters& p, int vehicles) {
+std::optional<std::string> check_fcd(const FcdRecord& s, const Parameters& p, int vehicles) {
     if (!s.closed) {
         return "fcd.xml.gz is not closed (no </fcd-export>)";
     }
@@ -146,13 +138,13 @@ std::optional<std::string> check_fcd(const ingest::FcdScan& s, const Parameters&
 
 // Why collisions.xml is not a complete collision output, or nothing; the
 // number of its records in `count`.
-std::optional<std::string> check_collisions(const fs::path& file, std::uint64_t& count) {
+std::optional<std::string> check_collisions(RunReader& reader, const fs::path& file, std::uint64_t& count) {
     std::error_code ec;
     if (!fs::exists(file, ec)) {
         return "collisions.xml is missing or not closed (SUMO wrote none)";
     }
     try {
-        count = ingest::read_collisions(file).rows.size();
+        count = reader.count_collisions(file);
     } catch (const Error& e) {
         return fmt::format("collisions.xml is missing or not closed ({})", e.what());
     }
@@ -178,253 +170,185 @@ std::string console_extra(const std::string& console, const fs::path& dir) {
 
 } // namespace
 
-std::string job_key(const RunInputs& in) {
-    // Shares and density in "%.17g" round-trip exactly; the string is the
-    // key's definition (docs/TRAFFIC.md). The version names the way davn
-    // turns these into SUMO inputs (routes, config): bump it when that
-    // changes, so sweeps do not reuse runs made the old way.
-    // v2: vehicles evenly spaced on each lane when the lanes do not divide N.
-    // v3: SUMO's clock frozen; the FCD holds only the attributes ingest keeps.
-    // v4: SUMO writes plain FCD into a FIFO; davn compresses it.
-    const auto& p = in.parameters;
-    const auto text = fmt::format(
-        "davn traffic job v4\nsumo {}\nscenario {}\ndensity {:.17g}\nseed {}\nduration_ms {}\n"
-        "warmup_ms {}\nstep_ms {}\naggressive {:.17g}\nemergency {:.17g}\n",
-        in.sumo_version, in.scenario_sha256, p.density_veh_per_km, p.seed, p.duration_ms, p.warmup_ms, step_ms,
-        p.aggressive_share, p.emergency_share);
-    return sha256_hex(text);
-}
+namespace {
 
-std::optional<Problem> check(const Parameters& p) {
-    if (!(p.density_veh_per_km > 0.0) || !std::isfinite(p.density_veh_per_km)) {
-        return Problem{"density", share_text(p.density_veh_per_km), "must be a number above 0"};
-    }
-    if (vehicle_count(p.density_veh_per_km) < 1) {
-        return Problem{"density", share_text(p.density_veh_per_km),
-                       fmt::format("gives no vehicle on the {} km ring", ring_length_km)};
-    }
-    if (!(p.aggressive_share >= 0.0 && p.aggressive_share <= 1.0)) {
-        return Problem{"aggressive", share_text(p.aggressive_share), "must lie in [0, 1]"};
-    }
-    if (!(p.emergency_share >= 0.0 && p.emergency_share <= 1.0)) {
-        return Problem{"emergency", share_text(p.emergency_share), "must lie in [0, 1]"};
-    }
-    if (p.aggressive_share + p.emergency_share > 1.0) {
-        return Problem{"aggressive", share_text(p.aggressive_share), "the shares sum above 1", "emergency",
-                       share_text(p.emergency_share)};
-    }
-    const auto step = seconds_text(step_ms);
-    if (p.duration_ms <= 0 || p.duration_ms % step_ms != 0) {
-        return Problem{"duration", seconds_text(p.duration_ms) + " s",
-                       fmt::format("must be a positive multiple of the {} s step", step)};
-    }
-    if (p.warmup_ms < 0 || p.warmup_ms % step_ms != 0) {
-        return Problem{"warmup", seconds_text(p.warmup_ms) + " s",
-                       fmt::format("must be a non-negative multiple of the {} s step", step)};
-    }
-    // SUMO's --seed is an int: it ignores larger values and runs with its default seed.
-    if (p.seed > 2147483647u) {
-        return Problem{"seed", std::to_string(p.seed), "SUMO takes seeds from 0 to 2147483647"};
-    }
-    return std::nullopt;
-}
+using Env = std::vector<std::pair<std::string, std::optional<std::string>>>;
 
-void validate(const Parameters& p) {
-    if (const auto problem = check(p)) {
-        const auto& q = *problem;
-        throw UsageError(q.other_field.empty()
-                             ? fmt::format("invalid --{} {}: {}", q.field, q.value, q.rule)
-                             : fmt::format("invalid --{} {} with --{} {}: {}", q.field, q.value, q.other_field,
-                                           q.other_value, q.rule));
-    }
-}
-
-RunResult run_traffic(const RunOptions& o) {
-    const auto& p = o.parameters;
-    validate(p);
-    if (o.run_dir.empty()) {
-        throw UsageError("missing -o RUN_DIR");
-    }
-    const auto wall_start = std::chrono::steady_clock::now();
-
-    const fs::path scenario = o.scenario_dir.empty() ? default_scenario_dir() : o.scenario_dir;
-    Manifest manifest;
-    manifest.inputs.parameters = p;
-    manifest.inputs.scenario_sha256 = scenario_hash(scenario);
-    const fs::path sumo = require_sumo();
-    manifest.inputs.sumo_version = program_version(sumo);
-    if (!o.expect_scenario_sha256.empty() && o.expect_scenario_sha256 != manifest.inputs.scenario_sha256) {
+// The manifest of a run about to start: its inputs and the programs that
+// make it. Refuses a planned job on a machine with another SUMO or scenario.
+Manifest start_manifest(const RunOptions& o, const fs::path& scenario, const fs::path& sumo,
+                        const fs::path& netconvert) {
+    Manifest m;
+    m.inputs.parameters = o.parameters;
+    m.inputs.scenario_sha256 = scenario_hash(scenario);
+    m.inputs.sumo_version = program_version(sumo);
+    if (!o.expect_scenario_sha256.empty() && o.expect_scenario_sha256 != m.inputs.scenario_sha256) {
         throw Error(fmt::format("this job was planned for the scenario with sha256 {}, but the scenario at '{}' "
                                 "has {}: plan the sweep again on this machine, or give it the planned scenario",
-                                o.expect_scenario_sha256, scenario.string(), manifest.inputs.scenario_sha256));
+                                o.expect_scenario_sha256, scenario.string(), m.inputs.scenario_sha256));
     }
-    if (!o.expect_sumo_version.empty() && o.expect_sumo_version != manifest.inputs.sumo_version) {
+    if (!o.expect_sumo_version.empty() && o.expect_sumo_version != m.inputs.sumo_version) {
         throw Error(fmt::format("this job was planned for '{}', but '{}' is '{}': plan the sweep again on this "
                                 "machine, or run it where the planned SUMO is",
-                                o.expect_sumo_version, sumo.string(), manifest.inputs.sumo_version));
+                                o.expect_sumo_version, sumo.string(), m.inputs.sumo_version));
     }
+    m.davn_version = version();
+    m.davn_commit = git_commit();
+    m.sumo_program = sumo.string();
+    m.netconvert_program = netconvert.string();
+    m.netconvert_version = program_version(netconvert);
+    m.command_line = o.command_line;
+    m.job = job_key(m.inputs);
+    m.clock = fmt::format("{} UTC (libfaketime)", frozen_clock);
+    m.vehicles = vehicle_quotas(vehicle_count(o.parameters.density_veh_per_km), o.parameters.aggressive_share,
+                                o.parameters.emergency_share);
+    return m;
+}
 
-    // A sweep's runs/ or a cluster job's folder may not exist yet.
-    if (const auto parent = o.run_dir.lexically_normal().parent_path(); !parent.empty()) {
-        std::error_code ec;
-        fs::create_directories(parent, ec);
-        if (ec) throw Error(fmt::format("cannot make folder '{}': {}", parent.string(), ec.message()));
-    }
-    AtomicOutput out(o.run_dir, o.force, AtomicOutput::Kind::directory);
-    const fs::path dir = out.temp_path();
-
-    const fs::path netconvert = require_netconvert();
-    manifest.davn_version = version();
-    manifest.davn_commit = git_commit();
-    manifest.sumo_program = sumo.string();
-    manifest.netconvert_program = netconvert.string();
-    manifest.netconvert_version = program_version(netconvert);
-    manifest.command_line = o.command_line;
-    manifest.job = job_key(manifest.inputs);
-    manifest.clock = fmt::format("{} UTC (libfaketime)", frozen_clock);
-
-    RunResult result;
-    result.counts = vehicle_quotas(vehicle_count(p.density_veh_per_km), p.aggressive_share, p.emergency_share);
-    manifest.vehicles = result.counts;
-
-    // Without SUMO_HOME, SUMO warns that it cannot validate its XML.
-    std::vector<std::pair<std::string, std::optional<std::string>>> env;
+// What SUMO and netconvert run with: the frozen clock, and SUMO_HOME (without
+// it, SUMO warns that it cannot validate its XML).
+Env sumo_env() {
+    Env env;
     std::error_code ec;
     if (std::getenv("SUMO_HOME") == nullptr && fs::is_directory("/usr/share/sumo", ec)) {
         env.emplace_back("SUMO_HOME", "/usr/share/sumo");
     }
     for (auto& v : frozen_clock_env()) env.push_back(std::move(v));
+    return env;
+}
 
-    std::optional<std::string> failure;
-    std::map<std::string, std::string> known_digests;
-    // From SUMO's start until the run is recorded: a signal then (a
-    // scheduler's time-out) ends the run as failed, with the reason.
-    std::optional<SignalForward> forward;
-    try {
-        fs::create_directory(dir / "scenario");
-        for (const char* name : scenario_files) {
-            fs::copy_file(scenario / name, dir / "scenario" / name);
-        }
+// The scenario's files, its network (netconvert), the routes and SUMO's
+// configuration in the run folder `dir`; why not, or nothing.
+std::optional<std::string> prepare_inputs(const fs::path& dir, const fs::path& scenario, const fs::path& netconvert,
+                                          const Env& env, const Parameters& p, const VehicleCounts& counts,
+                                          RunReader& reader) {
+    fs::create_directory(dir / "scenario");
+    for (const char* name : scenario_files) {
+        fs::copy_file(scenario / name, dir / "scenario" / name);
+    }
+    Command nc;
+    nc.program = netconvert;
+    nc.args = netconvert_options();
+    nc.cwd = dir;
+    nc.env = env;
+    const auto built = capture(nc);
+    write_file(dir / "netconvert.log", built.output);
+    if (!built.status.ok()) {
+        return fmt::format("netconvert exited with status {}", built.status.shell_code());
+    }
+    const auto ring = ring_from_lanes(reader.lanes(dir / "ring.net.xml"), dir / "ring.net.xml");
+    double circumference = 0.0;
+    for (const auto& e : ring) {
+        circumference += e.length_m;
+    }
+    const double end_s = static_cast<double>(p.warmup_ms + p.duration_ms) / 1000.0;
+    const int repeat = static_cast<int>(std::ceil(end_s * max_vehicle_speed_mps / circumference)) + 1;
+    const auto plan = plan_routes(counts, p.seed, ring, ring_lanes);
+    write_file(dir / "routes.rou.xml", routes_xml(plan, ring, repeat));
+    write_file(dir / "run.sumocfg", sumo_config(p, reader.fcd_attributes()));
+    return std::nullopt;
+}
 
-        Command nc;
-        nc.program = netconvert;
-        nc.args = netconvert_options();
-        nc.cwd = dir;
-        nc.env = env;
-        const auto built = capture(nc);
-        write_file(dir / "netconvert.log", built.output);
-        if (!built.status.ok()) {
-            failure = fmt::format("netconvert exited with status {}", built.status.shell_code());
-        }
+// The manifest's record of what the FCD held.
+Recording recording_of(const FcdRecord& fcd) {
+    Recording r;
+    r.timesteps = fcd.times_ms.size();
+    if (!fcd.times_ms.empty()) {
+        r.first_time_ms = fcd.times_ms.front();
+        r.last_time_ms = fcd.times_ms.back();
+    }
+    r.records = fcd.records;
+    r.fcd_decompressed_bytes = fcd.xml_bytes;
+    r.radius_min_m = fcd.radius_min_m;
+    r.radius_max_m = fcd.radius_max_m;
+    return r;
+}
 
-        if (!failure) {
-            const auto ring = ring_from_net(dir / "ring.net.xml");
-            double circumference = 0.0;
-            for (const auto& e : ring) {
-                circumference += e.length_m;
-            }
-            const double end_s = static_cast<double>(p.warmup_ms + p.duration_ms) / 1000.0;
-            const int repeat = static_cast<int>(std::ceil(end_s * max_vehicle_speed_mps / circumference)) + 1;
-            const auto plan = plan_routes(result.counts, p.seed, ring, ring_lanes);
-            write_file(dir / "routes.rou.xml", routes_xml(plan, ring, repeat));
-            write_file(dir / "run.sumocfg", sumo_config(p));
-
-            std::optional<Progress> progress;
-            if (o.show_progress) {
-                progress.emplace("sumo", end_s, "s");
-            }
-            // SUMO writes plain XML into a FIFO; davn stores it compressed,
-            // checks it and (with a tap) parses it, all as it passes.
-            FcdStream fcd(dir, o.fcd_tap);
-            manifest.fcd_compression = Compression{ingest::gzip_library(), ingest::fcd_gzip.level,
-                                                   ingest::fcd_gzip.member_bytes};
-            Command run;
-            run.program = sumo;
-            run.args = {"-c", "run.sumocfg"};
-            run.cwd = dir;
-            run.env = env;
-            run.pipe_output = true;
-            run.own_process_group = true;
-            auto child = Process::start(run);
-            std::string console;
-            int stop_signal = 0;
-            ExitStatus sumo_status;
-            {
-                forward.emplace(child);
-                child.read_lines([&](std::string_view line) {
-                    if (line.starts_with("Step #")) {
-                        if (progress) {
-                            progress->update(std::atof(std::string(line.substr(6, 16)).c_str()));
-                        }
-                        return;
-                    }
-                    if (!trim(line).empty()) {
-                        console.append(line);
-                        console.push_back('\n');
-                    }
-                });
-                sumo_status = child.wait();
-                result.sumo_ended = std::chrono::steady_clock::now();
-                manifest.sumo_exit_status = sumo_status.shell_code();
-                stop_signal = forward->received();
-                forward->child_ended();
-            }
-            const auto stored = fcd.finish();
-            if (!stored.sha256.empty()) known_digests[fcd_file_name] = stored.sha256;
+// Runs SUMO in `dir`, its FCD stored through `reader` as it passes; records
+// what happened in `manifest` and `result`; why the run failed, or nothing.
+// `forward` passes signals on to SUMO from its start until the run is
+// recorded.
+std::optional<std::string> run_sumo(const RunOptions& o, const fs::path& dir, const fs::path& sumo, const Env& env,
+                                    RunReader& reader, Manifest& manifest, RunResult& result,
+                                    std::map<std::string, std::string>& known_digests,
+                                    std::optional<SignalForward>& forward) {
+    const auto& p = o.parameters;
+    const double end_s = static_cast<double>(p.warmup_ms + p.duration_ms) / 1000.0;
+    std::optional<Progress> progress;
+    if (o.show_progress) {
+        progress.emplace("sumo", end_s, "s");
+    }
+    // SUMO writes plain XML into a FIFO; the sink stores it compressed and
+    // checks it as it passes.
+    auto fcd = reader.open_fcd(dir / fcd_fifo_name, dir / fcd_file_name);
+    manifest.fcd_compression = fcd->compression();
+    Command run;
+    run.program = sumo;
+    run.args = {"-c", "run.sumocfg"};
+    run.cwd = dir;
+    run.env = env;
+    run.pipe_output = true;
+    run.own_process_group = true;
+    auto child = Process::start(run);
+    std::string console;
+    forward.emplace(child);
+    child.read_lines([&](std::string_view line) {
+        if (line.starts_with("Step #")) {
             if (progress) {
-                progress->finish();
+                progress->update(std::atof(std::string(line.substr(6, 16)).c_str()));
             }
-            if (stop_signal != 0) {
-                failure = fmt::format("stopped by {} while sumo ran", ExitStatus{-1, stop_signal}.text());
-            } else if (manifest.sumo_exit_status != 0) {
-                failure = sumo_status.signal != 0 ? fmt::format("sumo was killed by {}", sumo_status.text())
-                                                  : fmt::format("sumo exited with status {}", sumo_status.code);
-            } else if (stored.failure) {
-                failure = stored.failure;
-            } else {
-                const auto& scan = stored.scan;
-                Recording r;
-                r.timesteps = scan.times_ms.size();
-                if (!scan.times_ms.empty()) {
-                    r.first_time_ms = scan.times_ms.front();
-                    r.last_time_ms = scan.times_ms.back();
-                }
-                r.records = scan.records;
-                r.fcd_decompressed_bytes = scan.bytes;
-                r.radius_min_m = scan.radius_min_m;
-                r.radius_max_m = scan.radius_max_m;
-                manifest.recording = r;
-                failure = check_fcd(scan, p, result.counts.total);
-            }
-            // After the reason above, which a failure to write this must not hide.
-            if (const auto extra = console_extra(console, dir); !extra.empty()) {
-                write_file(dir / "sumo-console.log", extra);
-            }
-            // SUMO writes the collision file as it goes; a run cut short
-            // may leave it without its root's end tag.
-            const auto collisions = check_collisions(dir / "collisions.xml", result.collisions);
-            if (!failure) {
-                failure = collisions;
-            }
+            return;
         }
-    } catch (const std::exception& e) {
-        failure = failure ? fmt::format("{}; {}", *failure, e.what()) : e.what();
-    }
+        if (!trim(line).empty()) {
+            console.append(line);
+            console.push_back('\n');
+        }
+    });
+    const auto sumo_status = child.wait();
+    result.sumo_ended = std::chrono::steady_clock::now();
+    manifest.sumo_exit_status = sumo_status.shell_code();
+    const int stop_signal = forward->received();
+    forward->child_ended();
 
-    if (forward && !failure) {
-        if (const int s = forward->received(); s != 0)
-            failure = fmt::format("stopped by {} after sumo ended", ExitStatus{-1, s}.text());
+    const auto stored = fcd->finish();
+    if (!stored.sha256.empty()) known_digests[fcd_file_name] = stored.sha256;
+    if (progress) {
+        progress->finish();
     }
+    std::optional<std::string> failure;
+    if (stop_signal != 0) {
+        failure = fmt::format("stopped by {} while sumo ran", ExitStatus{-1, stop_signal}.text());
+    } else if (manifest.sumo_exit_status != 0) {
+        failure = sumo_status.signal != 0 ? fmt::format("sumo was killed by {}", sumo_status.text())
+                                          : fmt::format("sumo exited with status {}", sumo_status.code);
+    } else if (stored.failure) {
+        failure = stored.failure;
+    } else {
+        manifest.recording = recording_of(stored);
+        failure = check_fcd(stored, p, result.counts.total);
+    }
+    // After the reason above, which a failure to write this must not hide.
+    if (const auto extra = console_extra(console, dir); !extra.empty()) {
+        write_file(dir / "sumo-console.log", extra);
+    }
+    // SUMO writes the collision file as it goes; a run cut short may leave
+    // it without its root's end tag.
+    const auto collisions = check_collisions(reader, dir / "collisions.xml", result.collisions);
+    return failure ? failure : collisions;
+}
 
-    // A tap whose FCD never came (netconvert failed) learns the run ended.
-    if (o.fcd_tap) o.fcd_tap->abort(failure ? *failure : std::string("the run ended before its FCD did"));
+// Writes the manifest and commits the run folder, or keeps it as
+// RUN_DIR.failed with the last lines of its logs.
+void record(const RunOptions& o, AtomicOutput& out, Manifest& manifest, RunResult& result,
+            const std::optional<std::string>& failure, const std::map<std::string, std::string>& known_digests) {
+    const fs::path dir = out.temp_path();
     manifest.collision_records = result.collisions;
     result.ok = !failure.has_value();
     manifest.status = result.ok ? "ok" : "failed";
     if (failure) {
         manifest.failure = result.failure = *failure;
     }
-    result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    std::error_code ec;
     try {
         manifest.files = file_hashes(dir, known_digests);
         write_file(dir / "manifest.json", manifest_text(manifest));
@@ -436,22 +360,67 @@ RunResult run_traffic(const RunOptions& o) {
         result.ok = false;
         fs::remove(dir / "manifest.json", ec);
     }
-
     if (result.ok) {
         out.commit();
         result.run_dir = o.run_dir;
-    } else {
-        for (const char* log : {"sumo.log", "sumo-console.log", "netconvert.log"}) {
-            result.log_tail = last_lines(dir / log, 15);
-            if (!result.log_tail.empty()) {
-                break;
-            }
-        }
-        fs::path failed = o.run_dir;
-        failed += ".failed";
-        out.keep_as(failed);
-        result.run_dir = failed;
+        return;
     }
+    for (const char* log : {"sumo.log", "sumo-console.log", "netconvert.log"}) {
+        result.log_tail = last_lines(dir / log, 15);
+        if (!result.log_tail.empty()) {
+            break;
+        }
+    }
+    fs::path failed = o.run_dir;
+    failed += ".failed";
+    out.keep_as(failed);
+    result.run_dir = failed;
+}
+
+} // namespace
+
+RunResult run_traffic(const RunOptions& o, RunReader& reader) {
+    validate(o.parameters);
+    if (o.run_dir.empty()) {
+        throw UsageError("missing -o RUN_DIR");
+    }
+    const auto wall_start = std::chrono::steady_clock::now();
+    const fs::path scenario = o.scenario_dir.empty() ? default_scenario_dir() : o.scenario_dir;
+    const fs::path sumo = require_sumo();
+    const fs::path netconvert = require_netconvert();
+    Manifest manifest = start_manifest(o, scenario, sumo, netconvert);
+
+    // A sweep's runs/ or a cluster job's folder may not exist yet.
+    if (const auto parent = o.run_dir.lexically_normal().parent_path(); !parent.empty()) {
+        std::error_code ec;
+        fs::create_directories(parent, ec);
+        if (ec) throw Error(fmt::format("cannot make folder '{}': {}", parent.string(), ec.message()));
+    }
+    AtomicOutput out(o.run_dir, o.force, AtomicOutput::Kind::directory);
+    const fs::path dir = out.temp_path();
+
+    RunResult result;
+    result.counts = manifest.vehicles;
+    const auto env = sumo_env();
+    std::optional<std::string> failure;
+    std::map<std::string, std::string> known_digests;
+    // From SUMO's start until the run is recorded: a signal then (a
+    // scheduler's time-out) ends the run as failed, with the reason.
+    std::optional<SignalForward> forward;
+    try {
+        failure = prepare_inputs(dir, scenario, netconvert, env, o.parameters, result.counts, reader);
+        if (!failure) {
+            failure = run_sumo(o, dir, sumo, env, reader, manifest, result, known_digests, forward);
+        }
+    } catch (const std::exception& e) {
+        failure = failure ? fmt::format("{}; {}", *failure, e.what()) : e.what();
+    }
+    if (forward && !failure) {
+        if (const int s = forward->received(); s != 0)
+            failure = fmt::format("stopped by {} after sumo ended", ExitStatus{-1, s}.text());
+    }
+    result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    record(o, out, manifest, result, failure, known_digests);
     return result;
 }
 

@@ -3,7 +3,12 @@
 
 // One SUMO run of the ring scenario for one (density, seed), recorded in a
 // run folder with its manifest (docs/TRAFFIC.md).
+//
+// traffic/ starts SUMO and records the run; reading SUMO's XML is ingest's.
+// A run reaches what it reads through RunReader, which pipeline/ gives it
+// (pipeline/traffic.hpp).
 
+#include "traffic/parameters.hpp"
 #include "traffic/routes.hpp"
 
 #include <chrono>
@@ -12,52 +17,60 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <string_view>
 #include <vector>
-
-namespace davn::ingest {
-class ByteQueue;
-}
 
 namespace davn::traffic {
 
-// What a run simulates; the defaults are the report's mix (D2).
-struct Parameters {
-    double density_veh_per_km = 0.0;
-    std::uint64_t seed = 0;
-    std::int64_t duration_ms = 3'600'000;
-    std::int64_t warmup_ms = 0;
-    double aggressive_share = 0.15;
-    double emergency_share = 0.03;
+// How fcd.xml.gz is compressed (the manifest's "fcd_compression").
+struct Compression {
+    std::string library;  // "libdeflate 1.14"
+    int level = 0;
+    std::uint64_t member_bytes = 0;
 };
 
-// Everything a run's recording depends on: two runs with equal inputs give
-// the same FCD (SUMO is deterministic for a seed), apart from SUMO's
-// "generated on" comment.
-struct RunInputs {
-    Parameters parameters;
-    std::string sumo_version;     // "Eclipse SUMO sumo Version 1.15.0"
-    std::string scenario_sha256;  // scenario_hash() of the scenario folder
+// What the run check and the manifest need of the FCD SUMO wrote.
+struct FcdRecord {
+    std::vector<std::int64_t> times_ms;   // each timestep
+    std::vector<std::uint32_t> vehicles;  // records in that timestep
+    bool closed = false;                  // </fcd-export> seen
+    std::uint64_t records = 0;
+    std::uint64_t xml_bytes = 0;
+    double radius_min_m = 0.0, radius_max_m = 0.0;  // of hypot(x, y) over all records
+    std::string sha256;                   // of fcd.xml.gz, once written
+    std::optional<std::string> failure;   // the bytes could not be read, scanned or stored
 };
 
-// The content address of a run: sha256 of its inputs (docs/TRAFFIC.md),
-// recorded as the manifest's "job".
-std::string job_key(const RunInputs& inputs);
-
-// A parameter outside what a run accepts: which one, its value as given,
-// the rule it breaks, and for a rule over two parameters the other one.
-struct Problem {
-    std::string_view field;  // "density", "seed", "duration", "warmup", "aggressive", "emergency"
-    std::string value;
-    std::string rule;
-    std::string_view other_field = {};
-    std::string other_value = {};
+// SUMO's FCD on its way into the run folder, from a FIFO that SUMO writes.
+// The destructor of a sink that was not finished stops it and removes the
+// FIFO.
+class FcdSink {
+public:
+    virtual ~FcdSink() = default;
+    virtual Compression compression() const = 0;
+    // Once SUMO has ended: what it wrote.
+    virtual FcdRecord finish() = 0;
 };
-std::optional<Problem> check(const Parameters& p);
 
-// check() as davn traffic's flags say it: UsageError "invalid --duration
-// 3600.1 s: must be a positive multiple of the 0.4 s step".
-void validate(const Parameters& p);
+// A lane of the network netconvert wrote.
+struct NetLane {
+    std::string id;  // "north_0"
+    double length_m = 0.0;
+};
+
+// What a run reads of SUMO's files.
+class RunReader {
+public:
+    virtual ~RunReader() = default;
+    // SUMO's --fcd-output.attributes: what the FCD must hold.
+    virtual std::string fcd_attributes() const = 0;
+    virtual std::vector<NetLane> lanes(const std::filesystem::path& net) = 0;
+    // Makes `fifo` a FIFO and stores what SUMO writes into it as `file`.
+    virtual std::unique_ptr<FcdSink> open_fcd(const std::filesystem::path& fifo,
+                                              const std::filesystem::path& file) = 0;
+    // The <collision> records of SUMO's collision output; davn::Error when
+    // it is not a complete one.
+    virtual std::uint64_t count_collisions(const std::filesystem::path& file) = 0;
+};
 
 struct RunOptions {
     Parameters parameters;
@@ -70,9 +83,6 @@ struct RunOptions {
     bool force = false;                     // replace an existing run_dir
     std::vector<std::string> command_line;  // recorded in the manifest as given
     bool show_progress = true;
-    // Also receives every byte of the FCD as SUMO writes it (a trace made
-    // during the run); closed with fcd.xml.gz's facts, or aborted.
-    std::shared_ptr<ingest::ByteQueue> fcd_tap;
 };
 
 struct RunResult {
@@ -86,14 +96,18 @@ struct RunResult {
     std::chrono::steady_clock::time_point sumo_ended;  // when SUMO was reaped
 };
 
+// The names of the FCD in a run folder: the FIFO SUMO is configured to
+// write, and the file davn stores it as.
+inline constexpr const char* fcd_fifo_name = "fcd.xml";
+inline constexpr const char* fcd_file_name = "fcd.xml.gz";
+
 // Runs SUMO in a temporary sibling folder and renames it to run_dir when
 // SUMO exited 0 and the FCD is complete (closed, last timestep = last step
 // of the duration, every timestep holding every vehicle, every position on
 // the ring); otherwise keeps it as RUN_DIR.failed with status "failed".
-// SUMO writes the FCD into a FIFO; davn compresses it into fcd.xml.gz and
-// checks it as it passes (traffic/fcd_stream.hpp).
-// Throws davn::UsageError for bad options or an existing run_dir without
-// force, davn::Error when SUMO or netconvert cannot be found.
-RunResult run_traffic(const RunOptions& options);
+// SUMO writes the FCD into a FIFO, which `reader` stores and checks as it
+// passes. Throws davn::UsageError for bad options or an existing run_dir
+// without force, davn::Error when SUMO or netconvert cannot be found.
+RunResult run_traffic(const RunOptions& options, RunReader& reader);
 
 } // namespace davn::traffic

@@ -4,7 +4,7 @@
 #include "common/data.hpp"
 #include "common/error.hpp"
 #include "common/sha256.hpp"
-#include "ingest/net.hpp"
+#include "traffic/run.hpp"
 
 #include <fmt/format.h>
 
@@ -49,8 +49,7 @@ std::string scenario_hash(const fs::path& scenario_dir) {
     return h.hex_digest();
 }
 
-std::vector<RingEdge> ring_from_net(const fs::path& net) {
-    const auto lanes = ingest::read_net_lanes(net);
+std::vector<RingEdge> ring_from_lanes(const std::vector<NetLane>& lanes, const fs::path& net) {
     std::vector<RingEdge> ring;
     for (const char* id : ring_edge_ids) {
         const auto lane = fmt::format("{}_0", id);

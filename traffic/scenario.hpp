@@ -52,8 +52,11 @@ struct RingEdge {
     double length_m = 0.0;
 };
 
-// The ring's edges with the length of their lane 0, read from the network
-// netconvert wrote; davn::Error naming the net when one is missing.
-std::vector<RingEdge> ring_from_net(const std::filesystem::path& net);
+struct NetLane;
+
+// The ring's edges with the length of their lane 0, from the lanes of the
+// network `net` that netconvert wrote; davn::Error naming the net when one
+// is missing.
+std::vector<RingEdge> ring_from_lanes(const std::vector<NetLane>& lanes, const std::filesystem::path& net);
 
 } // namespace davn::traffic

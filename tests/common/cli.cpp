@@ -39,7 +39,7 @@ TEST_CASE("every command-line error has the one davn: error: form", "[cli]") {
         {{"replay", "t.h5"}, "davn: error: --output is required; see 'davn replay --help'\n"},
         {{"replay", "-o", "d.h5"}, "davn: error: TRACE is required; see 'davn replay --help'\n"},
         {{"traffic", "--density", "abc", "--seed", "1", "-o", "x"},
-         "davn: error: could not convert: --density = abc; see 'davn traffic --help'\n"},
+         "davn: error: invalid --density 'abc': expected a number\n"},
         {{"frobnicate"}, "davn: error: unknown subcommand 'frobnicate'; see 'davn --help'\n"},
     };
     for (const auto& row : rows) {

@@ -63,7 +63,7 @@ TEST_CASE("the reader gives the same columns and info for dataset-v1 and dataset
     CHECK(a.leader_attributes);  // the flags read as the bools they were
     CHECK(a.per_vehicle == b.per_vehicle);
     CHECK(a.trajectory_source == b.trajectory_source);
-    REQUIRE(a.traffic.has_value() == b.traffic.has_value());
+    CHECK(a.traffic == b.traffic);
     CHECK(a.content_hash != b.content_hash);  // the layouts differ
 
     const auto ca = v1.read(true);

@@ -4,6 +4,7 @@
 #include "common/process.hpp"
 #include "common/sha256.hpp"
 #include "pipeline/replay.hpp"
+#include "pipeline/traffic.hpp"
 #include "formats/dataset.hpp"
 #include "formats/trace.hpp"
 #include "pipeline/validate.hpp"
@@ -280,7 +281,9 @@ TEST_CASE("a dataset knows the traffic it was made from", "[pipeline][replay][pr
     REQUIRE(run_davn({"replay", (dir / "t.h5").string(), "-o", (dir / "d.h5").string(), "-q"}).status == 0);
     const davn::formats::TraceReader trace(dir / "t.h5");
     const davn::formats::DatasetReader dataset(dir / "d.h5");
-    for (const auto& traffic : {trace.info().traffic, dataset.info().traffic}) {
+    for (const auto& [file, record] : {std::pair{dir / "t.h5", trace.info().traffic},
+                                       std::pair{dir / "d.h5", dataset.info().traffic}}) {
+        const auto traffic = davn::pipeline::run_inputs(record, file);
         REQUIRE(traffic.has_value());
         CHECK(traffic->parameters.density_veh_per_km == 10.0);
         CHECK(traffic->parameters.seed == 1);
@@ -293,7 +296,7 @@ TEST_CASE("a dataset knows the traffic it was made from", "[pipeline][replay][pr
     }
     // FCD recorded elsewhere has no traffic run to tell of.
     const auto fcd = make_trace(dir, {}, "plain.h5");
-    CHECK_FALSE(davn::formats::TraceReader(fcd).info().traffic.has_value());
+    CHECK(davn::formats::TraceReader(fcd).info().traffic.empty());
 }
 
 TEST_CASE("replay says what it was given when that is not a trace", "[pipeline][replay][errors]") {

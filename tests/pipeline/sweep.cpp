@@ -95,30 +95,37 @@ TEST_CASE("a sweep runs each stage once and reuses what is stored", "[pipeline][
     }
 }
 
-TEST_CASE("sweep file errors exit 2 and name the key", "[pipeline][sweep][errors]") {
+TEST_CASE("sweep file errors exit 1 and name the key", "[pipeline][sweep][errors]") {
     TempDir dir;
     auto check = [&](const std::string& text, const std::string& message) {
         davn::test::write_file(dir / "s.toml", text);
         const auto r = run_davn({"sweep", (dir / "s.toml").string(), "-o", (dir / "out").string()});
-        CHECK(r.status == 2);
+        CHECK(r.status == 1);
         CHECK_THAT(r.err, Catch::Contains(message));
     };
     check("[traffic]\ndensities = [10]\nspeed = 3\n", "unknown sweep key 'traffic.speed'");
+    check("[traffic]\ndensites = [10]\nseeds = [1]\n",
+          "unknown sweep key 'traffic.densites' at " + (dir / "s.toml").string() +
+              ":2:1; did you mean 'traffic.densities'?");
+    check(davn::test::short_sweep_text(R"("uav.rang_m" = [1, 2])"),
+          "unknown config key 'uav.rang_m' at " + (dir / "s.toml").string() + ":9:1 (replay.grid); did you mean "
+                                                                               "'uav.range_m'?");
     check("[traffic]\nseeds = [1]\n", "missing 'traffic.densities'");
+    check("[traffic]\ndensities = [10]\n", "missing 'traffic.seeds'");
     check(davn::test::short_sweep_text(R"("uav.range" = [1, 2])"), "unknown config key 'uav.range'");
     check(davn::test::short_sweep_text(R"("uav.range_m" = ["far"])"), "wrong type for 'uav.range_m'");
     check(davn::test::short_sweep_text(R"("uav.speeds_kmh" = [5, 10])"), "the key holds a list, so give a list of lists");
-    check("[traffic]\ndensities = [-5]\n", "invalid value -5 for 'traffic.densities' at " + (dir / "s.toml").string() +
+    check("[traffic]\ndensities = [-5]\nseeds = [1]\n", "invalid value -5 for 'traffic.densities' at " + (dir / "s.toml").string() +
                                               ":2:13: must be a number above 0");
-    check("[traffic]\ndensities = [10]\nduration = 3600.1\n",
+    check("[traffic]\nseeds = [1]\ndensities = [10]\nduration = 3600.1\n",
           "invalid value 3600.1 s for 'traffic.duration' at " + (dir / "s.toml").string() +
-              ":3:12: must be a positive multiple of the 0.4 s step");
-    check("[traffic]\ndensities = [10]\nduration = 0.0001\n", "invalid value 0.0001 for 'traffic.duration' at " +
+              ":4:12: must be a positive multiple of the 0.4 s step");
+    check("[traffic]\nseeds = [1]\ndensities = [10]\nduration = 0.0001\n", "invalid value 0.0001 for 'traffic.duration' at " +
                                                                    (dir / "s.toml").string() +
-                                                                   ":3:12: finer than a millisecond");
-    check("[traffic]\ndensities = [10]\naggressive = 0.9\nemergency = 0.2\n",
+                                                                   ":4:12: finer than a millisecond");
+    check("[traffic]\nseeds = [1]\ndensities = [10]\naggressive = 0.9\nemergency = 0.2\n",
           "invalid value 0.9 for 'traffic.aggressive' at " + (dir / "s.toml").string() +
-              ":3:14 with 'traffic.emergency' = 0.2 at " + (dir / "s.toml").string() +
-              ":4:13: the shares sum above 1");
+              ":4:14 with 'traffic.emergency' = 0.2 at " + (dir / "s.toml").string() +
+              ":5:13: the shares sum above 1");
     CHECK_FALSE(fs::exists(dir / "out"));
 }

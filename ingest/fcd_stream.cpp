@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "traffic/fcd_stream.hpp"
+#include "ingest/fcd_stream.hpp"
 
 #include "common/error.hpp"
 #include "ingest/gzip.hpp"
@@ -17,7 +17,7 @@
 #include <unistd.h>
 #include <vector>
 
-namespace davn::traffic {
+namespace davn::ingest {
 
 namespace fs = std::filesystem;
 
@@ -37,21 +37,22 @@ int open_or_throw(const fs::path& path, int flags) {
 
 struct FcdStream::Impl {
     fs::path fifo;
+    std::string fifo_name;
     int read_fd = -1;
     // davn's own write end: the reader sees the end of the data only once
     // davn closes it, after SUMO has ended, whether or not SUMO ever opened
     // the FIFO.
     int hold_fd = -1;
-    ingest::GzipWriter file;
-    ingest::FcdScanner scanner;
-    std::shared_ptr<ingest::ByteQueue> parser;
+    GzipWriter file;
+    FcdScanner scanner;
+    std::shared_ptr<ByteQueue> parser;
     std::thread reader;
     std::optional<std::string> failure, scan_failure;
     std::uint64_t bytes = 0;
 
-    Impl(const fs::path& dir, std::shared_ptr<ingest::ByteQueue> q)
-        : fifo(dir / fcd_fifo_name), file(dir / fcd_file_name, ingest::fcd_gzip, fcd_file_name), scanner(fcd_file_name),
-          parser(std::move(q)) {}
+    Impl(const fs::path& f, const fs::path& stored, std::shared_ptr<ByteQueue> q)
+        : fifo(f), fifo_name(f.filename().string()), file(stored, fcd_gzip, stored.filename().string()),
+          scanner(stored.filename().string()), parser(std::move(q)) {}
 
     void read_all() {
         try {
@@ -70,7 +71,7 @@ struct FcdStream::Impl {
             const auto n = ::read(read_fd, buf.data(), buf.size());
             if (n < 0 && errno == EINTR) continue;
             if (n < 0) {
-                failure = fmt::format("cannot read SUMO's FCD from '{}': {}", fcd_fifo_name, std::strerror(errno));
+                failure = fmt::format("cannot read SUMO's FCD from '{}': {}", fifo_name, std::strerror(errno));
                 return;
             }
             if (n == 0) return;
@@ -89,11 +90,11 @@ struct FcdStream::Impl {
     }
 };
 
-FcdStream::FcdStream(const fs::path& dir, std::shared_ptr<ingest::ByteQueue> parser)
-    : m_impl(std::make_unique<Impl>(dir, std::move(parser))) {
+FcdStream::FcdStream(const fs::path& fifo, const fs::path& file, std::shared_ptr<ByteQueue> parser)
+    : m_impl(std::make_unique<Impl>(fifo, file, std::move(parser))) {
     auto& m = *m_impl;
     if (::mkfifo(m.fifo.c_str(), 0600) != 0)
-        throw Error(fmt::format("cannot make the FIFO '{}': {}", fcd_fifo_name, std::strerror(errno)));
+        throw Error(fmt::format("cannot make the FIFO '{}': {}", m.fifo_name, std::strerror(errno)));
     // Without a writer yet, only a non-blocking open returns; then reads block.
     m.read_fd = open_or_throw(m.fifo, O_RDONLY | O_NONBLOCK);
     try {
@@ -147,4 +148,4 @@ FcdStream::Result FcdStream::finish() {
     return r;
 }
 
-} // namespace davn::traffic
+} // namespace davn::ingest
