@@ -52,3 +52,7 @@ davn_add_test(test_split
 davn_add_test(test_env
   LIBS davn_pipeline
   SOURCES env.cpp)
+
+davn_add_test(test_traffic_record
+  LIBS davn_pipeline
+  SOURCES traffic.cpp)

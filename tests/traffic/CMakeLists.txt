@@ -1,4 +1,4 @@
 # SPDX-License-Identifier: MIT
 davn_add_test(test_traffic
   LIBS davn_traffic davn_ingest nlohmann_json::nlohmann_json
-  SOURCES routes.cpp run.cpp)
+  SOURCES parameters.cpp routes.cpp run.cpp)
