@@ -2,6 +2,7 @@
 #include "formats/dataset.hpp"
 
 #include "common/error.hpp"
+#include "common/handover.hpp"
 #include "common/sha256.hpp"
 #include "common/version.hpp"
 #include "formats/detail.hpp"
@@ -14,9 +15,7 @@
 
 #include <algorithm>
 #include <array>
-#include <condition_variable>
 #include <exception>
-#include <mutex>
 #include <pthread.h>
 #include <thread>
 #include <cmath>
@@ -178,14 +177,17 @@ struct DatasetWriter::Impl {
 
     // Chunks reach HDF5 on a second thread while the next ones fill: full
     // buffers are swapped with the written ones (no copy, no allocation) and
-    // written there, one hand-over at a time.
-    enum class Job { none, steps, records, stop };
+    // written there, one hand-over at a time: the worker hands back the one
+    // token once it has written a job's buffers.
+    enum class Job { steps, records };
+    struct Work {
+        Job job = Job::steps;
+        std::uint64_t steps = 0;
+    };
+    struct Token {};
     std::thread worker;
-    std::mutex mutex;
-    std::condition_variable cv;
-    Job job = Job::none;
-    std::uint64_t job_steps = 0;
-    std::exception_ptr failure;
+    Handover<Work> jobs{1};
+    Handover<Token> idle{1};
 
     static bool of_job(Job j, Axes a) {
         return j == Job::records ? per_vehicle_column(a) : !per_vehicle_column(a) && !fixed_axis(a);
@@ -193,62 +195,40 @@ struct DatasetWriter::Impl {
 
     // Waits until the last hand-over is written; rethrows its failure.
     void wait_idle() {
-        std::unique_lock lock(mutex);
-        cv.wait(lock, [&] { return job == Job::none; });
-        if (failure) std::rethrow_exception(failure);
+        if (auto token = idle.pop()) idle.push(*token);
     }
 
     void hand_over(Job j) {
-        wait_idle();
+        const auto token = idle.pop();  // the last hand-over is written; rethrows its failure
+        if (!token) throw Error("cannot write the dataset: its writer has stopped");
         for_each_dataset_column(
             [&](const DatasetColumn& c, auto& w) {
                 if (of_job(j, c.axes)) std::swap(w.buf, w.out);
             },
             columns);
-        {
-            std::lock_guard lock(mutex);
-            job = j;
-            job_steps = steps;
-        }
-        cv.notify_all();
+        jobs.push({j, steps});
     }
 
     void run() {
-        for (;;) {
-            Job j;
-            {
-                std::unique_lock lock(mutex);
-                cv.wait(lock, [&] { return job != Job::none; });
-                j = job;
-            }
-            if (j == Job::stop) return;
-            try {
+        try {
+            while (const auto w = jobs.pop()) {
                 for_each_dataset_column(
-                    [&](const DatasetColumn& c, auto& w) {
-                        if (of_job(j, c.axes)) w.write_out();
+                    [&](const DatasetColumn& c, auto& col) {
+                        if (of_job(w->job, c.axes)) col.write_out();
                     },
                     columns);
-                if (j == Job::steps && options.on_chunk) options.on_chunk(job_steps);
-            } catch (...) {
-                std::lock_guard lock(mutex);
-                failure = std::current_exception();
+                if (w->job == Job::steps && options.on_chunk) options.on_chunk(w->steps);
+                idle.push({});
             }
-            {
-                std::lock_guard lock(mutex);
-                job = Job::none;
-            }
-            cv.notify_all();
+        } catch (...) {
+            idle.fail(std::current_exception());
+            jobs.fail(std::current_exception());
         }
     }
 
     void stop() {
         if (!worker.joinable()) return;
-        {
-            std::unique_lock lock(mutex);
-            cv.wait(lock, [&] { return job == Job::none; });
-            job = Job::stop;
-        }
-        cv.notify_all();
+        jobs.close();
         worker.join();
     }
 
@@ -373,6 +353,7 @@ DatasetWriter::DatasetWriter(const std::filesystem::path& path, DatasetInfo prov
     if (m.options.per_vehicle) {
         m.columns.pv_offset.buf.push_back(0);
     }
+    m.idle.push({});
     m.worker = std::thread([impl = m_impl.get()] {
         pthread_setname_np(pthread_self(), "davn-write");
         impl->run();

@@ -2,6 +2,7 @@
 #include "formats/trace.hpp"
 
 #include "common/error.hpp"
+#include "common/handover.hpp"
 #include "common/sha256.hpp"
 #include "common/version.hpp"
 #include "formats/detail.hpp"
@@ -13,11 +14,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <condition_variable>
 #include <exception>
 #include <limits>
 #include <map>
-#include <mutex>
 #include <pthread.h>
 #include <thread>
 #include <unordered_set>
@@ -194,17 +193,12 @@ struct TraceWriter::Impl {
     bool finished = false;
 
     // Appending and hashing run on a second thread, one batch behind the
-    // parser: the batch is swapped into one of two slots (no copy; the
-    // reader refills the slot's old vectors). Only that thread touches HDF5
-    // until finish() joins it.
+    // parser: the batch is swapped with a spare one (no copy; the reader
+    // refills the spare's old vectors). Only that thread touches HDF5 until
+    // finish() joins it.
     std::thread worker;
-    std::mutex mutex;
-    std::condition_variable cv;
-    ingest::FcdBatch slot[2];
-    bool full[2] = {false, false};
-    int next_in = 0, next_out = 0;
-    bool closing = false;
-    std::exception_ptr failure;
+    Handover<ingest::FcdBatch> full{2}, spare{2};
+    std::exception_ptr failure;  // the worker's, once it has ended
 
     void append(const ingest::FcdBatch& b) {
         for_each_record_column([](const char*, auto& column, const auto& values) { column.add(values); }, records, b);
@@ -213,38 +207,22 @@ struct TraceWriter::Impl {
     }
 
     void run() {
-        for (;;) {
-            {
-                std::unique_lock lock(mutex);
-                cv.wait(lock, [&] { return full[next_out] || closing; });
-                if (!full[next_out]) return;  // closing and drained
+        try {
+            while (auto batch = full.pop()) {
+                append(*batch);
+                spare.push(std::move(*batch));
             }
-            try {
-                append(slot[next_out]);
-            } catch (...) {
-                std::lock_guard lock(mutex);
-                failure = std::current_exception();
-                full[next_out] = false;
-                cv.notify_all();
-                return;
-            }
-            {
-                std::lock_guard lock(mutex);
-                full[next_out] = false;
-                next_out ^= 1;
-            }
-            cv.notify_all();
+        } catch (...) {
+            failure = std::current_exception();
+            full.fail(failure);
+            spare.fail(failure);
         }
     }
 
     // Waits for the worker to drain and stop; rethrows its failure.
     void join() {
         if (worker.joinable()) {
-            {
-                std::lock_guard lock(mutex);
-                closing = true;
-            }
-            cv.notify_all();
+            full.close();
             worker.join();
         }
         if (failure) std::rethrow_exception(failure);
@@ -269,6 +247,8 @@ TraceWriter::TraceWriter(const std::filesystem::path& path, TraceStorage storage
                         static_cast<std::size_t>(storage.chunk));
         },
         m.records);
+    m.spare.push({});
+    m.spare.push({});
     m.worker = std::thread([impl = m_impl.get()] {
         pthread_setname_np(pthread_self(), "davn-write");
         impl->run();
@@ -285,19 +265,10 @@ TraceWriter::~TraceWriter() {
 
 void TraceWriter::on_batch(ingest::FcdBatch& b) {
     auto& m = *m_impl;
-    const int i = m.next_in;
-    {
-        std::unique_lock lock(m.mutex);
-        m.cv.wait(lock, [&] { return !m.full[i] || m.failure; });
-        if (m.failure) std::rethrow_exception(m.failure);
-    }
-    std::swap(m.slot[i], b);  // the reader gets the slot's old buffers back, capacity and all
-    {
-        std::lock_guard lock(m.mutex);
-        m.full[i] = true;
-    }
-    m.cv.notify_all();
-    m.next_in ^= 1;
+    auto slot = m.spare.pop();  // rethrows the worker's failure
+    if (!slot) throw Error("cannot write the trace: its writer has stopped");
+    std::swap(*slot, b);        // the reader gets the spare's old buffers back, capacity and all
+    m.full.push(std::move(*slot));
 }
 
 std::string TraceWriter::finish(const ingest::FcdReader& reader, Ending ending) {

@@ -2,13 +2,13 @@
 #include "ingest/gzip.hpp"
 
 #include "common/error.hpp"
+#include "common/handover.hpp"
 #include "common/sha256.hpp"
 
 #include <fmt/format.h>
 #include <libdeflate.h>
 
 #include <cerrno>
-#include <condition_variable>
 #include <cstring>
 #include <fcntl.h>
 #include <mutex>
@@ -31,18 +31,26 @@ struct GzipWriter::Impl {
     std::string digest;
     std::uint64_t written = 0, input = 0;
 
-    // The caller fills one buffer while the worker compresses the other.
-    std::vector<char> filling, handed, out;
-    std::size_t filling_len = 0, handed_len = 0;
-    bool has_work = false, closing = false;
+    // The caller fills one member's input while the worker compresses the
+    // other; the two buffers go round between them.
+    struct Member {
+        std::vector<char> data;
+        std::size_t len = 0;
+    };
+    Member filling;
+    std::vector<char> out;
+    Handover<Member> full{2}, spare{2};
+    std::mutex error_mutex;
     std::string error;  // the first failure; later input is dropped
-    std::mutex mutex;
-    std::condition_variable cv;
     std::thread worker;
 
     void fail(std::string why) {
-        std::lock_guard lock(mutex);
+        std::lock_guard lock(error_mutex);
         if (error.empty()) error = std::move(why);
+    }
+    bool failed() {
+        std::lock_guard lock(error_mutex);
+        return !error.empty();
     }
 
     // One member: compressed whole, written, hashed (on the worker).
@@ -60,36 +68,21 @@ struct GzipWriter::Impl {
     }
 
     void run() {
-        for (;;) {
-            std::unique_lock lock(mutex);
-            cv.wait(lock, [&] { return has_work || closing; });
-            if (!has_work) return;
-            const bool ok = error.empty();
-            lock.unlock();
-            if (ok) member(handed.data(), handed_len);
-            lock.lock();
-            has_work = false;
-            cv.notify_all();
+        while (auto m = full.pop()) {
+            if (!failed()) member(m->data.data(), m->len);
+            m->len = 0;
+            spare.push(std::move(*m));
         }
     }
 
     void hand_over() {
-        std::unique_lock lock(mutex);
-        cv.wait(lock, [&] { return !has_work; });
-        std::swap(filling, handed);
-        handed_len = filling_len;
-        filling_len = 0;
-        has_work = true;
-        cv.notify_all();
+        full.push(std::move(filling));
+        filling = *spare.pop();
     }
 
     void stop() {
         if (!worker.joinable()) return;
-        {
-            std::lock_guard lock(mutex);
-            closing = true;
-        }
-        cv.notify_all();
+        full.close();
         worker.join();
     }
 };
@@ -108,8 +101,8 @@ GzipWriter::GzipWriter(std::filesystem::path path, GzipSettings settings, std::s
         throw Error(fmt::format("cannot start gzip compression at level {}", settings.level));
     }
     // Allocated once: first touches of fresh memory are slow.
-    m.filling.resize(settings.member_bytes);
-    m.handed.resize(settings.member_bytes);
+    m.filling.data.resize(settings.member_bytes);
+    m.spare.push({std::vector<char>(settings.member_bytes), 0});
     m.out.resize(libdeflate_gzip_compress_bound(m.compressor, settings.member_bytes));
     m.worker = std::thread([impl = m_impl.get()] {
         pthread_setname_np(pthread_self(), "davn-gzip");
@@ -127,18 +120,19 @@ void GzipWriter::write(std::string_view bytes) {
     auto& m = *m_impl;
     m.input += bytes.size();
     while (!bytes.empty()) {
-        const auto k = std::min(bytes.size(), m.filling.size() - m.filling_len);
-        std::memcpy(m.filling.data() + m.filling_len, bytes.data(), k);
-        m.filling_len += k;
+        auto& f = m.filling;
+        const auto k = std::min(bytes.size(), f.data.size() - f.len);
+        std::memcpy(f.data.data() + f.len, bytes.data(), k);
+        f.len += k;
         bytes.remove_prefix(k);
-        if (m.filling_len == m.filling.size()) m.hand_over();
+        if (f.len == f.data.size()) m.hand_over();
     }
 }
 
 void GzipWriter::finish() {
     auto& m = *m_impl;
     // Empty input still makes a valid gzip file: one empty member.
-    if (m.filling_len > 0 || m.input == 0) m.hand_over();
+    if (m.filling.len > 0 || m.input == 0) m.hand_over();
     m.stop();
     if (::close(m.fd) != 0) m.fail(fmt::format("cannot write '{}': {}", m.name, std::strerror(errno)));
     m.fd = -1;

@@ -2,6 +2,7 @@
 #include "ingest/source.hpp"
 
 #include "common/error.hpp"
+#include "common/handover.hpp"
 #include "common/sha256.hpp"
 
 #include <fmt/format.h>
@@ -104,27 +105,27 @@ struct ByteStream::Impl {
     std::string digest;
     std::uint64_t bytes = 0;
 
-    // --- prefetch hand-over
+    // --- prefetch hand-over: blocks go round between the two threads
+    struct Block {
+        std::vector<char> data;
+        std::size_t len = 0;  // 0: the end of the bytes
+    };
     bool prefetch = false;
     std::thread worker;
-    std::mutex mutex;
-    std::condition_variable cv;
-    std::vector<std::vector<char>> blocks;
-    std::vector<std::size_t> block_len;
-    std::size_t head = 0, tail = 0, filled = 0;  // ring of filled blocks
-    bool done = false, stop = false;
-    std::exception_ptr failure;
-    std::size_t cur_pos = 0;  // consumer position in blocks[head]
+    Handover<Block> full{prefetch_blocks}, spare{prefetch_blocks};
+    std::optional<Block> current;  // the block being read
+    std::size_t cur_pos = 0;       // the reader's position in it
+    bool ended = false;            // the end block was read
+    std::mutex done_mutex;
+    std::condition_variable done_cv;
+    bool done = false;             // the producer ended: its facts are final
 
     Impl(const std::filesystem::path& p) : path(p), fd(p), raw(raw_block) {}
 
     ~Impl() {
         if (worker.joinable()) {
-            {
-                std::lock_guard lock(mutex);
-                stop = true;
-            }
-            cv.notify_all();
+            spare.close();  // the producer stops at its next block
+            full.stop();
             worker.join();
         }
     }
@@ -219,56 +220,38 @@ struct ByteStream::Impl {
 
     void run_worker() {
         try {
-            for (;;) {
-                std::size_t slot;
-                {
-                    std::unique_lock lock(mutex);
-                    cv.wait(lock, [&] { return stop || filled < blocks.size(); });
-                    if (stop) return;
-                    slot = tail;
-                }
-                auto& b = blocks[slot];
-                const auto got = produce(b.data(), b.size());
-                {
-                    std::lock_guard lock(mutex);
-                    block_len[slot] = got;
-                    tail = (tail + 1) % blocks.size();
-                    ++filled;
-                    if (got == 0) done = true;
-                }
-                cv.notify_all();
-                if (got == 0) return;
+            while (auto b = spare.pop()) {
+                b->len = produce(b->data.data(), b->data.size());
+                const bool end = b->len == 0;
+                if (!full.push(std::move(*b)) || end) break;
             }
         } catch (...) {
-            {
-                std::lock_guard lock(mutex);
-                failure = std::current_exception();
-                done = true;
-            }
-            cv.notify_all();
+            full.fail(std::current_exception());
         }
+        std::lock_guard lock(done_mutex);
+        done = true;
+        done_cv.notify_all();
     }
 
     std::size_t consume(char* dst, std::size_t n) {
         std::size_t out = 0;
-        while (out < n) {
-            std::unique_lock lock(mutex);
-            cv.wait(lock, [&] { return filled > 0 || (done && failure); });
-            if (filled == 0) std::rethrow_exception(failure);
-            const auto len = block_len[head];
-            if (len == 0) return out;  // the end marker stays in place
-            lock.unlock();
-            const auto k = std::min(n - out, len - cur_pos);
-            std::memcpy(dst + out, blocks[head].data() + cur_pos, k);
+        while (out < n && !ended) {
+            if (!current) {
+                current = full.pop();
+                cur_pos = 0;
+                if (!current || current->len == 0) {
+                    ended = true;
+                    current.reset();
+                    break;
+                }
+            }
+            const auto k = std::min(n - out, current->len - cur_pos);
+            std::memcpy(dst + out, current->data.data() + cur_pos, k);
             cur_pos += k;
             out += k;
-            if (cur_pos == len) {
-                cur_pos = 0;
-                lock.lock();
-                head = (head + 1) % blocks.size();
-                --filled;
-                lock.unlock();
-                cv.notify_all();
+            if (cur_pos == current->len) {
+                spare.push(std::move(*current));
+                current.reset();
             }
         }
         return out;
@@ -276,8 +259,8 @@ struct ByteStream::Impl {
 
     void wait_done() {
         if (!prefetch) return;
-        std::unique_lock lock(mutex);
-        cv.wait(lock, [&] { return done; });
+        std::unique_lock lock(done_mutex);
+        done_cv.wait(lock, [&] { return done; });
     }
 };
 
@@ -286,8 +269,7 @@ ByteStream::ByteStream(const std::filesystem::path& path, bool prefetch)
     m_impl->start();
     if (prefetch) {
         m_impl->prefetch = true;
-        m_impl->blocks.assign(prefetch_blocks, std::vector<char>(prefetch_block));
-        m_impl->block_len.assign(prefetch_blocks, 0);
+        for (std::size_t i = 0; i < prefetch_blocks; ++i) m_impl->spare.push({std::vector<char>(prefetch_block), 0});
         m_impl->worker = std::thread([impl = m_impl.get()] {
             pthread_setname_np(pthread_self(), "davn-read");
             impl->run_worker();
@@ -320,73 +302,72 @@ std::uint64_t ByteStream::file_bytes() const {
 }
 
 struct ByteQueue::Impl {
-    std::vector<char> ring;
-    std::size_t head = 0, size = 0;  // the oldest byte, and how many are held
-    bool closed = false, given_up = false;
-    std::string failure;
+    // Blocks of at most block_bytes go round between the two threads.
+    std::size_t block_bytes;
+    Handover<std::vector<char>> full, spare;
+    std::vector<char> current;  // the block being read
+    std::size_t cur_pos = 0;
+    mutable std::mutex mutex;   // the producer's end and facts
+    bool closed = false;
     FileFacts facts;
-    mutable std::mutex mutex;
-    std::condition_variable cv;
+
+    Impl(std::size_t blocks, std::size_t capacity)
+        : block_bytes(std::max<std::size_t>(1, capacity / blocks)), full(blocks), spare(blocks) {
+        for (std::size_t i = 0; i < blocks; ++i) spare.push({});
+    }
 };
 
-ByteQueue::ByteQueue(std::size_t capacity) : m_impl(std::make_unique<Impl>()) { m_impl->ring.resize(capacity); }
+// Blocks of what one read of SUMO's FIFO gives (ingest/fcd_stream), at
+// least two of them.
+constexpr std::size_t queue_block = std::size_t{1} << 20;
+
+ByteQueue::ByteQueue(std::size_t capacity)
+    : m_impl(std::make_unique<Impl>(std::max<std::size_t>(2, capacity / queue_block), capacity)) {}
 ByteQueue::~ByteQueue() = default;
 
 void ByteQueue::push(std::string_view bytes) {
     auto& q = *m_impl;
     while (!bytes.empty()) {
-        std::unique_lock lock(q.mutex);
-        q.cv.wait(lock, [&] { return q.given_up || q.size < q.ring.size(); });
-        if (q.given_up) return;
-        const std::size_t tail = (q.head + q.size) % q.ring.size();
-        const std::size_t k = std::min({bytes.size(), q.ring.size() - q.size, q.ring.size() - tail});
-        lock.unlock();
-        // Only this thread writes the free part of the ring.
-        std::memcpy(q.ring.data() + tail, bytes.data(), k);
-        lock.lock();
-        q.size += k;
-        bytes.remove_prefix(k);
-        q.cv.notify_all();
+        auto block = q.spare.pop();
+        if (!block) return;  // the reader gave up
+        const auto piece = bytes.substr(0, q.block_bytes);
+        block->assign(piece.begin(), piece.end());  // the capacity of an earlier block, reused
+        if (!q.full.push(std::move(*block))) return;
+        bytes.remove_prefix(piece.size());
     }
 }
 
 void ByteQueue::close(FileFacts facts) {
-    std::lock_guard lock(m_impl->mutex);
-    m_impl->facts = std::move(facts);
-    m_impl->closed = true;
-    m_impl->cv.notify_all();
+    {
+        std::lock_guard lock(m_impl->mutex);
+        m_impl->facts = std::move(facts);
+        m_impl->closed = true;
+    }
+    m_impl->full.close();
 }
 
 void ByteQueue::abort(std::string why) {
-    std::lock_guard lock(m_impl->mutex);
-    if (m_impl->closed) return;  // the end came already
-    m_impl->failure = std::move(why);
-    m_impl->closed = true;
-    m_impl->cv.notify_all();
+    m_impl->full.fail(std::make_exception_ptr(Error(std::move(why))));  // nothing once closed
 }
 
 std::size_t ByteQueue::read(char* dst, std::size_t n) {
     auto& q = *m_impl;
-    std::unique_lock lock(q.mutex);
-    q.cv.wait(lock, [&] { return q.size > 0 || q.closed; });
-    if (q.size == 0) {
-        if (!q.failure.empty()) throw Error(q.failure);
-        return 0;
+    if (q.cur_pos == q.current.size()) {
+        auto block = q.full.pop();
+        if (!block) return 0;
+        q.spare.push(std::move(q.current));
+        q.current = std::move(*block);
+        q.cur_pos = 0;
     }
-    const std::size_t k = std::min({n, q.size, q.ring.size() - q.head});
-    lock.unlock();
-    std::memcpy(dst, q.ring.data() + q.head, k);
-    lock.lock();
-    q.head = (q.head + k) % q.ring.size();
-    q.size -= k;
-    q.cv.notify_all();
+    const std::size_t k = std::min(n, q.current.size() - q.cur_pos);
+    std::memcpy(dst, q.current.data() + q.cur_pos, k);
+    q.cur_pos += k;
     return k;
 }
 
 void ByteQueue::give_up() {
-    std::lock_guard lock(m_impl->mutex);
-    m_impl->given_up = true;
-    m_impl->cv.notify_all();
+    m_impl->spare.close();
+    m_impl->full.stop();
 }
 
 bool ByteQueue::gzip() const {
