@@ -4,6 +4,8 @@
 add_library(davn_ingest STATIC
   source.cpp
   gzip.cpp
+  fcd_chunk.cpp
+  chunk_pool.cpp
   fcd_reader.cpp
   collisions.cpp
   fcd_check.cpp
