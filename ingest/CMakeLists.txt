@@ -6,6 +6,7 @@ add_library(davn_ingest STATIC
   gzip.cpp
   fcd_chunk.cpp
   chunk_pool.cpp
+  fcd_tail.cpp
   fcd_reader.cpp
   collisions.cpp
   fcd_check.cpp

@@ -6,6 +6,7 @@
 #include "common/text.hpp"
 #include "ingest/chunk_pool.hpp"
 #include "ingest/fcd_chunk.hpp"
+#include "ingest/fcd_tail.hpp"
 #include "ingest/source.hpp"
 
 #include <fmt/format.h>
@@ -366,52 +367,17 @@ struct FcdReader::Impl {
             // What is left is parsed here, after every chunk handed out.
             drain(handler);
             pool.reset();
-            const char* b = buf.data();
-            const char* e = b + len;
-            const char* t = e;
-            while (t > b && is_space(t[-1])) --t;
-            const char* close = nullptr;
-            if (t > b && t[-1] == '>') {
-                const char* q = t - 1;
-                while (q > b && is_space(q[-1])) --q;
-                static constexpr std::string_view tag = "</fcd-export";
-                if (static_cast<std::size_t>(q - b) >= tag.size() &&
-                    std::memcmp(q - tag.size(), tag.data(), tag.size()) == 0)
-                    close = q - tag.size();
-            }
-            if (close) {
-                parse_chunk(buf.data(), static_cast<std::size_t>(close - b), handler);
+            const auto tail = read_tail(buf.data(), buf.data() + len);
+            if (tail.closed) {
+                parse_chunk(buf.data(), *tail.closed, handler);
                 break;
             }
             // Cut short: keep the timesteps that are complete.
             summary.truncated = true;
             const std::uint64_t end_offset = buf_offset + len;
-            const char* cut = last_timestep_start(b, e);
-            if (cut != e) {
-                const auto n = static_cast<std::size_t>(cut - b);
-                parse_chunk(buf.data(), n, handler);
-                consume(n);
-                // The last timestep counts if it is closed.
-                b = buf.data();
-                e = b + len;
-                const char* gt = std::find(b, e, '>');
-                const char* end = nullptr;
-                if (gt != e && gt[-1] == '/') {
-                    end = gt + 1;
-                } else {
-                    const char* c = find(b, e, "</timestep>");
-                    if (c != e) end = c + 11;
-                }
-                if (end) {
-                    pugi::xml_document probe;
-                    std::vector<char> copy(b, end);
-                    if (probe.load_buffer_inplace(copy.data(), copy.size(), parse_flags, pugi::encoding_utf8))
-                        parse_chunk(buf.data(), static_cast<std::size_t>(end - b), handler);
-                }
-            } else {
-                // No timestep starts here; what precedes must still be well formed.
-                parse_chunk(buf.data(), 0, handler);
-            }
+            parse_chunk(buf.data(), tail.complete, handler);
+            consume(tail.complete);
+            parse_chunk(buf.data(), tail.last, handler);
             if (!options.allow_truncated || !have_time) truncated_error(end_offset);
             warn("{} is truncated after the last complete timestep t={}; keeping {} complete timesteps", name(),
                  last_time_text, summary.steps);

@@ -396,6 +396,19 @@ TEST_CASE("a cut FCD keeps its complete timesteps only when allowed", "[ingest][
     CHECK(r.summary().truncated);
     CHECK(c.all.time.size() == 2);  // 0.00 and 0.40; 0.80 is incomplete
     CHECK(c.all.vehicle.size() == 3);
+    SECTION("cut inside the tag of a timestep") {
+        // "<timest" starts no timestep: what is left is dropped, not parsed.
+        const auto mid_tag = doc(two_steps, false) + "    <timest";
+        FcdReader r3(FcdReader::Text{mid_tag}, allow);
+        CollectAll c3;
+        r3.read(c3);
+        CHECK(c3.all.time.size() == 2);
+        CHECK(r3.summary().truncated);
+        CHECK_THAT(error_of(mid_tag), Catch::StartsWith("truncated FCD after the last complete timestep t=0.40"));
+        // With no timestep before it, the tail holds nothing else.
+        CHECK_THAT(error_of("<?xml version=\"1.0\"?>\n<fcd-export>\n    <timest"),
+                   Catch::StartsWith("truncated FCD"));
+    }
     SECTION("a timestep complete but the root not closed") {
         const auto open = doc(two_steps, false);
         FcdReader r2(FcdReader::Text{open}, allow);
