@@ -5,6 +5,7 @@
 #include "common/handover.hpp"
 #include "common/sha256.hpp"
 #include "common/version.hpp"
+#include "formats/column_writer.hpp"
 #include "formats/detail.hpp"
 #include "formats/h5.hpp"
 #include "formats/layout.hpp"
@@ -67,47 +68,18 @@ std::string zeros_digest(std::uint64_t bytes) {
     return h.hex_digest();
 }
 
-// A dataset fed value by value and written in whole rows, hashed on the way
-// so its digest (h5::digest_attribute) and the file's content hash need not
-// read it back. `buf` fills while `out`, the previous rows, is written.
-template <typename T> struct ColumnWriter {
-    h5::Dataset ds;
-    std::vector<h5::Dataset> copies;  // scales of other groups that hold the same values
+// A column of the writer: values fill `buf` step by step; a hand-over
+// makes them `out`, which the worker appends whole (one append per
+// hand-over) while `buf` fills again.
+template <typename T> struct ColumnSlot {
     std::vector<T> buf, out;
-    Sha256 sha;
+    detail::ColumnWriter<T> writer;
 
     void write_out() {
-        if (out.empty()) {
-            return;
-        }
-        sha.update(std::as_bytes(std::span<const T>(out)));
-        ds.append(std::span<const T>(out));
-        for (auto& c : copies) c.append(std::span<const T>(out));
+        writer.add(out);
         out.clear();  // keeps the capacity: the swap brings it back to `buf`
     }
-    // Stores the digest of all values (on the copies too); returns it.
-    std::string finish() {
-        auto digest = sha.hex_digest();
-        ds.set_attr(h5::digest_attribute, digest);
-        for (auto& c : copies) c.set_attr(h5::digest_attribute, digest);
-        return digest;
-    }
 };
-template <> void ColumnWriter<std::string>::write_out() {}  // /feature is written whole, never appended
-
-// sha256 of values as h5::Dataset::read_bytes gives them.
-template <class T> std::string digest(const std::vector<T>& values) {
-    Sha256 h;
-    if constexpr (std::is_same_v<T, std::string>) {
-        for (const auto& s : values) {
-            h.update(s);
-            h.update(std::string_view("\0", 1));
-        }
-    } else {
-        h.update(std::as_bytes(std::span<const T>(values)));
-    }
-    return h.hex_digest();
-}
 
 } // namespace
 
@@ -173,7 +145,7 @@ struct DatasetWriter::Impl {
     DatasetWriterOptions options;
     std::uint64_t steps = 0;
     std::uint64_t records = 0;
-    DatasetColumnsOf<ColumnWriter> columns;
+    DatasetColumnsOf<ColumnSlot> columns;
 
     // Chunks reach HDF5 on a second thread while the next ones fill: full
     // buffers are swapped with the written ones (no copy, no allocation) and
@@ -287,7 +259,8 @@ DatasetWriter::DatasetWriter(const std::filesystem::path& path, DatasetInfo prov
     root.create_group("details");
     bool per_vehicle_group = false;
     for_each_dataset_column(
-        [&]<class T>(const DatasetColumn& c, ColumnWriter<T>& w) {
+        [&]<class T>(const DatasetColumn& c, ColumnSlot<T>& slot) {
+            auto& w = slot.writer;
             if (per_vehicle_column(c.axes)) {
                 if (!m.options.per_vehicle) {
                     return;
@@ -299,27 +272,24 @@ DatasetWriter::DatasetWriter(const std::filesystem::path& path, DatasetInfo prov
             }
             const auto& spec = d.dataset(c.path);
             if constexpr (std::is_same_v<T, std::string>) {
-                w.ds = create_described(root, spec, {F}, {});
-                w.ds.write_strings(feature_names());
-                for (const auto& name : feature_names()) {
-                    w.sha.update(name);
-                    w.sha.update(std::string_view("\0", 1));  // as h5::Dataset::read_bytes gives strings
-                }
+                w.open(create_described(root, spec, {F}, {}));
+                w.dataset().write_strings(feature_names());
+                w.written(feature_names());
                 return;
             } else if (c.axes == Axes::u) {
                 std::vector<T> numbers(U);
                 for (std::uint64_t i = 0; i < U; ++i) numbers[i] = static_cast<T>(i + 1);
-                w.ds = create_described(root, spec, {U}, {});
-                w.ds.write(std::span<const T>(numbers));
-                w.sha.update(std::as_bytes(std::span<const T>(numbers)));
+                w.open(create_described(root, spec, {U}, {}));
+                w.dataset().write(std::span<const T>(numbers));
+                w.written(numbers);
                 return;
             }
             h5::DatasetOptions o;
             std::vector<std::uint64_t> dims;
             storage(c.axes, dims, o);
-            w.ds = create_described(root, spec, std::move(dims), o);
+            w.open(create_described(root, spec, std::move(dims), o));
             if (c.axes == Axes::t_u_f) {
-                w.ds.set_attr("features", feature_names());
+                w.dataset().set_attr("features", feature_names());
             }
         },
         m.columns);
@@ -331,21 +301,22 @@ DatasetWriter::DatasetWriter(const std::filesystem::path& path, DatasetInfo prov
         }
         const auto& spec = d.dataset(s.path);
         for_each_dataset_column(
-            [&]<class T>(const DatasetColumn& c, ColumnWriter<T>& w) {
+            [&]<class T>(const DatasetColumn& c, ColumnSlot<T>& slot) {
+                auto& w = slot.writer;
                 if constexpr (!std::is_same_v<T, std::string>) {
                     if (std::string_view(c.path) != s.copy_of) {
                         return;
                     }
                     if (c.axes == Axes::u) {
-                        auto copy = create_described(root, spec, w.ds.dims(), {});
-                        copy.write(std::span<const T>(w.ds.template read<T>()));
-                        w.copies.push_back(std::move(copy));
+                        auto copy = create_described(root, spec, w.dataset().dims(), {});
+                        copy.write(std::span<const T>(w.dataset().template read<T>()));
+                        w.add_copy(std::move(copy));
                         return;
                     }
                     h5::DatasetOptions o;
                     std::vector<std::uint64_t> dims;
                     storage(c.axes, dims, o);
-                    w.copies.push_back(create_described(root, spec, std::move(dims), o));
+                    w.add_copy(create_described(root, spec, std::move(dims), o));
                 }
             },
             m.columns);
@@ -445,14 +416,14 @@ void DatasetWriter::finish() {
     // Every column's digest, then the content hash from them.
     for_each_dataset_column(
         [&](const DatasetColumn& col, auto& w) {
-            if (w.ds.valid()) known[col.path] = w.finish();
+            if (w.writer.is_open()) known[col.path] = w.writer.finish();
         },
         c);
     for_each_dataset_scale([&](const DatasetScale& s) {
         if (s.copy_of != nullptr && root.exists(s.path)) known[s.path] = known.at(s.copy_of);
     });
     // Release every handle before the file closes, so close() sees no open objects.
-    m.columns = {};
+    for_each_dataset_column([](const DatasetColumn&, auto& w) { w.writer.release(); }, c);
     store_hashes(m.file, d, known);
     m.file.close();
 }
@@ -515,7 +486,7 @@ DatasetColumns DatasetReader::read(bool per_vehicle) const {
                 values = ds.read<T>();
             }
             // The values against the digest the writer stored (and opening proved).
-            if (digest(values) != ds.attr_string(h5::digest_attribute)) {
+            if (detail::values_digest<T>(values) != ds.attr_string(h5::digest_attribute)) {
                 throw Error(fmt::format("cannot read {}: its values do not match their stored sha256: the file was "
                                         "damaged or changed after it was written",
                                         ds.where()));

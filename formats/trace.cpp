@@ -5,6 +5,7 @@
 #include "common/handover.hpp"
 #include "common/sha256.hpp"
 #include "common/version.hpp"
+#include "formats/column_writer.hpp"
 #include "formats/detail.hpp"
 #include "formats/h5.hpp"
 #include "formats/layout.hpp"
@@ -33,50 +34,7 @@ const Layout& trace_description() {
     return l;
 }
 
-// One extensible column: values are gathered into whole chunks before they
-// reach HDF5 (no partial-chunk rewrites), and hashed on the way so the
-// content hash need not read them back.
-template <typename T> class ColumnWriter {
-public:
-    // Opened in place: a moved-over Sha256 would leak its context.
-    void open(h5::Dataset ds, std::size_t chunk) {
-        m_ds = std::move(ds);
-        m_chunk = chunk;
-        m_buf.reserve(chunk);
-    }
-
-    void add(std::span<const T> v) {
-        if (v.empty()) return;
-        m_sha.update(std::as_bytes(v));
-        std::size_t i = 0;
-        while (i < v.size()) {
-            const auto k = std::min(m_chunk - m_buf.size(), v.size() - i);
-            m_buf.insert(m_buf.end(), v.begin() + static_cast<std::ptrdiff_t>(i),
-                         v.begin() + static_cast<std::ptrdiff_t>(i + k));
-            i += k;
-            if (m_buf.size() == m_chunk) {
-                m_ds.append(std::span<const T>(m_buf));
-                m_buf.clear();
-            }
-        }
-    }
-
-    // Flushes the last partial chunk and stores the sha256 of all values
-    // beside them (h5::digest_attribute); returns it.
-    std::string finish() {
-        if (!m_buf.empty()) m_ds.append(std::span<const T>(m_buf));
-        m_buf.clear();
-        auto digest = m_sha.hex_digest();
-        m_ds.set_attr(h5::digest_attribute, digest);
-        return digest;
-    }
-
-private:
-    h5::Dataset m_ds;
-    std::size_t m_chunk = 0;
-    std::vector<T> m_buf;
-    Sha256 m_sha;
-};
+template <class T> using ColumnWriter = detail::ColumnWriter<T>;
 
 template <class T> using DatasetOf = h5::Dataset;
 
