@@ -440,6 +440,8 @@ void copy_tree(const fs::path& from, const fs::path& to, const std::set<std::str
 
 // --- the release -------------------------------------------------------------------
 
+namespace {
+
 // Creators, publisher and licence go into bag-info.txt, CITATION.cff and
 // JSON: one line of printable text each.
 void check_text(const std::string& s) {
@@ -450,7 +452,20 @@ void check_text(const std::string& s) {
     }
 }
 
-ReleaseResult make_release(const ReleaseOptions& options) {
+// What a release holds, before its bag is written: the datasets, each once,
+// their traces and runs, each once, in the order the datasets name them.
+struct Contents {
+    Gathered g;
+    std::vector<json> infos;                   // per dataset (inspect_file)
+    std::map<std::string, json> trace_infos;   // by path
+    std::vector<fs::path> trace_files;
+    std::map<std::string, std::size_t> trace_index;  // content hash -> index
+    std::vector<std::optional<fs::path>> trace_runs;
+    std::vector<std::optional<traffic::Manifest>> manifests;
+};
+
+// The options checked, with the output as the folder it names.
+ReleaseOptions checked_options(const ReleaseOptions& options, fs::path& archive) {
     auto o = options;
     // "rel/x/" is "rel/x": the archive goes beside the bag, never into it.
     o.output = o.output.lexically_normal();
@@ -466,16 +481,23 @@ ReleaseResult make_release(const ReleaseOptions& options) {
     }
     check_date(o.date);
     std::error_code ec;
-    const auto archive = o.output.parent_path() / fmt::format("{}-{}.tar.gz", o.name, o.version);
+    archive = o.output.parent_path() / fmt::format("{}-{}.tar.gz", o.name, o.version);
     for (const auto& p : o.archive ? std::vector<fs::path>{o.output, archive} : std::vector<fs::path>{o.output}) {
         if (!o.force && fs::exists(p, ec)) {
             throw Error(fmt::format("'{}' exists: a release is never written over another (--force replaces it)",
                                     p.string()));
         }
     }
+    return o;
+}
 
+// The datasets of the index and those named directly, each once, with
+// what inspect_file says of them and of their traces.
+void gather_datasets(const ReleaseOptions& o, Contents& c) {
+    auto& g = c.g;
+    auto& infos = c.infos;
+    auto& trace_infos = c.trace_infos;
     // What to release, and the files that made it.
-    Gathered g;
     std::vector<fs::path> direct;
     std::size_t indexes = 0;
     for (const auto& in : o.inputs) {
@@ -492,14 +514,12 @@ ReleaseResult make_release(const ReleaseOptions& options) {
         }
     }
     std::map<std::string, fs::path> traces_by_hash;  // for datasets named directly
-    std::map<std::string, json> trace_infos;         // by path
     for (const auto& t : o.traces) {
         require_file(t, "the trace", t);
         auto info = inspect_file(t, false);
         traces_by_hash[info.at("content_hash").get<std::string>()] = t;
         trace_infos[t.string()] = std::move(info);
     }
-    std::vector<json> infos;
     for (auto& s : g.sources) {
         infos.push_back(inspect_file(s.dataset, true));
         // An index's traces serve datasets named directly too.
@@ -541,12 +561,20 @@ ReleaseResult make_release(const ReleaseOptions& options) {
         g.sources.resize(kept);
         infos.resize(kept);
     }
+}
 
+// Each trace once, with its run (the index's, or a --run whose manifest the
+// trace records).
+void gather_traces(const ReleaseOptions& o, Contents& c) {
+    auto& g = c.g;
+    auto& infos = c.infos;
+    auto& trace_infos = c.trace_infos;
+    auto& trace_files = c.trace_files;
+    auto& trace_index = c.trace_index;
+    auto& trace_runs = c.trace_runs;
+    auto& manifests = c.manifests;
     // Traces and runs, each once (by content: two sweeps over the same
     // traffic share it), in the order the datasets name them.
-    std::vector<fs::path> trace_files;
-    std::map<std::string, std::size_t> trace_index;  // content hash -> index
-    std::vector<std::optional<fs::path>> trace_runs;
     for (std::size_t n = 0; n < g.sources.size(); ++n) {
         const auto& s = g.sources[n];
         if (!trace_infos.contains(s.trace.string())) trace_infos[s.trace.string()] = inspect_file(s.trace, false);
@@ -570,7 +598,7 @@ ReleaseResult make_release(const ReleaseOptions& options) {
         require_file(r / "manifest.json", "the run manifest", r);
         runs_by_manifest[sha256_file(r / "manifest.json")] = r;
     }
-    std::vector<std::optional<traffic::Manifest>> manifests(trace_files.size());
+    manifests.resize(trace_files.size());
     for (std::size_t t = 0; t < trace_files.size(); ++t) {
         const auto& ti = trace_infos.at(trace_files[t].string());
         const auto want = ti.at("manifest_sha256").get<std::string>();
@@ -583,7 +611,16 @@ ReleaseResult make_release(const ReleaseOptions& options) {
                                     trace_files[t].string(), trace_runs[t]->string()));
         }
     }
+}
 
+// The release's record: every file's name and what it holds.
+ReleaseRecord make_record(const ReleaseOptions& o, const Contents& c) {
+    const auto& g = c.g;
+    const auto& infos = c.infos;
+    const auto& trace_infos = c.trace_infos;
+    const auto& trace_files = c.trace_files;
+    const auto& trace_index = c.trace_index;
+    const auto& manifests = c.manifests;
     // Names.
     std::set<std::string> varying;
     {
@@ -669,11 +706,16 @@ ReleaseResult make_release(const ReleaseOptions& options) {
         d.score["dataset"] = fs::path(dataset_path(d)).filename().string();  // its name in the bag
         rec.datasets.push_back(std::move(d));
     }
+    return rec;
+}
 
-    // The bag, staged under a temporary name beside it (its folder made if need be).
-    if (o.output.has_parent_path()) fs::create_directories(o.output.parent_path());
-    AtomicOutput out(o.output, o.force, AtomicOutput::Kind::directory);
-    const auto& bag = out.temp_path();
+// Stages the bag's files in `bag`: traces compressed, runs, datasets and
+// configs, the sweep's files, the record and the tag files.
+void write_bag(const ReleaseOptions& o, const Contents& c, const ReleaseRecord& rec, const fs::path& bag) {
+    const auto& g = c.g;
+    const auto& trace_files = c.trace_files;
+    const auto& trace_runs = c.trace_runs;
+    const auto& manifests = c.manifests;
     const auto data = bag / "data";
     for (const char* d : {"datasets", "configs", "traces", "runs"}) fs::create_directories(data / d);
     for (std::size_t t = 0; t < trace_files.size(); ++t) {
@@ -715,6 +757,22 @@ ReleaseResult make_release(const ReleaseOptions& options) {
         fs::permissions(e.path(), e.is_directory() ? fs::perms(0755) : fs::perms(0644));
     }
     fs::permissions(bag, fs::perms(0755));
+}
+
+} // namespace
+
+ReleaseResult make_release(const ReleaseOptions& options) {
+    fs::path archive;
+    const auto o = checked_options(options, archive);
+    Contents c;
+    gather_datasets(o, c);
+    gather_traces(o, c);
+    const auto rec = make_record(o, c);
+    // The bag, staged under a temporary name beside it (its folder made if need be).
+    if (o.output.has_parent_path()) fs::create_directories(o.output.parent_path());
+    AtomicOutput out(o.output, o.force, AtomicOutput::Kind::directory);
+    const auto& bag = out.temp_path();
+    write_bag(o, c, rec, bag);
     ReleaseResult result;
     for (const auto& p : files_below(bag)) {
         ++result.files;
