@@ -342,24 +342,20 @@ fs::path store_from_output(const SweepSpec& spec) {
 
 fs::path in_store(const fs::path& store, const fs::path& p) { return store == "." ? p : store / p; }
 
-} // namespace
+// A replay of every chain: its config's text and file, and the index's
+// grid values.
+struct Replay {
+    std::string text;
+    fs::path config_file;
+    std::vector<std::pair<std::string, std::string>> parameters;
+    std::string label;
+};
 
-SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, const std::string& scenario_sha256) {
-    SweepPlan plan;
-    plan.name = spec.name;
-    plan.store = store_from_output(spec);
-    plan.sumo_version = sumo_version;
-    plan.scenario_sha256 = scenario_sha256;
-    plan.split = spec.split;  // the index's record; no key depends on it
-    plan.sweep_file = fs::path("sweep") / spec.source.filename();
-    if (!spec.base_config.empty()) {
-        // Beside the sweep file's copy, under another name if they share one.
-        const auto name = spec.base_config.filename();
-        plan.base_config = fs::path("sweep") / (name == spec.source.filename() ? "base-" + name.string() : name.string());
-    }
+// Each replay config once (a plan of many chains replays each with the
+// same configs): every combination of the grid, for each dataset seed.
+std::vector<Replay> plan_replays(const SweepSpec& spec, SweepPlan& plan) {
     const Config base = spec.base_config.empty() ? Config{} : load_config(spec.base_config);
     const auto& store = plan.store;
-
     // Every combination of the replay grid, as (key, value) lists.
     std::vector<std::vector<std::pair<std::string, std::string>>> variants{{}};
     for (const auto& axis : spec.grid) {
@@ -381,14 +377,6 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
         seeds.emplace_back(s);
     }
 
-    // Each replay config once (a plan of many chains replays each with the
-    // same configs): its text, file and the index's grid values.
-    struct Replay {
-        std::string text;
-        fs::path config_file;
-        std::vector<std::pair<std::string, std::string>> parameters;
-        std::string label;
-    };
     std::vector<Replay> replays;
     for (const auto& variant : variants) {
         for (const auto& dataset_seed : seeds) {
@@ -416,79 +404,104 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
             replays.push_back(std::move(r));
         }
     }
+    return replays;
+}
+
+// One run's chain: its traffic job, the ingest of its trace, and a replay
+// for each config.
+void plan_chain(const SweepSpec& spec, const traffic::Parameters& parameters, const std::vector<Replay>& replays,
+                SweepPlan& plan) {
+    const auto& store = plan.store;
+    traffic::RunInputs inputs{parameters, plan.sumo_version, plan.scenario_sha256};
+    if (const auto problem = traffic::check(parameters)) {
+        throw traffic_problem(spec, *problem);
+    }
+    std::vector<std::pair<std::string, std::string>> traffic_params;
+    traffic::for_each_parameter(
+        [&](const traffic::ParameterInfo& info, const auto& v) {
+            traffic_params.emplace_back(info.index_key, traffic::value_text(v));
+        },
+        parameters);
+    const auto chain = fmt::format("density {} seed {}", traffic::value_text(parameters.density_veh_per_km),
+                                   parameters.seed);
+
+    SweepJob run;
+    run.kind = "traffic";
+    run.key = traffic::job_key(inputs);
+    run.group = short_digest(run.key);
+    run.output = in_store(store, fs::path("runs") / short_digest(run.key));
+    // The planned SUMO and scenario travel with the job: a node that has
+    // others exits 1 saying which, instead of making a run under this key.
+    run.args = {"traffic"};
+    for (auto& a : traffic::command_args(parameters)) run.args.push_back(std::move(a));
+    run.args.insert(run.args.end(), {"--expect-sumo", plan.sumo_version, "--expect-scenario", plan.scenario_sha256, "-o",
+                                     run.output.string()});
+    // The trace is content-addressed: one present under its name is this run's.
+    const auto ingest_key = sha256_hex(fmt::format("ingest\n{}\ncontent hash {}\n{}\n", formats::trace_layout,
+                                                   formats::content_hash_version, run.key));
+    const auto trace = in_store(store, fs::path("traces") / (short_digest(ingest_key) + ".h5"));
+    run.args.insert(run.args.end(), {"--trace-if-missing", trace.string()});
+    run.label = "traffic " + chain;
+    run.parameters = traffic_params;
+    const auto run_index = plan.jobs.size();
+    plan.jobs.push_back(run);
+
+    SweepJob ingest;
+    ingest.kind = "ingest";
+    ingest.key = ingest_key;
+    ingest.group = run.group;
+    ingest.output = trace;
+    // The chain's traffic job made the trace already, unless the run was
+    // there before its trace: --if-missing keeps what is there.
+    ingest.args = {"ingest", run.output.string(), "-o", ingest.output.string(), "--if-missing"};
+    ingest.inputs = {run.output};
+    ingest.depends = {run_index};
+    ingest.label = "ingest " + chain;
+    ingest.parameters = traffic_params;
+    const auto ingest_index = plan.jobs.size();
+    plan.jobs.push_back(ingest);
+
+    for (const auto& replay : replays) {
+        SweepJob r;
+        r.kind = "replay";
+        r.key = sha256_hex(fmt::format("replay\nmodel {}\n{}\ntrace {}\nper_vehicle {}\n{}", models::model_version,
+                                       formats::dataset_layout, ingest.key, spec.per_vehicle, replay.text));
+        r.group = run.group;
+        r.output = in_store(store, fs::path("datasets") / (short_digest(r.key) + ".h5"));
+        r.args = {"replay", ingest.output.string(), "--config", replay.config_file.string(), "-o",
+                  r.output.string(), "--quiet"};
+        if (spec.per_vehicle) {
+            r.args.push_back("--per-vehicle");
+        }
+        r.inputs = {ingest.output, replay.config_file};
+        r.depends = {ingest_index};
+        r.parameters = traffic_params;
+        r.parameters.insert(r.parameters.end(), replay.parameters.begin(), replay.parameters.end());
+        r.label = fmt::format("replay {}{}", chain, replay.label);
+        plan.jobs.push_back(std::move(r));
+    }
+}
+
+} // namespace
+
+
+SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, const std::string& scenario_sha256) {
+    SweepPlan plan;
+    plan.name = spec.name;
+    plan.store = store_from_output(spec);
+    plan.sumo_version = sumo_version;
+    plan.scenario_sha256 = scenario_sha256;
+    plan.split = spec.split;  // the index's record; no key depends on it
+    plan.sweep_file = fs::path("sweep") / spec.source.filename();
+    if (!spec.base_config.empty()) {
+        // Beside the sweep file's copy, under another name if they share one.
+        const auto name = spec.base_config.filename();
+        plan.base_config = fs::path("sweep") / (name == spec.source.filename() ? "base-" + name.string() : name.string());
+    }
+    const auto replays = plan_replays(spec, plan);
     std::sort(plan.configs.begin(), plan.configs.end());
     plan.configs.erase(std::unique(plan.configs.begin(), plan.configs.end()), plan.configs.end());
-
-    for (const auto& parameters : spec.runs) {
-        traffic::RunInputs inputs{parameters, sumo_version, scenario_sha256};
-        if (const auto problem = traffic::check(parameters)) {
-            throw traffic_problem(spec, *problem);
-        }
-        std::vector<std::pair<std::string, std::string>> traffic_params;
-        traffic::for_each_parameter(
-            [&](const traffic::ParameterInfo& info, const auto& v) {
-                traffic_params.emplace_back(info.index_key, traffic::value_text(v));
-            },
-            parameters);
-        const auto chain = fmt::format("density {} seed {}", traffic::value_text(parameters.density_veh_per_km),
-                                       parameters.seed);
-
-        SweepJob run;
-        run.kind = "traffic";
-        run.key = traffic::job_key(inputs);
-        run.group = short_digest(run.key);
-        run.output = in_store(store, fs::path("runs") / short_digest(run.key));
-        // The planned SUMO and scenario travel with the job: a node that has
-        // others exits 1 saying which, instead of making a run under this key.
-        run.args = {"traffic"};
-        for (auto& a : traffic::command_args(parameters)) run.args.push_back(std::move(a));
-        run.args.insert(run.args.end(), {"--expect-sumo", sumo_version, "--expect-scenario", scenario_sha256, "-o",
-                                         run.output.string()});
-        // The trace is content-addressed: one present under its name is this run's.
-        const auto ingest_key = sha256_hex(fmt::format("ingest\n{}\ncontent hash {}\n{}\n", formats::trace_layout,
-                                                       formats::content_hash_version, run.key));
-        const auto trace = in_store(store, fs::path("traces") / (short_digest(ingest_key) + ".h5"));
-        run.args.insert(run.args.end(), {"--trace-if-missing", trace.string()});
-        run.label = "traffic " + chain;
-        run.parameters = traffic_params;
-        const auto run_index = plan.jobs.size();
-        plan.jobs.push_back(run);
-
-        SweepJob ingest;
-        ingest.kind = "ingest";
-        ingest.key = ingest_key;
-        ingest.group = run.group;
-        ingest.output = trace;
-        // The chain's traffic job made the trace already, unless the run was
-        // there before its trace: --if-missing keeps what is there.
-        ingest.args = {"ingest", run.output.string(), "-o", ingest.output.string(), "--if-missing"};
-        ingest.inputs = {run.output};
-        ingest.depends = {run_index};
-        ingest.label = "ingest " + chain;
-        ingest.parameters = traffic_params;
-        const auto ingest_index = plan.jobs.size();
-        plan.jobs.push_back(ingest);
-
-        for (const auto& replay : replays) {
-            SweepJob r;
-            r.kind = "replay";
-            r.key = sha256_hex(fmt::format("replay\nmodel {}\n{}\ntrace {}\nper_vehicle {}\n{}", models::model_version,
-                                           formats::dataset_layout, ingest.key, spec.per_vehicle, replay.text));
-            r.group = run.group;
-            r.output = in_store(store, fs::path("datasets") / (short_digest(r.key) + ".h5"));
-            r.args = {"replay", ingest.output.string(), "--config", replay.config_file.string(), "-o",
-                      r.output.string(), "--quiet"};
-            if (spec.per_vehicle) {
-                r.args.push_back("--per-vehicle");
-            }
-            r.inputs = {ingest.output, replay.config_file};
-            r.depends = {ingest_index};
-            r.parameters = traffic_params;
-            r.parameters.insert(r.parameters.end(), replay.parameters.begin(), replay.parameters.end());
-            r.label = fmt::format("replay {}{}", chain, replay.label);
-            plan.jobs.push_back(std::move(r));
-        }
-    }
+    for (const auto& parameters : spec.runs) plan_chain(spec, parameters, replays, plan);
     return plan;
 }
 
