@@ -4,6 +4,8 @@
 # HDF5 (in h5.cpp alone).
 add_library(davn_formats STATIC
   h5.cpp
+  hash.cpp
+  repack.cpp
   layout.cpp
   trace.cpp
   dataset.cpp

@@ -6,6 +6,7 @@
 #include "common/version.hpp"
 #include "formats/detail.hpp"
 #include "formats/h5.hpp"
+#include "formats/hash.hpp"
 #include "formats/layout.hpp"
 #include "formats/trace.hpp"
 #include "models/version.hpp"

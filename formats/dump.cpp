@@ -4,6 +4,7 @@
 #include "common/sha256.hpp"
 #include "formats/dataset.hpp"
 #include "formats/h5.hpp"
+#include "formats/hash.hpp"
 #include "formats/layout.hpp"
 
 #include <fmt/format.h>

@@ -2,7 +2,6 @@
 #include "formats/h5.hpp"
 
 #include "common/error.hpp"
-#include "common/sha256.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -11,7 +10,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <functional>
 #include <mutex>
 #include <numeric>
 
@@ -158,21 +156,6 @@ Id memory_type(Type t) {
     return -1;
 }
 
-std::size_t type_size(Type t) {
-    switch (t) {
-    case Type::float64:
-    case Type::int64:
-    case Type::uint64: return 8;
-    case Type::float32:
-    case Type::int32: return 4;
-    case Type::uint8:
-    case Type::int8:
-    case Type::boolean: return 1;
-    case Type::string: return sizeof(char*);
-    }
-    return 0;
-}
-
 Type classify(Id type, const std::string& where) {
     const auto cls = H5Tget_class(type);
     const auto size = H5Tget_size(type);
@@ -266,6 +249,21 @@ Type type_from_name(std::string_view name) {
     throw Error(fmt::format("unknown type name '{}'", name));
 }
 
+std::size_t element_size(Type t) noexcept {
+    switch (t) {
+    case Type::float64:
+    case Type::int64:
+    case Type::uint64: return 8;
+    case Type::float32:
+    case Type::int32: return 4;
+    case Type::uint8:
+    case Type::int8:
+    case Type::boolean: return 1;
+    case Type::string: return sizeof(char*);
+    }
+    return 0;
+}
+
 // --- Handle -----------------------------------------------------------------
 
 namespace detail {
@@ -307,21 +305,27 @@ void Handle::close() {
 
 namespace {
 
-void write_attribute(Id obj, const std::string& where, const std::string& name, Type t,
+// Attribute `name` of type `stored`, from values of type `held`.
+void write_attribute(Id obj, const std::string& where, const std::string& name, Type stored, Type held,
                      const std::vector<hsize_t>& dims, const void* data) {
     if (H5Aexists(obj, name.c_str()) > 0) {
         check(H5Adelete(obj, name.c_str()), fmt::format("cannot replace attribute '{}' of {}", name, where));
     }
     Temp space(dims.empty() ? H5Screate(H5S_SCALAR)
                             : H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
-    Temp ft(file_type(t));
-    Temp mt(memory_type(t));
+    Temp ft(file_type(stored));
+    Temp mt(memory_type(held));
     Temp attr(check(H5Acreate2(obj, name.c_str(), ft, space, H5P_DEFAULT, H5P_DEFAULT),
                     fmt::format("cannot create attribute '{}' of {}", name, where)));
     // An empty list has no buffer, but H5Awrite refuses a null one.
     const std::uint64_t dummy = 0;
     check(H5Awrite(attr, mt, data != nullptr ? data : &dummy),
           fmt::format("cannot write attribute '{}' of {}", name, where));
+}
+
+void write_attribute(Id obj, const std::string& where, const std::string& name, Type t,
+                     const std::vector<hsize_t>& dims, const void* data) {
+    write_attribute(obj, where, name, t, t, dims, data);
 }
 
 } // namespace
@@ -374,6 +378,24 @@ void Object::set_flag(const std::string& name, bool value) {
     const auto lock = lock_library();
     const std::int8_t v = value ? 1 : 0;
     write_attribute(id(), where(), name, Type::int8, {}, &v);
+}
+
+void Object::set_attr(const std::string& name, const AttributeValue& value) {
+    const auto lock = lock_library();
+    const std::vector<hsize_t> dims(value.dims.begin(), value.dims.end());
+    // Numbers as attr() holds them: float64 (exact for a float32 read), and
+    // int64 (uint64 bit for bit), which HDF5 converts back exactly.
+    if (value.type == Type::string) {
+        write_attribute(id(), where(), name, Type::string, dims, c_strings(value.strings).data());
+    } else if (value.type == Type::float64 || value.type == Type::float32) {
+        write_attribute(id(), where(), name, value.type, Type::float64, dims, value.numbers.data());
+    } else if (value.type == Type::boolean) {
+        const std::vector<std::uint8_t> flags(value.integers.begin(), value.integers.end());
+        write_attribute(id(), where(), name, Type::boolean, dims, flags.data());
+    } else {
+        write_attribute(id(), where(), name, value.type, value.type == Type::uint64 ? Type::uint64 : Type::int64,
+                        dims, value.integers.data());
+    }
 }
 
 bool Object::has_attr(const std::string& name) const {
@@ -701,7 +723,7 @@ std::vector<std::byte> Dataset::read_bytes() const {
         }
         return bytes;
     }
-    bytes.resize(static_cast<std::size_t>(size()) * type_size(t));
+    bytes.resize(static_cast<std::size_t>(size()) * element_size(t));
     if (!bytes.empty()) {
         Temp mt(memory_type(t));
         check(H5Dread(id(), mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()), "cannot read " + where());
@@ -976,50 +998,7 @@ void File::close() {
     m_file.close();
 }
 
-// --- whole-file views ---------------------------------------------------------
-
-namespace {
-
-std::string shape_text(const std::vector<std::uint64_t>& dims) {
-    if (dims.empty()) {
-        return "scalar";
-    }
-    return fmt::format("{}", fmt::join(dims, "x"));
-}
-
-// Hashes the attributes of `obj` for which `wanted(name)` holds.
-template <class Wanted> void hash_attributes_if(Sha256& h, const Object& obj, const std::string& path, Wanted wanted) {
-    for (const auto& name : obj.attr_names()) {
-        if (!wanted(name)) {
-            continue;
-        }
-        const auto v = obj.attr(name);
-        Sha256 vh;
-        if (v.type == Type::string) {
-            for (const auto& s : v.strings) {
-                vh.update(s);
-                vh.update(std::string_view("\0", 1));
-            }
-        } else if (v.type == Type::float64 || v.type == Type::float32) {
-            vh.update(std::as_bytes(std::span(v.numbers)));
-        } else {
-            vh.update(std::as_bytes(std::span(v.integers)));
-        }
-        h.update(fmt::format("attribute {} {} {} {} {}\n", path, name, type_name(v.type), shape_text(v.dims),
-                             vh.hex_digest()));
-    }
-}
-
-void hash_attributes(Sha256& h, const Object& obj, const std::string& path, std::span<const std::string> excluded) {
-    hash_attributes_if(h, obj, path, [&](const std::string& name) {
-        // Bookkeeping, not content: dimension scales' references, and a
-        // dataset's stored digest of its own values.
-        return name != "DIMENSION_LIST" && name != "REFERENCE_LIST" && name != digest_attribute &&
-               std::find(excluded.begin(), excluded.end(), name) == excluded.end();
-    });
-}
-
-} // namespace
+// --- the tree -----------------------------------------------------------------
 
 void visit(const Group& root, const std::function<void(const std::string&, const Group&)>& on_group,
            const std::function<void(const std::string&, const Dataset&)>& on_dataset) {
@@ -1042,135 +1021,6 @@ std::vector<std::string> dataset_paths(const Group& root) {
     std::vector<std::string> out;
     visit(root, [](const std::string&, const Group&) {}, [&](const std::string& p, const Dataset&) { out.push_back(p); });
     return out;
-}
-
-std::string content_hash(const File& file, std::span<const std::string> excluded_root_attributes) {
-    return content_hash(file, excluded_root_attributes, {});
-}
-
-std::string content_hash(const File& file, std::span<const std::string> excluded_root_attributes,
-                         const std::map<std::string, std::string>& known_data) {
-    Sha256 h;
-    h.update("group /\n");
-    hash_attributes(h, file.root(), "/", excluded_root_attributes);
-    visit(
-        file.root(),
-        [&](const std::string& p, const Group& g) {
-            h.update(fmt::format("group {}\n", p));
-            hash_attributes(h, g, p, {});
-        },
-        [&](const std::string& p, const Dataset& ds) {
-            std::string digest;
-            if (const auto it = known_data.find(p); it != known_data.end()) {
-                digest = it->second;
-            } else {
-                const auto bytes = ds.read_bytes();
-                Sha256 dh;
-                dh.update(std::span(bytes));
-                digest = dh.hex_digest();
-            }
-            h.update(fmt::format("dataset {} {} {} {}\n", p, type_name(ds.type()), shape_text(ds.dims()), digest));
-            hash_attributes(h, ds, p, {});
-        });
-    return h.hex_digest();
-}
-
-std::string attributes_hash(const File& file, std::span<const std::string> names) {
-    Sha256 h;
-    hash_attributes_if(h, file.root(), "/", [&](const std::string& name) {
-        return std::find(names.begin(), names.end(), name) != names.end();
-    });
-    return h.hex_digest();
-}
-
-namespace {
-
-// Copies attribute `name` of `from` to `to` exactly: its file type, shape
-// and values.
-void copy_attribute(const Object& from, const std::string& name, Object& to) {
-    const auto what = fmt::format("cannot copy attribute '{}' of {}", name, from.where());
-    Temp a(check(H5Aopen(from.id(), name.c_str(), H5P_DEFAULT), what));
-    Temp ft(check(H5Aget_type(a), what));
-    Temp space(check(H5Aget_space(a), what));
-    Temp mt(check(H5Tget_native_type(ft, H5T_DIR_ASCEND), what));
-    const auto n = static_cast<std::size_t>(std::max<hssize_t>(H5Sget_simple_extent_npoints(space), 0));
-    std::vector<unsigned char> buf(std::max<std::size_t>(n, 1) * H5Tget_size(mt));
-    if (n > 0) check(H5Aread(a, mt, buf.data()), what);
-    Temp b(check(H5Acreate2(to.id(), name.c_str(), ft, space, H5P_DEFAULT, H5P_DEFAULT), what));
-    if (n > 0) {
-        check(H5Awrite(b, mt, buf.data()), what);
-        if (H5Tis_variable_str(mt) > 0 || H5Tdetect_class(mt, H5T_VLEN) > 0) {
-            H5Dvlen_reclaim(mt, space, H5P_DEFAULT, buf.data());
-        }
-    }
-}
-
-void copy_attributes(const Object& from, Object& to) {
-    for (const auto& name : from.attr_names()) {
-        if (name == "DIMENSION_LIST" || name == "REFERENCE_LIST") {
-            throw Error(fmt::format("cannot repack {}: it has dimension scales, which repack does not copy",
-                                    from.where()));
-        }
-        copy_attribute(from, name, to);
-    }
-}
-
-// Copies one dataset's values into a new dataset `name` of `to`; numbers
-// chunked by about 1 MiB of rows with shuffle, deflate and Fletcher32.
-void copy_dataset(const Dataset& from, Group& to, const std::string& name, int gzip_level) {
-    const auto what = fmt::format("cannot repack {}", from.where());
-    const auto dims = from.dims();
-    DatasetOptions o;
-    // Strings stay contiguous, as written: HDF5's filters do not take
-    // variable-length data, and the content hash covers them.
-    if (!dims.empty() && from.type() != Type::string) {
-        Temp ft(check(H5Dget_type(from.id()), what));
-        std::uint64_t row = H5Tget_size(ft);
-        for (std::size_t k = 1; k < dims.size(); ++k) row *= std::max<std::uint64_t>(dims[k], 1);
-        o.chunk.assign(dims.begin(), dims.end());
-        for (auto& c : o.chunk) c = std::max<std::uint64_t>(c, 1);
-        o.chunk[0] = std::clamp<std::uint64_t>((std::uint64_t{1} << 20) / std::max<std::uint64_t>(row, 1), 1,
-                                               std::max<std::uint64_t>(dims[0], 1));
-        o.shuffle = o.fletcher32 = true;
-        o.gzip_level = gzip_level;
-        o.extensible = true;  // so that a chunk may exceed an empty dataset
-    }
-    auto ds = to.create_dataset(name, from.type(), dims, o);
-    Temp space(check(H5Dget_space(from.id()), what));
-    Temp ft(check(H5Dget_type(from.id()), what));
-    Temp mt(check(H5Tget_native_type(ft, H5T_DIR_ASCEND), what));
-    const auto n = static_cast<std::size_t>(std::max<hssize_t>(H5Sget_simple_extent_npoints(space), 0));
-    if (n > 0) {
-        std::vector<unsigned char> buf(n * H5Tget_size(mt));
-        check(H5Dread(from.id(), mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()), what);
-        check(H5Dwrite(ds.id(), mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()), what);
-        if (H5Tis_variable_str(mt) > 0 || H5Tdetect_class(mt, H5T_VLEN) > 0) {
-            H5Dvlen_reclaim(mt, space, H5P_DEFAULT, buf.data());
-        }
-    }
-    copy_attributes(from, ds);
-}
-
-void copy_group(const Group& from, Group& to, int gzip_level) {
-    copy_attributes(from, to);
-    for (const auto& m : from.members()) {
-        if (m.is_group) {
-            auto child = to.create_group(m.name);
-            copy_group(from.open_group(m.name), child, gzip_level);
-        } else {
-            copy_dataset(from.open_dataset(m.name), to, m.name, gzip_level);
-        }
-    }
-}
-
-} // namespace
-
-void repack(const std::filesystem::path& from, const std::filesystem::path& to, int gzip_level) {
-    const auto lock = lock_library();
-    const auto src = File::open(from);
-    auto dst = File::create(to);
-    copy_group(src.root(), dst.root(), gzip_level);
-    dst.close();
 }
 
 } // namespace davn::formats::h5

@@ -12,7 +12,6 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
-#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -39,6 +38,9 @@ template <> constexpr Type type_of<std::int64_t>() { return Type::int64; }
 template <> constexpr Type type_of<std::uint64_t>() { return Type::uint64; }
 template <> constexpr Type type_of<std::uint8_t>() { return Type::uint8; }
 template <> constexpr Type type_of<std::int8_t>() { return Type::int8; }
+
+// Bytes of one element as the layer reads and writes it (a pointer for strings).
+std::size_t element_size(Type t) noexcept;
 
 namespace detail {
 
@@ -93,6 +95,8 @@ public:
     // A flag as netCDF reads it: a scalar int8 0 or 1 (HDF5's bool enum is
     // invisible to netCDF).
     void set_flag(const std::string& name, bool value);
+    // An attribute as attr() reads it: its type, shape and values.
+    void set_attr(const std::string& name, const AttributeValue& value);
 
     bool has_attr(const std::string& name) const;
     std::vector<std::string> attr_names() const;  // in name order
@@ -274,43 +278,5 @@ void visit(const Group& root, const std::function<void(const std::string&, const
 
 // Every dataset path below `root`, depth first in name order.
 std::vector<std::string> dataset_paths(const Group& root);
-
-// The attribute in which writers store the sha256 of a dataset's values
-// (of Dataset::read_bytes()): readers check a column against it, and the
-// content hash can be proved without reading the data again. It derives
-// from the values, so the content hash leaves it out.
-inline constexpr const char* digest_attribute = "sha256";
-
-// Canonical content hash. One text line per object, depth first in name
-// order, with attributes after their object in name order:
-//   "group <path>\n"
-//   "dataset <path> <type> <d0>x<d1>... <sha256 of read_bytes()>\n"
-//   "attribute <path> <name> <type> <d0>x...|scalar <sha256 of value bytes>\n"
-// where value bytes are, per element, int64 or float64 little-endian for
-// numbers and the UTF-8 text plus NUL for strings. The hash is the SHA-256 of
-// all lines. Root attributes named in `excluded_root_attributes` and the
-// dimension-scale bookkeeping attributes (DIMENSION_LIST, REFERENCE_LIST)
-// are left out, and so is a dataset's attribute "sha256" (a digest of its
-// own values that writers store). Equal for equal content whatever the
-// chunking or filters.
-std::string content_hash(const File& file, std::span<const std::string> excluded_root_attributes);
-
-// The same hash, taking the sha256 of read_bytes() from `known_data` (path ->
-// hex digest) for the datasets it names instead of reading them: for a
-// writer that hashed its columns while appending them.
-std::string content_hash(const File& file, std::span<const std::string> excluded_root_attributes,
-                         const std::map<std::string, std::string>& known_data);
-
-// Copies the file at `from` to a new file `to` with every dataset chunked
-// (about 1 MiB per chunk), shuffled, deflated at `gzip_level` and
-// checksummed (Fletcher32): the same groups, datasets, types, shapes,
-// values and attributes, so the same content hash, in less space. A file
-// with dimension scales is refused (traces have none).
-void repack(const std::filesystem::path& from, const std::filesystem::path& to, int gzip_level);
-
-// The SHA-256 of the attribute lines (as in content_hash) of the root
-// attributes named in `names` that the file has, in name order: a digest
-// of what content_hash leaves out, so that a change to those is seen too.
-std::string attributes_hash(const File& file, std::span<const std::string> names);
 
 } // namespace davn::formats::h5

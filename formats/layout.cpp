@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "formats/layout.hpp"
 
+#include "formats/hash.hpp"
+
 #include "common/error.hpp"
 #include "common/sha256.hpp"
 #include "common/process.hpp"
@@ -356,6 +358,15 @@ std::vector<std::string> layout_versions() {
     return out;
 }
 
+const Layout* declared_layout(const h5::File& file) {
+    if (!file.root().has_attr("schema_version")) return nullptr;
+    try {
+        return &layout(file.root().attr_string("schema_version"));
+    } catch (const Error&) {
+        return nullptr;  // an unknown layout
+    }
+}
+
 h5::Dataset create_described(h5::Group& root, const DatasetSpec& spec, std::vector<std::uint64_t> dims,
                              const h5::DatasetOptions& options) {
     if (spec.dimension_only && (dims.size() != 1 || !is_dimension(spec))) {
@@ -625,80 +636,6 @@ std::string read_isolated(const std::filesystem::path& file, const std::function
         throw UsageError(rest);
     }
     throw Error(rest);
-}
-
-namespace {
-
-const Layout* declared_layout(const h5::File& file) {
-    if (!file.root().has_attr("schema_version")) return nullptr;
-    try {
-        return &layout(file.root().attr_string("schema_version"));
-    } catch (const Error&) {
-        return nullptr;  // an unknown layout
-    }
-}
-
-// provenance_sha256 of a file of `l`: its provenance attributes but the two
-// digests themselves.
-std::string provenance_hash(const h5::File& file, const Layout& l) {
-    std::vector<std::string> names;
-    for (const auto& n : l.provenance_attributes) {
-        if (n != content_hash_attribute && n != provenance_hash_attribute) names.push_back(n);
-    }
-    return h5::attributes_hash(file, names);
-}
-
-std::map<std::string, std::string> stored_digests(const h5::File& file) {
-    std::map<std::string, std::string> known;
-    h5::visit(
-        file.root(), [](const std::string&, const h5::Group&) {},
-        [&](const std::string& p, const h5::Dataset& ds) {
-            if (ds.has_attr(h5::digest_attribute)) {
-                known[p] = ds.attr_string(h5::digest_attribute);
-            }
-        });
-    return known;
-}
-
-} // namespace
-
-std::string canonical_hash(const h5::File& file) {
-    const auto* l = declared_layout(file);
-    // An unknown layout: every attribute is hashed.
-    return h5::content_hash(file, l ? l->provenance_attributes : std::vector<std::string>{});
-}
-
-std::string canonical_hash(const std::filesystem::path& path) { return canonical_hash(h5::File::open(path)); }
-
-
-std::string store_hashes(h5::File& file, const Layout& l, const std::map<std::string, std::string>& known) {
-    auto& root = file.root();
-    root.set_attr(provenance_hash_attribute, provenance_hash(file, l));
-    const auto hash = h5::content_hash(file, l.provenance_attributes, known);
-    root.set_attr(content_hash_attribute, hash);
-    return hash;
-}
-
-void verify_hashes(const h5::File& file) {
-    const auto* l = declared_layout(file);
-    if (l == nullptr) {
-        throw Error(fmt::format("cannot read '{}': it declares no layout davn knows", file.path().string()));
-    }
-    const auto& root = file.root();
-    const auto stored = root.attr_string(content_hash_attribute);
-    const auto computed = h5::content_hash(file, l->provenance_attributes, stored_digests(file));
-    if (computed != stored) {
-        throw Error(fmt::format("cannot read '{}': its content does not match its content hash (stored {}, found "
-                                "{}): the file was damaged or changed after it was written",
-                                file.path().string(), short_digest(stored), short_digest(computed)));
-    }
-    const auto stored_prov = root.attr_string(provenance_hash_attribute);
-    const auto prov = provenance_hash(file, *l);
-    if (prov != stored_prov) {
-        throw Error(fmt::format("cannot read '{}': its provenance attributes do not match their digest (stored {}, "
-                                "found {}): the file was damaged or changed after it was written",
-                                file.path().string(), short_digest(stored_prov), short_digest(prov)));
-    }
 }
 
 LayoutCheck check_file(const std::filesystem::path& path, bool full) {

@@ -85,6 +85,9 @@ struct Layout {
 // The layout of that version, e.g. "dataset-v1"; davn::Error if unknown.
 const Layout& layout(std::string_view version);
 std::vector<std::string> layout_versions();
+// The layout `file` declares (its root attribute schema_version), or null
+// when it declares none or one this build does not know.
+const Layout* declared_layout(const h5::File& file);
 
 // Creates the dataset `spec.path` with its dtype, `dims` and storage options,
 // and sets its units, long_name and flag attributes from the description. A
@@ -173,40 +176,11 @@ h5::File open_layout(const std::filesystem::path& path, std::string_view version
 // The same for a file of any of `versions` (of one kind, newest first).
 h5::File open_layout(const std::filesystem::path& path, std::span<const std::string_view> versions);
 
-// The two root attributes every layout's writer stores last: the canonical
-// content hash (what the file holds: equal for equal data whatever made it)
-// and the digest of the provenance attributes it leaves out. Together they
-// cover every attribute.
-// The definition of the content hash files store; sweeps key their ingest
-// jobs with it, so files of an older definition are made again. 2: the
-// provenance attributes are left out.
-inline constexpr int content_hash_version = 2;
-inline constexpr const char* content_hash_attribute = "content_hash";
-inline constexpr const char* provenance_hash_attribute = "provenance_sha256";
-
-// Computes and stores both, taking the digests of the datasets in `known`
-// (path -> sha256 of their values) instead of reading them; returns the
-// content hash.
-std::string store_hashes(h5::File& file, const Layout& layout, const std::map<std::string, std::string>& known);
-
-// Proves a file's content cheaply: its attributes and the datasets without
-// a stored digest, read and hashed, with the stored digests of the others,
-// must give the stored content hash, and the provenance attributes their
-// stored digest. davn::Error naming the file when they do not. The stored
-// digests are proved when their data is read (Fletcher32, or a reader's own
-// check) or by validate.
-void verify_hashes(const h5::File& file);
-
 // Runs `work`, which reads `file`, in a forked child (common/process.hpp,
 // run_forked) and returns what it returns. HDF5 can crash on damaged
 // metadata; a child that ends without returning is davn::Error naming the
 // file and how the reader ended. An exception of `work` is thrown here again
 // with its message (as davn::UsageError when it was one).
 std::string read_isolated(const std::filesystem::path& file, const std::function<std::string()>& work);
-
-// The canonical content hash of a file of any layout: every group, dataset
-// and attribute except the layout's provenance attributes (h5::content_hash).
-std::string canonical_hash(const h5::File& file);
-std::string canonical_hash(const std::filesystem::path& path);
 
 } // namespace davn::formats

@@ -8,6 +8,7 @@
 #include "common/sha256.hpp"
 #include "pipeline/config.hpp"
 #include "formats/dataset.hpp"
+#include "formats/hash.hpp"
 #include "formats/layout.hpp"
 #include "formats/trace.hpp"
 #include "models/version.hpp"

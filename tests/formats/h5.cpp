@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "formats/h5.hpp"
+#include "formats/hash.hpp"
 
 #include "common/error.hpp"
 #include "common/sha256.hpp"

@@ -4,6 +4,7 @@
 #include "common/error.hpp"
 #include "common/sha256.hpp"
 #include "formats/h5.hpp"
+#include "formats/hash.hpp"
 #include "formats/layout.hpp"
 #include "formats/dump.hpp"
 #include "pipeline/ingest.hpp"

@@ -5,6 +5,7 @@
 #include "common/sha256.hpp"
 #include "pipeline/replay.hpp"
 #include "formats/dataset.hpp"
+#include "formats/hash.hpp"
 #include "formats/trace.hpp"
 #include "pipeline/validate.hpp"
 #include "tests/support/run.hpp"

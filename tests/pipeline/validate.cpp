@@ -5,6 +5,7 @@
 #include "pipeline/config.hpp"
 #include "formats/dataset.hpp"
 #include "formats/h5.hpp"
+#include "formats/hash.hpp"
 #include "pipeline/validate.hpp"
 #include "tests/support/run.hpp"
 #include "common/sha256.hpp"
