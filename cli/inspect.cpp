@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "cli/commands.hpp"
 #include "formats/dump.hpp"
-#include "formats/layout.hpp"
+#include "formats/isolated.hpp"
 
 #include <fmt/format.h>
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "cli/commands.hpp"
-#include "formats/layout.hpp"
+#include "formats/isolated.hpp"
 #include "pipeline/score.hpp"
 #include "pipeline/sweep.hpp"
 

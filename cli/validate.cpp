@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "cli/commands.hpp"
 #include "common/error.hpp"
-#include "formats/layout.hpp"
+#include "formats/isolated.hpp"
 #include "pipeline/validate.hpp"
 
 #include <fmt/format.h>

@@ -7,6 +7,9 @@ add_library(davn_formats STATIC
   hash.cpp
   repack.cpp
   layout.cpp
+  validate.cpp
+  open.cpp
+  isolated.cpp
   trace.cpp
   dataset.cpp
   dump.cpp

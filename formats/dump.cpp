@@ -5,7 +5,6 @@
 #include "formats/dataset.hpp"
 #include "formats/h5.hpp"
 #include "formats/hash.hpp"
-#include "formats/layout.hpp"
 
 #include <fmt/format.h>
 

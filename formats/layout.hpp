@@ -3,14 +3,14 @@
 
 // File layouts as described in schemas/*.json (compiled into the binary).
 // Writers take dtypes, units and long names from here, each layout's C++
-// column table is checked against it, and the validator checks files
-// against the same description, so code, description and files never drift.
-// A released layout is never edited: a new layout is a new file (NAME-vN+1).
+// column table is checked against it, and the validator (formats/validate.hpp)
+// checks files against the same description, so code, description and files
+// never drift. A released layout is never edited: a new layout is a new file
+// (NAME-vN+1).
 
 #include "formats/h5.hpp"
 
 #include <filesystem>
-#include <functional>
 #include <map>
 #include <span>
 #include <type_traits>
@@ -64,6 +64,12 @@ struct DatasetSpec {
     // An int8 flag dataset: the meanings of values 0, 1, ..., stored as the
     // CF attributes flag_values (int8[]) and flag_meanings (space-separated).
     std::vector<std::string> flags;
+
+    // A dimension of its group: the dataset is the scale its one axis names.
+    bool is_dimension() const;
+    // The scale of dimension `dim`: the dataset of that name in this one's group.
+    std::string scale_path(const std::string& dim) const;
+    std::vector<std::int8_t> flag_values() const;  // 0, 1, ... one per flag
 };
 
 struct Layout {
@@ -95,33 +101,10 @@ const Layout* declared_layout(const h5::File& file);
 h5::Dataset create_described(h5::Group& root, const DatasetSpec& spec, std::vector<std::uint64_t> dims,
                              const h5::DatasetOptions& options);
 
-struct Violation {
-    std::string where;  // "/records/x" or "/@schema_version"
-    std::string what;
-};
-
 // Makes each described dataset of `root` that is a dimension of its group
 // (dims naming itself) a scale, then attaches the scales to the axes of the
 // others as their dims say. Datasets absent from the file are skipped.
 void attach_dimensions(h5::Group& root, const Layout& layout);
-
-// Checks `file` against the layout its root attribute schema_version names:
-// required groups, datasets, attributes, dtypes, shapes and, with `values`,
-// the value checks (which read every dataset). Returns every violation
-// found (empty when the file conforms).
-std::vector<Violation> check_layout(const h5::File& file, bool values = true);
-
-// What the layout check of a whole file finds.
-struct LayoutCheck {
-    std::string schema_version;  // empty if the file declares none
-    std::vector<Violation> violations;
-    std::string content_hash;    // canonical, empty if the file cannot be read
-};
-// check_layout() of the file at `path`; when `full`, with its value checks,
-// and its canonical hash recomputed and compared with the content_hash the
-// file stores (a difference is a violation). davn::Error only when the file
-// cannot be opened as HDF5 at all.
-LayoutCheck check_file(const std::filesystem::path& path, bool full = true);
 
 // One dataset of a layout's C++ column table: its path and the element type
 // of the vector that holds it (std::uint8_t stands for bool and uint8).
@@ -171,16 +154,9 @@ const Layout& checked_layout(std::string_view version, const Table& table);
 // Opens `path` for reading as a file of layout `version` ("trace-v1"). A
 // file of another kind is davn::Error saying what it is and what to do: a
 // dataset given where a trace is expected, SUMO FCD XML not yet ingested, a
-// file that is not HDF5.
+// file that is not HDF5 (formats/open.cpp tells them apart).
 h5::File open_layout(const std::filesystem::path& path, std::string_view version);
 // The same for a file of any of `versions` (of one kind, newest first).
 h5::File open_layout(const std::filesystem::path& path, std::span<const std::string_view> versions);
-
-// Runs `work`, which reads `file`, in a forked child (common/process.hpp,
-// run_forked) and returns what it returns. HDF5 can crash on damaged
-// metadata; a child that ends without returning is davn::Error naming the
-// file and how the reader ended. An exception of `work` is thrown here again
-// with its message (as davn::UsageError when it was one).
-std::string read_isolated(const std::filesystem::path& file, const std::function<std::string()>& work);
 
 } // namespace davn::formats

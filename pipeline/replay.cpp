@@ -5,7 +5,7 @@
 #include "common/files.hpp"
 #include "common/log.hpp"
 #include "formats/dataset.hpp"
-#include "formats/layout.hpp"
+#include "formats/isolated.hpp"
 #include "formats/trace.hpp"
 #include "formats/trajectories.hpp"
 #include "models/placement.hpp"

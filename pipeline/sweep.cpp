@@ -9,7 +9,6 @@
 #include "pipeline/config.hpp"
 #include "formats/dataset.hpp"
 #include "formats/hash.hpp"
-#include "formats/layout.hpp"
 #include "formats/trace.hpp"
 #include "models/version.hpp"
 #include "common/text.hpp"

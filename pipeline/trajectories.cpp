@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "pipeline/trajectories.hpp"
 
-#include "formats/layout.hpp"
+#include "formats/isolated.hpp"
 #include "formats/trace.hpp"
 #include "formats/trajectories.hpp"
 #include "models/placement.hpp"

@@ -5,6 +5,7 @@
 #include "common/sha256.hpp"
 #include "formats/dataset.hpp"
 #include "formats/trace.hpp"
+#include "formats/validate.hpp"
 #include "pipeline/config.hpp"
 
 #include <fmt/format.h>

@@ -6,7 +6,7 @@
 // in its description (served counts add up, heights stay within the stored
 // config's bounds, ...).
 
-#include "formats/layout.hpp"
+#include "formats/validate.hpp"
 
 #include <filesystem>
 #include <string>

@@ -2,7 +2,7 @@
 #include "release/describe.hpp"
 
 #include "formats/dataset.hpp"
-#include "formats/layout.hpp"
+#include "formats/isolated.hpp"
 #include "formats/trace.hpp"
 #include "pipeline/score.hpp"
 #include "pipeline/validate.hpp"

@@ -10,7 +10,7 @@
 #include "formats/dataset.hpp"
 #include "formats/h5.hpp"
 #include "formats/hash.hpp"
-#include "formats/layout.hpp"
+#include "formats/isolated.hpp"
 #include "formats/repack.hpp"
 #include "formats/trace.hpp"
 #include "pipeline/score.hpp"

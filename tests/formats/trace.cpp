@@ -6,6 +6,7 @@
 #include "formats/h5.hpp"
 #include "formats/hash.hpp"
 #include "formats/layout.hpp"
+#include "formats/validate.hpp"
 #include "formats/dump.hpp"
 #include "pipeline/ingest.hpp"
 #include "tests/ingest/support.hpp"
