@@ -1,9 +1,11 @@
 # SPDX-License-Identifier: MIT
 # The file layouts: the HDF5 layer, the layout model read from schemas/*.json,
-# and one reader and one writer per layout. The only library that includes
-# HDF5 (in h5.cpp alone).
+# the content hash, the validator, and one reader and one writer per layout.
+# The only library that includes HDF5 (in the layer's h5* files alone).
 add_library(davn_formats STATIC
   h5.cpp
+  h5_attributes.cpp
+  h5_dataset.cpp
   hash.cpp
   repack.cpp
   layout.cpp

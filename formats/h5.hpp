@@ -1,26 +1,26 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// Thin RAII wrappers over the HDF5 C API: one checked call each, errors as
-// davn::Error naming the file and object. The only place that includes HDF5;
-// nothing outside formats/ uses it.
+// The HDF5 layer: thin RAII classes over HDF5's C++ API, one checked call
+// each, errors as davn::Error naming the file and object. Only the layer's
+// own sources (formats/h5*.cpp, and formats/h5_detail.hpp that they share)
+// include HDF5; nothing outside formats/ uses it.
 //
 // Every file is written so that the same content gives the same bytes:
 // object time tracking is off for the file, its groups and datasets, and the
 // library version bounds are fixed.
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
-#include <optional>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace davn::formats::h5 {
-
-using Id = std::int64_t;  // hid_t
 
 // `boolean` is stored as h5py stores numpy bool (an int8 enum FALSE/TRUE), in
 // memory as std::uint8_t 0/1. netCDF cannot read that enum: layouts for
@@ -44,26 +44,13 @@ std::size_t element_size(Type t) noexcept;
 
 namespace detail {
 
-// Owns one HDF5 identifier; closes it with the matching H5?close.
-class Handle {
-public:
-    Handle() = default;
-    Handle(Id id, std::string where) : m_id(id), m_where(std::move(where)) {}
-    ~Handle();
-    Handle(Handle&& o) noexcept;
-    Handle& operator=(Handle&& o) noexcept;
-    Handle(const Handle&) = delete;
-    Handle& operator=(const Handle&) = delete;
-
-    Id id() const noexcept { return m_id; }
-    const std::string& where() const noexcept { return m_where; }  // "file.h5:/group/name"
-    bool valid() const noexcept { return m_id >= 0; }
-    void close();  // throws on failure; the destructor never throws
-
-private:
-    Id m_id = -1;
-    std::string m_where;
+// The open HDF5 object behind a Group, Dataset or File (an H5:: object,
+// formats/h5_detail.hpp), closed under the library's lock when freed.
+struct Node;
+struct CloseNode {
+    void operator()(Node* node) const noexcept;
 };
+using NodePtr = std::unique_ptr<Node, CloseNode>;
 
 } // namespace detail
 
@@ -79,9 +66,8 @@ struct AttributeValue {
 // What attribute-carrying objects (groups, datasets) share.
 class Object {
 public:
-    const std::string& where() const noexcept { return m_h.where(); }
-    Id id() const noexcept { return m_h.id(); }
-    bool valid() const noexcept { return m_h.valid(); }
+    const std::string& where() const noexcept { return m_where; }  // "file.h5:/group/name"
+    bool valid() const noexcept { return m_node != nullptr; }
 
     void set_attr(const std::string& name, std::string_view value);
     void set_attr(const std::string& name, const char* value) { set_attr(name, std::string_view(value)); }
@@ -121,8 +107,14 @@ public:
 
 protected:
     Object() = default;
-    explicit Object(detail::Handle h) : m_h(std::move(h)) {}
-    detail::Handle m_h;
+    Object(detail::NodePtr node, std::string where) : m_node(std::move(node)), m_where(std::move(where)) {}
+    detail::NodePtr m_node;
+    std::string m_where;
+
+private:
+    // Writes attribute `name` of type `stored` from values of type `held`.
+    void write_attr(const std::string& name, Type stored, Type held, std::span<const std::uint64_t> dims,
+                    const void* data);
 };
 
 struct DatasetOptions {
@@ -189,7 +181,7 @@ public:
 
 private:
     friend class Group;
-    explicit Dataset(detail::Handle h) : Object(std::move(h)) {}
+    Dataset(detail::NodePtr node, std::string where) : Object(std::move(node), std::move(where)) {}
     std::uint64_t row_size() const;
     void append_raw(Type t, const void* data, std::size_t n);
     void write_raw(Type t, const void* data, std::size_t n);
@@ -237,7 +229,7 @@ public:
 
 private:
     friend class File;
-    explicit Group(detail::Handle h) : Object(std::move(h)) {}
+    Group(detail::NodePtr node, std::string where) : Object(std::move(node), std::move(where)) {}
 };
 
 // True when `path` is an HDF5 file (by its signature).
@@ -259,10 +251,10 @@ public:
     void close();
 
 private:
-    static File from_id(Id id, const std::filesystem::path& path);
-    static File open_with(const std::filesystem::path& path, unsigned flags);
+    static File open_with(const std::filesystem::path& path, bool for_update);
+    static File with_root(detail::NodePtr file, const std::filesystem::path& path);
     std::filesystem::path m_path;
-    detail::Handle m_file;
+    detail::NodePtr m_file;
     Group m_root;
 };
 
