@@ -8,6 +8,7 @@
 
 #include "common/sha256.hpp"
 #include "formats/h5.hpp"
+#include "formats/hash.hpp"
 
 #include <cstddef>
 #include <span>

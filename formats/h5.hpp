@@ -1,27 +1,26 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// Thin RAII wrappers over the HDF5 C API: one checked call each, errors as
-// davn::Error naming the file and object. The only place that includes HDF5;
-// nothing outside formats/ uses it.
+// The HDF5 layer: thin RAII classes over HDF5's C++ API, one checked call
+// each, errors as davn::Error naming the file and object. Only the layer's
+// own sources (formats/h5*.cpp, and formats/h5_detail.hpp that they share)
+// include HDF5; nothing outside formats/ uses it.
 //
 // Every file is written so that the same content gives the same bytes:
 // object time tracking is off for the file, its groups and datasets, and the
 // library version bounds are fixed.
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
-#include <map>
-#include <optional>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace davn::formats::h5 {
-
-using Id = std::int64_t;  // hid_t
 
 // `boolean` is stored as h5py stores numpy bool (an int8 enum FALSE/TRUE), in
 // memory as std::uint8_t 0/1. netCDF cannot read that enum: layouts for
@@ -40,28 +39,18 @@ template <> constexpr Type type_of<std::uint64_t>() { return Type::uint64; }
 template <> constexpr Type type_of<std::uint8_t>() { return Type::uint8; }
 template <> constexpr Type type_of<std::int8_t>() { return Type::int8; }
 
+// Bytes of one element as the layer reads and writes it (a pointer for strings).
+std::size_t element_size(Type t) noexcept;
+
 namespace detail {
 
-// Owns one HDF5 identifier; closes it with the matching H5?close.
-class Handle {
-public:
-    Handle() = default;
-    Handle(Id id, std::string where) : m_id(id), m_where(std::move(where)) {}
-    ~Handle();
-    Handle(Handle&& o) noexcept;
-    Handle& operator=(Handle&& o) noexcept;
-    Handle(const Handle&) = delete;
-    Handle& operator=(const Handle&) = delete;
-
-    Id id() const noexcept { return m_id; }
-    const std::string& where() const noexcept { return m_where; }  // "file.h5:/group/name"
-    bool valid() const noexcept { return m_id >= 0; }
-    void close();  // throws on failure; the destructor never throws
-
-private:
-    Id m_id = -1;
-    std::string m_where;
+// The open HDF5 object behind a Group, Dataset or File (an H5:: object,
+// formats/h5_detail.hpp), closed under the library's lock when freed.
+struct Node;
+struct CloseNode {
+    void operator()(Node* node) const noexcept;
 };
+using NodePtr = std::unique_ptr<Node, CloseNode>;
 
 } // namespace detail
 
@@ -77,9 +66,8 @@ struct AttributeValue {
 // What attribute-carrying objects (groups, datasets) share.
 class Object {
 public:
-    const std::string& where() const noexcept { return m_h.where(); }
-    Id id() const noexcept { return m_h.id(); }
-    bool valid() const noexcept { return m_h.valid(); }
+    const std::string& where() const noexcept { return m_where; }  // "file.h5:/group/name"
+    bool valid() const noexcept { return m_node != nullptr; }
 
     void set_attr(const std::string& name, std::string_view value);
     void set_attr(const std::string& name, const char* value) { set_attr(name, std::string_view(value)); }
@@ -93,6 +81,8 @@ public:
     // A flag as netCDF reads it: a scalar int8 0 or 1 (HDF5's bool enum is
     // invisible to netCDF).
     void set_flag(const std::string& name, bool value);
+    // An attribute as attr() reads it: its type, shape and values.
+    void set_attr(const std::string& name, const AttributeValue& value);
 
     bool has_attr(const std::string& name) const;
     std::vector<std::string> attr_names() const;  // in name order
@@ -117,8 +107,14 @@ public:
 
 protected:
     Object() = default;
-    explicit Object(detail::Handle h) : m_h(std::move(h)) {}
-    detail::Handle m_h;
+    Object(detail::NodePtr node, std::string where) : m_node(std::move(node)), m_where(std::move(where)) {}
+    detail::NodePtr m_node;
+    std::string m_where;
+
+private:
+    // Writes attribute `name` of type `stored` from values of type `held`.
+    void write_attr(const std::string& name, Type stored, Type held, std::span<const std::uint64_t> dims,
+                    const void* data);
 };
 
 struct DatasetOptions {
@@ -185,7 +181,7 @@ public:
 
 private:
     friend class Group;
-    explicit Dataset(detail::Handle h) : Object(std::move(h)) {}
+    Dataset(detail::NodePtr node, std::string where) : Object(std::move(node), std::move(where)) {}
     std::uint64_t row_size() const;
     void append_raw(Type t, const void* data, std::size_t n);
     void write_raw(Type t, const void* data, std::size_t n);
@@ -233,7 +229,7 @@ public:
 
 private:
     friend class File;
-    explicit Group(detail::Handle h) : Object(std::move(h)) {}
+    Group(detail::NodePtr node, std::string where) : Object(std::move(node), std::move(where)) {}
 };
 
 // True when `path` is an HDF5 file (by its signature).
@@ -255,10 +251,10 @@ public:
     void close();
 
 private:
-    static File from_id(Id id, const std::filesystem::path& path);
-    static File open_with(const std::filesystem::path& path, unsigned flags);
+    static File open_with(const std::filesystem::path& path, bool for_update);
+    static File with_root(detail::NodePtr file, const std::filesystem::path& path);
     std::filesystem::path m_path;
-    detail::Handle m_file;
+    detail::NodePtr m_file;
     Group m_root;
 };
 
@@ -274,43 +270,5 @@ void visit(const Group& root, const std::function<void(const std::string&, const
 
 // Every dataset path below `root`, depth first in name order.
 std::vector<std::string> dataset_paths(const Group& root);
-
-// The attribute in which writers store the sha256 of a dataset's values
-// (of Dataset::read_bytes()): readers check a column against it, and the
-// content hash can be proved without reading the data again. It derives
-// from the values, so the content hash leaves it out.
-inline constexpr const char* digest_attribute = "sha256";
-
-// Canonical content hash. One text line per object, depth first in name
-// order, with attributes after their object in name order:
-//   "group <path>\n"
-//   "dataset <path> <type> <d0>x<d1>... <sha256 of read_bytes()>\n"
-//   "attribute <path> <name> <type> <d0>x...|scalar <sha256 of value bytes>\n"
-// where value bytes are, per element, int64 or float64 little-endian for
-// numbers and the UTF-8 text plus NUL for strings. The hash is the SHA-256 of
-// all lines. Root attributes named in `excluded_root_attributes` and the
-// dimension-scale bookkeeping attributes (DIMENSION_LIST, REFERENCE_LIST)
-// are left out, and so is a dataset's attribute "sha256" (a digest of its
-// own values that writers store). Equal for equal content whatever the
-// chunking or filters.
-std::string content_hash(const File& file, std::span<const std::string> excluded_root_attributes);
-
-// The same hash, taking the sha256 of read_bytes() from `known_data` (path ->
-// hex digest) for the datasets it names instead of reading them: for a
-// writer that hashed its columns while appending them.
-std::string content_hash(const File& file, std::span<const std::string> excluded_root_attributes,
-                         const std::map<std::string, std::string>& known_data);
-
-// Copies the file at `from` to a new file `to` with every dataset chunked
-// (about 1 MiB per chunk), shuffled, deflated at `gzip_level` and
-// checksummed (Fletcher32): the same groups, datasets, types, shapes,
-// values and attributes, so the same content hash, in less space. A file
-// with dimension scales is refused (traces have none).
-void repack(const std::filesystem::path& from, const std::filesystem::path& to, int gzip_level);
-
-// The SHA-256 of the attribute lines (as in content_hash) of the root
-// attributes named in `names` that the file has, in name order: a digest
-// of what content_hash leaves out, so that a change to those is seen too.
-std::string attributes_hash(const File& file, std::span<const std::string> names);
 
 } // namespace davn::formats::h5

@@ -8,6 +8,7 @@
 #include "formats/column_writer.hpp"
 #include "formats/detail.hpp"
 #include "formats/h5.hpp"
+#include "formats/hash.hpp"
 #include "formats/layout.hpp"
 #include "ingest/collisions.hpp"
 

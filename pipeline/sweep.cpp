@@ -8,7 +8,7 @@
 #include "common/sha256.hpp"
 #include "common/text.hpp"
 #include "formats/dataset.hpp"
-#include "formats/layout.hpp"
+#include "formats/hash.hpp"
 #include "formats/trace.hpp"
 #include "models/version.hpp"
 #include "pipeline/config.hpp"

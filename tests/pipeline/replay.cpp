@@ -6,6 +6,7 @@
 #include "pipeline/replay.hpp"
 #include "pipeline/traffic.hpp"
 #include "formats/dataset.hpp"
+#include "formats/hash.hpp"
 #include "formats/trace.hpp"
 #include "pipeline/validate.hpp"
 #include "tests/support/run.hpp"
