@@ -53,8 +53,19 @@ fs::file_time_type last_change(const fs::path& p) {
     return newest;
 }
 
+// An ended process its parent has not reaped: a killed writer whose parent
+// is gone too, where PID 1 reaps no orphans.
+bool zombie(long pid) {
+    std::ifstream stat(fmt::format("/proc/{}/stat", pid));
+    std::string line;
+    if (!std::getline(stat, line)) return false;
+    const auto end = line.rfind(") ");  // after the program's name, which may hold anything
+    return end != std::string::npos && end + 2 < line.size() && (line[end + 2] == 'Z' || line[end + 2] == 'X');
+}
+
 // Whether PID runs a davn here (not another program that reused the number).
 bool davn_runs(long pid) {
+    if (zombie(pid)) return false;
     std::error_code ec;
     const auto exe = fs::read_symlink(fmt::format("/proc/{}/exe", pid), ec);
     if (!ec) return exe.filename().string().starts_with("davn");

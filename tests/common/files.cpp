@@ -4,6 +4,11 @@
 #include "tests/support/run.hpp"
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
+
+#include <fstream>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 using davn::AtomicOutput;
@@ -70,4 +75,28 @@ TEST_CASE("atomic folder output can be kept under a diagnosis name", "[common][a
 TEST_CASE("atomic output into a missing folder is an error naming it", "[common][atomic]") {
     CHECK_THROWS_WITH(AtomicOutput("/nonexistent/dir/out.h5", false),
                       "cannot write '/nonexistent/dir/out.h5': folder '/nonexistent/dir' does not exist");
+}
+
+TEST_CASE("a temporary of a writer that ended is stale, even while the writer is a zombie", "[common][atomic]") {
+    davn::test::TempDir dir;
+    // A child that ends at once and is not reaped yet: a zombie, as a killed
+    // writer is when PID 1 reaps no orphans.
+    const pid_t child = ::fork();
+    REQUIRE(child >= 0);
+    if (child == 0) ::_exit(0);
+    for (int i = 0; i < 200; ++i) {  // until the kernel has it as ended
+        std::ifstream stat(fmt::format("/proc/{}/stat", child));
+        std::string line;
+        std::getline(stat, line);
+        if (line.find(") Z") != std::string::npos) break;
+        ::usleep(10'000);
+    }
+    const auto ended = dir / fmt::format(".run.tmp-{}-{}-def", davn::host_name(), child);
+    davn::test::write_file(ended, "");
+    const auto found = davn::temporaries_in(dir.path(), std::chrono::hours(6));
+    ::waitpid(child, nullptr, 0);
+    REQUIRE(found.size() == 1);
+    CHECK(found[0].pid == child);
+    CHECK_FALSE(found[0].alive);
+    CHECK(found[0].why_stale == fmt::format("process {} on {} is gone", child, davn::host_name()));
 }
