@@ -12,6 +12,12 @@ target_compile_definitions(davn_catch_main PRIVATE
 # davn_add_test(NAME LIBS <libs...> SOURCES <files...>): one Catch2 executable,
 # its cases discovered by ctest. tests/support finds the source tree
 # (fixtures) and the davn binary (CLI tests).
+#
+# Each discovered case runs alone, by its name as a filter. A name the
+# filter does not match (Catch2 takes a backslash in it as an escape)
+# would run nothing and pass, and so would a case or section that asserts
+# nothing. Both fail: Catch2's "No tests ran", and --warn NoAssertions
+# (Catch2 2.13 takes one --warn, so NoTests is the output's check).
 function(davn_add_test name)
   cmake_parse_arguments(T "" "" "LIBS;SOURCES" ${ARGN})
   add_executable(${name} ${T_SOURCES} $<TARGET_OBJECTS:davn_catch_main>)
@@ -19,7 +25,8 @@ function(davn_add_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(${name} davn)
   catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-                       DISCOVERY_TIMEOUT 60)
+                       EXTRA_ARGS --warn NoAssertions
+                       PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
 endfunction()
 
 # With sanitizers the native Python module is instrumented and python3 is

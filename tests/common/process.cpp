@@ -24,7 +24,7 @@ Command shell(const std::string& script) {
 
 } // namespace
 
-TEST_CASE("a child's output comes back line by line, '\\r' ending a line too", "[common][process]") {
+TEST_CASE("a child's output comes back line by line, a carriage return ending a line too", "[common][process]") {
     auto c = shell("printf 'one\\ntwo\\rthree\\n'; echo err >&2");
     c.pipe_output = true;
     auto p = Process::start(c);

@@ -189,35 +189,50 @@ TEST_CASE("verify names the file of every kind of damage and exits 1", "[release
     TempDir dir("davn-release-damage");
     const auto bag = copy_of_bag(dir);
     std::string file, status = "MISMATCH";
+    // Each section damages the bag, then verifies it: each asserts.
+    const auto expect = [&] {
+        const auto r = verify(bag);
+        INFO(r.out << r.err);
+        CHECK(r.status == 1);
+        CHECK(status_of(r.out, file) == status);
+        CHECK_THAT(r.err, Catch::Contains("does not check"));
+    };
     SECTION("a flipped byte in a dataset") {
         file = "data/datasets/d010-s3-range_m450.h5";
         flip_byte(bag / file, fs::file_size(bag / file) / 2);
+        expect();
     }
     SECTION("a flipped byte in a trace") {
         file = "data/traces/d010-s3.h5";
         flip_byte(bag / file, 100);
+        expect();
     }
     SECTION("a flipped byte in a run's file") {
         file = "data/runs/d010-s3/routes.rou.xml";
         flip_byte(bag / file, 10);
+        expect();
     }
     SECTION("a flipped byte in a config") {
         file = "data/configs/d010-s3-range_m400.toml";
         flip_byte(bag / file, 3);
+        expect();
     }
     SECTION("a flipped byte in a tag file") {
         file = "CITATION.cff";
         flip_byte(bag / file, 3);
+        expect();
     }
     SECTION("a missing file") {
         file = "data/runs/d010-s3/collisions.xml";
         status = "MISSING";
         fs::remove(bag / file);
+        expect();
     }
     SECTION("an extra file") {
         file = "data/datasets/extra.h5";
         status = "EXTRA";
         fs::copy_file(bag / "data/datasets/d010-s3-range_m400.h5", bag / file);
+        expect();
     }
     SECTION("a config edited, and the manifests made to match") {
         file = "data/datasets/d010-s3-range_m400.h5";
@@ -228,11 +243,13 @@ TEST_CASE("verify names the file of every kind of damage and exits 1", "[release
         text.replace(at, 13, "range_m = 420");
         write_file(cfg, text);
         reseal(bag);
+        expect();
     }
     SECTION("a dataset swapped for another, and the manifests made to match") {
         file = "data/datasets/d010-s3-range_m400.h5";
         fs::copy_file(bag / "data/datasets/d010-s3-range_m450.h5", bag / file, fs::copy_options::overwrite_existing);
         reseal(bag);
+        expect();
     }
     SECTION("a dataset and its config removed, and the manifests made to match") {
         file = "data/datasets/d010-s3-range_m450.h5";
@@ -240,17 +257,20 @@ TEST_CASE("verify names the file of every kind of damage and exits 1", "[release
         fs::remove(bag / file);
         fs::remove(bag / "data/configs/d010-s3-range_m450.toml");
         reseal(bag);
+        expect();
     }
     SECTION("a file added to the payload, and the manifests made to match") {
         file = "data/datasets/evil.h5";
         status = "EXTRA";
         fs::copy_file(bag / "data/datasets/d010-s3-range_m400.h5", bag / file);
         reseal(bag);
+        expect();
     }
     SECTION("a run's file replaced, and the manifests made to match") {
         file = "data/runs/d010-s3/sumo.log";
         write_file(bag / file, "nothing happened\n");
         reseal(bag);
+        expect();
     }
     SECTION("a run's manifest edited, and the bag's manifests made to match") {
         file = "data/traces/d010-s3.h5";  // it records its run's manifest's sha256
@@ -259,6 +279,7 @@ TEST_CASE("verify names the file of every kind of damage and exits 1", "[release
         j["parameters"]["seed"] = 4;
         write_file(m, j.dump(2) + "\n");
         reseal(bag);
+        expect();
     }
     SECTION("the record's parameters of two datasets swapped, and the manifests made to match") {
         file = "data/datasets/d010-s3-range_m400.h5";
@@ -266,6 +287,7 @@ TEST_CASE("verify names the file of every kind of damage and exits 1", "[release
         std::swap(rec["datasets"][0]["parameters"], rec["datasets"][1]["parameters"]);
         write_file(bag / "data/release.json", rec.dump(2) + "\n");
         reseal(bag);
+        expect();
     }
     SECTION("a tag file edited, and the tag manifest made to match") {
         file = "CITATION.cff";
@@ -273,17 +295,14 @@ TEST_CASE("verify names the file of every kind of damage and exits 1", "[release
         text.replace(text.find("CC-BY-4.0"), 9, "CC0-1.0");
         write_file(bag / file, text);
         reseal(bag);
+        expect();
     }
     SECTION("a symbolic link in the bag") {
         file = "data/runs/d010-s3/link";
         status = "EXTRA";
         fs::create_symlink("/etc/hostname", bag / file);
+        expect();
     }
-    const auto r = verify(bag);
-    INFO(r.out << r.err);
-    CHECK(r.status == 1);
-    CHECK(status_of(r.out, file) == status);
-    CHECK_THAT(r.err, Catch::Contains("does not check"));
 }
 
 TEST_CASE("verify refuses a release record whose names leave the bag", "[release]") {
@@ -450,18 +469,20 @@ TEST_CASE("release refuses what it cannot vouch for, naming it, and leaves no ou
     SECTION("a missing trace or run") {
         fs::copy(sweep(), dir / "sw", fs::copy_options::recursive);
         const auto index = json::parse(read_file(dir / "sw/index.json"));
-        std::string gone;
-        SECTION("trace") { gone = index["datasets"][0]["trace"].get<std::string>(); }
-        SECTION("run") { gone = index["datasets"][0]["run"].get<std::string>(); }
-        fs::remove_all(dir / "sw" / gone);
-        const auto r = run_davn({"release", (dir / "sw/index.json").string(), "-o", (dir / "bag").string(), "--name",
-                                 "x", "--version", "1.0.0", "--date", "2026-12-01"});
-        CHECK(r.status == 1);
-        CHECK_THAT(r.err, Catch::Contains(gone));
-        CHECK_FALSE(fs::exists(dir / "bag"));
-        for (const auto& e : fs::directory_iterator(dir.path())) {
-            CHECK_THAT(e.path().filename().string(), !Catch::Contains(".tmp"));
-        }
+        // Each section removes one, then releases: each asserts.
+        const auto refused_without = [&](const std::string& gone) {
+            fs::remove_all(dir / "sw" / gone);
+            const auto r = run_davn({"release", (dir / "sw/index.json").string(), "-o", (dir / "bag").string(),
+                                     "--name", "x", "--version", "1.0.0", "--date", "2026-12-01"});
+            CHECK(r.status == 1);
+            CHECK_THAT(r.err, Catch::Contains(gone));
+            CHECK_FALSE(fs::exists(dir / "bag"));
+            for (const auto& e : fs::directory_iterator(dir.path())) {
+                CHECK_THAT(e.path().filename().string(), !Catch::Contains(".tmp"));
+            }
+        };
+        SECTION("trace") { refused_without(index["datasets"][0]["trace"].get<std::string>()); }
+        SECTION("run") { refused_without(index["datasets"][0]["run"].get<std::string>()); }
     }
     SECTION("an index that is not one") {
         write_file(dir / "index.json", R"({"sweep": "s", "datasets": [{"dataset": 3}]})");

@@ -404,26 +404,30 @@ TEST_CASE("a full disk while the FCD is stored gives a failed run naming the fil
     const auto run = tmp / "run";
     const auto trace = tmp / "trace.h5";
     const auto davn = davn::test::davn_binary();
-    std::string shell, extra;
-    SECTION("SIGXFSZ ignored") { shell = "trap '' XFSZ; "; }
-    SECTION("SIGXFSZ at its default") {}
-    SECTION("with --trace") { extra = " --trace '" + trace.string() + "'"; }
-    const auto cmd = shell + "ulimit -f 500; exec '" + davn.string() + "' traffic --density 40 --seed 1 --duration 60 -o '" +
-                     run.string() + "'" + extra + " 2>'" + (tmp / "err").string() + "'";
-    const int status = std::system(("sh -c \"" + cmd + "\"").c_str());
-    const auto err = read_file(tmp / "err");
-    INFO(err);
-    REQUIRE(WIFEXITED(status));
-    CHECK(WEXITSTATUS(status) == 1);
-    CHECK_THAT(err, Catch::Contains("the run failed: cannot write '") && Catch::Contains("fcd.xml.gz': File too large"));
-    CHECK_FALSE(fs::exists(run));
-    CHECK(fs::exists(fs::path(run.string() + ".failed") / "manifest.json"));
-    CHECK_FALSE(fs::exists(trace));
-    // Nothing but the kept run and the log: no temporary run or trace.
-    std::vector<std::string> left;
-    for (const auto& e : fs::directory_iterator(tmp.path())) left.push_back(e.path().filename().string());
-    std::sort(left.begin(), left.end());
-    CHECK(left == std::vector<std::string>{"err", "run.failed"});
+    // Each section runs the check, so that each asserts something.
+    const auto check_run = [&](const std::string& shell, const std::string& extra) {
+        const auto cmd = shell + "ulimit -f 500; exec '" + davn.string() +
+                         "' traffic --density 40 --seed 1 --duration 60 -o '" + run.string() + "'" + extra + " 2>'" +
+                         (tmp / "err").string() + "'";
+        const int status = std::system(("sh -c \"" + cmd + "\"").c_str());
+        const auto err = read_file(tmp / "err");
+        INFO(err);
+        REQUIRE(WIFEXITED(status));
+        CHECK(WEXITSTATUS(status) == 1);
+        CHECK_THAT(err,
+                   Catch::Contains("the run failed: cannot write '") && Catch::Contains("fcd.xml.gz': File too large"));
+        CHECK_FALSE(fs::exists(run));
+        CHECK(fs::exists(fs::path(run.string() + ".failed") / "manifest.json"));
+        CHECK_FALSE(fs::exists(trace));
+        // Nothing but the kept run and the log: no temporary run or trace.
+        std::vector<std::string> left;
+        for (const auto& e : fs::directory_iterator(tmp.path())) left.push_back(e.path().filename().string());
+        std::sort(left.begin(), left.end());
+        CHECK(left == std::vector<std::string>{"err", "run.failed"});
+    };
+    SECTION("SIGXFSZ ignored") { check_run("trap '' XFSZ; ", ""); }
+    SECTION("SIGXFSZ at its default") { check_run("", ""); }
+    SECTION("with --trace") { check_run("", " --trace '" + trace.string() + "'"); }
 }
 
 TEST_CASE("a SUMO stopped early exits 0 but gives a failed run", "[traffic][failure]") {
