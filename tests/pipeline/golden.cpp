@@ -10,17 +10,19 @@
 
 #include <cstdlib>
 #include <sstream>
+#include <string>
 
 namespace fs = std::filesystem;
 using davn::test::run_davn;
 
 namespace {
 
+// DAVN_UPDATE_GOLDEN=1 (exactly: "0" or "" leave it) rewrites the approved
+// dump first; the comparison runs either way, so the case still asserts.
 void check_golden(const std::string& dump, const fs::path& golden) {
-    if (std::getenv("DAVN_UPDATE_GOLDEN") != nullptr) {
+    if (const char* u = std::getenv("DAVN_UPDATE_GOLDEN"); u != nullptr && std::string(u) == "1") {
         davn::test::write_file(golden, dump);
         WARN("rewrote " << golden.string());
-        return;
     }
     REQUIRE(fs::exists(golden));
     const auto approved = davn::test::read_file(golden);
