@@ -10,7 +10,6 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <set>
 
 namespace fs = std::filesystem;
 using davn::pipeline::Config;
@@ -157,14 +156,17 @@ TEST_CASE("env: the reward is the D30 sum of coverage shares and energy ratios",
 TEST_CASE("env: episodes start at a seeded step and end after episode_steps", "[env]") {
     Environment env(small_trace(), Config{}, episodes_of(50));
     // 150 steps: starts 0 .. 99 leave 50 steps after the start.
-    std::set<std::uint64_t> starts;
+    // The starts of seeds 0 .. 39: min(99, floor(100 u)) with u the first
+    // draw of xoshiro256** seeded with splitmix64_mix(seed) (D30), from an
+    // independent transcription (Python) of docs/MODEL.md's D7 derivation.
+    const std::vector<std::uint64_t> expected{60, 98, 60, 11, 53, 24, 39, 32, 88, 2,  61, 90, 69, 51,
+                                              3,  3,  91, 94, 58, 30, 87, 65, 35, 10, 6,  32, 49, 58,
+                                              36, 25, 10, 35, 15, 7,  71, 77, 77, 4,  30, 18};
+    std::vector<std::uint64_t> starts;
     for (std::uint64_t seed = 0; seed < 40; ++seed) {
-        const auto s = env.start_for_seed(seed);
-        REQUIRE(s <= 99);
-        REQUIRE(s == env.start_for_seed(seed));
-        starts.insert(s);
+        starts.push_back(env.start_for_seed(seed));
     }
-    CHECK(starts.size() > 20);  // 40 draws from 100 values: nearly all distinct
+    CHECK(starts == expected);
 
     env.reset(env.start_for_seed(7));
     const std::vector<double> hold(12, 0.0);

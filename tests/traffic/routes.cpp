@@ -163,7 +163,23 @@ TEST_CASE("plan_routes is deterministic per seed and differs across seeds",
         }
         return k;
     };
-    CHECK(kinds(1) == kinds(1));
+    const auto slots = [&](std::uint64_t seed, VehicleKind kind) {
+        std::vector<std::size_t> at;
+        const auto k = kinds(seed);
+        for (std::size_t i = 0; i < k.size(); ++i) {
+            if (k[i] == kind) at.push_back(i);
+        }
+        return at;
+    };
+    // The slots of seeds 1 and 2, from an independent transcription (Python)
+    // of SplitMix64 (common/random.hpp) and the Fisher-Yates of routes.hpp
+    // over 45 aggressive, 9 emergency and 246 ordinary vehicles, in that order.
+    CHECK(slots(1, VehicleKind::emergency) == std::vector<std::size_t>{20, 45, 77, 94, 116, 118, 131, 218, 284});
+    CHECK(slots(2, VehicleKind::emergency) == std::vector<std::size_t>{20, 46, 85, 125, 137, 168, 173, 206, 224});
+    const auto aggressive = slots(1, VehicleKind::aggressive);
+    REQUIRE(aggressive.size() == 45);
+    CHECK(std::vector<std::size_t>(aggressive.begin(), aggressive.begin() + 8) ==
+          std::vector<std::size_t>{0, 1, 17, 43, 47, 50, 55, 60});
     CHECK(kinds(1) != kinds(2));
     CHECK(kinds(2) != kinds(3));
     // The shuffle does move kinds: not all aggressive drivers stay in front.
@@ -244,8 +260,10 @@ TEST_CASE("scenario_hash follows the scenario files", "[traffic]") {
 TEST_CASE("job_key changes with every input", "[traffic]") {
     RunInputs in{{75, 1}, "SUMO 1.15.0", "abc"};
     const auto k = job_key(in);
-    CHECK(k.size() == 64);
-    CHECK(k == job_key(in));
+    // sha256sum of the key text docs/TRAFFIC.md gives, for these inputs
+    // (density 75 and the default shares as %.17g: 75, 0.14999999999999999,
+    // 0.029999999999999999; duration 3600000 ms, warmup 0).
+    CHECK(k == "75442d551958aacfda919db7cfbe007a8d359efa02377c6a9300b4dda69c6950");
     auto other = in;
     other.sumo_version = "SUMO 1.16.0";
     CHECK(k != job_key(other));
