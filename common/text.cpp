@@ -128,4 +128,22 @@ std::string nearest(std::string_view word, std::span<const std::string> candidat
     return best <= limit ? found : std::string();
 }
 
+std::string did_you_mean(std::string_view word, std::span<const std::string> candidates) {
+    const auto near = nearest(word, candidates);
+    return near.empty() ? std::string() : fmt::format("; did you mean '{}'?", near);
+}
+
+std::string quoted_choices(std::span<const std::string> words) {
+    std::string out;
+    for (std::size_t i = 0; i < words.size(); ++i) {
+        if (i > 0) out += i + 1 == words.size() ? " or " : ", ";
+        out += fmt::format("\"{}\"", words[i]);
+    }
+    return out;
+}
+
+std::string file_place(std::string_view file, std::size_t line, std::size_t column) {
+    return line == 0 ? std::string(file) : fmt::format("{}:{}:{}", file, line, column);
+}
+
 } // namespace davn

@@ -33,4 +33,17 @@ std::int64_t parse_seconds_ms(std::string_view text, std::string_view what);
 // empty otherwise. For "did you mean ...?".
 std::string nearest(std::string_view word, std::span<const std::string> candidates);
 
+// "; did you mean 'X'?" with the nearest candidate, or "" when none is near:
+// the tail of a message about an unknown word ("unknown sweep key 'x' at
+// s.toml:3:1; did you mean 'traffic.seeds'?").
+std::string did_you_mean(std::string_view word, std::span<const std::string> candidates);
+
+// The allowed words as a message lists them: "\"all\" or \"none\"",
+// "\"report\", \"hover\" or \"greedy\"".
+std::string quoted_choices(std::span<const std::string> words);
+
+// A place in a text file as messages name it: "FILE:LINE:COLUMN", or FILE
+// alone when the line is not known (0).
+std::string file_place(std::string_view file, std::size_t line, std::size_t column);
+
 } // namespace davn

@@ -39,6 +39,18 @@ TEST_CASE("nearest suggests a likely typo only", "[common][text]") {
     CHECK(davn::nearest("totally.different", keys).empty());
 }
 
+TEST_CASE("messages suggest the nearest word, list the allowed ones and name places", "[common][text]") {
+    const std::vector<std::string> keys{"traffic.densities", "traffic.seeds"};
+    CHECK(davn::did_you_mean("traffic.density", keys) == "; did you mean 'traffic.densities'?");
+    CHECK(davn::did_you_mean("colour", keys).empty());
+    const std::vector<std::string> two{"all", "none"}, four{"report", "hover", "random-waypoint", "greedy"};
+    CHECK(davn::quoted_choices(two) == "\"all\" or \"none\"");
+    CHECK(davn::quoted_choices(four) == "\"report\", \"hover\", \"random-waypoint\" or \"greedy\"");
+    CHECK(davn::quoted_choices(std::vector<std::string>{"one"}) == "\"one\"");
+    CHECK(davn::file_place("s.toml", 5, 12) == "s.toml:5:12");
+    CHECK(davn::file_place("s.toml", 0, 0) == "s.toml");
+}
+
 TEST_CASE("small text helpers", "[common][text]") {
     CHECK(davn::trim("  a b \n") == "a b");
     CHECK(davn::split_lines("a\n\nb") == std::vector<std::string>{"a", "", "b"});
