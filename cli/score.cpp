@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "cli/commands.hpp"
-#include "formats/layout.hpp"
+#include "pipeline/isolated.hpp"
 #include "pipeline/score.hpp"
 #include "pipeline/sweep.hpp"
 
@@ -43,10 +43,8 @@ void add_score(CLI::App& app) {
         std::vector<pipeline::Score> scores;
         for (const auto& d : datasets) {
             // Each dataset is read in a child process (damaged HDF5 can crash the library).
-            const auto row = formats::read_isolated(d, [&] {
-                return pipeline::score_json(std::vector<pipeline::Score>{pipeline::score_dataset(d)});
-            });
-            scores.push_back(pipeline::score_from_json(row));
+            const auto row = pipeline::read_isolated_json(d, [&] { return pipeline::score_row(pipeline::score_dataset(d)); });
+            scores.push_back(pipeline::score_from_row(row, d));
         }
         fmt::print("{}", a->json ? pipeline::score_json(scores) : pipeline::score_table(scores));
     });

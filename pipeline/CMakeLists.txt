@@ -5,6 +5,7 @@ add_library(davn_pipeline STATIC
   config.cpp
   env.cpp
   ingest.cpp
+  isolated.cpp
   replay.cpp
   score.cpp
   steps.cpp
@@ -15,5 +16,5 @@ add_library(davn_pipeline STATIC
   validate.cpp)
 target_include_directories(davn_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(davn_pipeline
-  PUBLIC davn_formats davn_traffic davn_ingest davn_models davn_common
-  PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+  PUBLIC davn_formats davn_traffic davn_ingest davn_models davn_common nlohmann_json::nlohmann_json
+  PRIVATE tomlplusplus::tomlplusplus)

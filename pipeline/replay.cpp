@@ -11,13 +11,13 @@
 #include "models/placement.hpp"
 #include "models/safety.hpp"
 #include "models/step.hpp"
+#include "pipeline/isolated.hpp"
 #include "pipeline/steps.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <map>
 
 namespace davn::pipeline {
@@ -201,15 +201,14 @@ ReplayResult replay(const ReplayOptions& opt) {
     AtomicOutput out(opt.output, opt.force);
     // The trace is read in a child process: HDF5 can crash on a damaged
     // file, and then the child's end is an error naming the trace.
-    const auto text = formats::read_isolated(opt.trace, [&] {
+    const auto result = read_isolated_json(opt.trace, [&] {
         const auto r = replay_into(opt, out.temp_path());
-        return fmt::format("{} {} {}", r.steps, r.records, r.collisions);
+        return nlohmann::json{{"steps", r.steps}, {"records", r.records}, {"collisions", r.collisions}};
     });
     ReplayResult rr;
-    std::istringstream counts(text);
-    if (!(counts >> rr.steps >> rr.records >> rr.collisions)) {
-        throw Error(fmt::format("cannot replay '{}': its reader returned '{}'", opt.trace.string(), text));
-    }
+    rr.steps = result_field<std::uint64_t>(result, "steps", opt.trace);
+    rr.records = result_field<std::uint64_t>(result, "records", opt.trace);
+    rr.collisions = result_field<std::uint64_t>(result, "collisions", opt.trace);
     out.commit();
     return rr;
 }

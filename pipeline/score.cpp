@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "pipeline/score.hpp"
 
+#include "common/error.hpp"
+#include "common/text.hpp"
 #include "formats/dataset.hpp"
 
 #include <fmt/format.h>
@@ -110,64 +112,71 @@ std::string score_table(std::span<const Score> scores) {
     return out;
 }
 
+nlohmann::json score_row(const Score& s) {
+    nlohmann::json r;
+    r["dataset"] = s.dataset;
+    r["trajectory_source"] = s.trajectory_source;
+    r["trace_content_hash"] = s.trace_content_hash;
+    if (s.traffic) {
+        const auto& p = s.traffic->parameters;
+        r["traffic"] = {{"density_veh_per_km", p.density_veh_per_km}, {"seed", p.seed},
+                        {"duration_ms", p.duration_ms}, {"warmup_ms", p.warmup_ms},
+                        {"aggressive_share", p.aggressive_share}, {"emergency_share", p.emergency_share}};
+    } else {
+        r["traffic"] = nullptr;
+    }
+    r["steps"] = s.steps;
+    r["uavs"] = s.uavs;
+    r["duration_s"] = s.duration_s;
+    r["coverage"] = number_or_null(s.coverage);
+    r["mean_delay_s"] = number_or_null(s.mean_delay_s);
+    r["deadline_miss_share"] = number_or_null(s.deadline_miss_share);
+    r["mean_risky_time_s"] = number_or_null(s.mean_risky_time_s);
+    r["mean_blocking_time_s"] = number_or_null(s.mean_blocking_time_s);
+    r["energy_j_per_hour_per_uav"] = number_or_null(s.energy_j_per_hour);
+    r["mean_energy_j_per_step"] = number_or_null(s.mean_energy_j);
+    r["collisions"] = s.collisions;
+    return r;
+}
+
 std::string score_json(std::span<const Score> scores) {
     auto rows = nlohmann::json::array();
     for (const auto& s : scores) {
-        nlohmann::json r;
-        r["dataset"] = s.dataset;
-        r["trajectory_source"] = s.trajectory_source;
-        r["trace_content_hash"] = s.trace_content_hash;
-        if (s.traffic) {
-            const auto& p = s.traffic->parameters;
-            r["traffic"] = {{"density_veh_per_km", p.density_veh_per_km}, {"seed", p.seed},
-                            {"duration_ms", p.duration_ms}, {"warmup_ms", p.warmup_ms},
-                            {"aggressive_share", p.aggressive_share}, {"emergency_share", p.emergency_share}};
-        } else {
-            r["traffic"] = nullptr;
-        }
-        r["steps"] = s.steps;
-        r["uavs"] = s.uavs;
-        r["duration_s"] = s.duration_s;
-        r["coverage"] = number_or_null(s.coverage);
-        r["mean_delay_s"] = number_or_null(s.mean_delay_s);
-        r["deadline_miss_share"] = number_or_null(s.deadline_miss_share);
-        r["mean_risky_time_s"] = number_or_null(s.mean_risky_time_s);
-        r["mean_blocking_time_s"] = number_or_null(s.mean_blocking_time_s);
-        r["energy_j_per_hour_per_uav"] = number_or_null(s.energy_j_per_hour);
-        r["mean_energy_j_per_step"] = number_or_null(s.mean_energy_j);
-        r["collisions"] = s.collisions;
-        rows.push_back(std::move(r));
+        rows.push_back(score_row(s));
     }
     return nlohmann::json({{"scores", rows}}).dump(2) + "\n";
 }
 
-Score score_from_json(const std::string& text) {
-    const auto r = nlohmann::json::parse(text).at("scores").at(0);
-    const auto num = [&](const char* key) { return r.at(key).is_null() ? nan : r.at(key).get<double>(); };
-    Score s;
-    s.dataset = r.at("dataset").get<std::string>();
-    s.trajectory_source = r.at("trajectory_source").get<std::string>();
-    s.trace_content_hash = r.at("trace_content_hash").get<std::string>();
-    if (!r.at("traffic").is_null()) {
-        const auto& t = r.at("traffic");
-        traffic::RunInputs in;
-        in.parameters = {t.at("density_veh_per_km").get<double>(), t.at("seed").get<std::uint64_t>(),
-                         t.at("duration_ms").get<std::int64_t>(), t.at("warmup_ms").get<std::int64_t>(),
-                         t.at("aggressive_share").get<double>(), t.at("emergency_share").get<double>()};
-        s.traffic = in;
+Score score_from_row(const nlohmann::json& r, const std::filesystem::path& file) {
+    try {
+        const auto num = [&](const char* key) { return r.at(key).is_null() ? nan : r.at(key).get<double>(); };
+        Score s;
+        s.dataset = r.at("dataset").get<std::string>();
+        s.trajectory_source = r.at("trajectory_source").get<std::string>();
+        s.trace_content_hash = r.at("trace_content_hash").get<std::string>();
+        if (!r.at("traffic").is_null()) {
+            const auto& t = r.at("traffic");
+            traffic::RunInputs in;
+            in.parameters = {t.at("density_veh_per_km").get<double>(), t.at("seed").get<std::uint64_t>(),
+                             t.at("duration_ms").get<std::int64_t>(), t.at("warmup_ms").get<std::int64_t>(),
+                             t.at("aggressive_share").get<double>(), t.at("emergency_share").get<double>()};
+            s.traffic = in;
+        }
+        s.steps = r.at("steps").get<std::uint64_t>();
+        s.uavs = r.at("uavs").get<std::size_t>();
+        s.duration_s = r.at("duration_s").get<double>();
+        s.coverage = num("coverage");
+        s.mean_delay_s = num("mean_delay_s");
+        s.deadline_miss_share = num("deadline_miss_share");
+        s.mean_risky_time_s = num("mean_risky_time_s");
+        s.mean_blocking_time_s = num("mean_blocking_time_s");
+        s.energy_j_per_hour = num("energy_j_per_hour_per_uav");
+        s.mean_energy_j = num("mean_energy_j_per_step");
+        s.collisions = r.at("collisions").get<std::int64_t>();
+        return s;
+    } catch (const nlohmann::json::exception& e) {
+        throw Error(fmt::format("cannot read the score of '{}': {}", file.string(), lower_first(e.what())));
     }
-    s.steps = r.at("steps").get<std::uint64_t>();
-    s.uavs = r.at("uavs").get<std::size_t>();
-    s.duration_s = r.at("duration_s").get<double>();
-    s.coverage = num("coverage");
-    s.mean_delay_s = num("mean_delay_s");
-    s.deadline_miss_share = num("deadline_miss_share");
-    s.mean_risky_time_s = num("mean_risky_time_s");
-    s.mean_blocking_time_s = num("mean_blocking_time_s");
-    s.energy_j_per_hour = num("energy_j_per_hour_per_uav");
-    s.mean_energy_j = num("mean_energy_j_per_step");
-    s.collisions = r.at("collisions").get<std::int64_t>();
-    return s;
 }
 
 } // namespace davn::pipeline

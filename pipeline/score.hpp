@@ -6,6 +6,8 @@
 
 #include "traffic/run.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -47,7 +49,9 @@ Score score_dataset(const std::filesystem::path& path);
 // hour), and JSON for programs (SI units; non-finite values as null).
 std::string score_table(std::span<const Score> scores);
 std::string score_json(std::span<const Score> scores);
-// The first row of score_json's text, back as a Score (null as NaN).
-Score score_from_json(const std::string& text);
+// One row of score_json, and back (null as NaN; davn::Error naming `file`,
+// the dataset scored, for a row that lacks a field).
+nlohmann::json score_row(const Score& score);
+Score score_from_row(const nlohmann::json& row, const std::filesystem::path& file);
 
 } // namespace davn::pipeline

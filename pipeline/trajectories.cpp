@@ -5,6 +5,7 @@
 #include "formats/trace.hpp"
 #include "formats/trajectories.hpp"
 #include "models/placement.hpp"
+#include "pipeline/isolated.hpp"
 #include "pipeline/steps.hpp"
 
 #include <fmt/format.h>
@@ -16,7 +17,7 @@ namespace davn::pipeline {
 std::size_t export_trajectories(const TrajectoryExport& o) {
     validate(o.config);
     const auto& params = o.config.params;
-    const auto uavs = formats::read_isolated(o.trace, [&] {
+    const auto result = read_isolated_json(o.trace, [&] {
         const formats::TraceReader trace(o.trace);
         const auto T = trace.step_count();
         auto placement = models::make_placement(params, o.config.seed, T);
@@ -36,9 +37,9 @@ std::size_t export_trajectories(const TrajectoryExport& o) {
             pos.z_m.insert(pos.z_m.end(), now.z_m.begin(), now.z_m.end());
         });
         formats::write_trajectories(o.output, trace.tables().time, pos, o.force);
-        return std::to_string(pos.uavs);
+        return nlohmann::json{{"uavs", pos.uavs}};
     });
-    return std::stoul(uavs);
+    return result_field<std::size_t>(result, "uavs", o.trace);
 }
 
 } // namespace davn::pipeline

@@ -4,6 +4,7 @@
 #include "formats/dataset.hpp"
 #include "formats/layout.hpp"
 #include "formats/trace.hpp"
+#include "pipeline/isolated.hpp"
 #include "pipeline/score.hpp"
 #include "pipeline/validate.hpp"
 #include "release/release.hpp"
@@ -14,13 +15,13 @@ namespace davn::release {
 using json = nlohmann::json;
 
 json describe_file(const std::filesystem::path& path) {
-    return json::parse(formats::read_isolated(path, [&] {
+    return pipeline::read_isolated_json(path, [&] {
         const auto report = pipeline::validate_file(path);
         json j;
         j["schema_version"] = report.schema_version;
         j["violations"] = json::array();
         for (const auto& v : report.violations) j["violations"].push_back(v.where + ": " + v.what);
-        if (!report.violations.empty()) return j.dump();
+        if (!report.violations.empty()) return j;
         j["content_hash"] = report.content_hash;
         if (formats::is_dataset_layout(report.schema_version)) {
             const formats::DatasetReader r(path);
@@ -36,7 +37,7 @@ json describe_file(const std::filesystem::path& path) {
             j["trajectory_source"] = i.trajectory_source;
             const auto score = pipeline::score_dataset(path);
             j["steps"] = score.steps;
-            j["score"] = json::parse(pipeline::score_json(std::vector<pipeline::Score>{score})).at("scores").at(0);
+            j["score"] = pipeline::score_row(score);
         } else if (report.schema_version == formats::trace_layout) {
             const formats::TraceReader r(path);
             const auto& i = r.info();
@@ -46,8 +47,8 @@ json describe_file(const std::filesystem::path& path) {
             j["vehicles"] = i.vehicle_count;
             if (i.traffic) j["traffic"] = traffic::parameters_json(i.traffic->parameters);
         }
-        return j.dump();
-    }));
+        return j;
+    });
 }
 
 } // namespace davn::release

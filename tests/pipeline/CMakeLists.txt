@@ -5,7 +5,7 @@ davn_add_test(test_config
 
 davn_add_test(test_replay
   LIBS davn_pipeline
-  SOURCES replay.cpp)
+  SOURCES replay.cpp isolated.cpp)
 
 davn_add_test(test_sweep
   LIBS davn_pipeline nlohmann_json::nlohmann_json
