@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // davn sweep end to end with real SUMO runs of 20 simulated seconds.
 #include "common/sha256.hpp"
+#include "common/text.hpp"
 #include "pipeline/validate.hpp"
 #include "tests/support/run.hpp"
 
@@ -121,4 +122,22 @@ TEST_CASE("sweep file errors exit 2 and name the key", "[pipeline][sweep][errors
               ":3:14 with 'traffic.emergency' = 0.2 at " + (dir / "s.toml").string() +
               ":4:13: the shares sum above 1");
     CHECK_FALSE(fs::exists(dir / "out"));
+}
+
+TEST_CASE("a failed sweep counts each job once, and its error agrees with its summary", "[pipeline][sweep][errors]") {
+    TempDir dir;
+    // A scenario SUMO cannot load: the one traffic job fails at once, and
+    // the ingest and both replays that need it are skipped.
+    fs::create_directories(dir / "data/scenarios");
+    fs::copy(davn::test::source_dir() / "data/scenarios/ring", dir / "data/scenarios/ring", fs::copy_options::recursive);
+    davn::test::write_file(dir / "data/scenarios/ring/vtypes.add.xml", "<additional><vType id=\n");
+    davn::test::write_file(dir / "s.toml", davn::test::short_sweep_text(R"("uav.range_m" = [400, 450])"));
+    const auto r = run_davn({"sweep", (dir / "s.toml").string(), "-o", (dir / "out").string(), "-q"},
+                            {"DAVN_DATA_DIR=" + (dir / "data").string()});
+    INFO(r.err);
+    CHECK(r.status == 1);
+    const auto lines = davn::split_lines(r.err);
+    REQUIRE(lines.size() >= 2);
+    CHECK(lines[lines.size() - 2] == "sweep t: 0 ran, 0 reused, 1 failed, 3 skipped");
+    CHECK(lines.back() == "davn: error: sweep t: 1 job failed, 3 skipped (they need a failed one); see the logs above");
 }
