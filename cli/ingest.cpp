@@ -67,7 +67,7 @@ void add_ingest(CLI::App& app) {
                                  "brings its own");
             o = pipeline::ingest_options_for_run(args->input);
         } else {
-            if (!fs::exists(args->input)) throw UsageError(fmt::format("no such file or folder '{}'", args->input));
+            if (!fs::exists(args->input)) throw Error(fmt::format("cannot read '{}': no such file or folder", args->input));
             o.fcd = args->input;
             o.collisions = args->collisions;
             o.emergency_types = args->emergency_types;

@@ -50,6 +50,17 @@ void print_status(const pipeline::PlanStatus& s, const std::string& name) {
                s.running, s.failed, s.missing);
 }
 
+// A sweep file's content is data: its errors exit 1 like a config file's,
+// whichever class the sweep reader gave them.
+template <class F>
+auto from_sweep_file(F&& read) {
+    try {
+        return read();
+    } catch (const UsageError& e) {
+        throw Error(e.what());
+    }
+}
+
 // "2 jobs failed, 6 skipped (they need a failed one)": each job once, as the summary counts it.
 std::string failures(const pipeline::SweepSummary& s) {
     auto text = fmt::format("{} job{} failed", s.failed, s.failed == 1 ? "" : "s");
@@ -108,11 +119,12 @@ void add_sweep(CLI::App& app) {
             out = fs::path(a->file).parent_path();
             if (out.empty()) out = ".";
         } else {
-            spec = pipeline::load_sweep(a->file);
+            spec = from_sweep_file([&] { return pipeline::load_sweep(a->file); });
             if (!a->output.empty()) spec->output_dir = a->output;
             if (!a->store.empty()) spec->store_dir = a->store;
-            plan = pipeline::plan_sweep(*spec, traffic::sumo_version(),
-                                        traffic::scenario_hash(traffic::default_scenario_dir()));
+            const auto sumo = traffic::sumo_version();
+            const auto scenario = traffic::scenario_hash(traffic::default_scenario_dir());
+            plan = from_sweep_file([&] { return pipeline::plan_sweep(*spec, sumo, scenario); });
             out = spec->output_dir;
             if (a->status || a->list || a->index) {
                 pipeline::check_sweep_folder(out, plan.name);  // --plan and a run check in write_plan

@@ -73,7 +73,7 @@ AtomicOutput::AtomicOutput(fs::path target, bool force, Kind kind)
     // the job that fills it): rename() replaces it.
     const bool empty_folder = m_kind == Kind::directory && fs::is_directory(m_target, ec) && fs::is_empty(m_target, ec);
     if (fs::exists(m_target, ec) && !m_force && !empty_folder) {
-        throw UsageError(fmt::format("'{}' exists; use --force to replace it", m_target.string()));
+        throw Error(fmt::format("'{}' exists; use --force to replace it", m_target.string()));
     }
     const auto parent = m_target.parent_path().empty() ? fs::path(".") : m_target.parent_path();
     if (!fs::is_directory(parent, ec)) {

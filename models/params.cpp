@@ -2,6 +2,7 @@
 #include "models/params.hpp"
 
 #include "common/error.hpp"
+#include "common/text.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
@@ -180,27 +181,50 @@ std::string_view to_string(Policy v) noexcept {
     return "report";
 }
 
+std::span<const std::string> interference_words() noexcept {
+    static const std::vector<std::string> w{"all", "none"};
+    return w;
+}
+std::span<const std::string> queue_discipline_words() noexcept {
+    static const std::vector<std::string> w{"preemptive", "nonpreemptive"};
+    return w;
+}
+std::span<const std::string> service_model_words() noexcept {
+    static const std::vector<std::string> w{"soc", "rate"};
+    return w;
+}
+std::span<const std::string> policy_words() noexcept {
+    static const std::vector<std::string> w{"report", "hover", "random-waypoint", "greedy"};
+    return w;
+}
+
+namespace {
+
+[[noreturn]] void bad_word(std::string_view word, std::string_view key, std::span<const std::string> words) {
+    throw UsageError(fmt::format("invalid value '{}' for '{}': must be {}", word, key, quoted_choices(words)));
+}
+
+} // namespace
+
 Interference parse_interference(std::string_view word, std::string_view key) {
     if (word == "all") return Interference::all;
     if (word == "none") return Interference::none;
-    throw UsageError(fmt::format("invalid value '{}' for '{}': must be \"all\" or \"none\"", word, key));
+    bad_word(word, key, interference_words());
 }
 QueueDiscipline parse_queue_discipline(std::string_view word, std::string_view key) {
     if (word == "preemptive") return QueueDiscipline::preemptive;
     if (word == "nonpreemptive") return QueueDiscipline::nonpreemptive;
-    throw UsageError(fmt::format(
-        "invalid value '{}' for '{}': must be \"preemptive\" or \"nonpreemptive\"", word, key));
+    bad_word(word, key, queue_discipline_words());
 }
 Policy parse_policy(std::string_view word, std::string_view key) {
     for (const auto p : {Policy::report, Policy::hover, Policy::random_waypoint, Policy::greedy})
         if (word == to_string(p)) return p;
-    throw UsageError(fmt::format(
-        "invalid value '{}' for '{}': must be \"report\", \"hover\", \"random-waypoint\" or \"greedy\"", word, key));
+    bad_word(word, key, policy_words());
 }
 ServiceModel parse_service_model(std::string_view word, std::string_view key) {
     if (word == "soc") return ServiceModel::soc;
     if (word == "rate") return ServiceModel::rate;
-    throw UsageError(fmt::format("invalid value '{}' for '{}': must be \"soc\" or \"rate\"", word, key));
+    bad_word(word, key, service_model_words());
 }
 
 } // namespace davn::models

@@ -21,6 +21,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -188,11 +189,16 @@ private:
 void validate(const Params& p);
 
 // Names used in config files and datasets, and their inverse (parse_* throw
-// davn::UsageError naming `key` and the accepted words).
+// davn::UsageError naming `key` and the accepted words). The *_words lists
+// hold every name in declaration order, for messages that suggest one.
 std::string_view to_string(Interference v) noexcept;       // "all" | "none"
 std::string_view to_string(QueueDiscipline v) noexcept;    // "preemptive" | "nonpreemptive"
 std::string_view to_string(ServiceModel v) noexcept;       // "soc" | "rate"
 std::string_view to_string(Policy v) noexcept;             // "report" | "hover" | "random-waypoint" | "greedy"
+std::span<const std::string> interference_words() noexcept;
+std::span<const std::string> queue_discipline_words() noexcept;
+std::span<const std::string> service_model_words() noexcept;
+std::span<const std::string> policy_words() noexcept;
 Interference parse_interference(std::string_view word, std::string_view key = "channel.interference");
 QueueDiscipline parse_queue_discipline(std::string_view word, std::string_view key = "queue.discipline");
 ServiceModel parse_service_model(std::string_view word, std::string_view key = "queue.service");

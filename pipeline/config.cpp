@@ -12,6 +12,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <span>
 
 namespace davn::pipeline {
 
@@ -40,20 +41,21 @@ struct Field {
     std::function<std::vector<double>&(Config&)> numbers;
     std::function<std::string(const Config&)> get_word;
     std::function<void(Config&, std::string_view)> set_word;
+    std::span<const std::string> words;  // a word key's allowed words
 };
 
 Field number(std::string key, std::function<double&(Config&)> f) {
-    return {std::move(key), Kind::number, std::move(f), {}, {}, {}, {}};
+    return {std::move(key), Kind::number, std::move(f), {}, {}, {}, {}, {}};
 }
 Field integer(std::string key, std::function<int&(Config&)> f) {
-    return {std::move(key), Kind::integer, {}, std::move(f), {}, {}, {}};
+    return {std::move(key), Kind::integer, {}, std::move(f), {}, {}, {}, {}};
 }
 Field numbers(std::string key, std::function<std::vector<double>&(Config&)> f) {
-    return {std::move(key), Kind::numbers, {}, {}, std::move(f), {}, {}};
+    return {std::move(key), Kind::numbers, {}, {}, std::move(f), {}, {}, {}};
 }
-Field word(std::string key, std::function<std::string(const Config&)> get,
+Field word(std::string key, std::span<const std::string> words, std::function<std::string(const Config&)> get,
            std::function<void(Config&, std::string_view)> set) {
-    return {std::move(key), Kind::word, {}, {}, {}, std::move(get), std::move(set)};
+    return {std::move(key), Kind::word, {}, {}, {}, std::move(get), std::move(set), words};
 }
 
 // The one list of keys: their order is the order of normalised text.
@@ -68,7 +70,7 @@ const std::vector<Field>& fields() {
         f.push_back(number("uav.tx_power_w", [](Config& c) -> double& { return c.params.uav.tx_power_w; }));
         f.push_back(number("uav.weight_n", [](Config& c) -> double& { return c.params.uav.weight_n; }));
 
-        f.push_back(word("trajectory.policy",
+        f.push_back(word("trajectory.policy", models::policy_words(),
             [](const Config& c) { return std::string(models::to_string(c.params.trajectory.policy)); },
             [](Config& c, std::string_view w) { c.params.trajectory.policy = models::parse_policy(w); }));
         f.push_back(numbers("trajectory.center_x_m", [](Config& c) -> std::vector<double>& { return c.params.trajectory.center_x_m; }));
@@ -96,7 +98,7 @@ const std::vector<Field>& fields() {
         f.push_back(number("channel.eta_d2d_db", [](Config& c) -> double& { return c.params.channel.eta_d2d_db; }));
         f.push_back(number("channel.noise_density_dbm_per_hz", [](Config& c) -> double& { return c.params.channel.noise_density_dbm_per_hz; }));
         f.push_back(number("channel.bandwidth_hz", [](Config& c) -> double& { return c.params.channel.bandwidth_hz; }));
-        f.push_back(word("channel.interference",
+        f.push_back(word("channel.interference", models::interference_words(),
             [](const Config& c) { return std::string(models::to_string(c.params.channel.interference)); },
             [](Config& c, std::string_view w) { c.params.channel.interference = models::parse_interference(w); }));
         f.push_back(number("channel.message_size_bytes", [](Config& c) -> double& { return c.params.channel.message_size_bytes; }));
@@ -110,10 +112,10 @@ const std::vector<Field>& fields() {
         f.push_back(number("energy.rotor_solidity", [](Config& c) -> double& { return c.params.energy.rotor_solidity; }));
         f.push_back(number("energy.rotor_disc_area_m2", [](Config& c) -> double& { return c.params.energy.rotor_disc_area_m2; }));
 
-        f.push_back(word("queue.discipline",
+        f.push_back(word("queue.discipline", models::queue_discipline_words(),
             [](const Config& c) { return std::string(models::to_string(c.params.queue.discipline)); },
             [](Config& c, std::string_view w) { c.params.queue.discipline = models::parse_queue_discipline(w); }));
-        f.push_back(word("queue.service",
+        f.push_back(word("queue.service", models::service_model_words(),
             [](const Config& c) { return std::string(models::to_string(c.params.queue.service)); },
             [](Config& c, std::string_view w) { c.params.queue.service = models::parse_service_model(w); }));
         f.push_back(number("queue.safety_rate_per_vehicle_hz", [](Config& c) -> double& { return c.params.queue.safety_rate_per_vehicle_hz; }));
@@ -144,49 +146,84 @@ const Field* find_field(std::string_view key) {
     return nullptr;
 }
 
-// Keys that describe the traffic, not the replay: where they belong instead.
-struct TrafficKey {
-    const char* key;
-    const char* home;
-};
-constexpr TrafficKey traffic_keys[] = {
-    {"scenario.aggressive_share", "'davn traffic --aggressive' or a sweep's [traffic] aggressive"},
-    {"scenario.emergency_share", "'davn traffic --emergency' or a sweep's [traffic] emergency"},
-    {"scenario.densities_veh_per_km", "'davn traffic --density' or a sweep's [traffic] densities"},
-    {"scenario.ring_radius_m", "the scenario files (data/scenarios/ring, 'davn traffic --scenario')"},
-    {"scenario.lanes", "the scenario files (data/scenarios/ring, 'davn traffic --scenario')"},
-    {"scenario.speed_limit_kmh", "the scenario files (data/scenarios/ring, 'davn traffic --scenario')"},
+// Where values come from, for messages and the exit status.
+struct Origin {
+    std::string name;          // the file, or the place of a value given alone
+    bool command_line = false; // --set: a usage error (exit 2); else a file's (exit 1)
+    bool alone = false;        // a value given alone ("--set k=v", a sweep's grid): `name` is its place
+
+    std::string at(const toml::source_region& r) const {
+        return alone ? name : file_place(name, r.begin.line, r.begin.column);
+    }
 };
 
-// The key as the config knows it; UsageError naming `where` for a key of the
+[[noreturn]] void fail(bool command_line, const std::string& message) {
+    if (command_line) throw UsageError(message);
+    throw Error(message);
+}
+
+const Config::Setting* setting(const Config& c, std::string_view key) {
+    for (const auto& s : c.set_at) {
+        if (s.key == key) return &s;
+    }
+    return nullptr;
+}
+
+void note_set(Config& c, std::string_view key, std::string where, bool command_line) {
+    std::erase_if(c.set_at, [&](const auto& e) { return e.key == key; });
+    c.set_at.push_back({std::string(key), std::move(where), command_line});
+}
+
+// "HEAD at PLACE: RULE" for a key, as a usage error when the command line set it.
+[[noreturn]] void tell(const Config& c, std::string_view key, std::string_view head, std::string_view rule,
+                       std::string_view tail = {}) {
+    const auto* s = setting(c, key);
+    fail(s != nullptr && s->command_line, s != nullptr ? fmt::format("{} at {}: {}{}", head, s->place, rule, tail)
+                                                       : fmt::format("{}: {}{}", head, rule, tail));
+}
+
+// The table names of the keys ("uav", "channel", ...).
+std::vector<std::string> table_names() {
+    std::vector<std::string> names;
+    for (const auto& f : fields()) {
+        const auto t = f.key.substr(0, f.key.find('.'));
+        if (std::find(names.begin(), names.end(), t) == names.end()) names.push_back(t);
+    }
+    return names;
+}
+
+// `what` is "'[traffic]'" itself, or a key in it.
+[[noreturn]] void traffic_table(std::string_view what, const std::string& where, const Origin& o) {
+    fail(o.command_line,
+         fmt::format("{} at {} {} the traffic stage's table: a replay config has no traffic parameters; they belong "
+                     "to 'davn traffic' or a sweep's [traffic], and a dataset takes them from its trace",
+                     what, where, what.starts_with("'[") ? "is" : "is in [traffic],"));
+}
+
+// The key as the config knows it; an error naming `where` for a key of the
 // traffic stage or an unknown one (with the nearest known key).
-const Field& require_field(std::string_view key, const std::string& where) {
+const Field& require_field(std::string_view key, const Origin& o, const std::string& where) {
     if (const auto* f = find_field(key)) {
         return *f;
     }
-    for (const auto& t : traffic_keys) {
-        if (key == t.key) {
-            throw UsageError(fmt::format("'{}' at {} is a traffic parameter, not a replay one: it belongs to {}; a "
+    if (const auto home = traffic_parameter_home(key)) {
+        fail(o.command_line, fmt::format("'{}' at {} is a traffic parameter, not a replay one: it belongs to {}; a "
                                          "dataset takes it from its trace",
-                                         key, where, t.home));
-        }
+                                         key, where, *home));
     }
+    if (key == "traffic") traffic_table("'[traffic]'", where, o);
+    if (key.starts_with("traffic.")) traffic_table(fmt::format("'{}'", key), where, o);
     const auto keys = config_keys();
-    const auto near = nearest(key, keys);
-    throw UsageError(fmt::format("unknown config key '{}' at {}{}", key, where,
-                                 near.empty() ? std::string() : fmt::format("; did you mean '{}'?", near)));
+    fail(o.command_line, fmt::format("unknown config key '{}' at {}{}", key, where, did_you_mean(key, keys)));
 }
 
-void note_set(Config& c, std::string_view key, std::string where) {
-    std::erase_if(c.set_at, [&](const auto& e) { return e.first == key; });
-    c.set_at.emplace_back(std::string(key), std::move(where));
-}
-
-std::string where_text(std::string_view source, const toml::source_region& r) {
-    if (r.begin.line == 0) {
-        return std::string(source);
-    }
-    return fmt::format("{}:{}:{}", source, r.begin.line, r.begin.column);
+// An empty table holds no key, but its name must be one.
+void check_empty_table(const std::string& key, const std::string& where, const Origin& o) {
+    const auto tables = table_names();
+    if (std::find(tables.begin(), tables.end(), key) != tables.end()) return;
+    if (key == "traffic") traffic_table("'[traffic]'", where, o);
+    if (key.starts_with("traffic.")) traffic_table(fmt::format("'[{}]'", key), where, o);
+    fail(o.command_line, fmt::format("unknown config table '[{}]' at {}{}", key, where, did_you_mean(key, tables)));
 }
 
 std::string node_kind(const toml::node& n) {
@@ -201,91 +238,126 @@ std::string node_kind(const toml::node& n) {
     }
 }
 
-[[noreturn]] void wrong_type(std::string_view key, std::string_view expected, const toml::node& n,
-                             std::string_view source) {
-    throw UsageError(fmt::format("wrong type for '{}' at {}: expected {}, got {}", key,
-                                 where_text(source, n.source()), expected, node_kind(n)));
+[[noreturn]] void wrong_type(std::string_view key, std::string_view expected, const toml::node& n, const Origin& o) {
+    fail(o.command_line, fmt::format("wrong type for '{}' at {}: expected {}, got {}", key, o.at(n.source()), expected,
+                                     node_kind(n)));
 }
 
-double as_number(std::string_view key, const toml::node& n, std::string_view source) {
+double as_number(std::string_view key, const toml::node& n, const Origin& o) {
     if (auto v = n.as_floating_point()) return v->get();
     if (auto v = n.as_integer()) return static_cast<double>(v->get());  // an integer is accepted as a float
-    wrong_type(key, "a number", n, source);
+    wrong_type(key, "a number", n, o);
 }
 
-void set_node(Config& c, const Field& f, const toml::node& n, std::string_view source) {
+void set_node(Config& c, const Field& f, const toml::node& n, const Origin& o) {
     switch (f.kind) {
-    case Kind::number: f.number(c) = as_number(f.key, n, source); break;
+    case Kind::number: f.number(c) = as_number(f.key, n, o); break;
     case Kind::integer: {
         const auto* v = n.as_integer();
-        if (v == nullptr) wrong_type(f.key, "an integer", n, source);
+        if (v == nullptr) wrong_type(f.key, "an integer", n, o);
         if (v->get() < std::numeric_limits<int>::min() || v->get() > std::numeric_limits<int>::max()) {
-            throw UsageError(fmt::format("invalid value {} for '{}' at {}: out of range", v->get(), f.key,
-                                         where_text(source, n.source())));
+            fail(o.command_line,
+                 fmt::format("invalid value {} for '{}' at {}: out of range", v->get(), f.key, o.at(n.source())));
         }
         f.integer(c) = static_cast<int>(v->get());
         break;
     }
     case Kind::numbers: {
         const auto* arr = n.as_array();
-        if (arr == nullptr) wrong_type(f.key, "a list of numbers", n, source);
+        if (arr == nullptr) wrong_type(f.key, "a list of numbers", n, o);
         std::vector<double> out;
         for (const auto& e : *arr) {
-            out.push_back(as_number(f.key, e, source));
+            out.push_back(as_number(f.key, e, o));
         }
         f.numbers(c) = std::move(out);
         break;
     }
     case Kind::word: {
         const auto* s = n.as_string();
-        if (s == nullptr) wrong_type(f.key, "a string", n, source);
-        f.set_word(c, s->get());
+        if (s == nullptr) wrong_type(f.key, "a string", n, o);
+        const auto& w = s->get();
+        if (std::find(f.words.begin(), f.words.end(), w) == f.words.end()) {
+            fail(o.command_line, fmt::format("invalid value '{}' for '{}' at {}: must be {}{}", w, f.key,
+                                             o.at(n.source()), quoted_choices(f.words), did_you_mean(w, f.words)));
+        }
+        f.set_word(c, w);
         break;
     }
     }
 }
 
-void set_seed(Config& c, const toml::node& n, std::string_view source) {
+void set_seed(Config& c, const toml::node& n, const Origin& o) {
     const auto* v = n.as_integer();
-    if (v == nullptr) wrong_type("seed", "an integer", n, source);
+    if (v == nullptr) wrong_type("seed", "an integer", n, o);
     if (v->get() < 0) {
-        throw UsageError(fmt::format("invalid value {} for 'seed' at {}: must be >= 0", v->get(),
-                                     where_text(source, n.source())));
+        fail(o.command_line,
+             fmt::format("invalid value {} for 'seed' at {}: must be >= 0", v->get(), o.at(n.source())));
     }
     c.seed = static_cast<std::uint64_t>(v->get());
 }
 
-void apply_table(Config& c, const toml::table& t, const std::string& prefix, std::string_view source) {
+void apply_table(Config& c, const toml::table& t, const std::string& prefix, const Origin& o) {
     for (const auto& [k, node] : t) {
         const auto key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
         if (key == "seed") {
-            set_seed(c, node, source);
-            note_set(c, key, where_text(source, node.source()));
+            set_seed(c, node, o);
+            note_set(c, key, o.at(node.source()), o.command_line);
             continue;
         }
         if (const auto* sub = node.as_table()) {
-            apply_table(c, *sub, key, source);
+            if (sub->empty()) check_empty_table(key, o.at(node.source()), o);
+            apply_table(c, *sub, key, o);
             continue;
         }
-        const auto& f = require_field(key, where_text(source, k.source()));
-        set_node(c, f, node, source);
-        note_set(c, key, where_text(source, node.source()));
+        const auto& f = require_field(key, o, o.at(k.source()));
+        set_node(c, f, node, o);
+        note_set(c, key, o.at(node.source()), o.command_line);
     }
 }
 
-toml::table parse_toml(std::string_view text, std::string_view source) {
+toml::table parse_toml(std::string_view text, const Origin& o) {
     try {
-        return toml::parse(text, source);
+        return toml::parse(text, o.name);
     } catch (const toml::parse_error& e) {
-        throw UsageError(fmt::format("cannot parse {}: {}", where_text(source, e.source()), e.description()));
+        fail(o.command_line, fmt::format("cannot parse {}: {}", o.at(e.source()), e.description()));
     }
+}
+
+void apply_value(Config& config, std::string_view key, std::string_view toml_value, const Origin& o) {
+    const Field* f = key == "seed" ? nullptr : &require_field(key, o, o.name);
+    const auto doc = parse_toml(fmt::format("value = {}", toml_value), o);
+    const auto* node = doc.get("value");
+    if (f == nullptr) {
+        set_seed(config, *node, o);
+    } else {
+        set_node(config, *f, *node, o);
+    }
+    note_set(config, key, o.name, o.command_line);
+}
+
+// A TOML basic string.
+std::string toml_string(std::string_view s) {
+    std::string out = "\"";
+    for (const char ch : s) {
+        const auto u = static_cast<unsigned char>(ch);
+        if (ch == '"' || ch == '\\') {
+            out += '\\';
+            out += ch;
+        } else if (u < 0x20 || u == 0x7f) {
+            out += fmt::format("\\u{:04X}", u);
+        } else {
+            out += ch;
+        }
+    }
+    return out + "\"";
 }
 
 } // namespace
 
 Config parse_config(std::string_view toml_text, std::string_view source_name) {
     Config c;
-    apply_table(c, parse_toml(toml_text, source_name), "", source_name);
+    const Origin o{std::string(source_name)};
+    apply_table(c, parse_toml(toml_text, o), "", o);
     validate(c);
     return c;
 }
@@ -293,46 +365,13 @@ Config parse_config(std::string_view toml_text, std::string_view source_name) {
 Config load_config(const std::filesystem::path& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) {
-        throw UsageError(fmt::format("cannot read config '{}': no such file", path.string()));
+        throw Error(fmt::format("cannot read config '{}': no such file", path.string()));
     }
     return parse_config(read_file(path), path.string());
 }
 
 void apply_value_text(Config& config, std::string_view key, std::string_view toml_value, std::string_view source) {
-    const std::string where(source);
-    const Field* f = key == "seed" ? nullptr : &require_field(key, where);
-    const auto doc = parse_toml(fmt::format("value = {}", toml_value), source);
-    const auto* node = doc.get("value");
-    if (f == nullptr) {
-        set_seed(config, *node, source);
-    } else {
-        set_node(config, *f, *node, source);
-    }
-    note_set(config, key, where);
-}
-
-void validate(const Config& config) {
-    try {
-        models::validate(config.params);
-    } catch (const models::ParamError& e) {
-        // The side to tell: the key the user set last of the two (a rule over
-        // one key has one side).
-        const auto set_index = [&](std::string key) -> std::ptrdiff_t {
-            key = key.substr(0, key.find('['));  // "uav.speeds_kmh[2]" is set as "uav.speeds_kmh"
-            for (std::size_t i = 0; i < config.set_at.size(); ++i) {
-                if (config.set_at[i].first == key) return static_cast<std::ptrdiff_t>(i);
-            }
-            return -1;
-        };
-        auto side = e.side();
-        if (e.other() && set_index(e.other()->key) > set_index(side.key)) {
-            side = *e.other();
-        }
-        const auto at = set_index(side.key);
-        throw UsageError(at < 0 ? fmt::format("{}: {}", side.head, side.rule)
-                                : fmt::format("{} at {}: {}", side.head, config.set_at[static_cast<std::size_t>(at)].second,
-                                              side.rule));
-    }
+    apply_value(config, key, toml_value, Origin{std::string(source), false, true});
 }
 
 void apply_override(Config& config, std::string_view assignment) {
@@ -342,14 +381,88 @@ void apply_override(Config& config, std::string_view assignment) {
     }
     const auto key = assignment.substr(0, eq);
     auto value = std::string(assignment.substr(eq + 1));
-    const auto source = fmt::format("--set {}", assignment);  // the place named in messages
     // A bare word ("nonpreemptive") is a string; anything TOML can read is taken as TOML.
     try {
         (void)toml::parse(fmt::format("value = {}", value));
     } catch (const toml::parse_error&) {
-        value = fmt::format("\"{}\"", value);
+        value = toml_string(value);
     }
-    apply_value_text(config, key, value, source);
+    apply_value(config, key, value, Origin{fmt::format("--set {}", assignment), true, true});
+}
+
+void validate(const Config& config) {
+    try {
+        models::validate(config.params);
+    } catch (const models::ParamError& e) {
+        // A key as it was set: "uav.speeds_kmh[2]" is set as "uav.speeds_kmh".
+        const auto set_as = [&](const std::string& key) { return key.substr(0, key.find('[')); };
+        const auto set_index = [&](const std::string& key) -> std::ptrdiff_t {
+            const auto k = set_as(key);
+            for (std::size_t i = 0; i < config.set_at.size(); ++i) {
+                if (config.set_at[i].key == k) return static_cast<std::ptrdiff_t>(i);
+            }
+            return -1;
+        };
+        // The side to tell: the key the user set last of the two (a rule over
+        // one key has one side); the other's place, when it was set, too.
+        auto side = e.side();
+        auto other = e.other();
+        if (other && set_index(other->key) > set_index(side.key)) {
+            std::swap(side, *other);
+        }
+        std::string tail;
+        if (other && set_index(other->key) >= 0 && set_as(other->key) != set_as(side.key)) {
+            tail = fmt::format(" ('{}' set at {})", set_as(other->key), setting(config, set_as(other->key))->place);
+        }
+        tell(config, set_as(side.key), side.head, side.rule, tail);
+    }
+}
+
+namespace {
+
+// The traffic parameters: davn traffic's options and a sweep's [traffic]
+// keys. A replay config refuses them saying where they belong (one table
+// here until traffic/ keeps the one list of them).
+struct TrafficParameter {
+    std::string_view name;       // "density": --density, and traffic.density in a config
+    std::string_view sweep_key;  // "densities": a sweep's [traffic] densities
+};
+constexpr TrafficParameter traffic_parameters[] = {
+    {"density", "densities"}, {"seed", "seeds"},           {"duration", "duration"},
+    {"warmup", "warmup"},     {"aggressive", "aggressive"}, {"emergency", "emergency"},
+};
+
+// Replay keys of the traffic that left the replay config (D1, D2).
+struct FormerKey {
+    std::string_view key;
+    std::string_view parameter;  // one of traffic_parameters, or empty: the road, the scenario's
+};
+constexpr FormerKey former_traffic_keys[] = {
+    {"scenario.aggressive_share", "aggressive"},
+    {"scenario.emergency_share", "emergency"},
+    {"scenario.densities_veh_per_km", "density"},
+    {"scenario.ring_radius_m", ""},
+    {"scenario.lanes", ""},
+    {"scenario.speed_limit_kmh", ""},
+};
+
+} // namespace
+
+std::optional<std::string> traffic_parameter_home(std::string_view key) {
+    std::string_view name;
+    for (const auto& f : former_traffic_keys) {
+        if (key == f.key) {
+            if (f.parameter.empty()) return "the scenario files (data/scenarios/ring, 'davn traffic --scenario')";
+            name = f.parameter;
+        }
+    }
+    if (name.empty() && key.starts_with("traffic.")) name = key.substr(8);
+    for (const auto& p : traffic_parameters) {
+        if (name == p.name || name == p.sweep_key) {
+            return fmt::format("'davn traffic --{}' or a sweep's [traffic] {}", p.name, p.sweep_key);
+        }
+    }
+    return std::nullopt;
 }
 
 std::vector<std::string> config_keys() {
@@ -366,7 +479,7 @@ std::string value_text(const Config& config, std::string_view key) {
     }
     const auto* f = find_field(key);
     if (f == nullptr) {
-        throw UsageError(fmt::format("unknown config key '{}'", key));
+        return {};
     }
     auto& c = const_cast<Config&>(config);  // the accessors are shared with the setters
     switch (f->kind) {
@@ -380,7 +493,7 @@ std::string value_text(const Config& config, std::string_view key) {
         }
         return s + "]";
     }
-    case Kind::word: return fmt::format("\"{}\"", f->get_word(config));
+    case Kind::word: return toml_string(f->get_word(config));
     }
     return {};
 }

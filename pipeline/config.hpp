@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,33 +20,48 @@ namespace davn::pipeline {
 struct Config {
     models::Params params;
     std::uint64_t seed = 1;  // dataset seed (D7)
-    // Where each key was last set ("t.toml:3:11", "--set uav.range_m=400"),
-    // in the order they were set: messages name the place of the key a user
-    // gave. Not part of the config's content.
-    std::vector<std::pair<std::string, std::string>> set_at;
+    // Where a key was last set: messages name the place of the key a user
+    // gave, and its exit status follows the place (a command line's is 2, a
+    // file's 1).
+    struct Setting {
+        std::string key;
+        std::string place;         // "t.toml:3:11", "--set uav.range_m=400"
+        bool command_line = false; // --set, not a file
+    };
+    // Each key the user set, in the order set. Not part of the config's content.
+    std::vector<Setting> set_at;
 };
 
 // Reads a TOML file over the defaults and validates it. Unknown keys, keys
-// of the traffic stage and values of the wrong type are davn::UsageError
-// naming the key and the file.
+// of the traffic stage, values of the wrong type and invalid values are
+// davn::Error naming the key, the file, line and column, and the nearest
+// known key or word.
 Config load_config(const std::filesystem::path& path);
 Config parse_config(std::string_view toml_text, std::string_view source_name);
 
 // Applies one "key=value" override; the value is TOML ("1.5", "[1, 2]",
 // "\"all\"") or a bare word taken as a string ("nonpreemptive"). Checks the
-// key and the value's type; validate() checks the whole once every override
-// is applied (so several per-UAV lists can change the UAV count together).
+// key and the value's type (davn::UsageError naming "--set key=value");
+// validate() checks the whole once every override is applied.
 void apply_override(Config& config, std::string_view assignment);
-// Applies a parsed value to one key (used by sweeps, whose values come from TOML).
+// Applies a parsed value to one key, set at `source` (a sweep's grid, whose
+// values come from its file): errors are davn::Error naming `source`.
 void apply_value_text(Config& config, std::string_view key, std::string_view toml_value, std::string_view source);
 
 // Validates the model parameters (models::validate). A rule over two keys
 // blames the one the user set last, with the place it was set.
 void validate(const Config& config);
 
+// Where a traffic parameter given as a replay key belongs ("'davn traffic
+// --density' or a sweep's [traffic] densities"), or nothing when `key` is
+// none: "traffic.density", "traffic.densities", the former
+// "scenario.aggressive_share", ... Replay configs refuse them with it.
+std::optional<std::string> traffic_parameter_home(std::string_view key);
+
 // Every key in its stable order (the order of normalised text).
 std::vector<std::string> config_keys();
-// The value of one key as TOML text ("0.28", "[5.0, 10.0]", "\"all\"").
+// The value of one key as TOML text ("0.28", "[5.0, 10.0]", "\"all\""),
+// or "" for a key the config does not have (apply_value_text names it).
 std::string value_text(const Config& config, std::string_view key);
 
 // The normalised effective configuration: every key with its value, tables

@@ -26,11 +26,28 @@ TEST_CASE("atomic output appears only on commit", "[common][atomic]") {
     CHECK(davn::test::read_file(target) == "complete");
 }
 
+namespace {
+
+// The exit status of what `f` throws (0: nothing).
+template <class F>
+int status_of(F&& f) {
+    try {
+        f();
+    } catch (const std::exception& e) {
+        return davn::exit_code_for(e);
+    }
+    return 0;
+}
+
+} // namespace
+
 TEST_CASE("atomic output refuses an existing target unless forced", "[common][atomic]") {
     davn::test::TempDir dir;
     const auto target = dir / "out";
     davn::test::write_file(target, "old");
-    CHECK_THROWS_AS(AtomicOutput(target, false), davn::UsageError);
+    // About a file that is there: exit 1, as every file's error (README).
+    CHECK_THROWS_WITH(AtomicOutput(target, false), "'" + target.string() + "' exists; use --force to replace it");
+    CHECK(status_of([&] { AtomicOutput(target, false); }) == 1);
     {
         AtomicOutput out(target, true);
         davn::test::write_file(out.temp_path(), "new");
@@ -50,10 +67,10 @@ TEST_CASE("atomic folder output replaces an empty folder, never a full one", "[c
         out.commit();
     }
     CHECK(davn::test::read_file(target / "manifest.json") == "{}");
-    CHECK_THROWS_AS(AtomicOutput(target, false, AtomicOutput::Kind::directory), davn::UsageError);
+    CHECK(status_of([&] { AtomicOutput(target, false, AtomicOutput::Kind::directory); }) == 1);
     // A file target is never taken for a folder.
     davn::test::write_file(dir / "f", "");
-    CHECK_THROWS_AS(AtomicOutput(dir / "f", false, AtomicOutput::Kind::directory), davn::UsageError);
+    CHECK(status_of([&] { AtomicOutput(dir / "f", false, AtomicOutput::Kind::directory); }) == 1);
 }
 
 TEST_CASE("atomic folder output can be kept under a diagnosis name", "[common][atomic]") {

@@ -82,4 +82,10 @@ TEST_CASE("enum words round-trip and bad words are refused", "[models][params]")
                          Catch::Message("invalid value 'fast' for 'queue.service': must be \"soc\" or \"rate\""));
     CHECK_THROWS_MATCHES(parse_interference("some"), davn::UsageError,
                          Catch::Message("invalid value 'some' for 'channel.interference': must be \"all\" or \"none\""));
+    // The word lists are the words parse_* take, in declaration order.
+    for (const auto& w : interference_words()) CHECK(to_string(parse_interference(w)) == w);
+    for (const auto& w : queue_discipline_words()) CHECK(to_string(parse_queue_discipline(w)) == w);
+    for (const auto& w : service_model_words()) CHECK(to_string(parse_service_model(w)) == w);
+    for (const auto& w : policy_words()) CHECK(to_string(parse_policy(w)) == w);
+    CHECK(policy_words().size() == 4);  // report, hover, random-waypoint, greedy (D29)
 }

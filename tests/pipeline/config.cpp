@@ -5,6 +5,7 @@
 #include "tests/support/run.hpp"
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 using davn::pipeline::Config;
 using davn::pipeline::apply_override;
@@ -69,6 +70,48 @@ TEST_CASE("config errors name the key and place", "[pipeline][config][errors]") 
                                             "--density'"));
         CHECK_THROWS_AS(apply_override(c, "scenario.lanes=2"), davn::UsageError);
     }
+    SECTION("every traffic parameter, by davn traffic's name or a sweep's, says where it belongs") {
+        struct Row {
+            const char* key;
+            const char* home;
+        };
+        // The options of 'davn traffic' and the keys of a sweep's [traffic] (README, docs/TRAFFIC.md).
+        const Row rows[] = {
+            {"density", "'davn traffic --density' or a sweep's [traffic] densities"},
+            {"densities", "'davn traffic --density' or a sweep's [traffic] densities"},
+            {"seed", "'davn traffic --seed' or a sweep's [traffic] seeds"},
+            {"seeds", "'davn traffic --seed' or a sweep's [traffic] seeds"},
+            {"duration", "'davn traffic --duration' or a sweep's [traffic] duration"},
+            {"warmup", "'davn traffic --warmup' or a sweep's [traffic] warmup"},
+            {"aggressive", "'davn traffic --aggressive' or a sweep's [traffic] aggressive"},
+            {"emergency", "'davn traffic --emergency' or a sweep's [traffic] emergency"},
+        };
+        for (const auto& row : rows) {
+            INFO(row.key);
+            CHECK_THROWS_WITH(parse_config(fmt::format("[traffic]\n{} = 25\n", row.key), "t.toml"),
+                              Equals(fmt::format("'traffic.{}' at t.toml:2:1 is a traffic parameter, not a replay one: "
+                                                 "it belongs to {}; a dataset takes it from its trace",
+                                                 row.key, row.home)));
+            Config c;
+            CHECK_THROWS_WITH(apply_override(c, fmt::format("traffic.{}=25", row.key)),
+                              Equals(fmt::format("'traffic.{0}' at --set traffic.{0}=25 is a traffic parameter, not a "
+                                                 "replay one: it belongs to {1}; a dataset takes it from its trace",
+                                                 row.key, row.home)));
+            CHECK(davn::pipeline::traffic_parameter_home(fmt::format("traffic.{}", row.key)) == row.home);
+        }
+        CHECK_FALSE(davn::pipeline::traffic_parameter_home("uav.range_m").has_value());
+    }
+    SECTION("a whole [traffic] table is the traffic stage's") {
+        const auto rest = std::string(" the traffic stage's table: a replay config has no traffic parameters; they "
+                                      "belong to 'davn traffic' or a sweep's [traffic], and a dataset takes them from "
+                                      "its trace");
+        CHECK_THROWS_WITH(parse_config("[traffic]\n", "t.toml"), Equals("'[traffic]' at t.toml:1:1 is" + rest));
+        CHECK_THROWS_WITH(parse_config("seed = 2\n[traffic]\ncolour = 1\n", "t.toml"),
+                          Equals("'traffic.colour' at t.toml:3:1 is in [traffic]," + rest));
+        Config c;
+        CHECK_THROWS_WITH(apply_override(c, "traffic={density=25}"),
+                          Equals("'[traffic]' at --set traffic={density=25} is" + rest));
+    }
     SECTION("unknown table") {
         CHECK_THROWS_WITH(parse_config("[uavs]\nrange_m = 4\n", "t.toml"),
                           Equals("unknown config key 'uavs.range_m' at t.toml:2:1; did you mean 'uav.range_m'?"));
@@ -85,9 +128,24 @@ TEST_CASE("config errors name the key and place", "[pipeline][config][errors]") 
         CHECK_THROWS_WITH(parse_config("[uav]\nspeeds_kmh = [1, \"x\", 3, 4]\n", "t.toml"),
                           Catch::StartsWith("wrong type for 'uav.speeds_kmh' at t.toml:2:"));
     }
-    SECTION("bad enum word") {
+    SECTION("bad enum word, with its place and the nearest allowed word") {
         CHECK_THROWS_WITH(parse_config("[channel]\ninterference = \"some\"\n", "t.toml"),
-                          Equals("invalid value 'some' for 'channel.interference': must be \"all\" or \"none\""));
+                          Equals("invalid value 'some' for 'channel.interference' at t.toml:2:16: must be \"all\" or "
+                                 "\"none\""));
+        CHECK_THROWS_WITH(parse_config("[channel]\ninterference = \"al\"\n", "t.toml"),
+                          Equals("invalid value 'al' for 'channel.interference' at t.toml:2:16: must be \"all\" or "
+                                 "\"none\"; did you mean 'all'?"));
+        CHECK_THROWS_WITH(parse_config("[trajectory]\npolicy = \"random_waypoint\"\n", "t.toml"),
+                          Equals("invalid value 'random_waypoint' for 'trajectory.policy' at t.toml:2:10: must be "
+                                 "\"report\", \"hover\", \"random-waypoint\" or \"greedy\"; did you mean "
+                                 "'random-waypoint'?"));
+        Config c;
+        CHECK_THROWS_WITH(apply_override(c, "queue.service=rat"),
+                          Equals("invalid value 'rat' for 'queue.service' at --set queue.service=rat: must be \"soc\" or "
+                                 "\"rate\"; did you mean 'rate'?"));
+        CHECK_THROWS_WITH(apply_override(c, "queue.service=fast"),  // no word is near
+                          Equals("invalid value 'fast' for 'queue.service' at --set queue.service=fast: must be \"soc\" "
+                                 "or \"rate\""));
     }
     SECTION("out-of-range value") {
         CHECK_THROWS_WITH(parse_config("[uav]\nrange_m = -3\n", "t.toml"),
@@ -109,8 +167,49 @@ TEST_CASE("config errors name the key and place", "[pipeline][config][errors]") 
         CHECK_THROWS_WITH(apply_override(c, "uav.range_m=far"),
                           Catch::StartsWith("wrong type for 'uav.range_m' at --set uav.range_m=far"));
     }
-    SECTION("every error is a usage error (exit 2)") {
-        CHECK_THROWS_AS(parse_config("[uav]\nrange = 4\n", "t.toml"), davn::UsageError);
+    SECTION("a file's errors are data errors (exit 1), a command line's usage errors (exit 2)") {
+        const auto is_usage = [](auto&& f) {
+            try {
+                f();
+            } catch (const davn::UsageError&) {
+                return 2;
+            } catch (const davn::Error&) {
+                return 1;
+            }
+            return 0;
+        };
+        CHECK(is_usage([] { parse_config("[uav]\nrange = 4\n", "t.toml"); }) == 1);
+        CHECK(is_usage([] { parse_config("[uav]\nrange_m = -4\n", "t.toml"); }) == 1);
+        CHECK(is_usage([] { parse_config("[channel]\ninterference = \"al\"\n", "t.toml"); }) == 1);
+        CHECK(is_usage([] { load_config("/nonexistent.toml"); }) == 1);
+        CHECK(is_usage([] {
+            Config c;
+            davn::pipeline::apply_value_text(c, "uav.rnge_m", "3", "s.toml:6:1 (replay.grid)");
+        }) == 1);
+        CHECK(is_usage([] {
+            Config c;
+            apply_override(c, "uav.rnge_m=3");
+        }) == 2);
+        CHECK(is_usage([] {
+            Config c;
+            apply_override(c, "uav.range_m=-3");
+            davn::pipeline::validate(c);
+        }) == 2);
+    }
+    SECTION("a sweep's grid value names the place the sweep gives") {
+        Config c;
+        CHECK_THROWS_WITH(davn::pipeline::apply_value_text(c, "uav.rnge_m", "300", "s.toml:6:1 (replay.grid)"),
+                          Equals("unknown config key 'uav.rnge_m' at s.toml:6:1 (replay.grid); did you mean "
+                                 "'uav.range_m'?"));
+        CHECK_THROWS_WITH(davn::pipeline::apply_value_text(c, "uav.range_m", "\"far\"", "s.toml:6:1 (replay.grid)"),
+                          Equals("wrong type for 'uav.range_m' at s.toml:6:1 (replay.grid): expected a number, got a "
+                                 "string"));
+        CHECK(davn::pipeline::value_text(c, "uav.rnge_m").empty());  // so the sweep's check names it at its place
+    }
+    SECTION("an empty table must be one of the config's") {
+        CHECK_THROWS_WITH(parse_config("[uavs]\n", "t.toml"),
+                          Equals("unknown config table '[uavs]' at t.toml:1:1; did you mean 'uav'?"));
+        CHECK_NOTHROW(parse_config("[uav]\n", "t.toml"));
     }
 }
 
@@ -136,6 +235,11 @@ TEST_CASE("overrides are validated together, once", "[pipeline][config]") {
         CHECK_THROWS_WITH(davn::pipeline::validate(c),
                           Equals("invalid length 2 of 'trajectory.center_x_m' at --set trajectory.center_x_m=[1, 2]: "
                                  "must equal the UAV count 4 (the length of 'uav.speeds_kmh')"));
+        apply_override(c, "uav.speeds_kmh=[1, 2, 3]");
+        CHECK_THROWS_WITH(davn::pipeline::validate(c),
+                          Equals("invalid length 3 of 'uav.speeds_kmh' at --set uav.speeds_kmh=[1, 2, 3]: "
+                                 "'trajectory.center_x_m' has 2 entries: every per-UAV list needs one entry per UAV "
+                                 "('trajectory.center_x_m' set at --set trajectory.center_x_m=[1, 2])"));
     }
     SECTION("a rule over two keys blames the one the user set") {
         Config c;

@@ -404,7 +404,7 @@ TEST_CASE("an empty run folder is not a done run, and no sweep takes another's f
     // A sweep's name goes into folders and scripts: plain characters only.
     davn::test::write_file(dir / "bad.toml", "name = \"a b\"\n" + davn::test::short_sweep_text(grid).substr(11));
     r = run_davn({"sweep", (dir / "bad.toml").string(), "--plan"});
-    CHECK(r.status == 2);
+    CHECK(r.status == 1);
     CHECK_THAT(r.err, Catch::Contains("invalid sweep name 'a b' at " + (dir / "bad.toml").string() + ":1:8"));
 }
 

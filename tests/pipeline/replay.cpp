@@ -200,12 +200,12 @@ TEST_CASE("replay refuses a trace whose step is not the configured period", "[pi
               .status == 0);
 }
 
-TEST_CASE("replay usage errors exit 2 and keep an existing output", "[pipeline][replay][errors]") {
+TEST_CASE("replay's errors: a file's exit 1, the command line's 2, and an existing output is kept", "[pipeline][replay][errors]") {
     TempDir dir;
     const auto trace = make_trace(dir, {});
     davn::test::write_file(dir / "ds.h5", "precious");
     auto r = run_davn({"replay", trace.string(), "-o", (dir / "ds.h5").string()});
-    CHECK(r.status == 2);
+    CHECK(r.status == 1);
     CHECK_THAT(r.err, Catch::Contains("exists; use --force to replace it"));
     CHECK(davn::test::read_file(dir / "ds.h5") == "precious");
 
@@ -213,7 +213,7 @@ TEST_CASE("replay usage errors exit 2 and keep an existing output", "[pipeline][
     CHECK(r.status == 2);
     CHECK_THAT(r.err, Catch::Contains("unknown config key 'uav.range'"));
     r = run_davn({"replay", trace.string(), "-o", (dir / "x.h5").string(), "--config", (dir / "none.toml").string()});
-    CHECK(r.status == 2);
+    CHECK(r.status == 1);
     r = run_davn({"replay", (dir / "missing.h5").string(), "-o", (dir / "x.h5").string()});
     CHECK(r.status == 1);
     CHECK_THAT(r.err, Catch::Contains("missing.h5': no such file"));

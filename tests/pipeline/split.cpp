@@ -38,7 +38,7 @@ TEST_CASE("a split names only traffic seeds of the sweep, each in one list", "[p
     auto check = [&](const std::string& split, const std::string& message) {
         davn::test::write_file(dir / "s.toml", sweep_text(split));
         const auto r = run_davn({"sweep", file, "-o", (dir / "out").string(), "--plan"});
-        CHECK(r.status == 2);
+        CHECK(r.status == 1);  // a sweep file's content
         CHECK_THAT(r.err, Catch::Contains(message));
     };
     // The [split] table starts on line 8 of sweep_text's file.
@@ -53,7 +53,7 @@ TEST_CASE("a split names only traffic seeds of the sweep, each in one list", "[p
     check("[split]\ntrain = [1.5]\n", "wrong type for 'split.train' at " + file + ":9:10: expected whole traffic seeds");
     davn::test::write_file(dir / "s.toml", "split = [1, 2]\n" + sweep_text(""));
     const auto r = run_davn({"sweep", file, "-o", (dir / "out").string(), "--plan"});
-    CHECK(r.status == 2);
+    CHECK(r.status == 1);
     CHECK_THAT(r.err, Catch::Contains("wrong type for 'split' at " + file + ":1:9: expected a table"));
     CHECK_FALSE(fs::exists(dir / "out"));
 }

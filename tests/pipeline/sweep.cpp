@@ -96,17 +96,26 @@ TEST_CASE("a sweep runs each stage once and reuses what is stored", "[pipeline][
     }
 }
 
-TEST_CASE("sweep file errors exit 2 and name the key", "[pipeline][sweep][errors]") {
+TEST_CASE("sweep file errors exit 1 and name the key", "[pipeline][sweep][errors]") {
     TempDir dir;
     auto check = [&](const std::string& text, const std::string& message) {
         davn::test::write_file(dir / "s.toml", text);
         const auto r = run_davn({"sweep", (dir / "s.toml").string(), "-o", (dir / "out").string()});
-        CHECK(r.status == 2);
+        CHECK(r.status == 1);
         CHECK_THAT(r.err, Catch::Contains(message));
     };
     check("[traffic]\ndensities = [10]\nspeed = 3\n", "unknown sweep key 'traffic.speed'");
     check("[traffic]\nseeds = [1]\n", "missing 'traffic.densities'");
-    check(davn::test::short_sweep_text(R"("uav.range" = [1, 2])"), "unknown config key 'uav.range'");
+    check(davn::test::short_sweep_text(R"("uav.range" = [1, 2])"),
+          "unknown config key 'uav.range' at " + (dir / "s.toml").string() +
+              ":9:1 (replay.grid); did you mean 'uav.range_m'?");
+    check(davn::test::short_sweep_text(R"("traffic.density" = [10, 20])"),
+          "'traffic.density' at " + (dir / "s.toml").string() +
+              ":9:1 (replay.grid) is a traffic parameter, not a replay one: it belongs to 'davn traffic --density' "
+              "or a sweep's [traffic] densities");
+    check(davn::test::short_sweep_text(R"("queue.discipline" = ["preemptive", "fifo"])"),
+          "invalid value 'fifo' for 'queue.discipline' at " + (dir / "s.toml").string() +
+              ":9:1 (replay.grid): must be \"preemptive\" or \"nonpreemptive\"");
     check(davn::test::short_sweep_text(R"("uav.range_m" = ["far"])"), "wrong type for 'uav.range_m'");
     check(davn::test::short_sweep_text(R"("uav.speeds_kmh" = [5, 10])"), "the key holds a list, so give a list of lists");
     check("[traffic]\ndensities = [-5]\n", "invalid value -5 for 'traffic.densities' at " + (dir / "s.toml").string() +

@@ -177,7 +177,7 @@ TEST_CASE("a short real run records a complete, checked run folder", "[traffic][
     SECTION("an existing run folder is refused without --force") {
         const auto again = run_davn({"traffic", "--density", "10", "--seed", "3", "--duration",
                                      "60", "-o", run.string()});
-        CHECK(again.status == 2);
+        CHECK(again.status == 1);
         CHECK_THAT(again.err, Catch::Contains("exists; use --force"));
         const auto forced = run_davn({"traffic", "--density", "10", "--seed", "4", "--duration",
                                       "4", "--force", "-o", run.string()});
@@ -242,7 +242,7 @@ TEST_CASE("davn traffic --trace makes the trace davn ingest makes, byte for byte
     SECTION("an existing trace is refused before SUMO runs") {
         const auto again = run_davn({"traffic", "--density", "10", "--seed", "3", "--duration", "20", "-o",
                                      (tmp / "other").string(), "--trace", trace.string()});
-        CHECK(again.status == 2);
+        CHECK(again.status == 1);
         CHECK_THAT(again.err, Catch::Contains(trace.string()));
         CHECK_FALSE(fs::exists(tmp / "other"));
     }
