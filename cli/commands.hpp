@@ -26,10 +26,11 @@ void add_score(CLI::App& app);
 void add_release(CLI::App& app);
 void add_verify(CLI::App& app);
 
-// The effective config of replay and sweep: the file (or the built-in
-// defaults), then each --set in order, then --seed.
+// The effective config of replay and trajectories: the file (or the
+// built-in defaults), then each --set in order, then --seed, then a
+// trajectory file's policy "file" (replay's --trajectories), validated.
 pipeline::Config effective_config(const std::string& file, const std::vector<std::string>& sets,
-                                  std::optional<std::uint64_t> seed);
+                                  std::optional<std::uint64_t> seed, const std::string& trajectories = {});
 
 // For a flag that keeps an existing output (a sweep's store names its
 // outputs by what they come from): true when `path` exists, logged as

@@ -25,15 +25,18 @@ struct ReplayArgs {
 
 } // namespace
 
-// The effective config of replay and sweep: file (or defaults), then --set, then --seed.
+// The effective config: file (or defaults), then --set, then --seed, then --trajectories.
 pipeline::Config effective_config(const std::string& file, const std::vector<std::string>& sets,
-                                  std::optional<std::uint64_t> seed) {
+                                  std::optional<std::uint64_t> seed, const std::string& trajectories) {
     auto config = file.empty() ? pipeline::Config{} : pipeline::load_config(file);
     for (const auto& s : sets) {
         pipeline::apply_override(config, s);
     }
     if (seed) {
         config.seed = *seed;
+    }
+    if (!trajectories.empty()) {
+        pipeline::fly_trajectory_file(config, trajectories);
     }
     pipeline::validate(config);
     return config;
@@ -49,7 +52,7 @@ void add_replay(CLI::App& app) {
     sub->add_option("--seed", a->seed, "dataset seed (overrides the config's seed)");
     sub->add_option("--trajectories", a->trajectories,
                     "the UAVs' positions at every step from a file (CSV time,uav,x,y,z or HDF5 /time, /position; "
-                    "docs/PLACEMENT.md) instead of the config's trajectory.policy");
+                    "docs/PLACEMENT.md) instead of the config's trajectory.policy; it sets the UAV count");
     sub->add_flag("--per-vehicle", a->per_vehicle, "also store serving UAV, SINR, rate and delay per trace record");
     sub->add_flag("--force", a->force, "replace an existing output");
     sub->add_flag("-q,--quiet", a->quiet, "no progress output");
@@ -58,7 +61,7 @@ void add_replay(CLI::App& app) {
         opt.trace = a->trace;
         opt.output = a->output;
         opt.trajectories = a->trajectories;
-        opt.config = effective_config(a->config, a->sets, a->seed);
+        opt.config = effective_config(a->config, a->sets, a->seed, a->trajectories);
         opt.per_vehicle = a->per_vehicle;
         opt.force = a->force;
         opt.progress = !a->quiet;

@@ -37,7 +37,11 @@ UAV_COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown",
 
 
 def ellipse(cfg, i):
+    """UAV i's ellipse (D4), or None when the UAVs flew no ellipse: another
+    policy, or a trajectory file (whose config has no ellipses)."""
     t = cfg["trajectory"]
+    if t.get("policy", "report") != "report":
+        return None
     phi = np.linspace(0, 2 * np.pi, 400)
     a, b = t["semi_axis_a_m"][i], t["semi_axis_b_m"][i]
     rot = np.radians(t["rotation_deg"][i])
@@ -83,8 +87,9 @@ def plot_scenario(ds, args, path):
     uavs = ds["uav"].values
     for i in range(len(uavs)):
         c = UAV_COLOURS[i % len(UAV_COLOURS)]
-        ex, ey = ellipse(cfg, i)
-        ax.plot(ex, ey, color=c, lw=0.8, ls="--")
+        orbit = ellipse(cfg, i)
+        if orbit is not None:
+            ax.plot(*orbit, color=c, lw=0.8, ls="--")
         x, y, served = (float(obs.isel(uav=i).sel(feature=n)) for n in ("x", "y", "vehicles"))
         ax.add_patch(plt.Circle((x, y), cfg["uav"]["range_m"], color=c, alpha=0.07))
         ax.plot(x, y, marker="^", ms=12, color=c, label=f"UAV {uavs[i]}: {int(served)} served")

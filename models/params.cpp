@@ -43,16 +43,21 @@ void unit_interval(std::string_view key, double v) {
     if (!(v >= 0.0 && v <= 1.0)) fail(key, v, "must be in [0, 1]");
 }
 
+// A per-UAV list of the policy in use: one entry per UAV, each passing `check`.
 template <class Check>
 void each(std::string_view key, const std::vector<double>& v, std::size_t n, Check check) {
     if (v.size() != n)
         throw ParamError(
             {std::string(key), fmt::format("invalid length {} of '{}'", v.size(), key),
-             fmt::format("must equal the UAV count {} (the length of 'uav.speeds_kmh')", n)},
-            ParamError::Side{"uav.speeds_kmh", fmt::format("invalid length {} of 'uav.speeds_kmh'", n),
-                             fmt::format("'{}' has {} entries: every per-UAV list needs one entry per UAV", key,
-                                         v.size())});
+             fmt::format("must have one entry per UAV ('uav.count' = {}), or one value for all", n)},
+            ParamError::Side{"uav.count", fmt::format("invalid value {} for 'uav.count'", n),
+                             fmt::format("'{}' has {} entries: give it one value, or {} (one per UAV)", key, v.size(),
+                                         n)});
     for (std::size_t i = 0; i < v.size(); ++i) check(fmt::format("{}[{}]", key, i), v[i]);
+}
+
+bool reads_speeds(Policy p) {
+    return p == Policy::report || p == Policy::random_waypoint || p == Policy::greedy;
 }
 
 } // namespace
@@ -60,26 +65,25 @@ void each(std::string_view key, const std::vector<double>& v, std::size_t n, Che
 ParamError::ParamError(Side side, std::optional<Side> other)
     : UsageError(fmt::format("{}: {}", side.head, side.rule)), m_side(std::move(side)), m_other(std::move(other)) {}
 
-std::size_t uav_count(const Params& p) noexcept { return p.uav.speeds_kmh.size(); }
+std::size_t uav_count(const Params& p) noexcept { return p.uav.count > 0 ? static_cast<std::size_t>(p.uav.count) : 0; }
+
+bool seeded(Policy p) noexcept { return p != Policy::file; }
 
 void validate(const Params& p) {
     positive("scenario.step_s", p.scenario.step_s);
 
     const auto& u = p.uav;
-    const std::size_t n = u.speeds_kmh.size();
-    if (n == 0) throw ParamError({"uav.speeds_kmh", "invalid length 0 of 'uav.speeds_kmh'", "at least one UAV is needed"});
-    for (std::size_t i = 0; i < n; ++i) non_negative(fmt::format("uav.speeds_kmh[{}]", i), u.speeds_kmh[i]);
+    const auto& t = p.trajectory;
+    if (u.count < 1 || static_cast<std::size_t>(u.count) > max_uavs)
+        fail("uav.count", u.count, fmt::format("must be in [1, {}]", max_uavs));
+    const auto n = uav_count(p);
+    // The per-UAV lists of the policy in use (a config may carry the others'
+    // at another length).
+    if (reads_speeds(t.policy)) each("uav.speeds_kmh", u.speeds_kmh, n, non_negative);
     positive("uav.range_m", u.range_m);
     positive("uav.tx_power_w", u.tx_power_w);
     non_negative("uav.weight_n", u.weight_n);
 
-    const auto& t = p.trajectory;
-    if (n > max_uavs) {
-        throw ParamError({"uav.speeds_kmh", fmt::format("invalid length {} of 'uav.speeds_kmh'", n),
-                          fmt::format("at most {} UAVs", max_uavs)});
-    }
-    // The per-UAV lists of the policy in use (a config may carry the others'
-    // at another length).
     if (t.policy == Policy::report) {
         each("trajectory.center_x_m", t.center_x_m, n, finite);
         each("trajectory.center_y_m", t.center_y_m, n, finite);
@@ -119,6 +123,17 @@ void validate(const Params& p) {
         throw ParamError({"trajectory.waypoint_box_m", "invalid value of 'trajectory.waypoint_box_m'",
                           "must be [x_min, x_max, y_min, y_max] with x_min < x_max and y_min < y_max"});
     non_negative("trajectory.pause_max_s", t.pause_max_s);
+    if (seeded(t.policy)) {
+        for (const auto& [key, value] : {std::pair{"trajectory.file", &t.file}, {"trajectory.file_sha256", &t.file_sha256}})
+            if (!value->empty())
+                throw ParamError({key, fmt::format("invalid value '{}' for '{}'", *value, key),
+                                  "applies to trajectory.policy \"file\" only"});
+    }
+    if (!t.file_sha256.empty() && (t.file_sha256.size() != 64 || t.file_sha256.find_first_not_of(
+                                                                     "0123456789abcdef") != std::string::npos))
+        throw ParamError({"trajectory.file_sha256",
+                          fmt::format("invalid value '{}' for 'trajectory.file_sha256'", t.file_sha256),
+                          "must be 64 lower-case hex digits (sha256sum's)"});
 
     const auto& c = p.channel;
     positive("channel.carrier_frequency_hz", c.carrier_frequency_hz);
@@ -177,6 +192,7 @@ std::string_view to_string(Policy v) noexcept {
     case Policy::hover: return "hover";
     case Policy::random_waypoint: return "random-waypoint";
     case Policy::greedy: return "greedy";
+    case Policy::file: return "file";
     }
     return "report";
 }
@@ -194,7 +210,7 @@ std::span<const std::string> service_model_words() noexcept {
     return w;
 }
 std::span<const std::string> policy_words() noexcept {
-    static const std::vector<std::string> w{"report", "hover", "random-waypoint", "greedy"};
+    static const std::vector<std::string> w{"report", "hover", "random-waypoint", "greedy", "file"};
     return w;
 }
 
@@ -217,7 +233,7 @@ QueueDiscipline parse_queue_discipline(std::string_view word, std::string_view k
     bad_word(word, key, queue_discipline_words());
 }
 Policy parse_policy(std::string_view word, std::string_view key) {
-    for (const auto p : {Policy::report, Policy::hover, Policy::random_waypoint, Policy::greedy})
+    for (const auto p : {Policy::report, Policy::hover, Policy::random_waypoint, Policy::greedy, Policy::file})
         if (word == to_string(p)) return p;
     bad_word(word, key, policy_words());
 }

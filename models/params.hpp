@@ -13,8 +13,8 @@
 //   _dbm_per_hz  noise spectral density in dBm/Hz
 //   _kmh         speed in km/h
 //   _deg         angle in degrees
-// Per-UAV values are vectors (one entry per UAV, 4 by default); their common
-// length is the UAV count.
+// Per-UAV values are vectors with one entry per UAV: uav.count of them (4
+// by default), or a trajectory file's number of UAVs.
 
 #include <cstddef>
 #include "common/error.hpp"
@@ -52,6 +52,7 @@ enum class Policy {
     hover,           // fixed points at height z0
     random_waypoint, // seeded waypoints in a box, with pauses
     greedy,          // toward the centroid of the uncovered vehicles (uses the trace)
+    file,            // D28: the positions of a trajectory file, which a replay is given
 };
 
 // D2: the trace's sampling period, SUMO's step. Everything else about the
@@ -63,6 +64,7 @@ struct ScenarioParams {
 
 // D4-D8, D13, D17: the UAVs themselves.
 struct UavParams {
+    int count = 4;                   // D4, U: the number of UAVs (1 to max_uavs)
     std::vector<double> speeds_kmh = {5, 10, 20, 30}; // D5, horizontal speed per UAV
     double range_m = 500.0;          // D8, horizontal coverage radius R
     double tx_power_w = 0.28;        // D13, p = 280 mW (same for every UAV)
@@ -92,6 +94,10 @@ struct TrajectoryParams {
     // (the square around the ring) and the longest pause at one, uniform.
     std::vector<double> waypoint_box_m = {-700.0, 700.0, -700.0, 700.0};
     double pause_max_s = 10.0;
+    // D28 policy file: the trajectory file's name (without folder) and the
+    // sha256 of its bytes, as a record; the positions come with the file.
+    std::string file;
+    std::string file_sha256;
 };
 
 // D9-D15 (report §2.1): air-to-ground and air-to-air links.
@@ -160,10 +166,13 @@ struct Params {
 // The most UAVs any placement may have (D28).
 inline constexpr std::size_t max_uavs = 64;
 
-// Number of UAVs of the seeded policies (the length of uav.speeds_kmh and
-// of the policy's per-UAV lists; call validate() first). A trajectory file
-// brings its own count.
+// U, the number of UAVs: uav.count (a trajectory file's number of UAVs
+// when the policy is file). Every per-UAV list a policy reads has U
+// entries (validate() checks).
 std::size_t uav_count(const Params& p) noexcept;
+
+// Whether a policy places the UAVs itself (every policy but file).
+bool seeded(Policy p) noexcept;
 
 // A parameter outside what the models accept: "invalid value -3 for
 // 'uav.range_m': must be > 0". A rule over two keys names the other key too,
@@ -194,7 +203,7 @@ void validate(const Params& p);
 std::string_view to_string(Interference v) noexcept;       // "all" | "none"
 std::string_view to_string(QueueDiscipline v) noexcept;    // "preemptive" | "nonpreemptive"
 std::string_view to_string(ServiceModel v) noexcept;       // "soc" | "rate"
-std::string_view to_string(Policy v) noexcept;             // "report" | "hover" | "random-waypoint" | "greedy"
+std::string_view to_string(Policy v) noexcept;             // "report" | "hover" | "random-waypoint" | "greedy" | "file"
 std::span<const std::string> interference_words() noexcept;
 std::span<const std::string> queue_discipline_words() noexcept;
 std::span<const std::string> service_model_words() noexcept;

@@ -261,8 +261,10 @@ std::unique_ptr<Placement> make_placement(const Params& p, std::uint64_t seed, s
     case Policy::hover: return std::make_unique<HoverPlacement>(p);
     case Policy::random_waypoint: return std::make_unique<WaypointPlacement>(p, seed);
     case Policy::greedy: return std::make_unique<GreedyPlacement>(p);
+    case Policy::file: break;
     }
-    throw Error("unknown trajectory policy");
+    throw Error("cannot place UAVs by trajectory.policy \"file\": its positions come with a trajectory file "
+                "('davn replay --trajectories FILE')");
 }
 
 std::unique_ptr<Placement> replay_positions(Positions positions, const Params& p) {

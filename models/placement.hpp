@@ -56,7 +56,8 @@ public:
 };
 
 // The placement the config's trajectory.policy names, for a trace of
-// `steps` steps with dataset seed `seed`.
+// `steps` steps with dataset seed `seed`; davn::Error for policy file,
+// whose positions are given (replay_positions).
 std::unique_ptr<Placement> make_placement(const Params& p, std::uint64_t seed, std::uint64_t steps);
 
 // A placement that replays given positions (a trajectory file), with

@@ -33,6 +33,11 @@ std::string float_text(double v) {
 
 enum class Kind { number, integer, numbers, word };
 
+// Which trajectories a key applies to: every one, the seeded policies'
+// (D29), or a trajectory file's (D28). normalised_text writes a key only
+// where it applies.
+enum class Use { always, seeded, file };
+
 struct Field {
     std::string key;
     Kind kind;
@@ -41,7 +46,9 @@ struct Field {
     std::function<std::vector<double>&(Config&)> numbers;
     std::function<std::string(const Config&)> get_word;
     std::function<void(Config&, std::string_view)> set_word;
-    std::span<const std::string> words;  // a word key's allowed words
+    std::span<const std::string> words;  // a word key's allowed words; empty: any text
+    bool per_uav = false;                 // one entry per UAV, or one value for all
+    Use use = Use::always;
 };
 
 Field number(std::string key, std::function<double&(Config&)> f) {
@@ -53,9 +60,23 @@ Field integer(std::string key, std::function<int&(Config&)> f) {
 Field numbers(std::string key, std::function<std::vector<double>&(Config&)> f) {
     return {std::move(key), Kind::numbers, {}, {}, std::move(f), {}, {}, {}};
 }
+Field per_uav(std::string key, std::function<std::vector<double>&(Config&)> f) {
+    auto field = numbers(std::move(key), std::move(f));
+    field.per_uav = true;
+    return field;
+}
 Field word(std::string key, std::span<const std::string> words, std::function<std::string(const Config&)> get,
            std::function<void(Config&, std::string_view)> set) {
     return {std::move(key), Kind::word, {}, {}, {}, std::move(get), std::move(set), words};
+}
+Field text(std::string key, std::function<std::string&(Config&)> f) {
+    auto get = [f](const Config& c) { return f(const_cast<Config&>(c)); };  // the accessors are shared with the setters
+    auto set = [f](Config& c, std::string_view w) { f(c) = std::string(w); };
+    return {std::move(key), Kind::word, {}, {}, {}, get, set, {}};
+}
+Field used(Use use, Field f) {
+    f.use = use;
+    return f;
 }
 
 // The one list of keys: their order is the order of normalised text.
@@ -65,7 +86,8 @@ const std::vector<Field>& fields() {
         // clang-format off
         f.push_back(number("scenario.step_s", [](Config& c) -> double& { return c.params.scenario.step_s; }));
 
-        f.push_back(numbers("uav.speeds_kmh", [](Config& c) -> std::vector<double>& { return c.params.uav.speeds_kmh; }));
+        f.push_back(integer("uav.count", [](Config& c) -> int& { return c.params.uav.count; }));
+        f.push_back(used(Use::seeded, per_uav("uav.speeds_kmh", [](Config& c) -> std::vector<double>& { return c.params.uav.speeds_kmh; })));
         f.push_back(number("uav.range_m", [](Config& c) -> double& { return c.params.uav.range_m; }));
         f.push_back(number("uav.tx_power_w", [](Config& c) -> double& { return c.params.uav.tx_power_w; }));
         f.push_back(number("uav.weight_n", [](Config& c) -> double& { return c.params.uav.weight_n; }));
@@ -73,21 +95,27 @@ const std::vector<Field>& fields() {
         f.push_back(word("trajectory.policy", models::policy_words(),
             [](const Config& c) { return std::string(models::to_string(c.params.trajectory.policy)); },
             [](Config& c, std::string_view w) { c.params.trajectory.policy = models::parse_policy(w); }));
-        f.push_back(numbers("trajectory.center_x_m", [](Config& c) -> std::vector<double>& { return c.params.trajectory.center_x_m; }));
-        f.push_back(numbers("trajectory.center_y_m", [](Config& c) -> std::vector<double>& { return c.params.trajectory.center_y_m; }));
-        f.push_back(numbers("trajectory.semi_axis_a_m", [](Config& c) -> std::vector<double>& { return c.params.trajectory.semi_axis_a_m; }));
-        f.push_back(numbers("trajectory.semi_axis_b_m", [](Config& c) -> std::vector<double>& { return c.params.trajectory.semi_axis_b_m; }));
-        f.push_back(numbers("trajectory.rotation_deg", [](Config& c) -> std::vector<double>& { return c.params.trajectory.rotation_deg; }));
+        f.push_back(used(Use::file, text("trajectory.file", [](Config& c) -> std::string& { return c.params.trajectory.file; })));
+        f.push_back(used(Use::file, text("trajectory.file_sha256", [](Config& c) -> std::string& { return c.params.trajectory.file_sha256; })));
+        f.push_back(per_uav("trajectory.center_x_m", [](Config& c) -> std::vector<double>& { return c.params.trajectory.center_x_m; }));
+        f.push_back(per_uav("trajectory.center_y_m", [](Config& c) -> std::vector<double>& { return c.params.trajectory.center_y_m; }));
+        f.push_back(per_uav("trajectory.semi_axis_a_m", [](Config& c) -> std::vector<double>& { return c.params.trajectory.semi_axis_a_m; }));
+        f.push_back(per_uav("trajectory.semi_axis_b_m", [](Config& c) -> std::vector<double>& { return c.params.trajectory.semi_axis_b_m; }));
+        f.push_back(per_uav("trajectory.rotation_deg", [](Config& c) -> std::vector<double>& { return c.params.trajectory.rotation_deg; }));
         f.push_back(number("trajectory.z_min_m", [](Config& c) -> double& { return c.params.trajectory.z_min_m; }));
         f.push_back(number("trajectory.z_max_m", [](Config& c) -> double& { return c.params.trajectory.z_max_m; }));
         f.push_back(number("trajectory.z0_m", [](Config& c) -> double& { return c.params.trajectory.z0_m; }));
         f.push_back(number("trajectory.vertical_speed_kmh", [](Config& c) -> double& { return c.params.trajectory.vertical_speed_kmh; }));
         f.push_back(number("trajectory.p_up", [](Config& c) -> double& { return c.params.trajectory.p_up; }));
-        f.push_back(numbers("trajectory.hover_x_m", [](Config& c) -> std::vector<double>& { return c.params.trajectory.hover_x_m; }));
-        f.push_back(numbers("trajectory.hover_y_m", [](Config& c) -> std::vector<double>& { return c.params.trajectory.hover_y_m; }));
+        f.push_back(per_uav("trajectory.hover_x_m", [](Config& c) -> std::vector<double>& { return c.params.trajectory.hover_x_m; }));
+        f.push_back(per_uav("trajectory.hover_y_m", [](Config& c) -> std::vector<double>& { return c.params.trajectory.hover_y_m; }));
         f.push_back(number("trajectory.hover_ring_radius_m", [](Config& c) -> double& { return c.params.trajectory.hover_ring_radius_m; }));
         f.push_back(numbers("trajectory.waypoint_box_m", [](Config& c) -> std::vector<double>& { return c.params.trajectory.waypoint_box_m; }));
         f.push_back(number("trajectory.pause_max_s", [](Config& c) -> double& { return c.params.trajectory.pause_max_s; }));
+        // The seeded policies' keys: every [trajectory] key but the policy and the file's.
+        for (auto& field : f)
+            if (field.key.starts_with("trajectory.") && field.use == Use::always && field.key != "trajectory.policy")
+                field.use = Use::seeded;
 
         f.push_back(number("channel.carrier_frequency_hz", [](Config& c) -> double& { return c.params.channel.carrier_frequency_hz; }));
         f.push_back(number("channel.speed_of_light_mps", [](Config& c) -> double& { return c.params.channel.speed_of_light_mps; }));
@@ -146,6 +174,12 @@ const Field* find_field(std::string_view key) {
     return nullptr;
 }
 
+// Whether a key is part of a config's effective text (Use).
+bool applies(const Config& c, const Field& f) {
+    const bool from_file = c.params.trajectory.policy == models::Policy::file;
+    return f.use == Use::always || (f.use == Use::file) == from_file;
+}
+
 // Where values come from, for messages and the exit status.
 struct Origin {
     std::string name;          // the file, or the place of a value given alone
@@ -169,9 +203,35 @@ const Config::Setting* setting(const Config& c, std::string_view key) {
     return nullptr;
 }
 
-void note_set(Config& c, std::string_view key, std::string where, bool command_line) {
+void note_set(Config& c, std::string_view key, std::string where, bool command_line, bool one_value) {
     std::erase_if(c.set_at, [&](const auto& e) { return e.key == key; });
-    c.set_at.push_back({std::string(key), std::move(where), command_line});
+    c.set_at.push_back({std::string(key), std::move(where), command_line, one_value});
+}
+
+// A config written before uav.count has U from the length of
+// uav.speeds_kmh given as a list, as it had then.
+bool count_from_speeds(const Config& c) {
+    const auto* speeds = setting(c, "uav.speeds_kmh");
+    return setting(c, "uav.count") == nullptr && speeds != nullptr && !speeds->one_value;
+}
+
+// After every change: U, and each per-UAV list given as one value holding
+// it for each of the U UAVs (in whatever order count and lists were set).
+void settle(Config& c) {
+    auto& count = c.params.uav.count;
+    if (count_from_speeds(c)) {
+        count = static_cast<int>(std::min<std::size_t>(c.params.uav.speeds_kmh.size(), models::max_uavs + 1));
+    } else if (setting(c, "uav.count") == nullptr) {
+        count = models::UavParams{}.count;
+    }
+    if (count < 1 || static_cast<std::size_t>(count) > models::max_uavs) return;  // validate() names it
+    for (const auto& f : fields()) {
+        const auto* s = f.per_uav ? setting(c, f.key) : nullptr;
+        if (s != nullptr && s->one_value) {
+            auto& v = f.numbers(c);
+            v.assign(static_cast<std::size_t>(count), v.front());
+        }
+    }
 }
 
 // "HEAD at PLACE: RULE" for a key, as a usage error when the command line set it.
@@ -249,7 +309,8 @@ double as_number(std::string_view key, const toml::node& n, const Origin& o) {
     wrong_type(key, "a number", n, o);
 }
 
-void set_node(Config& c, const Field& f, const toml::node& n, const Origin& o) {
+// Sets one key from its node; true when a per-UAV list was given as one value.
+bool set_node(Config& c, const Field& f, const toml::node& n, const Origin& o) {
     switch (f.kind) {
     case Kind::number: f.number(c) = as_number(f.key, n, o); break;
     case Kind::integer: {
@@ -263,8 +324,12 @@ void set_node(Config& c, const Field& f, const toml::node& n, const Origin& o) {
         break;
     }
     case Kind::numbers: {
+        if (f.per_uav && (n.is_integer() || n.is_floating_point())) {
+            f.numbers(c) = {as_number(f.key, n, o)};
+            return true;
+        }
         const auto* arr = n.as_array();
-        if (arr == nullptr) wrong_type(f.key, "a list of numbers", n, o);
+        if (arr == nullptr) wrong_type(f.key, f.per_uav ? "a number or a list of numbers" : "a list of numbers", n, o);
         std::vector<double> out;
         for (const auto& e : *arr) {
             out.push_back(as_number(f.key, e, o));
@@ -276,7 +341,7 @@ void set_node(Config& c, const Field& f, const toml::node& n, const Origin& o) {
         const auto* s = n.as_string();
         if (s == nullptr) wrong_type(f.key, "a string", n, o);
         const auto& w = s->get();
-        if (std::find(f.words.begin(), f.words.end(), w) == f.words.end()) {
+        if (!f.words.empty() && std::find(f.words.begin(), f.words.end(), w) == f.words.end()) {
             fail(o.command_line, fmt::format("invalid value '{}' for '{}' at {}: must be {}{}", w, f.key,
                                              o.at(n.source()), quoted_choices(f.words), did_you_mean(w, f.words)));
         }
@@ -284,6 +349,7 @@ void set_node(Config& c, const Field& f, const toml::node& n, const Origin& o) {
         break;
     }
     }
+    return false;
 }
 
 void set_seed(Config& c, const toml::node& n, const Origin& o) {
@@ -301,7 +367,7 @@ void apply_table(Config& c, const toml::table& t, const std::string& prefix, con
         const auto key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
         if (key == "seed") {
             set_seed(c, node, o);
-            note_set(c, key, o.at(node.source()), o.command_line);
+            note_set(c, key, o.at(node.source()), o.command_line, false);
             continue;
         }
         if (const auto* sub = node.as_table()) {
@@ -310,8 +376,8 @@ void apply_table(Config& c, const toml::table& t, const std::string& prefix, con
             continue;
         }
         const auto& f = require_field(key, o, o.at(k.source()));
-        set_node(c, f, node, o);
-        note_set(c, key, o.at(node.source()), o.command_line);
+        const bool one_value = set_node(c, f, node, o);
+        note_set(c, key, o.at(node.source()), o.command_line, one_value);
     }
 }
 
@@ -327,12 +393,14 @@ void apply_value(Config& config, std::string_view key, std::string_view toml_val
     const Field* f = key == "seed" ? nullptr : &require_field(key, o, o.name);
     const auto doc = parse_toml(fmt::format("value = {}", toml_value), o);
     const auto* node = doc.get("value");
+    bool one_value = false;
     if (f == nullptr) {
         set_seed(config, *node, o);
     } else {
-        set_node(config, *f, *node, o);
+        one_value = set_node(config, *f, *node, o);
     }
-    note_set(config, key, o.name, o.command_line);
+    note_set(config, key, o.name, o.command_line, one_value);
+    settle(config);
 }
 
 // A TOML basic string.
@@ -358,6 +426,7 @@ Config parse_config(std::string_view toml_text, std::string_view source_name) {
     Config c;
     const Origin o{std::string(source_name)};
     apply_table(c, parse_toml(toml_text, o), "", o);
+    settle(c);
     validate(c);
     return c;
 }
@@ -394,8 +463,13 @@ void validate(const Config& config) {
     try {
         models::validate(config.params);
     } catch (const models::ParamError& e) {
-        // A key as it was set: "uav.speeds_kmh[2]" is set as "uav.speeds_kmh".
-        const auto set_as = [&](const std::string& key) { return key.substr(0, key.find('[')); };
+        // A key as it was set: "uav.speeds_kmh[2]" is set as "uav.speeds_kmh",
+        // and a count taken from the speeds list by it.
+        const bool derived = count_from_speeds(config);
+        const auto set_as = [&](const std::string& key) {
+            const auto base = key.substr(0, key.find('['));
+            return derived && base == "uav.count" ? std::string("uav.speeds_kmh") : base;
+        };
         const auto set_index = [&](const std::string& key) -> std::ptrdiff_t {
             const auto k = set_as(key);
             for (std::size_t i = 0; i < config.set_at.size(); ++i) {
@@ -410,11 +484,48 @@ void validate(const Config& config) {
         if (other && set_index(other->key) > set_index(side.key)) {
             std::swap(side, *other);
         }
+        if (derived && side.key == "uav.count") {
+            side.head = fmt::format("invalid length {} of 'uav.speeds_kmh' (the UAV count, as no 'uav.count' is given)",
+                                    config.params.uav.speeds_kmh.size());
+        }
         std::string tail;
         if (other && set_index(other->key) >= 0 && set_as(other->key) != set_as(side.key)) {
             tail = fmt::format(" ('{}' set at {})", set_as(other->key), setting(config, set_as(other->key))->place);
         }
         tell(config, set_as(side.key), side.head, side.rule, tail);
+    }
+}
+
+void config_error(const Config& config, std::string_view key, std::string_view head, std::string_view rule) {
+    tell(config, key, head, rule);
+}
+
+void fly_trajectory_file(Config& config, std::string_view file) {
+    config.params.trajectory.policy = models::Policy::file;
+    note_set(config, "trajectory.policy", fmt::format("--trajectories {}", file), true, false);
+}
+
+void record_trajectory_file(Config& config, std::string_view name, std::string_view sha256, std::size_t uavs) {
+    auto& t = config.params.trajectory;
+    if (!t.file_sha256.empty() && t.file_sha256 != sha256) {
+        tell(config, "trajectory.file_sha256", "invalid trajectory file for 'trajectory.file_sha256'",
+             fmt::format("'{}' has sha256 {}, the config names the file of {}", name, sha256, t.file_sha256));
+    }
+    auto& count = config.params.uav.count;
+    if (setting(config, "uav.count") != nullptr && static_cast<std::size_t>(count) != uavs) {
+        tell(config, "uav.count", fmt::format("invalid value {} for 'uav.count'", count),
+             fmt::format("the trajectory file '{}' has {} UAVs", name, uavs));
+    }
+    t.policy = models::Policy::file;
+    t.file = std::string(name);
+    t.file_sha256 = std::string(sha256);
+    count = static_cast<int>(uavs);
+    // Later messages name where the file was given, as the policy's place.
+    const auto* policy = setting(config, "trajectory.policy");
+    const auto where = policy != nullptr ? policy->place : fmt::format("trajectory file '{}'", name);
+    const bool command_line = policy != nullptr && policy->command_line;
+    for (const char* key : {"uav.count", "trajectory.file", "trajectory.file_sha256"}) {
+        note_set(config, key, where, command_line, false);
     }
 }
 
@@ -502,6 +613,7 @@ std::string normalised_text(const Config& config) {
     std::string out = fmt::format("seed = {}\n", config.seed);
     std::string table;
     for (const auto& f : fields()) {
+        if (!applies(config, f)) continue;
         const auto dot = f.key.find('.');
         const auto t = f.key.substr(0, dot);
         if (t != table) {

@@ -26,7 +26,8 @@ struct Config {
     struct Setting {
         std::string key;
         std::string place;         // "t.toml:3:11", "--set uav.range_m=400"
-        bool command_line = false; // --set, not a file
+        bool command_line = false; // --set or --trajectories, not a file
+        bool one_value = false;    // a per-UAV list given as one value, every UAV's
     };
     // Each key the user set, in the order set. Not part of the config's content.
     std::vector<Setting> set_at;
@@ -52,6 +53,20 @@ void apply_value_text(Config& config, std::string_view key, std::string_view tom
 // blames the one the user set last, with the place it was set.
 void validate(const Config& config);
 
+// An error about `key` as the config tells it: "HEAD at PLACE: RULE" with
+// the place the key was last set (or "HEAD: RULE" at its default), as
+// davn::UsageError when that was the command line, else davn::Error.
+[[noreturn]] void config_error(const Config& config, std::string_view key, std::string_view head,
+                               std::string_view rule);
+
+// D28: the UAVs fly the positions of a trajectory file. trajectory.policy
+// becomes "file", set at "--trajectories FILE"; record_trajectory_file
+// adds the file's name, sha256 and number of UAVs (uav.count) once it is
+// read. An error when the config sets another count, or names another
+// file by its sha256.
+void fly_trajectory_file(Config& config, std::string_view file);
+void record_trajectory_file(Config& config, std::string_view name, std::string_view sha256, std::size_t uavs);
+
 // Where a traffic parameter given as a replay key belongs ("'davn traffic
 // --density' or a sweep's [traffic] densities"), or nothing when `key` is
 // none: "traffic.density", "traffic.densities", the former
@@ -64,8 +79,12 @@ std::vector<std::string> config_keys();
 // or "" for a key the config does not have (apply_value_text names it).
 std::string value_text(const Config& config, std::string_view key);
 
-// The normalised effective configuration: every key with its value, tables
-// in a fixed order, no comments. Equal configs give equal text.
+// The normalised effective configuration: every key that applies with its
+// value, tables in a fixed order, no comments. Equal configs give equal
+// text. Per-UAV lists are written in full, uav.count entries each; with
+// trajectory.policy "file" the keys of the seeded policies (uav.speeds_kmh
+// and the rest of [trajectory]) are left out, since no UAV flew them, and
+// trajectory.file and file_sha256 name the file (they apply to it alone).
 std::string normalised_text(const Config& config);
 
 } // namespace davn::pipeline

@@ -18,6 +18,10 @@ namespace davn::pipeline {
 
 Environment::Environment(const std::filesystem::path& trace_path, Config config, EnvOptions options)
     : m_config(std::move(config)), m_options(options) {
+    if (m_config.params.trajectory.policy == models::Policy::file) {
+        config_error(m_config, "trajectory.policy", "cannot start the environment with trajectory.policy \"file\"",
+                     "its UAVs start where a seeded policy puts them, or at reset()'s positions");
+    }
     validate(m_config);
     const auto& p = m_config.params;
     if (m_options.episode_steps == 0) {
@@ -75,8 +79,8 @@ Environment::Environment(const std::filesystem::path& trace_path, Config config,
         }
     }
     if (p.uav.speeds_kmh.size() != m_uavs) {
-        throw UsageError(fmt::format("the environment's {} UAVs need one speed each in uav.speeds_kmh, which has {}",
-                                     m_uavs, p.uav.speeds_kmh.size()));
+        config_error(m_config, "uav.speeds_kmh", fmt::format("invalid length {} of 'uav.speeds_kmh'", p.uav.speeds_kmh.size()),
+                     fmt::format("the environment's {} UAVs need one speed each (or one value for all)", m_uavs));
     }
     for (const double v : p.uav.speeds_kmh) {
         m_max_horizontal_mps.push_back(v / 3.6);

@@ -112,9 +112,10 @@ ingest::RecordSelection replay_columns(bool has_leader) {
 
 namespace {
 
-// The replay proper, writing the dataset at `path`.
-ReplayResult replay_into(const ReplayOptions& opt, const std::filesystem::path& path) {
-    const auto& params = opt.config.params;
+// The replay proper, writing the dataset at `path` with `config` (whose
+// policy is file when opt.trajectories names one).
+ReplayResult replay_into(const ReplayOptions& opt, Config config, const std::filesystem::path& path) {
+    const auto& params = config.params;
 
     const formats::TraceReader trace(opt.trace);
     const auto& info = trace.info();
@@ -137,15 +138,18 @@ ReplayResult replay_into(const ReplayOptions& opt, const std::filesystem::path& 
     if (!opt.trajectories.empty()) {
         auto file = formats::read_trajectories(opt.trajectories, times, step_s);
         source = fmt::format("file {} sha256 {}", file.name, file.sha256);
+        // The stored config says what flew: this file, its count of UAVs.
+        record_trajectory_file(config, file.name, file.sha256, file.positions.uavs);
+        validate(config);
         placement = models::replay_positions(std::move(file.positions), params);
     } else {
-        placement = models::make_placement(params, opt.config.seed, T);
+        placement = models::make_placement(params, config.seed, T);
     }
     const auto U = placement->uavs();
 
     formats::DatasetInfo prov;
-    prov.config = normalised_text(opt.config);
-    prov.seed = opt.config.seed;
+    prov.config = normalised_text(config);
+    prov.seed = config.seed;
     prov.trace_content_hash = info.content_hash;
     prov.trace_sources = info.source_lines();
     prov.trace_truncated = info.truncated;
@@ -197,12 +201,23 @@ ReplayResult replay_into(const ReplayOptions& opt, const std::filesystem::path& 
 } // namespace
 
 ReplayResult replay(const ReplayOptions& opt) {
-    validate(opt.config);
+    auto config = opt.config;
+    const bool from_file = config.params.trajectory.policy == models::Policy::file;
+    if (!opt.trajectories.empty() && !from_file) {
+        fly_trajectory_file(config, opt.trajectories.string());
+    }
+    if (opt.trajectories.empty() && from_file) {
+        const auto& sha = config.params.trajectory.file_sha256;
+        config_error(config, "trajectory.policy", "cannot replay trajectory.policy \"file\"",
+                     fmt::format("its positions come with a trajectory file: give --trajectories FILE{}",
+                                 sha.empty() ? std::string() : fmt::format(" (the file of sha256 {})", sha)));
+    }
+    validate(config);
     AtomicOutput out(opt.output, opt.force);
     // The trace is read in a child process: HDF5 can crash on a damaged
     // file, and then the child's end is an error naming the trace.
     const auto result = read_isolated_json(opt.trace, [&] {
-        const auto r = replay_into(opt, out.temp_path());
+        const auto r = replay_into(opt, config, out.temp_path());
         return nlohmann::json{{"steps", r.steps}, {"records", r.records}, {"collisions", r.collisions}};
     });
     ReplayResult rr;

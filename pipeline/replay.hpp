@@ -27,7 +27,10 @@ namespace davn::pipeline {
 struct ReplayOptions {
     std::filesystem::path trace;
     std::filesystem::path output;
-    std::filesystem::path trajectories;  // a trajectory file (formats/trajectories.hpp); empty: the config's policy
+    // A trajectory file (formats/trajectories.hpp), whose UAVs then fly as
+    // trajectory.policy "file" (D28); empty: the config's policy, which may
+    // not be "file".
+    std::filesystem::path trajectories;
     Config config;
     bool per_vehicle = false;
     bool force = false;   // replace an existing output

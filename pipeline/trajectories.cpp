@@ -15,6 +15,11 @@
 namespace davn::pipeline {
 
 std::size_t export_trajectories(const TrajectoryExport& o) {
+    if (o.config.params.trajectory.policy == models::Policy::file) {
+        config_error(o.config, "trajectory.policy", "cannot write the positions of trajectory.policy \"file\"",
+                     "they are a trajectory file's already; give a seeded policy (report, hover, random-waypoint, "
+                     "greedy)");
+    }
     validate(o.config);
     const auto& params = o.config.params;
     const auto result = read_isolated_json(o.trace, [&] {

@@ -252,9 +252,12 @@ void check_contents(const fs::path& bag, const ReleaseRecord& rec, const std::se
                                         short_digest(t->second.at("content_hash").get<std::string>())));
         }
         try {
+            // The dataset's own text (a sweep's config file is), or a config
+            // file that normalises to it with this build.
             const auto text = read_file(bag / config_path(d));
-            if (sha256_hex(pipeline::normalised_text(pipeline::load_config(bag / config_path(d)))) !=
-                j.at("config_sha256")) {
+            if (sha256_hex(text) != j.at("config_sha256") &&
+                sha256_hex(pipeline::normalised_text(pipeline::load_config(bag / config_path(d)))) !=
+                    j.at("config_sha256")) {
                 wrong.push_back(fmt::format("made with another config than {}", config_path(d)));
             }
             // The parameters the record gives the dataset (a sweep's index):

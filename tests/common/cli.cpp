@@ -129,7 +129,7 @@ TEST_CASE("every subcommand exits 2 for its command line and 1 for its files", "
         {{"trajectories", "{dir}/trace.h5", "--colour", "-o", "{dir}/t.csv"}, 2, "not expected: --colour"},
         {{"trajectories", "{dir}/trace.h5", "--policy", "hovr", "-o", "{dir}/t.csv"}, 2,
          "invalid value 'hovr' for 'trajectory.policy' at --set trajectory.policy=hovr: must be \"report\", "
-         "\"hover\", \"random-waypoint\" or \"greedy\"; did you mean 'hover'?"},
+         "\"hover\", \"random-waypoint\", \"greedy\" or \"file\"; did you mean 'hover'?"},
         {{"trajectories", "{dir}/trace.h5", "--config", "{dir}/badkey.toml", "-o", "{dir}/t.csv"}, 1,
          "unknown config key 'uav.range' at {dir}/badkey.toml:2:1"},
         // score

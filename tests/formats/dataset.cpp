@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 // dataset-v2 as written, and the reader giving the same columns for it and
 // for the released dataset-v1 file.
+#include "common/sha256.hpp"
 #include "formats/dataset.hpp"
 #include "formats/h5.hpp"
 #include "formats/layout.hpp"
+#include "pipeline/config.hpp"
 #include "pipeline/validate.hpp"
 #include "tests/support/run.hpp"
 
@@ -50,8 +52,15 @@ TEST_CASE("the reader gives the same columns and info for dataset-v1 and dataset
 
     const auto& a = v1.info();
     const auto& b = v2.info();
-    CHECK(a.config == b.config);
-    CHECK(a.config_sha256 == b.config_sha256);
+    // dataset-v2's config text gained uav.count before its release
+    // (schemas/CHANGELOG.md); the same config otherwise, which the v1 text,
+    // read with this build, normalises to.
+    auto v1_config = a.config;
+    v1_config.insert(v1_config.find("[uav]\n") + 6, "count = 4\n");
+    CHECK(b.config == v1_config);
+    CHECK(davn::pipeline::normalised_text(davn::pipeline::parse_config(a.config, "dataset-v1")) == b.config);
+    CHECK(a.config_sha256 == davn::sha256_hex(a.config));
+    CHECK(b.config_sha256 == davn::sha256_hex(b.config));
     CHECK(a.seed == b.seed);
     CHECK(a.trace_content_hash == b.trace_content_hash);
     CHECK(a.trace_sources == b.trace_sources);

@@ -98,6 +98,7 @@ TEST_CASE("D2D links in the kernel (D15)", "[models][channel][step]") {
     // PL = FSPL(d) + 1 dB: at 100 m 81.046 dB.
     CHECK_THAT(d2d_received_power_w(1e4, k), WithinRel(0.28 * std::pow(10.0, -81.0459970202808 / 10.0), 1e-12));
     // Three UAVs; the 3-D distance of UAVs 0 and 1 is sqrt(900 + 1600 + 14400) = 130 m.
+    p.uav.count = 3;
     p.uav.speeds_kmh = {0, 0, 0};
     for (auto* v : {&p.trajectory.center_x_m, &p.trajectory.center_y_m, &p.trajectory.semi_axis_a_m,
                     &p.trajectory.semi_axis_b_m, &p.trajectory.rotation_deg})

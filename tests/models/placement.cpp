@@ -80,6 +80,7 @@ TEST_CASE("hover: the ring's quadrants by default, fixed, at z0 (D29)", "[models
     CHECK(s.heading[0] == 0);
     CHECK_THAT(s.move_energy_j[0], WithinRel(172.77 * 0.4, 1e-12));
     // Given points, any count.
+    p.uav.count = 2;
     p.uav.speeds_kmh = {0, 0};
     p.trajectory.hover_x_m = {10, 20};
     p.trajectory.hover_y_m = {-5, 5};
@@ -128,6 +129,7 @@ TEST_CASE("random waypoints stay in their box, at their speeds, reproducibly (D2
 TEST_CASE("greedy moves toward the uncovered vehicles, else holds (D29)", "[models][placement]") {
     Params p;
     p.trajectory.policy = Policy::greedy;
+    p.uav.count = 1;
     p.uav.speeds_kmh = {36.0};  // 10 m/s: 4 m per step
     p.trajectory.hover_x_m = {0.0};
     p.trajectory.hover_y_m = {0.0};

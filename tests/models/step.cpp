@@ -261,6 +261,7 @@ TEST_CASE("step kernel against a naive scalar implementation", "[models][step]")
     SECTION("other UAV counts") {
         for (std::size_t u : {1u, 2u, 7u}) {
             Params q = p;
+            q.uav.count = static_cast<int>(u);
             q.uav.speeds_kmh.assign(u, 10.0);
             for (auto* v : {&q.trajectory.center_x_m, &q.trajectory.center_y_m, &q.trajectory.semi_axis_a_m,
                             &q.trajectory.semi_axis_b_m, &q.trajectory.rotation_deg})
@@ -415,6 +416,7 @@ TEST_CASE("step kernel edge cases", "[models][step]") {
         c.uz = {100};
         c.move = {0};
         Params one = p;
+        one.uav.count = 1;
         one.uav.speeds_kmh = {5};
         for (auto* v : {&one.trajectory.center_x_m, &one.trajectory.center_y_m, &one.trajectory.semi_axis_a_m,
                         &one.trajectory.semi_axis_b_m, &one.trajectory.rotation_deg})

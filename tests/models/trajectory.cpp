@@ -201,6 +201,7 @@ TEST_CASE("one UAV's parameters do not change the others' streams (D7)", "[model
     changed.trajectory.rotation_deg[2] = 45;
     changed.trajectory.center_x_m[2] = 10;
     // And a fifth UAV.
+    changed.uav.count = 5;
     for (auto* v : {&changed.uav.speeds_kmh, &changed.trajectory.center_x_m, &changed.trajectory.center_y_m,
                     &changed.trajectory.semi_axis_a_m, &changed.trajectory.semi_axis_b_m,
                     &changed.trajectory.rotation_deg})

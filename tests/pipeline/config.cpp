@@ -27,7 +27,11 @@ TEST_CASE("normalised text lists every key and reads back to the same config", "
     const auto text = normalised_text(c);
     for (const auto& key : davn::pipeline::config_keys()) {
         const auto leaf = key.substr(key.find('.') + 1);
-        CHECK_THAT(text, Catch::Contains(leaf + " = "));
+        if (key.starts_with("trajectory.file")) {
+            CHECK_THAT(text, !Catch::Contains(leaf + " = "));  // a trajectory file's keys
+        } else {
+            CHECK_THAT(text, Catch::Contains(leaf + " = "));
+        }
     }
     const auto back = parse_config(text, "normalised");
     CHECK(normalised_text(back) == text);
@@ -137,7 +141,7 @@ TEST_CASE("config errors name the key and place", "[pipeline][config][errors]") 
                                  "\"none\"; did you mean 'all'?"));
         CHECK_THROWS_WITH(parse_config("[trajectory]\npolicy = \"random_waypoint\"\n", "t.toml"),
                           Equals("invalid value 'random_waypoint' for 'trajectory.policy' at t.toml:2:10: must be "
-                                 "\"report\", \"hover\", \"random-waypoint\" or \"greedy\"; did you mean "
+                                 "\"report\", \"hover\", \"random-waypoint\", \"greedy\" or \"file\"; did you mean "
                                  "'random-waypoint'?"));
         Config c;
         CHECK_THROWS_WITH(apply_override(c, "queue.service=rat"),
@@ -213,33 +217,127 @@ TEST_CASE("config errors name the key and place", "[pipeline][config][errors]") 
     }
 }
 
+TEST_CASE("uav.count sets U, and a per-UAV list is one value for all or one entry per UAV", "[pipeline][config]") {
+    using davn::models::uav_count;
+    SECTION("one key changes the count of the lists given as one value, in either order") {
+        for (const auto& sets : {std::vector<std::string>{"uav.count=6", "uav.speeds_kmh=20"},
+                                 std::vector<std::string>{"uav.speeds_kmh=20", "uav.count=6"}}) {
+            Config c;
+            for (const auto& s : sets) apply_override(c, s);
+            apply_override(c, "trajectory.policy=random-waypoint");  // reads the speeds only
+            CHECK_NOTHROW(davn::pipeline::validate(c));
+            CHECK(uav_count(c.params) == 6);
+            CHECK(c.params.uav.speeds_kmh == std::vector<double>(6, 20.0));
+            // Written out in full: what flew.
+            CHECK_THAT(normalised_text(c), Catch::Contains("count = 6\nspeeds_kmh = [20.0, 20.0, 20.0, 20.0, 20.0, 20.0]\n"));
+        }
+    }
+    SECTION("the hover ring needs no list at all") {
+        Config c;
+        apply_override(c, "uav.count=8");
+        apply_override(c, "trajectory.policy=hover");
+        CHECK_NOTHROW(davn::pipeline::validate(c));
+        CHECK(uav_count(c.params) == 8);
+    }
+    SECTION("in a file too, and read back from its text") {
+        const auto c = parse_config("[uav]\ncount = 2\nspeeds_kmh = 10\n[trajectory]\ncenter_x_m = [0, 637]\n"
+                                    "center_y_m = 0\nsemi_axis_a_m = 300\nsemi_axis_b_m = 300\nrotation_deg = 0\n",
+                                    "t.toml");
+        CHECK(c.params.trajectory.center_y_m == std::vector<double>{0.0, 0.0});
+        const auto back = parse_config(normalised_text(c), "normalised");
+        CHECK(normalised_text(back) == normalised_text(c));
+        CHECK(back.params.uav.speeds_kmh == std::vector<double>{10.0, 10.0});
+    }
+    SECTION("a list that is no per-UAV list takes no single value") {
+        CHECK_THROWS_WITH(parse_config("[trajectory]\nwaypoint_box_m = 3\n", "t.toml"),
+                          Catch::Equals("wrong type for 'trajectory.waypoint_box_m' at t.toml:2:18: expected a list of "
+                                        "numbers, got an integer"));
+    }
+}
+
+TEST_CASE("a trajectory file's config says what flew: the file, its UAVs, no seeded policy's keys", "[pipeline][config]") {
+    using Catch::Matchers::Equals;
+    const std::string sha(64, 'c');
+    Config c;
+    davn::pipeline::fly_trajectory_file(c, "dir/mine.csv");
+    davn::pipeline::validate(c);  // the report's lists are not the file's
+    davn::pipeline::record_trajectory_file(c, "mine.csv", sha, 3);
+    CHECK_NOTHROW(davn::pipeline::validate(c));
+    const auto text = normalised_text(c);
+    CHECK_THAT(text, Catch::Contains("[uav]\ncount = 3\nrange_m = 500.0\n"));
+    CHECK_THAT(text, Catch::Contains("[trajectory]\npolicy = \"file\"\nfile = \"mine.csv\"\nfile_sha256 = \"" + sha +
+                                     "\"\n\n[channel]"));
+    CHECK_THAT(text, !Catch::Contains("speeds_kmh") && !Catch::Contains("z_min_m"));
+    // The text reads back, and a replay of it needs that same file.
+    auto back = parse_config(text, "normalised");
+    CHECK(normalised_text(back) == text);
+    CHECK_THROWS_WITH(davn::pipeline::record_trajectory_file(back, "other.csv", std::string(64, 'd'), 3),
+                      Equals("invalid trajectory file for 'trajectory.file_sha256' at normalised:15:15: 'other.csv' has "
+                             "sha256 " + std::string(64, 'd') + ", the config names the file of " + sha));
+    CHECK_THROWS_WITH(davn::pipeline::record_trajectory_file(back, "mine.csv", sha, 4),
+                      Equals("invalid value 3 for 'uav.count' at normalised:7:9: the trajectory file 'mine.csv' has 4 "
+                             "UAVs"));
+    // A count given on the command line must be the file's.
+    Config d;
+    apply_override(d, "uav.count=2");
+    davn::pipeline::fly_trajectory_file(d, "mine.csv");
+    CHECK_THROWS_AS(davn::pipeline::record_trajectory_file(d, "mine.csv", sha, 3), davn::UsageError);
+    // Its keys apply to the file alone.
+    CHECK_THROWS_WITH(parse_config("[trajectory]\nfile = \"mine.csv\"\n", "t.toml"),
+                      Equals("invalid value 'mine.csv' for 'trajectory.file' at t.toml:2:8: applies to "
+                             "trajectory.policy \"file\" only"));
+    // A name TOML must escape is written so that it reads back.
+    Config e;
+    davn::pipeline::fly_trajectory_file(e, "x");
+    davn::pipeline::record_trajectory_file(e, "my \"best\" \\ run.csv", sha, 1);
+    CHECK(parse_config(normalised_text(e), "normalised").params.trajectory.file == "my \"best\" \\ run.csv");
+}
+
 TEST_CASE("overrides are validated together, once", "[pipeline][config]") {
     using Catch::Matchers::Equals;
-    SECTION("several per-UAV lists change the UAV count") {
+    SECTION("several per-UAV lists and the count change the UAV count") {
         Config c;
-        for (const char* s : {"uav.speeds_kmh=[0, 0]", "trajectory.center_x_m=[637, -637]", "trajectory.center_y_m=[0, 0]",
+        for (const char* s : {"uav.count=2", "uav.speeds_kmh=[0, 0]", "trajectory.center_x_m=[637, -637]", "trajectory.center_y_m=[0, 0]",
                               "trajectory.semi_axis_a_m=[1, 1]", "trajectory.semi_axis_b_m=[1, 1]",
                               "trajectory.rotation_deg=[0, 0]"})
             apply_override(c, s);
         CHECK_NOTHROW(davn::pipeline::validate(c));
         CHECK(davn::models::uav_count(c.params) == 2);
     }
-    SECTION("a list left at the old count is named, with the key the user set") {
+    SECTION("a list of another length than the UAV count is named, with the key the user set") {
         Config c;
-        apply_override(c, "uav.speeds_kmh=[5, 10]");
-        CHECK_THROWS_WITH(davn::pipeline::validate(c),
-                          Equals("invalid length 2 of 'uav.speeds_kmh' at --set uav.speeds_kmh=[5, 10]: "
-                                 "'trajectory.center_x_m' has 4 entries: every per-UAV list needs one entry per UAV"));
-        c = Config{};
         apply_override(c, "trajectory.center_x_m=[1, 2]");
         CHECK_THROWS_WITH(davn::pipeline::validate(c),
                           Equals("invalid length 2 of 'trajectory.center_x_m' at --set trajectory.center_x_m=[1, 2]: "
-                                 "must equal the UAV count 4 (the length of 'uav.speeds_kmh')"));
-        apply_override(c, "uav.speeds_kmh=[1, 2, 3]");
+                                 "must have one entry per UAV ('uav.count' = 4), or one value for all"));
+        c = Config{};
+        apply_override(c, "uav.count=6");
         CHECK_THROWS_WITH(davn::pipeline::validate(c),
-                          Equals("invalid length 3 of 'uav.speeds_kmh' at --set uav.speeds_kmh=[1, 2, 3]: "
-                                 "'trajectory.center_x_m' has 2 entries: every per-UAV list needs one entry per UAV "
-                                 "('trajectory.center_x_m' set at --set trajectory.center_x_m=[1, 2])"));
+                          Equals("invalid value 6 for 'uav.count' at --set uav.count=6: 'uav.speeds_kmh' has 4 entries: "
+                                 "give it one value, or 6 (one per UAV)"));
+        apply_override(c, "uav.speeds_kmh=20");
+        apply_override(c, "trajectory.center_x_m=[1, 2]");
+        CHECK_THROWS_WITH(davn::pipeline::validate(c),
+                          Equals("invalid length 2 of 'trajectory.center_x_m' at --set trajectory.center_x_m=[1, 2]: "
+                                 "must have one entry per UAV ('uav.count' = 6), or one value for all ('uav.count' set "
+                                 "at --set uav.count=6)"));
+        CHECK_THROWS_WITH(parse_config("[uav]\ncount = 2\nspeeds_kmh = [5, 10, 20]\n", "t.toml"),
+                          Equals("invalid length 3 of 'uav.speeds_kmh' at t.toml:3:14: must have one entry per UAV "
+                                 "('uav.count' = 2), or one value for all ('uav.count' set at t.toml:2:9)"));
+    }
+    SECTION("without uav.count, a config written before it has the UAVs of its speeds list") {
+        Config c;
+        apply_override(c, "uav.speeds_kmh=[5, 10]");
+        CHECK(davn::models::uav_count(c.params) == 2);
+        CHECK_THROWS_WITH(davn::pipeline::validate(c),
+                          Equals("invalid length 2 of 'uav.speeds_kmh' (the UAV count, as no 'uav.count' is given) at "
+                                 "--set uav.speeds_kmh=[5, 10]: 'trajectory.center_x_m' has 4 entries: give it one "
+                                 "value, or 2 (one per UAV)"));
+        apply_override(c, "uav.count=4");  // given, the count is the count, and the last set is blamed
+        CHECK_THROWS_WITH(davn::pipeline::validate(c),
+                          Equals("invalid value 4 for 'uav.count' at --set uav.count=4: 'uav.speeds_kmh' has 2 entries: "
+                                 "give it one value, or 4 (one per UAV) ('uav.speeds_kmh' set at --set "
+                                 "uav.speeds_kmh=[5, 10])"));
     }
     SECTION("a rule over two keys blames the one the user set") {
         Config c;

@@ -66,4 +66,10 @@ TEST_CASE("the example placement writes a file that davn replays and scores", "[
     r = run_davn({"score", (dir / "sector.h5").string()});
     REQUIRE(r.status == 0);
     CHECK_THAT(r.out, Catch::Contains("file sector.csv"));
+    // A file's config has no ellipses to draw: the plot shows the positions.
+    r = run(python, {(examples / "plot_dataset.py").string(), (dir / "sector.h5").string(), "--out",
+                     (dir / "p").string()});
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK(davn::test::read_file(dir / "p-scenario.png").substr(1, 3) == "PNG");
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Placements end to end (D28, D29): trajectory files in and out of the CLI,
 // the round trip of the report's policy, bad files, and davn score.
+#include "common/sha256.hpp"
 #include "formats/dataset.hpp"
 #include "formats/h5.hpp"
 #include "pipeline/score.hpp"
@@ -108,6 +109,74 @@ TEST_CASE("any number of UAVs from a file, and heights only above the ground", "
         INFO(v.violations.size());
         CHECK(v.violations.empty());
     }
+}
+
+TEST_CASE("a dataset of a trajectory file stores what flew: the file, its UAVs, none of the policies' keys",
+          "[pipeline][placement][config]") {
+    TempDir dir;
+    const auto trace = fixture_trace(dir);
+    write_file(dir / "three.csv", hover_csv(3));
+    const auto sha = davn::sha256_file(dir / "three.csv");
+    auto r = run_davn({"replay", trace.string(), "--trajectories", (dir / "three.csv").string(), "-o",
+                       (dir / "a.h5").string(), "-q"});
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const auto config = davn::formats::DatasetReader(dir / "a.h5").info().config;
+    CHECK_THAT(config, Catch::Contains("[uav]\ncount = 3\nrange_m = 500.0\n"));
+    CHECK_THAT(config, Catch::Contains("[trajectory]\npolicy = \"file\"\nfile = \"three.csv\"\nfile_sha256 = \"" +
+                                       sha + "\"\n\n[channel]\n"));
+    CHECK_THAT(config, !Catch::Contains("speeds_kmh") && !Catch::Contains("center_x_m"));
+    write_file(dir / "a.toml", config);
+
+    // Its config replays again with the same file to the same dataset, and
+    // says what it needs without it.
+    r = run_davn({"replay", trace.string(), "--config", (dir / "a.toml").string(), "--trajectories",
+                  (dir / "three.csv").string(), "-o", (dir / "b.h5").string(), "-q"});
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK(davn::formats::DatasetReader(dir / "b.h5").info().content_hash ==
+          davn::formats::DatasetReader(dir / "a.h5").info().content_hash);
+    const auto a_toml = (dir / "a.toml").string();
+    r = run_davn({"replay", trace.string(), "--config", a_toml, "-o", (dir / "c.h5").string(), "-q"});
+    CHECK(r.status == 1);
+    CHECK(r.err == "davn: error: cannot replay trajectory.policy \"file\" at " + a_toml +
+                       ":13:10: its positions come with a trajectory file: give --trajectories FILE (the file of "
+                       "sha256 " + sha + ")\n");
+    write_file(dir / "two.csv", hover_csv(2));
+    r = run_davn({"replay", trace.string(), "--config", a_toml, "--trajectories", (dir / "two.csv").string(), "-o",
+                  (dir / "c.h5").string(), "-q"});
+    CHECK(r.status == 1);
+    CHECK_THAT(r.err, Catch::Contains("invalid trajectory file for 'trajectory.file_sha256' at " + a_toml +
+                                      ":15:15: 'two.csv' has sha256 " + davn::sha256_file(dir / "two.csv") +
+                                      ", the config names the file of " + sha));
+    // A count on the command line must be the file's.
+    r = run_davn({"replay", trace.string(), "--set", "uav.count=2", "--trajectories", (dir / "three.csv").string(),
+                  "-o", (dir / "c.h5").string(), "-q"});
+    CHECK(r.status == 2);
+    CHECK(r.err == "davn: error: invalid value 2 for 'uav.count' at --set uav.count=2: the trajectory file "
+                   "'three.csv' has 3 UAVs\n");
+    CHECK_FALSE(fs::exists(dir / "c.h5"));
+    // The policies' positions are theirs: a file's cannot be exported again.
+    r = run_davn({"trajectories", trace.string(), "--config", a_toml, "-o", (dir / "again.csv").string()});
+    CHECK(r.status == 1);
+    CHECK_THAT(r.err, Catch::Contains("cannot write the positions of trajectory.policy \"file\" at " + a_toml));
+}
+
+TEST_CASE("uav.count flies more UAVs with one key", "[pipeline][placement][config]") {
+    TempDir dir;
+    const auto trace = fixture_trace(dir);
+    const auto r = run_davn({"replay", trace.string(), "--set", "uav.count=8", "--set", "trajectory.policy=hover",
+                             "-o", (dir / "eight.h5").string(), "-q"});
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const davn::formats::DatasetReader ds(dir / "eight.h5");
+    CHECK(ds.info().uav_count == 8);
+    CHECK_THAT(ds.info().config, Catch::Contains("[uav]\ncount = 8\n"));
+    CHECK(davn::pipeline::validate_file(dir / "eight.h5").violations.empty());
+    // The ring at 360 i / 8 degrees, radius 637 m (D29): UAV 3 at 90 degrees.
+    const auto c = ds.read();
+    CHECK_THAT(c.observations[2 * 9 + 0], Catch::WithinAbs(0.0, 1e-9));    // x
+    CHECK_THAT(c.observations[2 * 9 + 1], Catch::WithinRel(637.0, 1e-12));  // y
 }
 
 TEST_CASE("bad trajectory files are refused naming the file and line, leaving no output",
