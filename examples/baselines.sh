@@ -1,14 +1,15 @@
-#!/usr/bin/env bash
+#!/bin/sh
 # SPDX-License-Identifier: MIT
 # The baseline tables of docs/PLACEMENT.md, from a clone:
 #
-#     examples/baselines.sh [BUILD_DIR]      (default build/release)
+#     examples/baselines.sh [BUILD_DIR]      (default build/release; or sh examples/baselines.sh)
 #
 # 1. the default sweep (`make dataset`; whatever is stored is reused): the
 #    four policies over one hour at each density, scored;
 # 2. the same traces with a 300 m coverage radius, where four hover points
 #    no longer cover the ring: replayed into out/baselines-300m/, scored.
-set -euo pipefail
+# POSIX sh: no arrays, no pipefail (dash is Debian's sh).
+set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build/release}
 davn="$build/davn"
@@ -28,15 +29,17 @@ for trace, density in seen.items():
     print(trace, density)' out/report/index.json)
 out=out/baselines-300m
 mkdir -p "$out"
-datasets=()
+set --  # the datasets, in order
 while read -r trace density; do
   for policy in report hover random-waypoint greedy; do
     ds="$out/$density-$policy.h5"
     "$davn" replay "out/report/$trace" --config data/configs/report.toml \
       --set uav.range_m=300 --set "trajectory.policy=$policy" -o "$ds" -q --force
-    datasets+=("$ds")
+    set -- "$@" "$ds"
   done
-done <<< "$traces"
+done <<TRACES
+$traces
+TRACES
 echo
 echo "## The same traces, uav.range_m = 300"
-"$davn" score "${datasets[@]}"
+"$davn" score "$@"
