@@ -53,8 +53,21 @@ fs::file_time_type last_change(const fs::path& p) {
     return newest;
 }
 
+// Whether PID is a process that has ended but not been reaped: a zombie
+// answers kill(pid, 0) though it writes nothing, and a killed job's parent
+// or init may take a while to reap it.
+bool zombie(long pid) {
+    std::ifstream in(fmt::format("/proc/{}/stat", pid));
+    std::string stat;
+    std::getline(in, stat);
+    const auto close = stat.rfind(')');  // "PID (COMM) STATE ...": COMM may hold anything
+    return close != std::string::npos && close + 2 < stat.size() &&
+           (stat[close + 2] == 'Z' || stat[close + 2] == 'X');
+}
+
 // Whether PID runs a davn here (not another program that reused the number).
 bool davn_runs(long pid) {
+    if (zombie(pid)) return false;
     std::error_code ec;
     const auto exe = fs::read_symlink(fmt::format("/proc/{}/exe", pid), ec);
     if (!ec) return exe.filename().string().starts_with("davn");

@@ -1,9 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "common/files.hpp"
 #include "common/error.hpp"
+#include "common/process.hpp"
 #include "tests/support/run.hpp"
 
 #include <catch2/catch.hpp>
+
+#include <chrono>
+#include <fstream>
+#include <string>
+#include <thread>
 
 namespace fs = std::filesystem;
 using davn::AtomicOutput;
@@ -87,4 +93,31 @@ TEST_CASE("atomic folder output can be kept under a diagnosis name", "[common][a
 TEST_CASE("atomic output into a missing folder is an error naming it", "[common][atomic]") {
     CHECK_THROWS_WITH(AtomicOutput("/nonexistent/dir/out.h5", false),
                       "cannot write '/nonexistent/dir/out.h5': folder '/nonexistent/dir' does not exist");
+}
+
+TEST_CASE("a temporary of a writer that ended but is not reaped yet is stale", "[common][atomic]") {
+    // A job killed with its sweep stays a zombie until init reaps it; it
+    // answers kill(pid, 0), but writes nothing any more.
+    davn::Command c;
+    c.program = davn::find_program("sh");
+    c.args = {"-c", "exit 0"};
+    auto child = davn::Process::start(c);
+    const auto pid = static_cast<long>(child.pid());
+    const auto state = [&] {
+        std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+        std::string stat;
+        std::getline(in, stat);
+        const auto close = stat.rfind(')');
+        return close == std::string::npos || close + 2 >= stat.size() ? '?' : stat[close + 2];
+    };
+    for (int i = 0; i < 500 && state() != 'Z'; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    REQUIRE(state() == 'Z');  // ended, not yet waited for
+    davn::test::TempDir dir;
+    const auto name = ".out.h5.tmp-" + davn::host_name() + "-" + std::to_string(pid) + "-0000abcd";
+    davn::test::write_file(dir / name, "");
+    const auto found = davn::temporaries_in(dir.path(), std::chrono::hours(6));
+    REQUIRE(found.size() == 1);
+    CHECK_FALSE(found[0].alive);
+    CHECK(found[0].why_stale == "process " + std::to_string(pid) + " on " + davn::host_name() + " is gone");
+    CHECK(child.wait().ok());
 }
