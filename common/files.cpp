@@ -53,14 +53,16 @@ fs::file_time_type last_change(const fs::path& p) {
     return newest;
 }
 
-// An ended process its parent has not reaped: a killed writer whose parent
-// is gone too, where PID 1 reaps no orphans.
+// Whether PID is a process that has ended but not been reaped: a zombie
+// answers kill(pid, 0) though it writes nothing, and a killed job's parent
+// or init may take a while to reap it.
 bool zombie(long pid) {
-    std::ifstream stat(fmt::format("/proc/{}/stat", pid));
-    std::string line;
-    if (!std::getline(stat, line)) return false;
-    const auto end = line.rfind(") ");  // after the program's name, which may hold anything
-    return end != std::string::npos && end + 2 < line.size() && (line[end + 2] == 'Z' || line[end + 2] == 'X');
+    std::ifstream in(fmt::format("/proc/{}/stat", pid));
+    std::string stat;
+    std::getline(in, stat);
+    const auto close = stat.rfind(')');  // "PID (COMM) STATE ...": COMM may hold anything
+    return close != std::string::npos && close + 2 < stat.size() &&
+           (stat[close + 2] == 'Z' || stat[close + 2] == 'X');
 }
 
 // Whether PID runs a davn here (not another program that reused the number).
@@ -84,7 +86,7 @@ AtomicOutput::AtomicOutput(fs::path target, bool force, Kind kind)
     // the job that fills it): rename() replaces it.
     const bool empty_folder = m_kind == Kind::directory && fs::is_directory(m_target, ec) && fs::is_empty(m_target, ec);
     if (fs::exists(m_target, ec) && !m_force && !empty_folder) {
-        throw UsageError(fmt::format("'{}' exists; use --force to replace it", m_target.string()));
+        throw Error(fmt::format("'{}' exists; use --force to replace it", m_target.string()));
     }
     const auto parent = m_target.parent_path().empty() ? fs::path(".") : m_target.parent_path();
     if (!fs::is_directory(parent, ec)) {

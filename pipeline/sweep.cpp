@@ -33,7 +33,7 @@ using json = nlohmann::json;
 namespace {
 
 std::string place(const fs::path& file, const toml::source_region& r) {
-    return r.begin.line == 0 ? file.string() : fmt::format("{}:{}:{}", file.string(), r.begin.line, r.begin.column);
+    return file_place(file.string(), r.begin.line, r.begin.column);
 }
 
 // A value of `key` or each of its list, as given; nothing when absent.
@@ -87,16 +87,6 @@ template <class T> T value_as(const toml::node& n, const std::string& key, const
     }
 }
 
-// Runs `f`: a config's UsageError is, in a sweep, the sweep file's content
-// (davn::Error, exit 1).
-template <class F> void as_file_content(F&& f) {
-    try {
-        f();
-    } catch (const UsageError& e) {
-        throw Error(e.what());
-    }
-}
-
 std::vector<std::uint64_t> whole_numbers(const toml::table& t, const std::string& key, const std::string& prefix,
                                          const fs::path& file) {
     std::vector<std::uint64_t> out;
@@ -109,9 +99,10 @@ void check_keys(const toml::table& t, const std::vector<std::string>& allowed, c
                 const fs::path& file) {
     for (const auto& [k, v] : t) {
         if (std::find(allowed.begin(), allowed.end(), k.str()) == allowed.end()) {
-            const auto near = nearest(k.str(), allowed);
+            std::vector<std::string> keys;
+            for (const auto& a : allowed) keys.push_back(prefix + a);
             throw Error(fmt::format("unknown sweep key '{}{}' at {}{}", prefix, k.str(), place(file, k.source()),
-                                    near.empty() ? std::string() : fmt::format("; did you mean '{}{}'?", prefix, near)));
+                                    did_you_mean(prefix + std::string(k.str()), keys)));
         }
     }
 }
@@ -295,36 +286,30 @@ SweepSpec load_sweep(const fs::path& path) {
 
     // Every value of the grid is checked against a config now, not when its
     // job runs.
-    as_file_content([&] {
-        Config base = s.base_config.empty() ? Config{} : load_config(s.base_config);
-        if (const auto* grid = rp["grid"].as_table()) {
-            for (const auto& [k, node] : *grid) {
-                const std::string key(k.str());
-                const auto where = place(path, k.source());
-                const auto* list = node.as_array();
-                if (list == nullptr || list->empty()) {
-                    throw Error(fmt::format("'replay.grid.\"{}\"' at {} needs a non-empty list of values", key, where));
-                }
-                SweepSpec::Axis axis{key, {}, fmt::format("{} (replay.grid)", where)};
-                if (const auto keys = config_keys(); std::find(keys.begin(), keys.end(), key) == keys.end()) {
-                    Config probe = base;
-                    apply_value_text(probe, key, value_toml(*list->get(0)), axis.where);  // names the key and its place
-                }
-                const bool list_valued = value_text(base, key).starts_with('[');
-                for (const auto& v : *list) {
-                    if (list_valued && !v.is_array()) {
-                        throw Error(fmt::format(
-                            "'replay.grid.\"{}\"' at {}: the key holds a list, so give a list of lists", key, where));
-                    }
-                    const auto text = value_toml(v);
-                    Config probe = base;
-                    apply_value_text(probe, key, text, axis.where);  // the key and the value's type
-                    axis.values.push_back(text);
-                }
-                s.grid.push_back(std::move(axis));
+    Config base = s.base_config.empty() ? Config{} : load_config(s.base_config);
+    if (const auto* grid = rp["grid"].as_table()) {
+        for (const auto& [k, node] : *grid) {
+            const std::string key(k.str());
+            const auto where = place(path, k.source());
+            const auto* list = node.as_array();
+            if (list == nullptr || list->empty()) {
+                throw Error(fmt::format("'replay.grid.\"{}\"' at {} needs a non-empty list of values", key, where));
             }
+            SweepSpec::Axis axis{key, {}, fmt::format("{} (replay.grid)", where)};
+            const bool list_valued = value_text(base, key).starts_with('[');
+            for (const auto& v : *list) {
+                if (list_valued && !v.is_array()) {
+                    throw Error(fmt::format(
+                        "'replay.grid.\"{}\"' at {}: the key holds a list, so give a list of lists", key, where));
+                }
+                const auto text = value_toml(v);
+                Config probe = base;
+                apply_value_text(probe, key, text, axis.where);  // the key and the value's type
+                axis.values.push_back(text);
+            }
+            s.grid.push_back(std::move(axis));
         }
-    });
+    }
     return s;
 }
 
@@ -381,17 +366,15 @@ std::vector<Replay> plan_replays(const SweepSpec& spec, SweepPlan& plan) {
     for (const auto& variant : variants) {
         for (const auto& dataset_seed : seeds) {
             Config c = base;
-            as_file_content([&] {
-                for (const auto& [k, v] : variant) {
-                    const auto axis =
-                        std::find_if(spec.grid.begin(), spec.grid.end(), [&](const auto& a) { return a.key == k; });
-                    apply_value_text(c, k, v, axis->where);
-                }
-                if (dataset_seed) {
-                    c.seed = *dataset_seed;
-                }
-                validate(c);  // the combination, once every grid value is in
-            });
+            for (const auto& [k, v] : variant) {
+                const auto axis =
+                    std::find_if(spec.grid.begin(), spec.grid.end(), [&](const auto& a) { return a.key == k; });
+                apply_value_text(c, k, v, axis->where);
+            }
+            if (dataset_seed) {
+                c.seed = *dataset_seed;
+            }
+            validate(c);  // the combination, once every grid value is in
             Replay r;
             r.text = normalised_text(c);
             r.config_file = in_store(store, fs::path("configs") / (short_digest(sha256_hex(r.text)) + ".toml"));

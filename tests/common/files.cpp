@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "common/files.hpp"
 #include "common/error.hpp"
+#include "common/process.hpp"
 #include "tests/support/run.hpp"
 
 #include <catch2/catch.hpp>
-#include <fmt/format.h>
 
+#include <chrono>
 #include <fstream>
-#include <sys/wait.h>
-#include <unistd.h>
+#include <string>
+#include <thread>
 
 namespace fs = std::filesystem;
 using davn::AtomicOutput;
@@ -31,11 +32,28 @@ TEST_CASE("atomic output appears only on commit", "[common][atomic]") {
     CHECK(davn::test::read_file(target) == "complete");
 }
 
+namespace {
+
+// The exit status of what `f` throws (0: nothing).
+template <class F>
+int status_of(F&& f) {
+    try {
+        f();
+    } catch (const std::exception& e) {
+        return davn::exit_code_for(e);
+    }
+    return 0;
+}
+
+} // namespace
+
 TEST_CASE("atomic output refuses an existing target unless forced", "[common][atomic]") {
     davn::test::TempDir dir;
     const auto target = dir / "out";
     davn::test::write_file(target, "old");
-    CHECK_THROWS_AS(AtomicOutput(target, false), davn::UsageError);
+    // About a file that is there: exit 1, as every file's error (README).
+    CHECK_THROWS_WITH(AtomicOutput(target, false), "'" + target.string() + "' exists; use --force to replace it");
+    CHECK(status_of([&] { AtomicOutput(target, false); }) == 1);
     {
         AtomicOutput out(target, true);
         davn::test::write_file(out.temp_path(), "new");
@@ -55,10 +73,10 @@ TEST_CASE("atomic folder output replaces an empty folder, never a full one", "[c
         out.commit();
     }
     CHECK(davn::test::read_file(target / "manifest.json") == "{}");
-    CHECK_THROWS_AS(AtomicOutput(target, false, AtomicOutput::Kind::directory), davn::UsageError);
+    CHECK(status_of([&] { AtomicOutput(target, false, AtomicOutput::Kind::directory); }) == 1);
     // A file target is never taken for a folder.
     davn::test::write_file(dir / "f", "");
-    CHECK_THROWS_AS(AtomicOutput(dir / "f", false, AtomicOutput::Kind::directory), davn::UsageError);
+    CHECK(status_of([&] { AtomicOutput(dir / "f", false, AtomicOutput::Kind::directory); }) == 1);
 }
 
 TEST_CASE("atomic folder output can be kept under a diagnosis name", "[common][atomic]") {
@@ -77,26 +95,29 @@ TEST_CASE("atomic output into a missing folder is an error naming it", "[common]
                       "cannot write '/nonexistent/dir/out.h5': folder '/nonexistent/dir' does not exist");
 }
 
-TEST_CASE("a temporary of a writer that ended is stale, even while the writer is a zombie", "[common][atomic]") {
+TEST_CASE("a temporary of a writer that ended but is not reaped yet is stale", "[common][atomic]") {
+    // A job killed with its sweep stays a zombie until init reaps it; it
+    // answers kill(pid, 0), but writes nothing any more.
+    davn::Command c;
+    c.program = davn::find_program("sh");
+    c.args = {"-c", "exit 0"};
+    auto child = davn::Process::start(c);
+    const auto pid = static_cast<long>(child.pid());
+    const auto state = [&] {
+        std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+        std::string stat;
+        std::getline(in, stat);
+        const auto close = stat.rfind(')');
+        return close == std::string::npos || close + 2 >= stat.size() ? '?' : stat[close + 2];
+    };
+    for (int i = 0; i < 500 && state() != 'Z'; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    REQUIRE(state() == 'Z');  // ended, not yet waited for
     davn::test::TempDir dir;
-    // A child that ends at once and is not reaped yet: a zombie, as a killed
-    // writer is when PID 1 reaps no orphans.
-    const pid_t child = ::fork();
-    REQUIRE(child >= 0);
-    if (child == 0) ::_exit(0);
-    for (int i = 0; i < 200; ++i) {  // until the kernel has it as ended
-        std::ifstream stat(fmt::format("/proc/{}/stat", child));
-        std::string line;
-        std::getline(stat, line);
-        if (line.find(") Z") != std::string::npos) break;
-        ::usleep(10'000);
-    }
-    const auto ended = dir / fmt::format(".run.tmp-{}-{}-def", davn::host_name(), child);
-    davn::test::write_file(ended, "");
+    const auto name = ".out.h5.tmp-" + davn::host_name() + "-" + std::to_string(pid) + "-0000abcd";
+    davn::test::write_file(dir / name, "");
     const auto found = davn::temporaries_in(dir.path(), std::chrono::hours(6));
-    ::waitpid(child, nullptr, 0);
     REQUIRE(found.size() == 1);
-    CHECK(found[0].pid == child);
     CHECK_FALSE(found[0].alive);
-    CHECK(found[0].why_stale == fmt::format("process {} on {} is gone", child, davn::host_name()));
+    CHECK(found[0].why_stale == "process " + std::to_string(pid) + " on " + davn::host_name() + " is gone");
+    CHECK(child.wait().ok());
 }

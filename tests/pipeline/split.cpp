@@ -38,7 +38,7 @@ TEST_CASE("a split names only traffic seeds of the sweep, each in one list", "[p
     auto check = [&](const std::string& split, const std::string& message) {
         davn::test::write_file(dir / "s.toml", sweep_text(split));
         const auto r = run_davn({"sweep", file, "-o", (dir / "out").string(), "--plan"});
-        CHECK(r.status == 1);
+        CHECK(r.status == 1);  // a sweep file's content
         CHECK_THAT(r.err, Catch::Contains(message));
     };
     // The [split] table starts on line 8 of sweep_text's file.
