@@ -75,7 +75,7 @@ TEST_CASE("every subcommand exits 2 for its command line and 1 for its files", "
     davn::test::write_file(dir / "enum.toml", "[channel]\ninterference = \"al\"\n");
     davn::test::write_file(dir / "traffic.toml", "[traffic]\ndensity = 25\n");
     davn::test::write_file(dir / "sweep-key.toml", "name = \"a\"\n[traffic]\ndensities = [10]\nspeed = 3\n");
-    davn::test::write_file(dir / "sweep-grid.toml", "name = \"a\"\n[traffic]\ndensities = [10]\n[replay.grid]\n"
+    davn::test::write_file(dir / "sweep-grid.toml", "name = \"a\"\n[traffic]\ndensities = [10]\nseeds = [1]\n[replay.grid]\n"
                                                     "\"uav.rnge_m\" = [300]\n");
     davn::test::write_file(dir / "fcd.xml", "<fcd-export>\n  <timestep time=\"0.00\">\n    <vehicle id=\"v\" x=\"a\" "
                                             "y=\"0\" speed=\"0\" lane=\"e_0\"/>\n  </timestep>\n</fcd-export>\n");
@@ -149,7 +149,7 @@ TEST_CASE("every subcommand exits 2 for its command line and 1 for its files", "
         {{"sweep", "{dir}/sweep-key.toml", "--plan", "-o", "{dir}/out"}, 1,
          "unknown sweep key 'traffic.speed' at {dir}/sweep-key.toml:4:1"},
         {{"sweep", "{dir}/sweep-grid.toml", "--plan", "-o", "{dir}/out"}, 1,
-         "unknown config key 'uav.rnge_m' at {dir}/sweep-grid.toml:5:1 (replay.grid); did you mean 'uav.range_m'?"},
+         "unknown config key 'uav.rnge_m' at {dir}/sweep-grid.toml:6:1 (replay.grid); did you mean 'uav.range_m'?"},
         {{"sweep", "{dir}/sweep-key.toml", "-j", "0"}, 2, "--jobs: Value 0 not in range 1 to 256"},
         // release
         {{"release", "{dir}/none.json", "-o", "{dir}/rel", "--name", "a", "--version", "1.0.0", "--date",
