@@ -19,7 +19,7 @@ inline constexpr std::string_view run_attribute_prefix = "traffic_";
 
 struct RunAttribute {
     using Value = std::variant<double, std::int64_t, std::uint64_t, std::string>;
-    std::string name;  // "traffic_seed"
+    std::string name;  // traffic_KEY, as the layout describes it
     Value value;
 
     bool operator==(const RunAttribute&) const = default;
