@@ -100,6 +100,10 @@ struct RunResult {
 // write, and the file davn stores it as.
 inline constexpr const char* fcd_fifo_name = "fcd.xml";
 inline constexpr const char* fcd_file_name = "fcd.xml.gz";
+// The network SUMO drives on, in the run folder; run folders made before
+// scenarios hold the ring's as legacy_network_file_name.
+inline constexpr const char* network_file_name = "network.net.xml";
+inline constexpr const char* legacy_network_file_name = "ring.net.xml";
 
 // Runs SUMO in a temporary sibling folder and renames it to run_dir when
 // SUMO exited 0 and the FCD is complete (closed, last timestep = last step
