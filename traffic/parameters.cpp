@@ -4,7 +4,6 @@
 #include "common/error.hpp"
 #include "common/sha256.hpp"
 #include "common/text.hpp"
-#include "traffic/routes.hpp"
 #include "traffic/scenario.hpp"
 
 #include <fmt/format.h>
@@ -19,7 +18,16 @@ namespace detail {
 
 std::optional<std::string> density_rule(double v) {
     if (!(v > 0.0) || !std::isfinite(v)) return "must be a number above 0";
-    if (vehicle_count(v) < 1) return fmt::format("gives no vehicle on the {} km ring", ring_length_km);
+    return std::nullopt;
+}
+
+std::optional<std::string> scale_rule(double v) {
+    if (!(v > 0.0) || !std::isfinite(v)) return "must be a number above 0";
+    return std::nullopt;
+}
+
+std::optional<std::string> rate_rule(double v) {
+    if (!(v > 0.0) || !std::isfinite(v)) return "must be a number above 0";
     return std::nullopt;
 }
 
@@ -47,6 +55,24 @@ std::optional<std::string> share_rule(double v) {
 }
 
 } // namespace detail
+
+std::string_view to_string(Demand d) noexcept {
+    switch (d) {
+    case Demand::density: return "density";
+    case Demand::scale: return "scale";
+    case Demand::rate: return "rate";
+    }
+    return "density";
+}
+
+const ParameterInfo& demand_parameter(Demand d) noexcept {
+    switch (d) {
+    case Demand::density: return parameter::density;
+    case Demand::scale: return parameter::scale;
+    case Demand::rate: return parameter::rate;
+    }
+    return parameter::density;
+}
 
 std::vector<ParameterInfo> parameter_infos() {
     std::vector<ParameterInfo> out;
@@ -113,7 +139,7 @@ std::string attribute_name(const ParameterInfo& p) { return fmt::format("traffic
 
 std::optional<Problem> check(const Parameters& p) {
     std::optional<Problem> problem;
-    for_each_parameter(
+    for_each_parameter_of(
         [&]<class T>(const Parameter<T>& info, const T& v) {
             if (problem) return;
             if (auto rule = info.rule(v)) {
@@ -124,7 +150,7 @@ std::optional<Problem> check(const Parameters& p) {
             }
         },
         p);
-    if (!problem && p.aggressive_share + p.emergency_share > 1.0) {
+    if (!problem && applies(parameter::aggressive, p.demand) && p.aggressive_share + p.emergency_share > 1.0) {
         problem = Problem{&parameter::aggressive, value_text(p.aggressive_share), "the shares sum above 1",
                           &parameter::emergency, value_text(p.emergency_share)};
     }
@@ -143,7 +169,7 @@ void validate(const Parameters& p) {
 
 std::vector<std::string> command_args(const Parameters& p) {
     std::vector<std::string> args;
-    for_each_parameter(
+    for_each_parameter_of(
         [&](const ParameterInfo& info, const auto& v) {
             args.push_back(fmt::format("--{}", info.name));
             args.push_back(value_text(v));
@@ -154,13 +180,15 @@ std::vector<std::string> command_args(const Parameters& p) {
 
 nlohmann::json parameters_json(const Parameters& p) {
     auto j = nlohmann::json::object();
-    for_each_parameter([&](const ParameterInfo& info, const auto& v) { j[std::string(info.json_key)] = v; }, p);
+    for_each_parameter_of([&](const ParameterInfo& info, const auto& v) { j[std::string(info.json_key)] = v; }, p);
     return j;
 }
 
 Parameters parameters_from_json(const nlohmann::json& j) {
     Parameters p;
-    for_each_parameter(
+    for (const auto d : {Demand::scale, Demand::rate})
+        if (j.contains(std::string(demand_parameter(d).json_key))) p.demand = d;
+    for_each_parameter_of(
         [&]<class T>(const ParameterInfo& info, T& v) { v = j.at(std::string(info.json_key)).get<T>(); }, p);
     return p;
 }
@@ -173,7 +201,20 @@ std::string job_key(const RunInputs& in) {
     // v2: vehicles evenly spaced on each lane when the lanes do not divide N.
     // v3: SUMO's clock frozen; the FCD holds only the attributes ingest keeps.
     // v4: SUMO writes plain FCD into a FIFO; davn compresses it.
+    // v5: a scenario of its own demand kind (scale, rate): the parameters
+    // of that kind, each as "NAME VALUE". A run by density keeps v4's text.
     const auto& p = in.parameters;
+    if (p.demand != Demand::density) {
+        auto text = fmt::format("davn traffic job v5\nsumo {}\nscenario {}\ndemand {}\nstep_ms {}\n",
+                                in.sumo_version, in.scenario_sha256, to_string(p.demand), step_ms);
+        for_each_parameter_of(
+            [&]<class T>(const ParameterInfo& info, const T& v) {
+                if constexpr (std::is_same_v<T, double>) text += fmt::format("{} {:.17g}\n", info.name, v);
+                else text += fmt::format("{} {}\n", info.name, v);
+            },
+            p);
+        return sha256_hex(text);
+    }
     const auto text = fmt::format(
         "davn traffic job v4\nsumo {}\nscenario {}\ndensity {:.17g}\nseed {}\nduration_ms {}\n"
         "warmup_ms {}\nstep_ms {}\naggressive {:.17g}\nemergency {:.17g}\n",

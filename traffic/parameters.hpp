@@ -19,11 +19,25 @@
 
 namespace davn::traffic {
 
+// How a scenario's vehicles come about: one kind per scenario
+// (scenario.toml's demand.kind), each with a parameter of its own.
+enum class Demand : unsigned {
+    density = 1,  // N = density x the loop's length, placed on a closed loop at t = 0 (the ring)
+    scale = 2,    // the scenario's own routes and flows, scaled (SUMO's --scale)
+    rate = 4,     // trips entering at a rate, made by randomTrips.py with the run's seed
+};
+inline constexpr unsigned every_demand = 7;
+std::string_view to_string(Demand d) noexcept;  // "density" | "scale" | "rate"
+
 // What a run simulates; the defaults are the report's mix (D2). Durations
 // are whole milliseconds, written as seconds wherever people read or type
-// them.
+// them. Only the members of the run's demand kind mean anything
+// (applies()); the others keep their defaults.
 struct Parameters {
+    Demand demand = Demand::density;
     double density_veh_per_km = 0.0;
+    double scale = 1.0;
+    double rate_veh_per_h = 0.0;
     std::uint64_t seed = 0;
     std::int64_t duration_ms = 3'600'000;
     std::int64_t warmup_ms = 0;
@@ -41,8 +55,14 @@ struct ParameterInfo {
     std::string_view heading;    // a column of a table people read
     std::string_view unit;       // of the stored value
     std::string_view help;       // the flag's help
-    bool required = false;       // davn traffic and sweeps must give it: no default
+    bool required = false;       // davn traffic and sweeps must give it where it applies: no default
+    unsigned demands = every_demand;  // the Demand kinds it applies to
 };
+
+// Whether a parameter means anything for a run of demand kind `d`.
+constexpr bool applies(const ParameterInfo& p, Demand d) noexcept {
+    return (p.demands & static_cast<unsigned>(d)) != 0;
+}
 
 // A parameter whose value is a T: its names and its check, the rule a value
 // breaks (nothing when it is fine). Rules over two parameters are check()'s.
@@ -52,6 +72,8 @@ template <class T> struct Parameter : ParameterInfo {
 
 namespace detail {
 std::optional<std::string> density_rule(double v);
+std::optional<std::string> scale_rule(double v);
+std::optional<std::string> rate_rule(double v);
 std::optional<std::string> seed_rule(std::uint64_t v);
 std::optional<std::string> duration_rule(std::int64_t ms);
 std::optional<std::string> warmup_rule(std::int64_t ms);
@@ -63,8 +85,19 @@ namespace parameter {
 // clang-format off
 inline constexpr Parameter<double> density{
     {"density", "densities", "density_veh_per_km", "density", "d", "veh/km", "veh/km",
-     "vehicles per km of road, all lanes together", true},
+     "vehicles per km of road, all lanes together (a scenario whose demand is by density)", true,
+     static_cast<unsigned>(Demand::density)},
     &detail::density_rule};
+inline constexpr Parameter<double> scale{
+    {"scale", "scales", "scale", "scale", "x", "scale", "1",
+     "factor on the scenario's own routes and flows, SUMO's --scale (a scenario whose demand is its routes)", false,
+     static_cast<unsigned>(Demand::scale)},
+    &detail::scale_rule};
+inline constexpr Parameter<double> rate{
+    {"rate", "rates", "rate_veh_per_h", "rate", "r", "veh/h", "veh/h",
+     "vehicles per hour entering the network, as trips made by randomTrips.py (a scenario without routes)", true,
+     static_cast<unsigned>(Demand::rate)},
+    &detail::rate_rule};
 inline constexpr Parameter<std::uint64_t> seed{
     {"seed", "seeds", "seed", "traffic_seed", "s", "seed", "",
      "seed for SUMO and for the placement of vehicle kinds", true},
@@ -79,11 +112,13 @@ inline constexpr Parameter<std::int64_t> warmup{
     &detail::warmup_rule};
 inline constexpr Parameter<double> aggressive{
     {"aggressive", "aggressive", "aggressive_share", "aggressive", "a", "aggressive", "1",
-     "share of aggressive drivers"},
+     "share of aggressive drivers (demand by density or rate)", false,
+     static_cast<unsigned>(Demand::density) | static_cast<unsigned>(Demand::rate)},
     &detail::share_rule};
 inline constexpr Parameter<double> emergency{
     {"emergency", "emergency", "emergency_share", "emergency", "e", "emergency", "1",
-     "share of emergency vehicles"},
+     "share of emergency vehicles (demand by density or rate)", false,
+     static_cast<unsigned>(Demand::density) | static_cast<unsigned>(Demand::rate)},
     &detail::share_rule};
 // clang-format on
 } // namespace parameter
@@ -93,12 +128,28 @@ inline constexpr Parameter<double> emergency{
 // a.seed with b.seed.
 template <class F, class... P> constexpr void for_each_parameter(F&& f, P&&... p) {
     f(parameter::density, p.density_veh_per_km...);
+    f(parameter::scale, p.scale...);
+    f(parameter::rate, p.rate_veh_per_h...);
     f(parameter::seed, p.seed...);
     f(parameter::duration, p.duration_ms...);
     f(parameter::warmup, p.warmup_ms...);
     f(parameter::aggressive, p.aggressive_share...);
     f(parameter::emergency, p.emergency_share...);
 }
+
+// for_each_parameter over the parameters of p's demand kind only: what a
+// run of p records, prints and is keyed by.
+template <class F, class P> constexpr void for_each_parameter_of(F&& f, P&& p) {
+    const Demand d = p.demand;
+    for_each_parameter(
+        [&](const auto& info, auto& v) {
+            if (applies(info, d)) f(info, v);
+        },
+        p);
+}
+
+// The parameter that gives a demand kind its amount: density, scale or rate.
+const ParameterInfo& demand_parameter(Demand d) noexcept;
 
 // Every parameter's names, in the table's order.
 std::vector<ParameterInfo> parameter_infos();
@@ -132,7 +183,8 @@ struct Problem {
 std::optional<Problem> check(const Parameters& p);
 
 // check() as davn traffic's flags say it: UsageError "invalid --duration
-// 3600.1 s: must be a positive multiple of the 0.4 s step".
+// 3600.1 s: must be a positive multiple of the 0.4 s step". Only the
+// parameters of p's demand kind are checked.
 void validate(const Parameters& p);
 
 // The flags of `davn traffic` that make a run of `p`: "--density", "25",
@@ -140,8 +192,9 @@ void validate(const Parameters& p);
 // release records write a run's command.
 std::vector<std::string> command_args(const Parameters& p);
 
-// The parameters as the manifest's "parameters" object holds them, and
-// back; davn::Error (through nlohmann) on a missing key.
+// The parameters of p's demand kind as the manifest's "parameters" object
+// holds them, and back (the kind is the one whose parameter is present;
+// density when none is); davn::Error (through nlohmann) on a missing key.
 nlohmann::json parameters_json(const Parameters& p);
 Parameters parameters_from_json(const nlohmann::json& j);
 
@@ -150,20 +203,31 @@ Parameters parameters_from_json(const nlohmann::json& j);
 struct RunInputs {
     Parameters parameters;
     std::string sumo_version;     // "Eclipse SUMO sumo Version 1.15.0"
-    std::string scenario_sha256;  // scenario_hash() of the scenario folder
+    std::string scenario_sha256;  // Scenario::sha256 of the scenario folder
+    // Covered by the scenario's hash; recorded so that what follows the
+    // run knows them: the scenario's name, and its replay defaults (the
+    // [replay] table of scenario.toml as TOML text, "" when none).
+    std::string scenario_name = "ring";
+    std::string scenario_replay;
 };
+
+inline constexpr const char* scenario_name_attribute = "traffic_scenario_name";
+inline constexpr const char* scenario_replay_attribute = "traffic_scenario_replay";
 
 // The content address of a run: sha256 of its inputs (docs/TRAFFIC.md),
 // recorded as the manifest's "job".
 std::string job_key(const RunInputs& inputs);
 
 // The run's inputs as the traffic_* attributes of traces and datasets, in
-// the order they are written: f(name, value) for each parameter, then the
-// SUMO version and the scenario hash.
-template <class F, class... R> void for_each_run_attribute(F&& f, R&&... r) {
-    for_each_parameter([&](const ParameterInfo& p, auto&... v) { f(attribute_name(p), v...); }, r.parameters...);
-    f(std::string("traffic_sumo_version"), r.sumo_version...);
-    f(std::string("traffic_scenario_sha256"), r.scenario_sha256...);
+// the order they are written: f(name, value) for each parameter of the
+// run's demand kind, then the SUMO version, the scenario hash, name and
+// replay defaults (the last two absent from traces made before scenarios).
+template <class F, class R> void for_each_run_attribute(F&& f, R&& r) {
+    for_each_parameter_of([&](const ParameterInfo& p, auto& v) { f(attribute_name(p), v); }, r.parameters);
+    f(std::string("traffic_sumo_version"), r.sumo_version);
+    f(std::string("traffic_scenario_sha256"), r.scenario_sha256);
+    f(std::string(scenario_name_attribute), r.scenario_name);
+    f(std::string(scenario_replay_attribute), r.scenario_replay);
 }
 
 } // namespace davn::traffic

@@ -24,7 +24,7 @@ Parameters report_run() {
 
 TEST_CASE("every parameter has its own name in every place", "[traffic][parameters]") {
     const auto infos = parameter_infos();
-    REQUIRE(infos.size() == 6);
+    REQUIRE(infos.size() == 8);
     for (auto field : {&ParameterInfo::name, &ParameterInfo::sweep_key, &ParameterInfo::json_key,
                        &ParameterInfo::index_key, &ParameterInfo::label}) {
         std::set<std::string_view> seen;
@@ -37,6 +37,59 @@ TEST_CASE("every parameter has its own name in every place", "[traffic][paramete
     for (const auto& p : infos) CHECK(p.index_key != "seed");
     CHECK(find_parameter_by_sweep_key("densities") == &parameter::density);
     CHECK(find_parameter_by_sweep_key("density") == nullptr);
+    // Each demand kind has one parameter of its own for its amount.
+    for (const auto d : {Demand::density, Demand::scale, Demand::rate}) {
+        int own = 0;
+        for (const auto& p : infos) own += p.demands == static_cast<unsigned>(d) ? 1 : 0;
+        CHECK(own == 1);
+        CHECK(demand_parameter(d).demands == static_cast<unsigned>(d));
+    }
+}
+
+TEST_CASE("a run of a demand kind takes the parameters of that kind only", "[traffic][parameters]") {
+    Parameters p;
+    p.demand = Demand::scale;
+    p.scale = 2.5;
+    p.seed = 7;
+    p.duration_ms = 60'000;
+    // No density, rate or shares: a scenario's own routes bring their vehicles.
+    CHECK(command_args(p) == std::vector<std::string>{"--scale", "2.5", "--seed", "7", "--duration", "60",
+                                                      "--warmup", "0"});
+    const auto j = parameters_json(p);
+    CHECK(j == nlohmann::json::parse(R"({"scale": 2.5, "seed": 7, "duration_ms": 60000, "warmup_ms": 0})"));
+    const auto back = parameters_from_json(j);
+    CHECK(back.demand == Demand::scale);
+    CHECK(parameters_json(back) == j);
+    // A density of 0 does not matter to a run by scale; a scale of 0 does.
+    CHECK_FALSE(check(p).has_value());
+    p.scale = 0;
+    REQUIRE(check(p));
+    CHECK(check(p)->parameter == &parameter::scale);
+
+    Parameters r;
+    r.demand = Demand::rate;
+    r.rate_veh_per_h = 1200;
+    r.seed = 1;
+    CHECK(command_args(r) == std::vector<std::string>{"--rate", "1200", "--seed", "1", "--duration", "3600",
+                                                      "--warmup", "0", "--aggressive", "0.15", "--emergency", "0.03"});
+    CHECK(parameters_from_json(parameters_json(r)).demand == Demand::rate);
+
+    // Keys: v5 for these kinds, and the kind's parameters enter them.
+    RunInputs a{p, "SUMO", "s"}, b{r, "SUMO", "s"};
+    a.parameters.scale = 2.5;
+    const auto ka = job_key(a), kb = job_key(b);
+    CHECK(ka != kb);
+    a.parameters.scale = 3;
+    CHECK(job_key(a) != ka);
+    a.parameters.scale = 2.5;
+    a.parameters.density_veh_per_km = 99;  // does not apply: the same run
+    CHECK(job_key(a) == ka);
+    b.parameters.rate_veh_per_h = 1300;
+    CHECK(job_key(b) != kb);
+    // sha256sum of the v5 text docs/TRAFFIC.md gives for run a:
+    // printf 'davn traffic job v5\nsumo SUMO\nscenario s\ndemand scale\nstep_ms 400\nscale 2.5\nseed 7\n'\
+    //        'duration 60000\nwarmup 0\n' | sha256sum
+    CHECK(ka == "d18be93dd3b3c565bf4caf6694c5c7c6151f71500b930a28cb9e2729de3f552b");
 }
 
 TEST_CASE("a run's flags are the table's, in its order, and read back", "[traffic][parameters]") {
@@ -94,9 +147,6 @@ TEST_CASE("each rule names its parameter", "[traffic][parameters][errors]") {
     // The rules of D2 and SUMO's seed range (docs/TRAFFIC.md).
     const Row rows[] = {
         {[](Parameters& p) { p.density_veh_per_km = 0; }, &parameter::density, "0", "must be a number above 0"},
-        // round(0.1 * 4.002) = 0 vehicles
-        {[](Parameters& p) { p.density_veh_per_km = 0.1; }, &parameter::density, "0.1",
-         "gives no vehicle on the 4.002 km ring"},
         {[](Parameters& p) { p.seed = 2147483648u; }, &parameter::seed, "2147483648",
          "SUMO takes seeds from 0 to 2147483647"},
         {[](Parameters& p) { p.duration_ms = 1000; }, &parameter::duration, "1 s",
@@ -149,7 +199,7 @@ TEST_CASE("the job key is its frozen definition, and every parameter enters it",
     std::set<std::string> keys{key};
     // A change to any parameter is another run; a new parameter that is left
     // out of the key fails here.
-    for_each_parameter(
+    for_each_parameter_of(
         [&]<class T>(const ParameterInfo& info, T& v) {
             const T before = v;
             v = static_cast<T>(v + 1);
