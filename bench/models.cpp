@@ -7,7 +7,6 @@
 #include "models/rng.hpp"
 #include "models/safety.hpp"
 #include "models/step.hpp"
-#include "traffic/scenario.hpp"
 #include "models/trajectory.hpp"
 
 #include <algorithm>
@@ -41,13 +40,13 @@ int main() {
     validate(p);
     const std::size_t steps = 9000, n = 300, U = uav_count(p);
 
-    // Vehicles: random lanes and phases on the ring, each moving at its own
-    // speed, so every step differs.
+    // Vehicles: random lanes and phases on the ring (D1: radius 637 m,
+    // lanes 3.2 m apart), each moving at its own speed, so every step differs.
     std::vector<double> vx(steps * n), vy(steps * n), speed(n), phase(n), radius(n);
     auto rng = uav_stream(12345, 99);
     for (std::size_t j = 0; j < n; ++j) {
         phase[j] = rng.next_double() * 2.0 * std::numbers::pi;
-        radius[j] = davn::traffic::ring_radius_m + davn::traffic::lane_width_m * std::floor(rng.next_double() * 3.0);
+        radius[j] = 637.0 + 3.2 * std::floor(rng.next_double() * 3.0);
         speed[j] = 20.0 + 10.0 * rng.next_double();
     }
     for (std::size_t t = 0; t < steps; ++t)

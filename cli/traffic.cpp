@@ -5,6 +5,7 @@
 #include "common/text.hpp"
 #include "pipeline/traffic.hpp"
 #include "traffic/parameters.hpp"
+#include "traffic/scenario.hpp"
 
 #include <fmt/format.h>
 
@@ -18,11 +19,15 @@
 
 namespace davn::cli {
 
+namespace fs = std::filesystem;
+
 namespace {
 
 struct TrafficArgs {
-    // Each parameter's flag as given (the table's text form), by name.
+    // Each parameter's flag as given (the table's text form), by name, and
+    // the flags given.
     std::map<std::string, std::string, std::less<>> values;
+    std::map<std::string, CLI::Option*, std::less<>> options;
     bool force = false;
     std::string out;
     std::string scenario;
@@ -31,8 +36,19 @@ struct TrafficArgs {
     std::string trace;
     std::string trace_if_missing;
 
-    traffic::Parameters parameters() const {
+    std::vector<std::string> given() const {
+        std::vector<std::string> names;
+        for (const auto& [name, option] : options)
+            if (option->count() > 0) names.push_back(name);
+        return names;
+    }
+
+    // The parameters of a run of `scenario`: UsageError for a flag of
+    // another demand kind, or a missing one.
+    traffic::Parameters parameters(const traffic::Scenario& scenario) const {
+        traffic::check_demand(scenario, given());
         traffic::Parameters p;
+        p.demand = scenario.demand;
         traffic::for_each_parameter(
             [&](const traffic::ParameterInfo& info, auto& v) {
                 if (const auto it = values.find(info.name); it != values.end() && !it->second.empty())
@@ -59,16 +75,15 @@ std::vector<std::string> command_line() {
 void add_traffic(CLI::App& app) {
     auto args = std::make_shared<TrafficArgs>();
     auto* sub = app.add_subcommand(
-        "traffic", "run SUMO on the ring scenario for one density and seed; record the run "
-                   "(fcd.xml.gz, collisions.xml, manifest.json) in RUN_DIR");
+        "traffic", "run SUMO on a scenario (default: the report's ring) for one density, scale or rate and one "
+                   "seed; record the run (fcd.xml.gz, collisions.xml, manifest.json) in RUN_DIR");
     const traffic::Parameters defaults;
     traffic::for_each_parameter(
         [&](const traffic::ParameterInfo& info, const auto& fallback) {
             auto& value = args->values[std::string(info.name)];
             auto* option = sub->add_option(fmt::format("--{}", info.name), value, std::string(info.help));
-            if (info.required) {
-                option->required();
-            } else {
+            args->options[std::string(info.name)] = option;
+            if (!info.required) {
                 value = traffic::value_text(fallback);
                 option->capture_default_str();
             }
@@ -76,7 +91,8 @@ void add_traffic(CLI::App& app) {
         defaults);
     sub->add_flag("--force", args->force, "replace an existing RUN_DIR");
     sub->add_option("--scenario", args->scenario,
-                    "scenario folder (default: scenarios/ring of davn's data folder, see DAVN_DATA_DIR)");
+                    "scenario folder of SUMO inputs, docs/SCENARIOS.md (default: scenarios/ring of davn's data "
+                    "folder, see DAVN_DATA_DIR)");
     sub->add_option("-o,--output", args->out, "the run folder to create")->required();
     sub->add_option("--expect-sumo", args->expect_sumo,
                     "fail unless SUMO reports this version (a planned job's, as 'sumo --version' prints it)");
@@ -94,7 +110,9 @@ void add_traffic(CLI::App& app) {
 
     sub->callback([args] {
         pipeline::TrafficOptions o;
-        o.run.parameters = args->parameters();
+        const auto scenario = traffic::load_scenario(args->scenario.empty() ? traffic::default_scenario_dir()
+                                                                            : fs::path(args->scenario));
+        o.run.parameters = args->parameters(scenario);
         o.run.force = args->force;
         o.run.run_dir = args->out;
         o.run.scenario_dir = args->scenario;
@@ -118,10 +136,13 @@ void add_traffic(CLI::App& app) {
             throw Error(fmt::format("traffic run failed ({}); kept for diagnosis as '{}'",
                                     r.failure, r.run_dir.string()));
         }
-        log("davn traffic: {} vehicles ({} ordinary, {} aggressive, {} emergency), {} collision "
-            "records, {:.1f} s wall; run in '{}'",
-            r.counts.total, r.counts.ordinary, r.counts.aggressive, r.counts.emergency,
-            r.collisions, r.wall_time_s, r.run_dir.string());
+        const auto vehicles = scenario.demand == traffic::Demand::scale
+                                  ? std::string("vehicles of the scenario's routes")
+                                  : fmt::format("{} vehicles ({} ordinary, {} aggressive, {} emergency)",
+                                                r.counts.total, r.counts.ordinary, r.counts.aggressive,
+                                                r.counts.emergency);
+        log("davn traffic: scenario '{}', {}, {} collision records, {:.1f} s wall; run in '{}'", scenario.name,
+            vehicles, r.collisions, r.wall_time_s, r.run_dir.string());
         if (const auto& t = result.trace) {
             log("davn traffic: trace of {} steps, {} records, {} vehicles{} ready {:.2f} s after sumo ended -> {}",
                 t->summary.steps, t->summary.records, t->vehicles,

@@ -11,6 +11,7 @@ add_library(davn_ingest STATIC
   collisions.cpp
   fcd_check.cpp
   fcd_stream.cpp
-  net.cpp)
+  net.cpp
+  trips.cpp)
 target_include_directories(davn_ingest PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(davn_ingest PUBLIC davn_common PRIVATE pugixml::static ZLIB::ZLIB PkgConfig::LIBDEFLATE PkgConfig::ISAL)

@@ -149,9 +149,15 @@ private:
         const double r = std::hypot(x, y);
         if (m_s.records == 1) {
             m_s.radius_min_m = m_s.radius_max_m = r;
+            m_s.x_min_m = m_s.x_max_m = x;
+            m_s.y_min_m = m_s.y_max_m = y;
         } else {
             m_s.radius_min_m = std::min(m_s.radius_min_m, r);
             m_s.radius_max_m = std::max(m_s.radius_max_m, r);
+            m_s.x_min_m = std::min(m_s.x_min_m, x);
+            m_s.x_max_m = std::max(m_s.x_max_m, x);
+            m_s.y_min_m = std::min(m_s.y_min_m, y);
+            m_s.y_max_m = std::max(m_s.y_max_m, y);
         }
     }
 

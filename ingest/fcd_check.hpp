@@ -19,6 +19,8 @@ struct FcdScan {
     bool intact = true;                     // false: the gzip stream is cut off or corrupt
     double radius_min_m = 0.0;              // min and max of hypot(x, y) over all records
     double radius_max_m = 0.0;              // (both 0 when there is no record)
+    double x_min_m = 0.0, y_min_m = 0.0;    // the records' extent (all 0 when
+    double x_max_m = 0.0, y_max_m = 0.0;    // there is no record)
     std::uint64_t records = 0;
     std::uint64_t bytes = 0;                // decompressed size
 };

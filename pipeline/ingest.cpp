@@ -68,6 +68,7 @@ IngestOptions ingest_options_for_run(const fs::path& run_dir) {
     // the route and type files the manifest lists.
     for (const auto& [name, digest] : manifest.files)
         if (name.ends_with(".rou.xml") || name.ends_with(".add.xml")) o.type_files.push_back(run_dir / name);
+    for (const auto& t : manifest.emergency_types) o.emergency_types.push_back(t);
     o.manifest_sha256 = sha256_file(run_dir / "manifest.json");
     o.traffic = manifest.inputs;
     return o;

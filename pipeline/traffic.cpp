@@ -8,6 +8,8 @@
 #include "ingest/gzip.hpp"
 #include "ingest/net.hpp"
 #include "ingest/source.hpp"
+#include "ingest/trips.hpp"
+#include "traffic/manifest.hpp"
 
 #include <fmt/format.h>
 
@@ -39,6 +41,7 @@ public:
         r.xml_bytes = stored.scan.bytes;
         r.radius_min_m = stored.scan.radius_min_m;
         r.radius_max_m = stored.scan.radius_max_m;
+        r.extent = {stored.scan.x_min_m, stored.scan.y_min_m, stored.scan.x_max_m, stored.scan.y_max_m};
         r.sha256 = std::move(stored.sha256);
         r.failure = std::move(stored.failure);
         return r;
@@ -56,10 +59,24 @@ public:
 
     std::string fcd_attributes() const override { return ingest::fcd_vehicle_attributes; }
 
-    std::vector<traffic::NetLane> lanes(const fs::path& net) override {
-        std::vector<traffic::NetLane> out;
-        for (auto& l : ingest::read_net_lanes(net)) out.push_back({std::move(l.id), l.length_m});
-        return out;
+    Road road(const fs::path& net) override {
+        Road road;
+        for (auto& l : ingest::read_net_lanes(net)) {
+            if (l.id.starts_with(":")) continue;
+            const auto cut = l.id.rfind('_');
+            RoadLane lane;
+            lane.edge = l.id.substr(0, cut);
+            lane.index = std::atoi(l.id.c_str() + cut + 1);
+            lane.id = std::move(l.id);
+            lane.length_m = l.length_m;
+            road.lanes.push_back(std::move(lane));
+        }
+        return road;
+    }
+
+    std::size_t set_types(const fs::path& in, const fs::path& out,
+                          const std::function<std::vector<std::string>(std::size_t)>& types) override {
+        return ingest::set_vehicle_types(in, out, types);
     }
 
     std::unique_ptr<traffic::FcdSink> open_fcd(const fs::path& fifo, const fs::path& file) override {
@@ -111,10 +128,22 @@ formats::RunRecord run_record(const traffic::RunInputs& inputs) {
 
 std::optional<traffic::RunInputs> run_inputs(const formats::RunRecord& record, const fs::path& file) {
     if (record.empty()) return std::nullopt;
+    const auto find = [&](std::string_view name) {
+        return std::find_if(record.begin(), record.end(), [&](const auto& a) { return a.name == name; });
+    };
     traffic::RunInputs in;
+    // The demand kind is the one whose parameter the record holds.
+    for (const auto d : {traffic::Demand::scale, traffic::Demand::rate})
+        if (find(traffic::attribute_name(traffic::demand_parameter(d))) != record.end()) in.parameters.demand = d;
     traffic::for_each_run_attribute(
         [&]<class T>(const std::string& name, T& v) {
-            const auto it = std::find_if(record.begin(), record.end(), [&](const auto& a) { return a.name == name; });
+            const auto it = find(name);
+            // Traces made before scenarios are of the ring and say nothing of it.
+            if (it == record.end() && name == traffic::scenario_name_attribute) return;
+            if (it == record.end() && name == traffic::scenario_replay_attribute) {
+                if constexpr (std::is_same_v<T, std::string>) v = traffic::ring_replay_defaults();
+                return;
+            }
             if (it == record.end() || !std::holds_alternative<T>(it->value)) {
                 throw Error(fmt::format("cannot read the traffic run of '{}': it has no attribute {} of the type "
                                         "this davn reads",

@@ -211,7 +211,9 @@ void check_contents(const fs::path& bag, const ReleaseRecord& rec, const std::se
             }
             const auto scenario = bag / dir / "scenario";
             if (fs::is_directory(scenario, ec)) {
-                if (const auto h = traffic::scenario_hash(scenario); h != run.inputs.scenario_sha256) {
+                const auto h = m.format == traffic::manifest_format ? traffic::load_scenario(scenario).sha256
+                                                                    : traffic::legacy_ring_hash(scenario);
+                if (h != run.inputs.scenario_sha256) {
                     wrong.push_back(fmt::format("its scenario hashes to {}, the run recorded {}", short_digest(h),
                                                 short_digest(run.inputs.scenario_sha256)));
                 }

@@ -28,7 +28,13 @@ std::string manifest_text(const Manifest& m) {
     j["netconvert"] = {{"version", m.netconvert_version}, {"program", m.netconvert_program}};
     j["command_line"] = m.command_line;
     j["job"] = m.job;
-    j["scenario"] = {{"name", "ring"}, {"sha256", m.inputs.scenario_sha256}};
+    j["scenario"] = {{"name", m.inputs.scenario_name},
+                     {"sha256", m.inputs.scenario_sha256},
+                     {"network", m.network},
+                     {"netconvert", m.netconvert_args},
+                     {"demand", to_string(p.demand)},
+                     {"emergency_types", m.emergency_types},
+                     {"replay", m.inputs.scenario_replay}};
     j["parameters"] = parameters_json(p);
     j["parameters"]["step_ms"] = step_ms;
     j["vehicles"] = {{"total", m.vehicles.total},
@@ -44,6 +50,7 @@ std::string manifest_text(const Manifest& m) {
             {"fcd_decompressed_bytes", r->fcd_decompressed_bytes},
             {"radius_min_m", r->radius_min_m},
             {"radius_max_m", r->radius_max_m},
+            {"extent_m", {r->extent.x_min_m, r->extent.y_min_m, r->extent.x_max_m, r->extent.y_max_m}},
         };
     }
     j["collision_records"] = m.collision_records;
@@ -53,6 +60,16 @@ std::string manifest_text(const Manifest& m) {
     }
     j["files"] = m.files;
     return j.dump(2) + "\n";
+}
+
+std::string ring_replay_defaults() {
+    try {
+        return load_scenario(default_scenario_dir()).replay;
+    } catch (const Error& e) {
+        throw Error(fmt::format("cannot read the ring scenario's replay defaults, which runs made before scenarios "
+                                "take: {}",
+                                e.what()));
+    }
 }
 
 Manifest read_manifest(const fs::path& run_dir) {
@@ -76,8 +93,9 @@ Manifest read_manifest(const fs::path& run_dir) {
         throw Error(fmt::format("cannot use run folder '{}': its manifest says status '{}', not 'ok'",
                                 run_dir.string(), m.status));
     }
-    const auto format = text(j, "format");
-    if (format != manifest_format && format != manifest_format_v2 && format != manifest_format_v1) {
+    const auto format = m.format = text(j, "format");
+    if (format != manifest_format && format != manifest_format_v3 && format != manifest_format_v2 &&
+        format != manifest_format_v1) {
         throw Error(fmt::format("cannot use run folder '{}': its manifest has format '{}', not '{}'",
                                 run_dir.string(), text(j, "format"), manifest_format));
     }
@@ -86,7 +104,20 @@ Manifest read_manifest(const fs::path& run_dir) {
         m.inputs.sumo_version = j.at("sumo").at("version").get<std::string>();
         m.sumo_program = text(j.at("sumo"), "program");
         m.sumo_exit_status = j.at("sumo").value("exit_status", -1);
-        m.inputs.scenario_sha256 = j.at("scenario").at("sha256").get<std::string>();
+        const auto& scenario = j.at("scenario");
+        m.inputs.scenario_sha256 = scenario.at("sha256").get<std::string>();
+        if (format == manifest_format) {
+            m.inputs.scenario_name = scenario.at("name").get<std::string>();
+            m.inputs.scenario_replay = scenario.at("replay").get<std::string>();
+            m.network = scenario.at("network").get<std::string>();
+            m.netconvert_args = scenario.at("netconvert").get<std::vector<std::string>>();
+            m.emergency_types = scenario.at("emergency_types").get<std::vector<std::string>>();
+        } else {
+            // Before scenarios every run was of the ring, with its replay defaults.
+            m.inputs.scenario_name = "ring";
+            m.inputs.scenario_replay = ring_replay_defaults();
+            m.network = "plain";
+        }
         m.job = j.at("job").get<std::string>();
         m.davn_version = text(j.value("davn", json::object()), "version");
         m.davn_commit = text(j.value("davn", json::object()), "commit");
@@ -105,6 +136,10 @@ Manifest read_manifest(const fs::path& run_dir) {
             rec.fcd_decompressed_bytes = r.value("fcd_decompressed_bytes", std::uint64_t{0});
             rec.radius_min_m = r.value("radius_min_m", 0.0);
             rec.radius_max_m = r.value("radius_max_m", 0.0);
+            if (r.contains("extent_m") && r["extent_m"].is_array() && r["extent_m"].size() == 4) {
+                const auto& e = r["extent_m"];
+                rec.extent = {e[0].get<double>(), e[1].get<double>(), e[2].get<double>(), e[3].get<double>()};
+            }
             m.recording = rec;
         }
         m.collision_records = j.value("collision_records", std::uint64_t{0});

@@ -9,17 +9,17 @@
 
 namespace davn::traffic {
 
-std::string_view vtype_id(VehicleKind kind) noexcept {
+const std::string& vtype_id(const VehicleTypes& types, VehicleKind kind) noexcept {
     switch (kind) {
-    case VehicleKind::ordinary: return "ordinary";
-    case VehicleKind::aggressive: return "aggressive";
-    case VehicleKind::emergency: return "emergency";
+    case VehicleKind::ordinary: return types.ordinary;
+    case VehicleKind::aggressive: return types.aggressive;
+    case VehicleKind::emergency: return types.emergency;
     }
-    return "ordinary";
+    return types.ordinary;
 }
 
-int vehicle_count(double density_veh_per_km) {
-    return static_cast<int>(std::llround(density_veh_per_km * ring_length_km));
+int vehicle_count(double density_veh_per_km, double length_km) {
+    return static_cast<int>(std::llround(density_veh_per_km * length_km));
 }
 
 VehicleCounts vehicle_quotas(int total, double aggressive_share, double emergency_share) {
@@ -43,16 +43,7 @@ VehicleCounts vehicle_quotas(int total, double aggressive_share, double emergenc
     return c;
 }
 
-RoutePlan plan_routes(const VehicleCounts& counts, std::uint64_t seed,
-                      const std::vector<RingEdge>& ring, int lanes) {
-    if (ring.empty() || lanes < 1) {
-        throw Error("cannot plan routes: the ring has no edges or lanes");
-    }
-    double circumference = 0.0;
-    for (const auto& e : ring) {
-        circumference += e.length_m;
-    }
-
+std::vector<VehicleKind> shuffled_kinds(const VehicleCounts& counts, std::uint64_t seed) {
     std::vector<VehicleKind> kinds;
     kinds.reserve(static_cast<std::size_t>(counts.total));
     kinds.insert(kinds.end(), static_cast<std::size_t>(counts.aggressive), VehicleKind::aggressive);
@@ -60,13 +51,26 @@ RoutePlan plan_routes(const VehicleCounts& counts, std::uint64_t seed,
     kinds.insert(kinds.end(), static_cast<std::size_t>(counts.ordinary), VehicleKind::ordinary);
     SplitMix64 rng(seed);
     detail::shuffle(kinds, rng);
+    return kinds;
+}
+
+RoutePlan plan_routes(const VehicleCounts& counts, std::uint64_t seed,
+                      const std::vector<LoopEdge>& loop, int lanes) {
+    if (loop.empty() || lanes < 1) {
+        throw Error("cannot plan routes: the loop has no edges or lanes");
+    }
+    double circumference = 0.0;
+    for (const auto& e : loop) {
+        circumference += e.length_m;
+    }
+    const auto kinds = shuffled_kinds(counts, seed);
 
     RoutePlan plan;
     plan.counts = counts;
     plan.vehicles.reserve(kinds.size());
     // Vehicle k drives on lane k mod L as the (k div L)-th of that lane's
     // n_l vehicles, which are spaced C / n_l apart (the gap across the start
-    // of the ring included); lane l is shifted by (l + 1/2) / L of its
+    // of the loop included); lane l is shifted by (l + 1/2) / L of its
     // spacing. When L divides N this is slot k at (k + 1/2) C / N.
     const auto L = static_cast<std::size_t>(lanes);
     const auto N = kinds.size();
@@ -77,8 +81,8 @@ RoutePlan plan_routes(const VehicleCounts& counts, std::uint64_t seed,
         double s = (static_cast<double>(k / L) + (static_cast<double>(lane) + 0.5) / static_cast<double>(L)) *
                    lane_spacing;
         std::size_t edge = 0;
-        while (edge + 1 < ring.size() && s >= ring[edge].length_m) {
-            s -= ring[edge].length_m;
+        while (edge + 1 < loop.size() && s >= loop[edge].length_m) {
+            s -= loop[edge].length_m;
             ++edge;
         }
         Departure d;
@@ -92,28 +96,29 @@ RoutePlan plan_routes(const VehicleCounts& counts, std::uint64_t seed,
     return plan;
 }
 
-std::string routes_xml(const RoutePlan& plan, const std::vector<RingEdge>& ring, int repeat) {
+std::string routes_xml(const RoutePlan& plan, const std::vector<LoopEdge>& loop, int repeat,
+                       const VehicleTypes& types) {
     std::string out;
     out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     out += "<!-- Written by davn traffic. Every vehicle departs at time 0 and circulates for\n"
-           "     the whole run: its route goes once round the ring from its start edge and\n"
+           "     the whole run: its route goes once round the loop from its start edge and\n"
            "     is repeated. departSpeed 0 can always be inserted at these spacings. -->\n";
     out += "<routes>\n";
-    for (std::size_t i = 0; i < ring.size(); ++i) {
+    for (std::size_t i = 0; i < loop.size(); ++i) {
         std::string edges;
-        for (std::size_t j = 0; j < ring.size(); ++j) {
+        for (std::size_t j = 0; j < loop.size(); ++j) {
             if (j > 0) {
                 edges += ' ';
             }
-            edges += ring[(i + j) % ring.size()].id;
+            edges += loop[(i + j) % loop.size()].id;
         }
-        out += fmt::format("    <route id=\"loop_{}\" edges=\"{}\" repeat=\"{}\"/>\n", ring[i].id,
+        out += fmt::format("    <route id=\"loop_{}\" edges=\"{}\" repeat=\"{}\"/>\n", loop[i].id,
                            edges, repeat);
     }
     for (const auto& v : plan.vehicles) {
         out += fmt::format("    <vehicle id=\"{}\" type=\"{}\" route=\"loop_{}\" depart=\"0.00\" "
                            "departLane=\"{}\" departPos=\"{:.2f}\" departSpeed=\"0\"/>\n",
-                           v.id, vtype_id(v.kind), ring[v.edge].id, v.lane, v.pos_m);
+                           v.id, vtype_id(types, v.kind), loop[v.edge].id, v.lane, v.pos_m);
     }
     out += "</routes>\n";
     return out;

@@ -9,16 +9,16 @@
 #include <string_view>
 #include <vector>
 
-// Route generation for the ring scenario: how many vehicles of each kind,
-// where each one starts, and the SUMO routes file that says so. Pure
-// functions; the only randomness is the seeded shuffle of kinds over the
-// start slots.
+// Demand that davn makes: how many vehicles of each kind, which vehicle is
+// of which kind, and for demand by density where each one starts on its
+// loop and the SUMO routes file that says so. Pure functions; the only
+// randomness is the seeded shuffle of kinds over the vehicles.
 namespace davn::traffic {
 
 enum class VehicleKind { ordinary, aggressive, emergency };
 
-// The vType id in data/scenarios/ring/vtypes.add.xml.
-std::string_view vtype_id(VehicleKind kind) noexcept;
+// The vType id of a kind among the scenario's types.
+const std::string& vtype_id(const VehicleTypes& types, VehicleKind kind) noexcept;
 
 struct VehicleCounts {
     int total = 0;
@@ -27,9 +27,9 @@ struct VehicleCounts {
     int emergency = 0;
 };
 
-// round(density * ring_length_km): vehicles per km of road times the ring's
-// length (D2), rounded half away from zero.
-int vehicle_count(double density_veh_per_km);
+// round(density * length_km): vehicles per km of road times the loop's
+// length (D2; the ring's 4.002 km), rounded half away from zero.
+int vehicle_count(double density_veh_per_km, double length_km);
 
 // Exact quotas: aggressive = round(aggressive_share * total), emergency =
 // round(emergency_share * total) but at most what is left, ordinary = rest.
@@ -38,7 +38,7 @@ VehicleCounts vehicle_quotas(int total, double aggressive_share, double emergenc
 struct Departure {
     std::string id;        // "v0", "v1", ... in slot order
     VehicleKind kind = VehicleKind::ordinary;
-    std::size_t edge = 0;  // index into the ring's edges
+    std::size_t edge = 0;  // index into the loop's edges
     double pos_m = 0.0;    // front bumper, metres from the edge's start
     int lane = 0;
 };
@@ -48,20 +48,25 @@ struct RoutePlan {
     std::vector<Departure> vehicles;
 };
 
-// N = counts.total vehicles on the ring at t = 0: slot k sits at ring
+// The kinds of counts.total vehicles in vehicle order: the exact quotas
+// (aggressive, emergency, ordinary) in a Fisher-Yates shuffle driven by
+// SplitMix64(seed).
+std::vector<VehicleKind> shuffled_kinds(const VehicleCounts& counts, std::uint64_t seed);
+
+// N = counts.total vehicles on the loop at t = 0: slot k sits at loop
 // distance (k + 1/2) C / N from the start of the first edge (C = sum of the
 // edge lengths) on lane k mod lanes, so every lane holds every lanes-th slot
-// and the slots are evenly spaced along the ring. The kinds (the exact
-// quotas) are assigned to the slots by a Fisher-Yates shuffle driven by
-// SplitMix64(seed).
+// and the slots are evenly spaced along the loop. Slot k's kind is
+// shuffled_kinds(counts, seed)[k].
 RoutePlan plan_routes(const VehicleCounts& counts, std::uint64_t seed,
-                      const std::vector<RingEdge>& ring, int lanes);
+                      const std::vector<LoopEdge>& loop, int lanes);
 
-// The SUMO routes file: one route per edge that goes once round the ring
+// The SUMO routes file: one route per edge that goes once round the loop
 // from that edge and is repeated `repeat` more times, and one vehicle per
 // departure, all departing at time 0 with speed 0 (always insertable; the
 // start-up transient is what --warmup is for).
-std::string routes_xml(const RoutePlan& plan, const std::vector<RingEdge>& ring, int repeat);
+std::string routes_xml(const RoutePlan& plan, const std::vector<LoopEdge>& loop, int repeat,
+                       const VehicleTypes& types);
 
 namespace detail {
 

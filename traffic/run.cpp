@@ -8,6 +8,7 @@
 #include "common/sha256.hpp"
 #include "common/text.hpp"
 #include "common/version.hpp"
+#include "traffic/demand.hpp"
 #include "traffic/manifest.hpp"
 #include "traffic/scenario.hpp"
 #include "traffic/sumo.hpp"
@@ -26,16 +27,25 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// What a run's SUMO reads beside its network: route and additional files,
+// relative to the run folder.
+struct SumoInputs {
+    std::vector<std::string> routes, additional;
+};
+
 // The exact SUMO configuration of a run (its run.sumocfg).
-std::string sumo_config(const Parameters& p, const std::string& fcd_attributes) {
+std::string sumo_config(const Parameters& p, const SumoInputs& in, const std::string& fcd_attributes) {
+    const auto scale = p.demand == Demand::scale
+                           ? fmt::format("        <scale value=\"{}\"/>\n", value_text(p.scale))
+                           : std::string();
     return fmt::format(
         R"(<?xml version="1.0" encoding="UTF-8"?>
 <!-- Written by davn traffic: the exact SUMO configuration of this run. -->
 <configuration>
     <input>
-        <net-file value="ring.net.xml"/>
-        <route-files value="routes.rou.xml"/>
-        <additional-files value="scenario/vtypes.add.xml"/>
+        <net-file value="{net}"/>
+        <route-files value="{routes}"/>
+        <additional-files value="{additional}"/>
     </input>
     <time>
         <begin value="0"/>
@@ -47,7 +57,7 @@ std::string sumo_config(const Parameters& p, const std::string& fcd_attributes) 
         <time-to-teleport value="-1"/>
         <collision.action value="warn"/>
         <collision.mingap-factor value="0"/>
-    </processing>
+{scale}    </processing>
     <random_number>
         <seed value="{seed}"/>
     </random_number>
@@ -65,6 +75,8 @@ std::string sumo_config(const Parameters& p, const std::string& fcd_attributes) 
     </report>
 </configuration>
 )",
+        fmt::arg("net", network_file_name), fmt::arg("routes", fmt::join(in.routes, ",")),
+        fmt::arg("additional", fmt::join(in.additional, ",")), fmt::arg("scale", scale),
         fmt::arg("end", seconds_text(p.warmup_ms + p.duration_ms)), fmt::arg("step", seconds_text(step_ms)),
         fmt::arg("seed", p.seed), fmt::arg("begin", seconds_text(p.warmup_ms)),
         fmt::arg("attributes", fcd_attributes), fmt::arg("fcd", fcd_fifo_name));
@@ -99,8 +111,16 @@ std::vector<std::string> last_lines(const fs::path& file, std::size_t n) {
     return lines;
 }
 
-// Why the recorded FCD is not the complete run, or nothing.
-std::optional<std::string> check_fcd(const FcdRecord& s, const Parameters& p, int vehicles) {
+// How far a recorded position may lie outside the road's box: a front
+// bumper sits on a lane's shape, which the box of the shapes holds; this
+// is rounding, and the width of lanes outside the network's boundary.
+constexpr double area_margin_m = 10.0;
+
+// Why the recorded FCD is not the complete run, or nothing. `vehicles`: how
+// many every timestep holds (demand by density), or nothing (vehicles come
+// and go). `road`: the box every position lies in.
+std::optional<std::string> check_fcd(const FcdRecord& s, const Parameters& p, std::optional<int> vehicles,
+                                     const std::optional<Area>& box) {
     if (!s.closed) {
         return "fcd.xml.gz is not closed (no </fcd-export>)";
     }
@@ -122,16 +142,23 @@ std::optional<std::string> check_fcd(const FcdRecord& s, const Parameters& p, in
             return fmt::format("timestep {} of fcd.xml.gz is at {} s, not {} s", i + 1, seconds_text(s.times_ms[i]),
                                seconds_text(want));
         }
-        if (s.vehicles[i] != static_cast<std::uint32_t>(vehicles)) {
+        if (vehicles && s.vehicles[i] != static_cast<std::uint32_t>(*vehicles)) {
             return fmt::format("timestep {} s of fcd.xml.gz holds {} vehicles, not {}", seconds_text(s.times_ms[i]),
-                               s.vehicles[i], vehicles);
+                               s.vehicles[i], *vehicles);
         }
     }
-    if (s.radius_min_m < ring_radius_m - ring_half_width_m || s.radius_max_m > ring_radius_m + ring_half_width_m) {
-        return fmt::format("fcd.xml.gz has positions {:.2f} to {:.2f} m from (0,0), outside the ring's band {:.1f} to "
-                           "{:.1f} m",
-                           s.radius_min_m, s.radius_max_m, ring_radius_m - ring_half_width_m,
-                           ring_radius_m + ring_half_width_m);
+    if (s.records == 0) {
+        return "fcd.xml.gz holds no vehicle: the demand put none on the road";
+    }
+    const auto& e = s.extent;
+    if (!box) return std::nullopt;
+    const auto& road = *box;
+    if (e.x_min_m < road.x_min_m - area_margin_m || e.y_min_m < road.y_min_m - area_margin_m ||
+        e.x_max_m > road.x_max_m + area_margin_m || e.y_max_m > road.y_max_m + area_margin_m) {
+        return fmt::format("fcd.xml.gz has positions in x {:.2f} to {:.2f} m, y {:.2f} to {:.2f} m, outside the "
+                           "road's x {:.2f} to {:.2f} m, y {:.2f} to {:.2f} m",
+                           e.x_min_m, e.x_max_m, e.y_min_m, e.y_max_m, road.x_min_m, road.x_max_m, road.y_min_m,
+                           road.y_max_m);
     }
     return std::nullopt;
 }
@@ -172,20 +199,22 @@ std::string console_extra(const std::string& console, const fs::path& dir) {
 
 namespace {
 
-using Env = std::vector<std::pair<std::string, std::optional<std::string>>>;
+using Env = Environment;
 
 // The manifest of a run about to start: its inputs and the programs that
 // make it. Refuses a planned job on a machine with another SUMO or scenario.
-Manifest start_manifest(const RunOptions& o, const fs::path& scenario, const fs::path& sumo,
+Manifest start_manifest(const RunOptions& o, const Scenario& scenario, const fs::path& sumo,
                         const fs::path& netconvert) {
     Manifest m;
     m.inputs.parameters = o.parameters;
-    m.inputs.scenario_sha256 = scenario_hash(scenario);
+    m.inputs.scenario_sha256 = scenario.sha256;
+    m.inputs.scenario_name = scenario.name;
+    m.inputs.scenario_replay = scenario.replay;
     m.inputs.sumo_version = program_version(sumo);
     if (!o.expect_scenario_sha256.empty() && o.expect_scenario_sha256 != m.inputs.scenario_sha256) {
         throw Error(fmt::format("this job was planned for the scenario with sha256 {}, but the scenario at '{}' "
                                 "has {}: plan the sweep again on this machine, or give it the planned scenario",
-                                o.expect_scenario_sha256, scenario.string(), m.inputs.scenario_sha256));
+                                o.expect_scenario_sha256, scenario.dir.string(), m.inputs.scenario_sha256));
     }
     if (!o.expect_sumo_version.empty() && o.expect_sumo_version != m.inputs.sumo_version) {
         throw Error(fmt::format("this job was planned for '{}', but '{}' is '{}': plan the sweep again on this "
@@ -200,8 +229,9 @@ Manifest start_manifest(const RunOptions& o, const fs::path& scenario, const fs:
     m.command_line = o.command_line;
     m.job = job_key(m.inputs);
     m.clock = fmt::format("{} UTC (libfaketime)", frozen_clock);
-    m.vehicles = vehicle_quotas(vehicle_count(o.parameters.density_veh_per_km), o.parameters.aggressive_share,
-                                o.parameters.emergency_share);
+    m.network = to_string(scenario.network);
+    m.netconvert_args = scenario.netconvert_args;
+    m.emergency_types = scenario.emergency_types;
     return m;
 }
 
@@ -217,35 +247,66 @@ Env sumo_env() {
     return env;
 }
 
-// The scenario's files, its network (netconvert), the routes and SUMO's
+// The box every recorded position lies in: the road's area and its lanes'
+// shapes.
+Area road_box(const Road& road) {
+    Area box = road.area;
+    for (const auto& l : road.lanes) {
+        for (std::size_t i = 0; i < l.x_m.size(); ++i) {
+            box.x_min_m = std::min(box.x_min_m, l.x_m[i]);
+            box.x_max_m = std::max(box.x_max_m, l.x_m[i]);
+            box.y_min_m = std::min(box.y_min_m, l.y_m[i]);
+            box.y_max_m = std::max(box.y_max_m, l.y_m[i]);
+        }
+    }
+    return box;
+}
+
+// What the run check holds the FCD to.
+struct Expected {
+    std::optional<int> vehicles;  // in every timestep
+    std::optional<Area> box;      // holds every position; none for a road without shapes
+};
+
+// The scenario's files, its network (netconvert), the demand and SUMO's
 // configuration in the run folder `dir`; why not, or nothing.
-std::optional<std::string> prepare_inputs(const fs::path& dir, const fs::path& scenario, const fs::path& netconvert,
-                                          const Env& env, const Parameters& p, const VehicleCounts& counts,
-                                          RunReader& reader) {
-    fs::create_directory(dir / "scenario");
-    for (const char* name : scenario_files) {
-        fs::copy_file(scenario / name, dir / "scenario" / name);
+std::optional<std::string> prepare_inputs(const fs::path& dir, const Scenario& scenario, const fs::path& netconvert,
+                                          const Env& env, const Parameters& p, RunReader& reader, Manifest& manifest,
+                                          Expected& expected) {
+    for (const auto& name : scenario.files) {
+        const auto to = dir / "scenario" / name;
+        fs::create_directories(to.parent_path());
+        fs::copy_file(scenario.dir / name, to);
     }
-    Command nc;
-    nc.program = netconvert;
-    nc.args = netconvert_options();
-    nc.cwd = dir;
-    nc.env = env;
-    const auto built = capture(nc);
-    write_file(dir / "netconvert.log", built.output);
-    if (!built.status.ok()) {
-        return fmt::format("netconvert exited with status {}", built.status.shell_code());
+    if (scenario.network == NetworkKind::net) {
+        fs::copy_file(scenario.dir / scenario.network_files.front(), dir / network_file_name);
+    } else {
+        Command nc;
+        nc.program = netconvert;
+        const auto home = sumo_home().string();
+        for (auto a : scenario.netconvert_args) {
+            if (const auto at = a.find("${SUMO_HOME}"); at != std::string::npos) a.replace(at, 12, home);
+            nc.args.push_back(std::move(a));
+        }
+        nc.cwd = dir;
+        nc.env = env;
+        const auto built = capture(nc);
+        write_file(dir / "netconvert.log", built.output);
+        if (!built.status.ok()) {
+            return fmt::format("netconvert exited with status {} on the network of scenario '{}'",
+                               built.status.shell_code(), scenario.name);
+        }
     }
-    const auto ring = ring_from_lanes(reader.lanes(dir / "ring.net.xml"), dir / "ring.net.xml");
-    double circumference = 0.0;
-    for (const auto& e : ring) {
-        circumference += e.length_m;
-    }
-    const double end_s = static_cast<double>(p.warmup_ms + p.duration_ms) / 1000.0;
-    const int repeat = static_cast<int>(std::ceil(end_s * max_vehicle_speed_mps / circumference)) + 1;
-    const auto plan = plan_routes(counts, p.seed, ring, ring_lanes);
-    write_file(dir / "routes.rou.xml", routes_xml(plan, ring, repeat));
-    write_file(dir / "run.sumocfg", sumo_config(p, reader.fcd_attributes()));
+    const auto road = reader.road(dir / network_file_name);
+    if (road.lanes.empty()) return fmt::format("the network of scenario '{}' has no lane", scenario.name);
+    if (!road.lanes.front().x_m.empty()) expected.box = road_box(road);
+    Demanded demand;
+    const auto failure = make_demand(scenario, p, road, dir, env, reader, demand);
+    if (demand.counts) manifest.vehicles = *demand.counts;
+    if (failure) return failure;
+    if (demand.constant_vehicles) expected.vehicles = demand.counts->total;
+    write_file(dir / "run.sumocfg",
+               sumo_config(p, SumoInputs{demand.route_files, demand.additional_files}, reader.fcd_attributes()));
     return std::nullopt;
 }
 
@@ -261,6 +322,7 @@ Recording recording_of(const FcdRecord& fcd) {
     r.fcd_decompressed_bytes = fcd.xml_bytes;
     r.radius_min_m = fcd.radius_min_m;
     r.radius_max_m = fcd.radius_max_m;
+    r.extent = fcd.extent;
     return r;
 }
 
@@ -269,7 +331,7 @@ Recording recording_of(const FcdRecord& fcd) {
 // `forward` passes signals on to SUMO from its start until the run is
 // recorded.
 std::optional<std::string> run_sumo(const RunOptions& o, const fs::path& dir, const fs::path& sumo, const Env& env,
-                                    RunReader& reader, Manifest& manifest, RunResult& result,
+                                    RunReader& reader, Manifest& manifest, RunResult& result, const Expected& expected,
                                     std::map<std::string, std::string>& known_digests,
                                     std::optional<SignalForward>& forward) {
     const auto& p = o.parameters;
@@ -325,7 +387,7 @@ std::optional<std::string> run_sumo(const RunOptions& o, const fs::path& dir, co
         failure = stored.failure;
     } else {
         manifest.recording = recording_of(stored);
-        failure = check_fcd(stored, p, result.counts.total);
+        failure = check_fcd(stored, p, expected.vehicles, expected.box);
     }
     // After the reason above, which a failure to write this must not hide.
     if (const auto extra = console_extra(console, dir); !extra.empty()) {
@@ -337,11 +399,26 @@ std::optional<std::string> run_sumo(const RunOptions& o, const fs::path& dir, co
     return failure ? failure : collisions;
 }
 
+// A message of SUMO, netconvert or davn about a file of the run folder
+// `dir`, naming the user's file instead: scenario/NAME is the scenario's
+// NAME, and a network used as it is the scenario's.
+std::string in_user_terms(std::string text, const fs::path& dir, const Scenario& s) {
+    const auto replace_all = [&](const std::string& from, const std::string& to) {
+        for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+            text.replace(at, from.size(), to);
+    };
+    replace_all((dir / "").string(), "");
+    replace_all("scenario/", (s.dir / "").string());
+    if (s.network == NetworkKind::net) replace_all(network_file_name, (s.dir / s.network_files.front()).string());
+    return text;
+}
+
 // Writes the manifest and commits the run folder, or keeps it as
 // RUN_DIR.failed with the last lines of its logs.
-void record(const RunOptions& o, AtomicOutput& out, Manifest& manifest, RunResult& result,
-            const std::optional<std::string>& failure, const std::map<std::string, std::string>& known_digests) {
+void record(const RunOptions& o, const Scenario& scenario, AtomicOutput& out, Manifest& manifest, RunResult& result,
+            std::optional<std::string> failure, const std::map<std::string, std::string>& known_digests) {
     const fs::path dir = out.temp_path();
+    if (failure) failure = in_user_terms(*failure, dir, scenario);
     manifest.collision_records = result.collisions;
     result.ok = !failure.has_value();
     manifest.status = result.ok ? "ok" : "failed";
@@ -365,12 +442,13 @@ void record(const RunOptions& o, AtomicOutput& out, Manifest& manifest, RunResul
         result.run_dir = o.run_dir;
         return;
     }
-    for (const char* log : {"sumo.log", "sumo-console.log", "netconvert.log"}) {
+    for (const char* log : {"sumo.log", "sumo-console.log", "randomTrips.log", "netconvert.log"}) {
         result.log_tail = last_lines(dir / log, 15);
         if (!result.log_tail.empty()) {
             break;
         }
     }
+    for (auto& line : result.log_tail) line = in_user_terms(std::move(line), dir, scenario);
     fs::path failed = o.run_dir;
     failed += ".failed";
     out.keep_as(failed);
@@ -385,7 +463,11 @@ RunResult run_traffic(const RunOptions& o, RunReader& reader) {
         throw UsageError("missing -o RUN_DIR");
     }
     const auto wall_start = std::chrono::steady_clock::now();
-    const fs::path scenario = o.scenario_dir.empty() ? default_scenario_dir() : o.scenario_dir;
+    const auto scenario = load_scenario(o.scenario_dir.empty() ? default_scenario_dir() : o.scenario_dir);
+    if (o.parameters.demand != scenario.demand) {
+        throw UsageError(fmt::format("scenario '{}' takes its demand by {}, not by {}", scenario.name,
+                                     to_string(scenario.demand), to_string(o.parameters.demand)));
+    }
     const fs::path sumo = require_sumo();
     const fs::path netconvert = require_netconvert();
     Manifest manifest = start_manifest(o, scenario, sumo, netconvert);
@@ -400,7 +482,6 @@ RunResult run_traffic(const RunOptions& o, RunReader& reader) {
     const fs::path dir = out.temp_path();
 
     RunResult result;
-    result.counts = manifest.vehicles;
     const auto env = sumo_env();
     std::optional<std::string> failure;
     std::map<std::string, std::string> known_digests;
@@ -408,9 +489,11 @@ RunResult run_traffic(const RunOptions& o, RunReader& reader) {
     // scheduler's time-out) ends the run as failed, with the reason.
     std::optional<SignalForward> forward;
     try {
-        failure = prepare_inputs(dir, scenario, netconvert, env, o.parameters, result.counts, reader);
+        Expected expected;
+        failure = prepare_inputs(dir, scenario, netconvert, env, o.parameters, reader, manifest, expected);
+        result.counts = manifest.vehicles;
         if (!failure) {
-            failure = run_sumo(o, dir, sumo, env, reader, manifest, result, known_digests, forward);
+            failure = run_sumo(o, dir, sumo, env, reader, manifest, result, expected, known_digests, forward);
         }
     } catch (const std::exception& e) {
         failure = failure ? fmt::format("{}; {}", *failure, e.what()) : e.what();
@@ -420,7 +503,7 @@ RunResult run_traffic(const RunOptions& o, RunReader& reader) {
             failure = fmt::format("stopped by {} after sumo ended", ExitStatus{-1, s}.text());
     }
     result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    record(o, out, manifest, result, failure, known_digests);
+    record(o, scenario, out, manifest, result, failure, known_digests);
     return result;
 }
 

@@ -1,19 +1,22 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// One SUMO run of the ring scenario for one (density, seed), recorded in a
-// run folder with its manifest (docs/TRAFFIC.md).
+// One SUMO run of a scenario for one set of parameters (a density, scale or
+// rate, and a seed), recorded in a run folder with its manifest
+// (docs/TRAFFIC.md, docs/SCENARIOS.md).
 //
 // traffic/ starts SUMO and records the run; reading SUMO's XML is ingest's.
 // A run reaches what it reads through RunReader, which pipeline/ gives it
 // (pipeline/traffic.hpp).
 
+#include "common/road.hpp"
 #include "traffic/parameters.hpp"
 #include "traffic/routes.hpp"
 
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -36,6 +39,7 @@ struct FcdRecord {
     std::uint64_t records = 0;
     std::uint64_t xml_bytes = 0;
     double radius_min_m = 0.0, radius_max_m = 0.0;  // of hypot(x, y) over all records
+    Area extent;                          // of x, y over all records
     std::string sha256;                   // of fcd.xml.gz, once written
     std::optional<std::string> failure;   // the bytes could not be read, scanned or stored
 };
@@ -51,19 +55,19 @@ public:
     virtual FcdRecord finish() = 0;
 };
 
-// A lane of the network netconvert wrote.
-struct NetLane {
-    std::string id;  // "north_0"
-    double length_m = 0.0;
-};
-
-// What a run reads of SUMO's files.
+// What a run reads and rewrites of SUMO's files.
 class RunReader {
 public:
     virtual ~RunReader() = default;
     // SUMO's --fcd-output.attributes: what the FCD must hold.
     virtual std::string fcd_attributes() const = 0;
-    virtual std::vector<NetLane> lanes(const std::filesystem::path& net) = 0;
+    // The network's road (D31): its non-internal lanes and area.
+    virtual Road road(const std::filesystem::path& net) = 0;
+    // Copies the SUMO routes file `in` to `out` with the type of its i-th
+    // <trip> or <vehicle> set to types(n)[i], n being how many it holds;
+    // returns n.
+    virtual std::size_t set_types(const std::filesystem::path& in, const std::filesystem::path& out,
+                                  const std::function<std::vector<std::string>(std::size_t n)>& types) = 0;
     // Makes `fifo` a FIFO and stores what SUMO writes into it as `file`.
     virtual std::unique_ptr<FcdSink> open_fcd(const std::filesystem::path& fifo,
                                               const std::filesystem::path& file) = 0;

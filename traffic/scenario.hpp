@@ -1,12 +1,18 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// The ring scenario (report §3.1, D1, D2): its input files, how netconvert
-// turns them into a network, and the numbers the run check holds a run to.
+// A scenario: a folder of standard SUMO inputs (docs/SCENARIOS.md). Its
+// network is one *.net.xml, or plain XML (*.nod.xml + *.edg.xml, optional
+// *.con.xml and *.typ.xml), or one OpenStreetMap *.osm; its demand its own
+// *.rou.xml, or what davn makes (density on a loop, trips at a rate); an
+// optional scenario.toml says what SUMO's files cannot.
 
-#include <array>
+#include "common/road.hpp"
+#include "traffic/parameters.hpp"
+
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,47 +22,91 @@ namespace davn::traffic {
 // D2: SUMO's step, the report's sampling period.
 inline constexpr std::int64_t step_ms = 400;
 
-// D1: the road. The scenario files draw it; these are what a recorded run
-// is checked against: every front bumper within the carriageway's band,
-// the middle line plus or minus half of the lanes.
-inline constexpr double ring_radius_m = 637.0;
-inline constexpr int ring_lanes = 3;
-inline constexpr double lane_width_m = 3.2;
-inline constexpr double ring_half_width_m = 0.5 * ring_lanes * lane_width_m;
-// 2 pi 637 m as the report rounds it: vehicles = round(density * 4.002).
-inline constexpr double ring_length_km = 4.002;
-
-// The scenario's input files, copied into RUN_DIR/scenario/.
-inline constexpr std::array<const char*, 3> scenario_files = {"ring.nod.xml", "ring.edg.xml", "vtypes.add.xml"};
-// The ring's edges in driving order (ring.edg.xml).
-inline constexpr std::array<const char*, 2> ring_edge_ids = {"north", "south"};
-
-// No vType goes faster (vtypes.add.xml sets maxSpeed to at most this): it
-// bounds how many times a route must repeat to last the run.
+// No vType of davn's goes faster (vtypes.add.xml sets maxSpeed to at most
+// this): it bounds how many times a loop route must repeat to last the run.
 inline constexpr double max_vehicle_speed_mps = 200.0 / 3.6;
 
-// netconvert's arguments, run in the run folder (part of the scenario hash).
-const std::vector<std::string>& netconvert_options();
+// The scenario description's file name, and the name davn's vehicle types
+// have in a run folder that needs them.
+inline constexpr const char* scenario_file_name = "scenario.toml";
+inline constexpr const char* default_vtypes_file_name = "vtypes.add.xml";
+
+enum class NetworkKind { net, plain, osm };
+std::string_view to_string(NetworkKind k) noexcept;  // "net" | "plain" | "osm"
+
+// The vType ids davn gives the vehicles of demand it makes, by kind.
+struct VehicleTypes {
+    std::string ordinary = "ordinary", aggressive = "aggressive", emergency = "emergency";
+};
+
+struct Scenario {
+    std::filesystem::path dir;
+    std::string name;         // scenario.toml's name, else the folder's name
+    std::string description;
+    // Every regular file of the folder (subfolders too, hidden ones not), by
+    // path relative to it, in byte order: what a run copies and the hash covers.
+    std::vector<std::string> files;
+
+    NetworkKind network = NetworkKind::plain;
+    std::vector<std::string> network_files;  // net: the .net.xml; plain: .nod, .edg[, .con, .typ]; osm: the .osm
+    std::vector<std::string> route_files;       // *.rou.xml
+    std::vector<std::string> additional_files;  // *.add.xml
+
+    Demand demand = Demand::density;
+    // Demand by density: the closed loop of edges every vehicle circulates
+    // on, and its length as the amount's unit (default: the loop's lane 0
+    // lengths in the network).
+    std::vector<std::string> loop_edges;
+    std::optional<double> loop_length_km;
+    VehicleTypes vehicle_types;
+    // Types whose vehicles count as emergency beside vClass="emergency" (D2).
+    std::vector<std::string> emergency_types;
+
+    // netconvert's arguments, run in the run folder (inputs under scenario/),
+    // with "${SUMO_HOME}" for SUMO's data folder; empty for a .net.xml.
+    std::vector<std::string> netconvert_args;
+    // The replay defaults of scenario.toml's [replay] table, as TOML text.
+    std::string replay;
+
+    // sha256 over the files (name and digest) and the netconvert arguments:
+    // two runs with equal hashes drive SUMO from the same inputs.
+    std::string sha256;
+};
+
+// Reads the scenario folder `dir`; davn::Error naming the folder or file
+// (and line) for a folder without a network, with two, a scenario.toml
+// that is not valid, or demand that cannot be made.
+Scenario load_scenario(const std::filesystem::path& dir);
+
+// The scenario hash of a ring run made before scenarios (manifests before
+// davn-traffic-run/4): its three files and netconvert options, under the
+// folder `dir` (a run folder's scenario/).
+std::string legacy_ring_hash(const std::filesystem::path& dir);
 
 // The ring scenario of davn's data folder (data_dir()/scenarios/ring).
 std::filesystem::path default_scenario_dir();
 
-// sha256 over the scenario's input files (name and content, in name order)
-// and the netconvert options: two runs with equal hashes drive SUMO from
-// the same road and vehicle types.
-std::string scenario_hash(const std::filesystem::path& scenario_dir);
+// davn's vehicle types, the report's (D2): the ring's vtypes.add.xml, which
+// demand davn makes uses in a scenario without *.add.xml of its own.
+std::filesystem::path default_vtypes_file();
+// Whether a run of `s` uses them (part of the scenario's hash then).
+bool uses_default_vtypes(const Scenario& s);
 
-// One edge of the ring in driving order, with its lane length from the net.
-struct RingEdge {
+// What a run of `parameters` needs and the scenario does not give, or a
+// parameter of another demand kind given (its flag named in `given`):
+// davn::UsageError naming the scenario and the parameter it takes.
+void check_demand(const Scenario& s, const std::vector<std::string>& given);
+
+// One edge of a loop in driving order, with its lane 0 length and lanes
+// from the network.
+struct LoopEdge {
     std::string id;
     double length_m = 0.0;
+    int lanes = 1;
 };
 
-struct NetLane;
-
-// The ring's edges with the length of their lane 0, from the lanes of the
-// network `net` that netconvert wrote; davn::Error naming the net when one
-// is missing.
-std::vector<RingEdge> ring_from_lanes(const std::vector<NetLane>& lanes, const std::filesystem::path& net);
+// The scenario's loop edges on its network's road; davn::Error naming the
+// edge and scenario.toml for one the road lacks.
+std::vector<LoopEdge> loop_on_road(const Scenario& s, const Road& road);
 
 } // namespace davn::traffic

@@ -30,6 +30,36 @@ fs::path require(const char* name, const char* env) {
 fs::path require_sumo() { return require("sumo", "DAVN_SUMO"); }
 fs::path require_netconvert() { return require("netconvert", "DAVN_NETCONVERT"); }
 
+fs::path sumo_home() {
+    std::error_code ec;
+    if (const char* home = std::getenv("SUMO_HOME"); home != nullptr && *home != '\0') {
+        if (!fs::is_directory(home, ec)) throw Error(fmt::format("cannot use SUMO_HOME='{}': no such folder", home));
+        return home;
+    }
+    if (fs::is_directory("/usr/share/sumo", ec)) return "/usr/share/sumo";
+    throw Error("cannot find SUMO's data folder (SUMO_HOME, or /usr/share/sumo); install it with 'apt-get install "
+                "sumo sumo-tools' or 'make deps', or set SUMO_HOME");
+}
+
+fs::path require_random_trips() {
+    std::error_code ec;
+    if (const char* given = std::getenv("DAVN_RANDOM_TRIPS"); given != nullptr && *given != '\0') {
+        if (!fs::is_regular_file(given, ec))
+            throw Error(fmt::format("cannot use DAVN_RANDOM_TRIPS='{}': no such file", given));
+        return given;
+    }
+    const auto script = sumo_home() / "tools" / "randomTrips.py";
+    if (!fs::is_regular_file(script, ec)) {
+        throw Error(fmt::format("cannot find SUMO's randomTrips.py ('{}'), which makes the trips of demand by rate; "
+                                "install it with 'apt-get install sumo-tools' or 'make deps', or name a copy with "
+                                "DAVN_RANDOM_TRIPS",
+                                script.string()));
+    }
+    return script;
+}
+
+fs::path require_python() { return require("python3", "DAVN_PYTHON"); }
+
 std::string program_version(const fs::path& program) {
     Command c;
     c.program = program;
@@ -44,7 +74,7 @@ std::string program_version(const fs::path& program) {
 
 std::string sumo_version() { return program_version(require_sumo()); }
 
-std::vector<std::pair<std::string, std::optional<std::string>>> frozen_clock_env() {
+Environment frozen_clock_env() {
     fs::path lib;
     std::error_code ec;
     if (const char* given = std::getenv("DAVN_FAKETIME_LIB"); given != nullptr && *given != '\0') {

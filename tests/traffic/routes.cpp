@@ -25,9 +25,9 @@ namespace {
 
 // Two half rings as netconvert builds them from data/scenarios/ring: lane
 // length 2001.17 m each (read off ring.net.xml).
-std::vector<RingEdge> test_ring() { return {{"north", 2001.17}, {"south", 2001.17}}; }
+std::vector<LoopEdge> test_ring() { return {{"north", 2001.17, 3}, {"south", 2001.17, 3}}; }
 
-double ring_position(const Departure& d, const std::vector<RingEdge>& ring) {
+double ring_position(const Departure& d, const std::vector<LoopEdge>& ring) {
     double s = d.pos_m;
     for (std::size_t i = 0; i < d.edge; ++i) {
         s += ring[i].length_m;
@@ -63,15 +63,17 @@ TEST_CASE("unit_interval maps the top 53 bits to 0 <= u < 1", "[traffic][routes]
     CHECK(davn::unit_interval(~std::uint64_t{0}) < 1.0);  // (2^53 - 1) / 2^53
 }
 
-TEST_CASE("vehicle_count is round(density * 4.002)", "[traffic][routes]") {
-    // Hand calculations: 75 * 4.002 = 300.15, 25 * 4.002 = 100.05,
-    // 10 * 4.002 = 40.02, 100 * 4.002 = 400.2, 0.125 * 4.002 = 0.50025.
-    CHECK(vehicle_count(75) == 300);
-    CHECK(vehicle_count(25) == 100);
-    CHECK(vehicle_count(10) == 40);
-    CHECK(vehicle_count(100) == 400);
-    CHECK(vehicle_count(0.125) == 1);
-    CHECK(vehicle_count(0.1) == 0);  // 0.4002
+TEST_CASE("vehicle_count is round(density * length)", "[traffic][routes]") {
+    // Hand calculations on the ring's 4.002 km: 75 * 4.002 = 300.15,
+    // 25 * 4.002 = 100.05, 10 * 4.002 = 40.02, 100 * 4.002 = 400.2,
+    // 0.125 * 4.002 = 0.50025; on 2.5 km, 10 * 2.5 = 25.
+    CHECK(vehicle_count(75, 4.002) == 300);
+    CHECK(vehicle_count(25, 4.002) == 100);
+    CHECK(vehicle_count(10, 4.002) == 40);
+    CHECK(vehicle_count(100, 4.002) == 400);
+    CHECK(vehicle_count(0.125, 4.002) == 1);
+    CHECK(vehicle_count(0.1, 4.002) == 0);  // 0.4002
+    CHECK(vehicle_count(10, 2.5) == 25);
 }
 
 TEST_CASE("quotas are exact and sum to the total", "[traffic][routes]") {
@@ -191,12 +193,13 @@ TEST_CASE("routes_xml writes looping routes and every departure",
           "[traffic][routes]") {
     const auto ring = test_ring();
     const auto plan = plan_routes(vehicle_quotas(4, 0.25, 0.25), 3, ring, 3);
-    const auto xml = routes_xml(plan, ring, 12);
+    const VehicleTypes types;
+    const auto xml = routes_xml(plan, ring, 12, types);
     CHECK_THAT(xml, Catch::Contains(R"(<route id="loop_north" edges="north south" repeat="12"/>)"));
     CHECK_THAT(xml, Catch::Contains(R"(<route id="loop_south" edges="south north" repeat="12"/>)"));
     for (const auto& d : plan.vehicles) {
         CHECK_THAT(xml, Catch::Contains("<vehicle id=\"" + d.id + "\" type=\"" +
-                                        std::string(vtype_id(d.kind)) + "\""));
+                                        vtype_id(types, d.kind) + "\""));
     }
     // Vehicle 3 of 4 is the second of lane 0's two vehicles on a 4002.34 m ring:
     // (1 + 0.5 / 3) * 2001.17 = 2334.70 m, i.e. 333.53 m into the second edge.
@@ -213,9 +216,6 @@ TEST_CASE("validate names the bad argument", "[traffic]") {
     auto b = o;
     b.density_veh_per_km = 0;
     expect(b, "invalid --density 0: must be a number above 0");
-    b = o;
-    b.density_veh_per_km = 0.1;
-    expect(b, "invalid --density 0.1: gives no vehicle on the 4.002 km ring");
     b = o;
     b.aggressive_share = 1.5;
     expect(b, "invalid --aggressive 1.5: must lie in [0, 1]");
@@ -240,25 +240,8 @@ TEST_CASE("validate names the bad argument", "[traffic]") {
     expect(b, "invalid --seed 2147483648: SUMO takes seeds from 0 to 2147483647");
 }
 
-TEST_CASE("scenario_hash follows the scenario files", "[traffic]") {
-    davn::test::TempDir tmp("davn-scenario");
-    // The sources' copy: data_dir() looks beside the running binary, this test.
-    const auto src = davn::test::source_dir() / "data/scenarios/ring";
-    for (const char* f : {"ring.nod.xml", "ring.edg.xml", "vtypes.add.xml"}) {
-        fs::copy_file(src / f, tmp.path() / f);
-    }
-    const auto h = scenario_hash(src);
-    CHECK(h.size() == 64);
-    CHECK(scenario_hash(tmp.path()) == h);
-    davn::test::write_file(tmp / "vtypes.add.xml",
-                           davn::test::read_file(tmp / "vtypes.add.xml") + "\n");
-    CHECK(scenario_hash(tmp.path()) != h);
-    fs::remove(tmp / "ring.nod.xml");
-    CHECK_THROWS_AS(scenario_hash(tmp.path()), davn::Error);
-}
-
 TEST_CASE("job_key changes with every input", "[traffic]") {
-    RunInputs in{{75, 1}, "SUMO 1.15.0", "abc"};
+    RunInputs in{{Demand::density, 75, 1.0, 0.0, 1}, "SUMO 1.15.0", "abc"};
     const auto k = job_key(in);
     // sha256sum of the key text docs/TRAFFIC.md gives, for these inputs
     // (density 75 and the default shares as %.17g: 75, 0.14999999999999999,
@@ -315,7 +298,7 @@ TEST_CASE("a manifest reads back as written", "[traffic]") {
     davn::test::TempDir tmp("davn-manifest");
     Manifest m;
     m.status = "ok";
-    m.inputs = {{25, 5, 60'000, 800, 0.2, 0.05}, "SUMO x", "s"};
+    m.inputs = {{Demand::density, 25, 1.0, 0.0, 5, 60'000, 800, 0.2, 0.05}, "SUMO x", "s"};
     m.job = job_key(m.inputs);
     m.vehicles = {100, 75, 20, 5};
     m.recording = Recording{150, 800, 60'400, 15000, 123, 633.8, 640.2};
