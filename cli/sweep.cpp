@@ -112,7 +112,8 @@ void add_sweep(CLI::App& app) {
             if (!a->output.empty()) spec->output_dir = a->output;
             if (!a->store.empty()) spec->store_dir = a->store;
             const auto sumo = traffic::sumo_version();
-            const auto scenario = traffic::scenario_hash(traffic::default_scenario_dir());
+            const auto scenario =
+                traffic::load_scenario(spec->scenario.empty() ? traffic::default_scenario_dir() : spec->scenario).sha256;
             plan = pipeline::plan_sweep(*spec, sumo, scenario);
             out = spec->output_dir;
             if (a->status || a->list || a->index) {

@@ -140,7 +140,8 @@ void write_plan_json(std::ostream& to, const SweepPlan& plan, const fs::path& da
         {"scenario_sha256", plan.scenario_sha256},
         {"sweep_file", plan.sweep_file.string()},
         {"base_config", plan.base_config.empty() ? json(nullptr) : json(plan.base_config.string())}};
-    // Only a sweep with a [split] has one: older plans read the same.
+    // Only a sweep with a [split] or a scenario has one: older plans read the same.
+    if (!plan.scenario.empty()) header.emplace_back("scenario", plan.scenario.string());
     if (!plan.split.empty()) header.emplace_back("split", split_json(plan.split));
     to << "{\n";
     for (const auto& [k, v] : header) to << fmt::format("  {}: {},\n", json(k).dump(), v.dump());
@@ -245,6 +246,7 @@ SweepPlan read_plan(const fs::path& jobs_json) {
         plan.scenario_sha256 = j.at("scenario_sha256").get<std::string>();
         plan.sweep_file = j.at("sweep_file").get<std::string>();
         if (!j.at("base_config").is_null()) plan.base_config = j.at("base_config").get<std::string>();
+        if (j.contains("scenario")) plan.scenario = j.at("scenario").get<std::string>();
         if (j.contains("split")) {
             for (const char* name : {"train", "val", "test"}) {
                 if (j.at("split").contains(name)) {

@@ -56,6 +56,9 @@ struct SweepPlan {
     std::filesystem::path store;        // relative to the output folder; "." by default
     std::string sumo_version;           // what the traffic keys were planned for
     std::string scenario_sha256;
+    // The scenario's copy under sweep/scenarios/, relative, that traffic jobs run;
+    // empty: davn's ring, from its data folder.
+    std::filesystem::path scenario;
     std::filesystem::path sweep_file;   // the copies under sweep/, relative
     std::filesystem::path base_config;  // empty: the built-in defaults
     Split split;                        // empty: the sweep declares none

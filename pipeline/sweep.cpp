@@ -13,6 +13,7 @@
 #include "models/version.hpp"
 #include "pipeline/config.hpp"
 #include "traffic/parameters.hpp"
+#include "traffic/scenario.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -144,18 +145,35 @@ Error traffic_problem(const SweepSpec& spec, const traffic::Problem& p) {
 }
 
 // [traffic]: every combination of the parameters' values, the table's first
-// parameter varying slowest; a missing key is the parameter's default.
-std::vector<traffic::Parameters> traffic_runs(const toml::table& tr, const fs::path& file) {
-    std::vector<std::string> keys;
+// parameter varying slowest; a missing key is the parameter's default. Only
+// the parameters of the scenario's demand kind are taken.
+std::vector<traffic::Parameters> traffic_runs(const toml::table& tr, const fs::path& file,
+                                              const traffic::Scenario& scenario) {
+    std::vector<std::string> keys{"scenario"};
     for (const auto& info : traffic::parameter_infos()) keys.emplace_back(info.sweep_key);
     check_keys(tr, keys, "traffic.", file);
-    std::vector<traffic::Parameters> runs{traffic::Parameters{}};
+    traffic::Parameters first;
+    first.demand = scenario.demand;
+    std::vector<traffic::Parameters> runs{first};
+    const auto& takes = traffic::demand_parameter(scenario.demand);
     traffic::for_each_parameter(
         [&]<class T>(const traffic::Parameter<T>& info, const T&) {
             const std::string key(info.sweep_key);
+            const bool applies = traffic::applies(info, scenario.demand);
+            if (!applies) {
+                if (const auto* n = tr.get(key)) {
+                    throw Error(fmt::format("'traffic.{}' at {} does not apply to scenario '{}', whose demand is by "
+                                            "{}: give 'traffic.{}'",
+                                            key, place(file, n->source()), scenario.name,
+                                            traffic::to_string(scenario.demand), takes.sweep_key));
+                }
+                return;
+            }
             const auto nodes = value_nodes(tr, key, "traffic.", file);
             if (nodes.empty()) {
-                if (info.required) throw Error(fmt::format("missing 'traffic.{}' in {}", key, file.string()));
+                if (info.required)
+                    throw Error(fmt::format("missing 'traffic.{}' in {}: scenario '{}' takes its demand by {}", key,
+                                            file.string(), scenario.name, traffic::to_string(scenario.demand)));
                 return;
             }
             std::vector<traffic::Parameters> next;
@@ -266,7 +284,17 @@ SweepSpec load_sweep(const fs::path& path) {
     const toml::table empty;
     const auto* traffic = doc["traffic"].as_table();
     const auto& tr = traffic != nullptr ? *traffic : empty;
-    s.runs = traffic_runs(tr, path);
+    if (const auto* n = tr.get("scenario")) {
+        const auto dir = n->value<std::string>();
+        if (!dir) {
+            throw Error(fmt::format("wrong type for 'traffic.scenario' at {}: expected the scenario folder as a string",
+                                    place(path, n->source())));
+        }
+        s.scenario = path.parent_path() / *dir;
+    }
+    const auto scenario =
+        traffic::load_scenario(s.scenario.empty() ? traffic::default_scenario_dir() : s.scenario);
+    s.runs = traffic_runs(tr, path, scenario);
     for (const auto& [k, node] : tr) {
         s.traffic_places[std::string(k.str())] = place(path, node.source());
     }
@@ -326,6 +354,19 @@ fs::path store_from_output(const SweepSpec& spec) {
 }
 
 fs::path in_store(const fs::path& store, const fs::path& p) { return store == "." ? p : store / p; }
+
+// The scenario's files as `to`, which they replace whole: the traffic jobs
+// hash what they find there.
+void copy_scenario(const fs::path& from, const fs::path& to) {
+    const auto scenario = traffic::load_scenario(from);
+    AtomicOutput out(to, true, AtomicOutput::Kind::directory);
+    for (const auto& f : scenario.files) {
+        const auto target = out.temp_path() / f;
+        fs::create_directories(target.parent_path());
+        fs::copy_file(from / f, target);
+    }
+    out.commit();
+}
 
 // A replay of every chain: its config's text and file, and the index's
 // grid values.
@@ -400,13 +441,19 @@ void plan_chain(const SweepSpec& spec, const traffic::Parameters& parameters, co
         throw traffic_problem(spec, *problem);
     }
     std::vector<std::pair<std::string, std::string>> traffic_params;
-    traffic::for_each_parameter(
+    traffic::for_each_parameter_of(
         [&](const traffic::ParameterInfo& info, const auto& v) {
             traffic_params.emplace_back(info.index_key, traffic::value_text(v));
         },
         parameters);
-    const auto chain = fmt::format("density {} seed {}", traffic::value_text(parameters.density_veh_per_km),
-                                   parameters.seed);
+    const auto& amount = traffic::demand_parameter(parameters.demand);
+    std::string amount_text;
+    traffic::for_each_parameter_of(
+        [&](const traffic::ParameterInfo& info, const auto& v) {
+            if (&info == &amount) amount_text = traffic::value_text(v);
+        },
+        parameters);
+    const auto chain = fmt::format("{} {} seed {}", amount.name, amount_text, parameters.seed);
 
     SweepJob run;
     run.kind = "traffic";
@@ -417,6 +464,7 @@ void plan_chain(const SweepSpec& spec, const traffic::Parameters& parameters, co
     // others exits 1 saying which, instead of making a run under this key.
     run.args = {"traffic"};
     for (auto& a : traffic::command_args(parameters)) run.args.push_back(std::move(a));
+    if (!plan.scenario.empty()) run.args.insert(run.args.end(), {"--scenario", plan.scenario.string()});
     run.args.insert(run.args.end(), {"--expect-sumo", plan.sumo_version, "--expect-scenario", plan.scenario_sha256, "-o",
                                      run.output.string()});
     // The trace is content-addressed: one present under its name is this run's.
@@ -474,6 +522,9 @@ SweepPlan plan_sweep(const SweepSpec& spec, const std::string& sumo_version, con
     plan.store = store_from_output(spec);
     plan.sumo_version = sumo_version;
     plan.scenario_sha256 = scenario_sha256;
+    // Under its own folder's name, which names a scenario without scenario.toml.
+    if (!spec.scenario.empty())
+        plan.scenario = fs::path("sweep") / "scenarios" / fs::weakly_canonical(fs::absolute(spec.scenario)).filename();
     plan.split = spec.split;  // the index's record; no key depends on it
     plan.sweep_file = fs::path("sweep") / spec.source.filename();
     if (!spec.base_config.empty()) {
@@ -506,6 +557,7 @@ void write_plan(const SweepSpec& spec, const SweepPlan& plan, const fs::path& da
     if (!spec.base_config.empty()) {
         write_file_atomically(out / plan.base_config, read_file(spec.base_config));
     }
+    if (!plan.scenario.empty()) copy_scenario(spec.scenario, out / plan.scenario);
     for (const auto& [file, text] : plan.configs) {
         // Named by its content, a config present holds this text unless
         // damaged; a damaged one is rewritten.

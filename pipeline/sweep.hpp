@@ -27,9 +27,11 @@ struct SweepSpec {
     std::filesystem::path output_dir;  // jobs.json, index.json, sweep/, logs/
     std::filesystem::path store_dir;   // runs/, traces/, configs/, datasets/; empty: output_dir
 
-    // [traffic]: a value or a list of values for each traffic parameter
-    // (traffic/parameters.hpp); every combination is one SUMO run, the
-    // table's first parameter varying slowest.
+    // [traffic]: the scenario folder (traffic.scenario; empty: davn's ring)
+    // and a value or a list of values for each traffic parameter of its
+    // demand kind (traffic/parameters.hpp); every combination is one SUMO
+    // run, the table's first parameter varying slowest.
+    std::filesystem::path scenario;
     std::vector<traffic::Parameters> runs;
     std::map<std::string, std::string> traffic_places;  // sweep key -> "file:line:column" of its value
 
