@@ -12,6 +12,6 @@ add_library(davn_ingest STATIC
   fcd_check.cpp
   fcd_stream.cpp
   net.cpp
-  trips.cpp)
+  routes.cpp)
 target_include_directories(davn_ingest PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(davn_ingest PUBLIC davn_common PRIVATE pugixml::static ZLIB::ZLIB PkgConfig::LIBDEFLATE PkgConfig::ISAL)

@@ -8,7 +8,7 @@
 #include "ingest/gzip.hpp"
 #include "ingest/net.hpp"
 #include "ingest/source.hpp"
-#include "ingest/trips.hpp"
+#include "ingest/routes.hpp"
 #include "traffic/manifest.hpp"
 
 #include <fmt/format.h>
@@ -72,6 +72,10 @@ public:
             road.lanes.push_back(std::move(lane));
         }
         return road;
+    }
+
+    std::optional<std::string> unknown_route_edge(const fs::path& file, const std::set<std::string>& edges) override {
+        return ingest::unknown_route_edge(file, edges);
     }
 
     std::size_t set_types(const fs::path& in, const fs::path& out,

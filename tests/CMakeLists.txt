@@ -18,15 +18,22 @@ target_compile_definitions(davn_catch_main PRIVATE
 # would run nothing and pass, and so would a case or section that asserts
 # nothing. Both fail: Catch2's "No tests ran", and --warn NoAssertions
 # (Catch2 2.13 takes one --warn, so NoTests is the output's check).
+#
+# DATA: the cases read davn's data (data_dir()), which is not beside a test
+# binary; DAVN_DATA_DIR names the sources' for them.
 function(davn_add_test name)
-  cmake_parse_arguments(T "" "" "LIBS;SOURCES" ${ARGN})
+  cmake_parse_arguments(T "DATA" "" "LIBS;SOURCES" ${ARGN})
+  set(env "")
+  if(T_DATA)
+    set(env ENVIRONMENT "DAVN_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+  endif()
   add_executable(${name} ${T_SOURCES} $<TARGET_OBJECTS:davn_catch_main>)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 davn_flags davn_common ZLIB::ZLIB ${T_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(${name} davn)
   catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                        EXTRA_ARGS --warn NoAssertions
-                       PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran")
+                       PROPERTIES FAIL_REGULAR_EXPRESSION "No tests ran" ${env})
 endfunction()
 
 # With sanitizers the native Python module is instrumented and python3 is

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <set>
 
 namespace davn::traffic {
 
@@ -70,7 +71,10 @@ std::optional<std::string> by_rate(const Scenario& s, const Parameters& p, const
     trips.env = env;
     const auto made = capture(trips);
     write_file(dir / "randomTrips.log", made.output);
-    if (!made.status.ok()) return fmt::format("randomTrips.py exited with status {}", made.status.shell_code());
+    if (!made.status.ok()) {
+        out.failed_log = "randomTrips.log";
+        return fmt::format("randomTrips.py exited with status {}", made.status.shell_code());
+    }
     VehicleCounts counts;
     reader.set_types(dir / "trips.trips.xml", dir / "routes.rou.xml", [&](std::size_t n) {
         counts = vehicle_quotas(static_cast<int>(n), p.aggressive_share, p.emergency_share);
@@ -87,6 +91,18 @@ std::optional<std::string> by_rate(const Scenario& s, const Parameters& p, const
     return std::nullopt;
 }
 
+// The scenario's own routes, each edge of them on the network: SUMO names
+// no file for a route over a missing edge.
+std::optional<std::string> by_routes(const Scenario& s, const Road& road, const fs::path& dir, RunReader& reader,
+                                     Demanded& out) {
+    std::set<std::string> edges;
+    for (const auto& l : road.lanes) edges.insert(l.edge);
+    out.route_files = in_scenario(s.route_files);
+    for (const auto& f : out.route_files)
+        if (auto unknown = reader.unknown_route_edge(dir / f, edges)) return unknown;
+    return std::nullopt;
+}
+
 } // namespace
 
 std::optional<std::string> make_demand(const Scenario& s, const Parameters& p, const Road& road, const fs::path& dir,
@@ -95,7 +111,7 @@ std::optional<std::string> make_demand(const Scenario& s, const Parameters& p, c
     switch (s.demand) {
     case Demand::density: return by_density(s, p, road, dir, out);
     case Demand::rate: return by_rate(s, p, dir, env, reader, out);
-    case Demand::scale: out.route_files = in_scenario(s.route_files); return std::nullopt;
+    case Demand::scale: return by_routes(s, road, dir, reader, out);
     }
     return std::nullopt;
 }

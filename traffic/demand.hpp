@@ -25,6 +25,8 @@ struct Demanded {
     std::vector<std::string> route_files, additional_files;
     // Every timestep holds all vehicles (a closed loop from t = 0).
     bool constant_vehicles = false;
+    // The log of the program that failed, when one did (randomTrips.log).
+    std::string failed_log;
 };
 
 // Makes the demand of a run of `p` in the run folder `dir`, whose network

@@ -266,6 +266,7 @@ Area road_box(const Road& road) {
 struct Expected {
     std::optional<int> vehicles;  // in every timestep
     std::optional<Area> box;      // holds every position; none for a road without shapes
+    std::string failed_log;       // of the program that failed before SUMO, if one did
 };
 
 // The scenario's files, its network (netconvert), the demand and SUMO's
@@ -293,6 +294,7 @@ std::optional<std::string> prepare_inputs(const fs::path& dir, const Scenario& s
         const auto built = capture(nc);
         write_file(dir / "netconvert.log", built.output);
         if (!built.status.ok()) {
+            expected.failed_log = "netconvert.log";
             return fmt::format("netconvert exited with status {} on the network of scenario '{}'",
                                built.status.shell_code(), scenario.name);
         }
@@ -303,6 +305,7 @@ std::optional<std::string> prepare_inputs(const fs::path& dir, const Scenario& s
     Demanded demand;
     const auto failure = make_demand(scenario, p, road, dir, env, reader, demand);
     if (demand.counts) manifest.vehicles = *demand.counts;
+    expected.failed_log = demand.failed_log;
     if (failure) return failure;
     if (demand.constant_vehicles) expected.vehicles = demand.counts->total;
     write_file(dir / "run.sumocfg",
@@ -416,7 +419,8 @@ std::string in_user_terms(std::string text, const fs::path& dir, const Scenario&
 // Writes the manifest and commits the run folder, or keeps it as
 // RUN_DIR.failed with the last lines of its logs.
 void record(const RunOptions& o, const Scenario& scenario, AtomicOutput& out, Manifest& manifest, RunResult& result,
-            std::optional<std::string> failure, const std::map<std::string, std::string>& known_digests) {
+            std::optional<std::string> failure, const std::string& failed_log,
+            const std::map<std::string, std::string>& known_digests) {
     const fs::path dir = out.temp_path();
     if (failure) failure = in_user_terms(*failure, dir, scenario);
     manifest.collision_records = result.collisions;
@@ -442,7 +446,13 @@ void record(const RunOptions& o, const Scenario& scenario, AtomicOutput& out, Ma
         result.run_dir = o.run_dir;
         return;
     }
-    for (const char* log : {"sumo.log", "sumo-console.log", "randomTrips.log", "netconvert.log"}) {
+    // The log of what failed: SUMO's once it ran, else the program before it
+    // that failed; none when davn's own check did.
+    std::vector<std::string> logs{"sumo.log", "sumo-console.log"};
+    std::error_code ec2;
+    if (!fs::exists(dir / "sumo.log", ec2)) logs = {"sumo-console.log", failed_log};
+    for (const auto& log : logs) {
+        if (log.empty()) continue;
         result.log_tail = last_lines(dir / log, 15);
         if (!result.log_tail.empty()) {
             break;
@@ -488,8 +498,8 @@ RunResult run_traffic(const RunOptions& o, RunReader& reader) {
     // From SUMO's start until the run is recorded: a signal then (a
     // scheduler's time-out) ends the run as failed, with the reason.
     std::optional<SignalForward> forward;
+    Expected expected;
     try {
-        Expected expected;
         failure = prepare_inputs(dir, scenario, netconvert, env, o.parameters, reader, manifest, expected);
         result.counts = manifest.vehicles;
         if (!failure) {
@@ -503,7 +513,7 @@ RunResult run_traffic(const RunOptions& o, RunReader& reader) {
             failure = fmt::format("stopped by {} after sumo ended", ExitStatus{-1, s}.text());
     }
     result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    record(o, scenario, out, manifest, result, failure, known_digests);
+    record(o, scenario, out, manifest, result, failure, expected.failed_log, known_digests);
     return result;
 }
 

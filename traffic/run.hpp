@@ -19,6 +19,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,10 @@ public:
     // Copies the SUMO routes file `in` to `out` with the type of its i-th
     // <trip> or <vehicle> set to types(n)[i], n being how many it holds;
     // returns n.
+    // The first edge a route of the routes file `file` names that is not in
+    // `edges`, as a message naming the file and place; nothing when all are.
+    virtual std::optional<std::string> unknown_route_edge(const std::filesystem::path& file,
+                                                          const std::set<std::string>& edges) = 0;
     virtual std::size_t set_types(const std::filesystem::path& in, const std::filesystem::path& out,
                                   const std::function<std::vector<std::string>(std::size_t n)>& types) = 0;
     // Makes `fifo` a FIFO and stores what SUMO writes into it as `file`.

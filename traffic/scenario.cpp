@@ -12,6 +12,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cstring>
 #include <map>
 #include <set>
 #include <sstream>
@@ -273,9 +274,12 @@ Scenario load_scenario(const fs::path& dir) {
     Scenario s;
     s.dir = dir;
     s.files = folder_files(dir);
-    s.name = dir.lexically_normal().filename().string();
-    if (s.name.empty()) s.name = dir.lexically_normal().parent_path().filename().string();
     find_network(s);
+    // Named by its content, not its folder: a run's copy of it (RUN_DIR/scenario)
+    // has the same name.
+    s.name = s.network_files.front();
+    for (const char* end : {".net.xml", ".nod.xml", ".osm.xml", ".osm"})
+        if (s.name.ends_with(end)) s.name.resize(s.name.size() - std::strlen(end));
     s.route_files = top_level(s.files, {".rou.xml"});
     s.additional_files = top_level(s.files, {".add.xml"});
     s.demand = s.route_files.empty() ? Demand::rate : Demand::scale;
@@ -326,7 +330,7 @@ Scenario load_scenario(const fs::path& dir) {
 
 void check_demand(const Scenario& s, const std::vector<std::string>& given) {
     const auto& takes = demand_parameter(s.demand);
-    for (const auto& info : parameter_infos()) {
+    const auto check_one = [&](const ParameterInfo& info) {
         const bool named = std::find(given.begin(), given.end(), info.name) != given.end();
         if (named && !applies(info, s.demand)) {
             throw UsageError(fmt::format("--{} does not apply to scenario '{}' ('{}'), whose demand is by {}: "
@@ -334,10 +338,13 @@ void check_demand(const Scenario& s, const std::vector<std::string>& given) {
                                          info.name, s.name, s.dir.string(), to_string(s.demand), takes.name));
         }
         if (!named && info.required && applies(info, s.demand)) {
+            if (&info != &takes) throw UsageError(fmt::format("missing --{}", info.name));
             throw UsageError(fmt::format("missing --{}: scenario '{}' ('{}') takes its demand by {}", info.name,
                                          s.name, s.dir.string(), to_string(s.demand)));
         }
-    }
+    };
+    const Parameters any;
+    for_each_parameter([&](const ParameterInfo& info, const auto&) { check_one(info); }, any);
 }
 
 std::vector<LoopEdge> loop_on_road(const Scenario& s, const Road& road) {

@@ -41,7 +41,7 @@ struct VehicleTypes {
 
 struct Scenario {
     std::filesystem::path dir;
-    std::string name;         // scenario.toml's name, else the folder's name
+    std::string name;         // scenario.toml's name, else the network file's ("town" of town.osm)
     std::string description;
     // Every regular file of the folder (subfolders too, hidden ones not), by
     // path relative to it, in byte order: what a run copies and the hash covers.

@@ -281,7 +281,7 @@ TEST_CASE("read_manifest refuses folders whose run did not succeed", "[traffic]"
     CHECK_THROWS_WITH(read_manifest(tmp.path()), Catch::StartsWith("cannot parse '"));
     davn::test::write_file(tmp / "manifest.json", R"({"status": "ok", "format": "other/2"})");
     CHECK_THROWS_WITH(read_manifest(tmp.path()), Catch::EndsWith("its manifest has format 'other/2', not "
-                                                                 "'davn-traffic-run/3'"));
+                                                                 "'davn-traffic-run/4'"));
     davn::test::write_file(tmp / "manifest.json", R"({"status": "ok", "format": "davn-traffic-run/1"})");
     CHECK_THROWS_WITH(read_manifest(tmp.path()), Catch::StartsWith("cannot read '"));
     // The recorded fixture is a good run: davn traffic --density 10 --seed 1 --duration 60.

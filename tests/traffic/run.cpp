@@ -72,14 +72,14 @@ TEST_CASE("a short real run records a complete, checked run folder", "[traffic][
     INFO(r.err);
     REQUIRE(r.status == 0);
     for (const char* f : {"fcd.xml.gz", "collisions.xml", "manifest.json", "run.sumocfg",
-                          "ring.net.xml", "routes.rou.xml", "sumo.log", "netconvert.log",
+                          "network.net.xml", "routes.rou.xml", "sumo.log", "netconvert.log",
                           "scenario/ring.nod.xml", "scenario/ring.edg.xml",
                           "scenario/vtypes.add.xml"}) {
         CHECK(fs::exists(run / f));
     }
     const auto m = manifest_of(run);
     CHECK(m["status"] == "ok");
-    CHECK(m["format"] == "davn-traffic-run/3");
+    CHECK(m["format"] == "davn-traffic-run/4");
     // davn compressed the FCD (SUMO wrote plain XML into a FIFO, now gone).
     CHECK(m["fcd_compression"]["library"] == "libdeflate 1.14");
     CHECK(m["fcd_compression"]["level"] == 3);
@@ -508,7 +508,7 @@ TEST_CASE("a SUMO that cannot load its net gives a failed run", "[traffic][failu
     // the net lacks: well-formed XML that SUMO refuses at load time.
     const auto netconvert = script(tmp, "netconvert-broken",
                                    "netconvert \"$@\" || exit $?\n"
-                                   "sed -i 's/from=\"east\"/from=\"nowhere\"/' ring.net.xml\n");
+                                   "sed -i 's/from=\"east\"/from=\"nowhere\"/' network.net.xml\n");
     const auto run = tmp / "run";
     const auto r = run_davn({"traffic", "--density", "10", "--seed", "1", "--duration", "60",
                              "-o", run.string()},
@@ -521,12 +521,12 @@ TEST_CASE("a net cut short is refused at the place it ends", "[traffic][failure]
     TempDir tmp("davn-traffic");
     const auto netconvert = script(tmp, "netconvert-cut",
                                    "netconvert \"$@\" || exit $?\n"
-                                   "truncate -s -400 ring.net.xml\n");
+                                   "truncate -s -400 network.net.xml\n");
     const auto run = tmp / "run";
     const auto r = run_davn({"traffic", "--density", "10", "--seed", "1", "--duration", "60",
                              "-o", run.string()},
                             {"DAVN_NETCONVERT=" + netconvert.string()});
-    check_failed_run(r, run, "cannot parse XML at ring.net.xml:");
+    check_failed_run(r, run, "cannot parse XML at network.net.xml:");
 }
 
 TEST_CASE("a missing sumo is named with how to install it", "[traffic][failure]") {
