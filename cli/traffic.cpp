@@ -83,6 +83,9 @@ void add_traffic(CLI::App& app) {
             auto& value = args->values[std::string(info.name)];
             auto* option = sub->add_option(fmt::format("--{}", info.name), value, std::string(info.help));
             args->options[std::string(info.name)] = option;
+            // The seed is every run's; the demand's own parameter is checked
+            // against the scenario (check_demand).
+            if (info.required && info.demands == traffic::every_demand) option->required();
             if (!info.required) {
                 value = traffic::value_text(fallback);
                 option->capture_default_str();

@@ -6,10 +6,12 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <filesystem>
 #include <set>
 #include <string>
 #include <vector>
 
+namespace fs = std::filesystem;
 using davn::test::run_davn;
 
 TEST_CASE("davn --version names the version and commit", "[cli]") {
@@ -81,6 +83,12 @@ TEST_CASE("every subcommand exits 2 for its command line and 1 for its files", "
                                             "y=\"0\" speed=\"0\" lane=\"e_0\"/>\n  </timestep>\n</fcd-export>\n");
     davn::test::write_file(dir / "damaged.h5", "not HDF5\n");
     davn::test::write_file(dir / "mine.csv", "time,uav,x,y,z\n0,1,0,0\n");
+    for (const char* name : {"highway", "town"})
+        fs::copy(davn::test::source_dir() / "data/scenarios" / name, dir / name, fs::copy_options::recursive);
+    fs::create_directories(dir / "no-network");
+    davn::test::write_file(dir / "no-network/cars.rou.xml", "<routes/>\n");
+    davn::test::write_file(dir / "sweep-demand.toml", "name = \"a\"\n[traffic]\nscenario = \"highway\"\n"
+                                                      "densities = [10]\nseeds = [1]\n");
 
     struct Row {
         std::vector<std::string> args;  // "{dir}" stands for the folder
@@ -95,7 +103,14 @@ TEST_CASE("every subcommand exits 2 for its command line and 1 for its files", "
         {{"traffic", "--density", "10", "--seed", "1", "--duration", "1.0001", "-o", "{dir}/run"}, 2,
          "invalid --duration '1.0001': finer than a millisecond"},
         {{"traffic", "--density", "10", "--seed", "1", "--scenario", "{dir}/none", "-o", "{dir}/run"}, 1,
-         "cannot find scenario file '{dir}/none/ring.nod.xml'"},
+         "cannot find scenario folder '{dir}/none'"},
+        {{"traffic", "--scale", "1", "--seed", "1", "--scenario", "{dir}/no-network", "-o", "{dir}/run"}, 1,
+         "scenario folder '{dir}/no-network' has no network"},
+        // a parameter of another demand kind than the scenario's, or its own missing
+        {{"traffic", "--density", "10", "--seed", "1", "--scenario", "{dir}/highway", "-o", "{dir}/run"}, 2,
+         "--density does not apply to scenario 'highway' ('{dir}/highway'), whose demand is by scale: give --scale"},
+        {{"traffic", "--seed", "1", "--scenario", "{dir}/town", "-o", "{dir}/run"}, 2,
+         "missing --rate: scenario 'town' ('{dir}/town') takes its demand by rate"},
         // ingest
         {{"ingest", "{dir}/none.xml", "-o", "{dir}/t.h5"}, 1, "cannot read '{dir}/none.xml': no such file or folder"},
         {{"ingest", "{dir}/fcd.xml", "-o", "{dir}/t.h5"}, 1, "fcd.xml:3:"},
@@ -151,6 +166,9 @@ TEST_CASE("every subcommand exits 2 for its command line and 1 for its files", "
         {{"sweep", "{dir}/sweep-grid.toml", "--plan", "-o", "{dir}/out"}, 1,
          "unknown config key 'uav.rnge_m' at {dir}/sweep-grid.toml:6:1 (replay.grid); did you mean 'uav.range_m'?"},
         {{"sweep", "{dir}/sweep-key.toml", "-j", "0"}, 2, "--jobs: Value 0 not in range 1 to 256"},
+        {{"sweep", "{dir}/sweep-demand.toml", "--plan", "-o", "{dir}/out"}, 1,
+         "'traffic.densities' at {dir}/sweep-demand.toml:4:1 does not apply to scenario 'highway', whose demand is by "
+         "scale: give 'traffic.scales'"},
         // release
         {{"release", "{dir}/none.json", "-o", "{dir}/rel", "--name", "a", "--version", "1.0.0", "--date",
           "2024-01-01"},
