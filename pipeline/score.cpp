@@ -99,14 +99,14 @@ std::string score_table(std::span<const Score> scores) {
         name_width = std::max(name_width, s.dataset.size());
         source_width = std::max(source_width, source_of(s).size());
     }
-    std::string out = fmt::format("{:<{}} {:>7} {:>5} {:<{}} {:>8} {:>10} {:>7} {:>10} {:>9} {:>9} {:>6} {:>10}\n",
-                                  "dataset", name_width, traffic::parameter::density.heading,
+    std::string out = fmt::format("{:<{}} {:>12} {:>5} {:<{}} {:>8} {:>10} {:>7} {:>10} {:>9} {:>9} {:>6} {:>10}\n",
+                                  "dataset", name_width, "demand",
                                   traffic::parameter::seed.heading, "trajectories", source_width, "coverage", "delay us", "miss",
                                   "kJ/h/UAV", "risky s", "block s", "coll.", "trace");
     for (const auto& s : scores) {
-        const auto density = s.traffic ? traffic::value_text(s.traffic->parameters.density_veh_per_km) : "-";
+        const auto density = s.traffic ? traffic::demand_text(s.traffic->parameters) : "-";
         const auto seed = s.traffic ? traffic::value_text(s.traffic->parameters.seed) : "-";
-        out += fmt::format("{:<{}} {:>7} {:>5} {:<{}} {:>8.4f} {:>10.3f} {:>7.4f} {:>10.1f} {:>9.3f} {:>9.3f} {:>6} {:>10}\n",
+        out += fmt::format("{:<{}} {:>12} {:>5} {:<{}} {:>8.4f} {:>10.3f} {:>7.4f} {:>10.1f} {:>9.3f} {:>9.3f} {:>6} {:>10}\n",
                            s.dataset, name_width, density, seed, source_of(s), source_width, s.coverage, s.mean_delay_s * 1e6, s.deadline_miss_share,
                            s.energy_j_per_hour / 1e3, s.mean_risky_time_s, s.mean_blocking_time_s, s.collisions,
                            s.trace_content_hash.substr(0, 10));

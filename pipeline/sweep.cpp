@@ -446,14 +446,8 @@ void plan_chain(const SweepSpec& spec, const traffic::Parameters& parameters, co
             traffic_params.emplace_back(info.index_key, traffic::value_text(v));
         },
         parameters);
-    const auto& amount = traffic::demand_parameter(parameters.demand);
-    std::string amount_text;
-    traffic::for_each_parameter_of(
-        [&](const traffic::ParameterInfo& info, const auto& v) {
-            if (&info == &amount) amount_text = traffic::value_text(v);
-        },
-        parameters);
-    const auto chain = fmt::format("{} {} seed {}", amount.name, amount_text, parameters.seed);
+    const auto chain = fmt::format("{} {} seed {}", traffic::demand_parameter(parameters.demand).name,
+                                   traffic::value_text(traffic::demand_amount(parameters)), parameters.seed);
 
     SweepJob run;
     run.kind = "traffic";

@@ -69,19 +69,35 @@ Creator creator(const std::string& s) {
 
 std::string title(const ReleaseRecord& r) { return fmt::format("{} {}", r.name, r.version); }
 
+// The runs' scenarios and the amounts of their demand: "scenario 'ring'
+// (10, 25 veh/km)", in name order.
+std::string scenarios_text(const ReleaseRecord& r) {
+    std::map<std::string, std::pair<const traffic::Parameters*, std::set<double>>> by_scenario;
+    for (const auto& run : r.runs) {
+        auto& [example, amounts] = by_scenario[run.inputs.scenario_name];
+        example = &run.inputs.parameters;
+        amounts.insert(traffic::demand_amount(run.inputs.parameters));
+    }
+    std::string out;
+    for (const auto& [name, seen] : by_scenario) {
+        const auto& info = traffic::demand_parameter(seen.first->demand);
+        std::string amounts;
+        for (const auto v : seen.second) amounts += (amounts.empty() ? "" : ", ") + traffic::value_text(v);
+        out += fmt::format("{}'{}' ({} {})", out.empty() ? "" : ", ", name, info.name, amounts + " " + std::string(info.unit));
+    }
+    return out;
+}
+
 std::string abstract(const ReleaseRecord& r) {
-    std::set<double> densities;
-    for (const auto& run : r.runs) densities.insert(run.inputs.parameters.density_veh_per_km);
-    std::string d;
-    for (const auto v : densities) d += (d.empty() ? "" : ", ") + traffic::value_text(v);
+    const auto scenarios = scenarios_text(r);
     return fmt::format(
         "Machine-learning datasets for placing UAVs (drones) over a highway: {} datasets of the observations of "
         "each UAV every 0.4 s (position, vehicles served, mean request delay, energy, risky and blocking time) and "
-        "the collisions, replayed by davn over {} recorded SUMO traffic traces of a 4 km three-lane ring road with "
-        "ordinary, aggressive and emergency vehicles{}. Following the technical report \"{}\" ({} {}, {}). With "
-        "the traces, SUMO runs and configs that made them, so that every dataset can be checked and regenerated.",
-        r.datasets.size(), r.traces.size(), d.empty() ? "" : " (" + d + " vehicles/km)", report_title,
-        report_author_given, report_author_family, report_year);
+        "the collisions, replayed by davn over {} recorded SUMO traffic traces{} with ordinary, aggressive and "
+        "emergency vehicles. Following the technical report \"{}\" ({} {}, {}). With the traces, SUMO runs and "
+        "configs that made them, so that every dataset can be checked and regenerated.",
+        r.datasets.size(), r.traces.size(), scenarios.empty() ? "" : " of the davn scenarios " + scenarios,
+        report_title, report_author_given, report_author_family, report_year);
 }
 
 std::string yaml_quote(const std::string& s) {
@@ -168,12 +184,13 @@ std::string datasheet(const ReleaseRecord& r, const fs::path& bag) {
     o += "| `provenance.json` | how every file was made (W3C PROV-JSON) |\n\n";
 
     o += "## Datasets\n\n";
-    o += "| dataset | veh/km | traffic seed | trajectories | steps | UAVs | coverage | mean delay (us) | content hash "
-         "|\n|---|---:|---:|---|---:|---:|---:|---:|---|\n";
+    o += "| dataset | scenario | demand | traffic seed | trajectories | steps | UAVs | coverage | mean delay (us) | "
+         "content hash |\n|---|---|---:|---:|---|---:|---:|---:|---:|---|\n";
     for (const auto& d : r.datasets) {
         const auto* run = r.run_of(r.trace(d.trace));
-        o += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} | {} | `{}` |\n", d.name,
-                         run ? traffic::value_text(run->inputs.parameters.density_veh_per_km) : "-",
+        o += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} | {} | {} | `{}` |\n", d.name,
+                         run ? run->inputs.scenario_name : "-",
+                         run ? traffic::demand_text(run->inputs.parameters) : "-",
                          run ? traffic::value_text(run->inputs.parameters.seed) : "-", d.trajectory_source, d.steps,
                          d.uavs, number(d.score.value("coverage", json())),
                          d.score.value("mean_delay_s", json()).is_number()
@@ -328,8 +345,8 @@ std::string datasheet(const ReleaseRecord& r, const fs::path& bag) {
     }
     o += "- Energy is nearly all propulsion (D16, D17): the radio's D2V and D2D energies are joules per hour "
          "against hundreds of kilojoules of flight.\n"
-         "- Traffic does not react to the UAVs; every trace is one geometry, the ring of radius 637 m; coverage is "
-         "a horizontal radius (D8), and a vehicle is served by the in-range UAV of best SINR.\n"
+         "- Traffic does not react to the UAVs; each trace is of one scenario's road (its lanes are in the trace, "
+         "D31); coverage is a horizontal radius (D8), and a vehicle is served by the in-range UAV of best SINR.\n"
          "- The report leaves parts of the model open or gets them wrong; davn's reading of each equation "
          "(D1-D30) and every departure from the report are listed in its `docs/MODEL.md`.\n"
          "- Traces depend on the SUMO version; a regeneration from scratch with another SUMO gives other traffic.\n";

@@ -66,6 +66,7 @@ json to_json(const ReleaseRecord& r) {
                         {"parameters", traffic::parameters_json(x.inputs.parameters)},
                         {"sumo_version", x.inputs.sumo_version},
                         {"scenario_sha256", x.inputs.scenario_sha256},
+                        {"scenario", x.inputs.scenario_name},
                         {"fcd", x.fcd}});
     }
     for (const auto& t : r.traces) {
@@ -170,6 +171,8 @@ ReleaseRecord release_from_json(const std::string& text, const std::string& sour
             run.inputs.parameters = traffic::parameters_from_json(x.at("parameters"));
             run.inputs.sumo_version = x.at("sumo_version").get<std::string>();
             run.inputs.scenario_sha256 = x.at("scenario_sha256").get<std::string>();
+            // Releases made before scenarios are of the ring.
+            run.inputs.scenario_name = x.value("scenario", std::string("ring"));
             run.fcd = x.at("fcd").get<bool>();
             r.runs.push_back(std::move(run));
         }
@@ -333,13 +336,13 @@ json inspect_file(const fs::path& path, bool dataset) {
 }
 
 // d075-s1: each traffic parameter's label and value (a whole density with
-// three digits before the point), the density and seed always, the others
-// where the release's runs differ in them.
+// three digits before the point), the demand's amount and the seed always,
+// the others where the release's runs differ in them.
 std::string run_label(const traffic::Parameters& p, const std::set<std::string>& varying) {
     std::string label;
-    traffic::for_each_parameter(
+    traffic::for_each_parameter_of(
         [&]<class T>(const traffic::ParameterInfo& info, const T& v) {
-            const bool always = &info == &traffic::parameter::density || &info == &traffic::parameter::seed;
+            const bool always = &info == &traffic::demand_parameter(p.demand) || &info == &traffic::parameter::seed;
             if (!always && !varying.contains(std::string(info.name))) return;
             auto text = traffic::value_text(v);
             if constexpr (std::is_same_v<T, double>) {
@@ -629,7 +632,8 @@ ReleaseRecord make_record(const ReleaseOptions& o, const Contents& c) {
         std::map<std::string, std::set<std::string>> seen;  // parameter -> its values' texts
         for (const auto& m : manifests) {
             if (!m) continue;
-            traffic::for_each_parameter(
+            seen["scenario"].insert(m->inputs.scenario_name);
+            traffic::for_each_parameter_of(
                 [&](const traffic::ParameterInfo& info, const auto& v) {
                     seen[std::string(info.name)].insert(traffic::value_text(v));
                 },
@@ -642,7 +646,10 @@ ReleaseRecord make_record(const ReleaseOptions& o, const Contents& c) {
     std::vector<std::string> trace_names, trace_keys;
     for (std::size_t t = 0; t < trace_files.size(); ++t) {
         const auto& ti = trace_infos.at(trace_files[t].string());
-        if (manifests[t]) trace_names.push_back(run_label(manifests[t]->inputs.parameters, varying));
+        // A release of several scenarios names each run's: highway-x1-s1.
+        if (manifests[t])
+            trace_names.push_back((varying.contains("scenario") ? slug(manifests[t]->inputs.scenario_name) + "-" : "") +
+                                  run_label(manifests[t]->inputs.parameters, varying));
         else if (ti.contains("traffic")) trace_names.push_back(run_label(traffic::parameters_from_json(ti.at("traffic")), varying));
         else trace_names.push_back(fmt::format("trace{}", t + 1));
         trace_keys.push_back(ti.at("content_hash").get<std::string>());

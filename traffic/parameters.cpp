@@ -74,6 +74,20 @@ const ParameterInfo& demand_parameter(Demand d) noexcept {
     return parameter::density;
 }
 
+double demand_amount(const Parameters& p) noexcept {
+    switch (p.demand) {
+    case Demand::density: return p.density_veh_per_km;
+    case Demand::scale: return p.scale;
+    case Demand::rate: return p.rate_veh_per_h;
+    }
+    return p.density_veh_per_km;
+}
+
+std::string demand_text(const Parameters& p) {
+    const auto v = value_text(demand_amount(p));
+    return p.demand == Demand::scale ? "scale " + v : fmt::format("{} {}", v, demand_parameter(p.demand).unit);
+}
+
 std::vector<ParameterInfo> parameter_infos() {
     std::vector<ParameterInfo> out;
     Parameters p;

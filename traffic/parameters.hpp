@@ -151,6 +151,11 @@ template <class F, class P> constexpr void for_each_parameter_of(F&& f, P&& p) {
 // The parameter that gives a demand kind its amount: density, scale or rate.
 const ParameterInfo& demand_parameter(Demand d) noexcept;
 
+// The amount of p's demand (its density, scale or rate), and as people
+// read it: "25 veh/km", "scale 2", "600 veh/h".
+double demand_amount(const Parameters& p) noexcept;
+std::string demand_text(const Parameters& p);
+
 // Every parameter's names, in the table's order.
 std::vector<ParameterInfo> parameter_infos();
 const ParameterInfo* find_parameter_by_sweep_key(std::string_view key);
