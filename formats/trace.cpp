@@ -336,6 +336,7 @@ const TraceInfo& TraceReader::info() const noexcept { return m_impl->info; }
 const TraceTables& TraceReader::tables() const noexcept { return m_impl->tables; }
 std::uint64_t TraceReader::step_count() const noexcept { return m_impl->tables.time.size(); }
 std::uint64_t TraceReader::record_count() const noexcept { return m_impl->tables.offset.back(); }
+std::optional<davn::Road> TraceReader::road() const { return std::nullopt; }
 
 void TraceReader::read_steps(std::uint64_t first, std::uint64_t count, TraceRecords& out,
                              const ingest::RecordSelection& columns) const {

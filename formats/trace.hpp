@@ -7,6 +7,7 @@
 // handle or an attribute name: a trace is a TraceInfo, its small tables and
 // its record columns.
 
+#include "common/road.hpp"
 #include "formats/run_record.hpp"
 #include "ingest/collisions.hpp"
 #include "ingest/fcd_reader.hpp"
@@ -183,6 +184,9 @@ public:
     const TraceTables& tables() const noexcept;
     std::uint64_t step_count() const noexcept;
     std::uint64_t record_count() const noexcept;
+    // The road of the trace's scenario (D31); nullopt for trace-v1, which
+    // stores none. A placeholder until trace-v2: always nullopt.
+    std::optional<davn::Road> road() const;
 
     // Reads the records of steps [first, first + count) into `out`, reusing
     // its buffers (no allocation once they are large enough). Blocks of 64
