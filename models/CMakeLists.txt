@@ -8,6 +8,7 @@ add_library(davn_models STATIC
   safety.cpp
   trajectory.cpp
   placement.cpp
+  geometry.cpp
   step.cpp)
 target_include_directories(davn_models PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(davn_models PUBLIC davn_common PRIVATE Eigen3::Eigen)
