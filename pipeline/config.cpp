@@ -432,6 +432,32 @@ Config parse_config(std::string_view toml_text, std::string_view source_name) {
     return c;
 }
 
+void apply_config_text(Config& config, std::string_view toml_text, std::string_view source_name) {
+    const Origin o{std::string(source_name)};
+    apply_table(config, parse_toml(toml_text, o), "", o);
+    settle(config);
+}
+
+Config overlay(Config base, const Config& top) {
+    auto& from = const_cast<Config&>(top);  // the accessors are shared with the setters
+    for (const auto& s : top.set_at) {
+        if (const auto* f = find_field(s.key)) {
+            switch (f->kind) {
+            case Kind::number: f->number(base) = f->number(from); break;
+            case Kind::integer: f->integer(base) = f->integer(from); break;
+            case Kind::numbers: f->numbers(base) = f->numbers(from); break;
+            case Kind::word: f->set_word(base, f->get_word(top)); break;
+            }
+        }
+        note_set(base, s.key, s.place, s.command_line, s.one_value);
+    }
+    base.seed = top.seed;
+    settle(base);
+    return base;
+}
+
+const Config::Setting* find_setting(const Config& config, std::string_view key) { return setting(config, key); }
+
 Config load_config(const std::filesystem::path& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) {

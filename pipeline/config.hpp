@@ -40,6 +40,18 @@ struct Config {
 Config load_config(const std::filesystem::path& path);
 Config parse_config(std::string_view toml_text, std::string_view source_name);
 
+// Reads TOML over `config`, as parse_config does over the defaults, but
+// validates nothing (the config is a layer of another, pipeline/scenario.hpp).
+void apply_config_text(Config& config, std::string_view toml_text, std::string_view source_name);
+
+// `base` with every key `top` set (Config::set_at) taken from `top`, value
+// and place, in the order `top` set them, and `top`'s seed: a config layered
+// over another (D31). Keys `top` did not set keep `base`'s values and places.
+Config overlay(Config base, const Config& top);
+
+// Where `key` was last set, or nullptr when it has its default value.
+const Config::Setting* find_setting(const Config& config, std::string_view key);
+
 // Applies one "key=value" override; the value is TOML ("1.5", "[1, 2]",
 // "\"all\"") or a bare word taken as a string ("nonpreemptive"). Checks the
 // key and the value's type (davn::UsageError naming "--set key=value");
