@@ -26,9 +26,10 @@ void add_score(CLI::App& app);
 void add_release(CLI::App& app);
 void add_verify(CLI::App& app);
 
-// The effective config of replay and trajectories: the file (or the
-// built-in defaults), then each --set in order, then --seed, then a
-// trajectory file's policy "file" (replay's --trajectories), validated.
+// The user's config of replay and trajectories: the file (or the built-in
+// defaults), then each --set in order, then --seed, then a trajectory
+// file's policy "file" (replay's --trajectories). Not validated here: the
+// command validates it over the trace's scenario (pipeline/scenario.hpp).
 pipeline::Config effective_config(const std::string& file, const std::vector<std::string>& sets,
                                   std::optional<std::uint64_t> seed, const std::string& trajectories = {});
 

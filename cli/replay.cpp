@@ -25,7 +25,9 @@ struct ReplayArgs {
 
 } // namespace
 
-// The effective config: file (or defaults), then --set, then --seed, then --trajectories.
+// The user's config: file (or defaults), then --set, then --seed, then
+// --trajectories. The replay validates it, layered over the trace's
+// scenario (pipeline/scenario.hpp).
 pipeline::Config effective_config(const std::string& file, const std::vector<std::string>& sets,
                                   std::optional<std::uint64_t> seed, const std::string& trajectories) {
     auto config = file.empty() ? pipeline::Config{} : pipeline::load_config(file);
@@ -38,7 +40,6 @@ pipeline::Config effective_config(const std::string& file, const std::vector<std
     if (!trajectories.empty()) {
         pipeline::fly_trajectory_file(config, trajectories);
     }
-    pipeline::validate(config);
     return config;
 }
 

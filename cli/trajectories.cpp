@@ -45,9 +45,8 @@ void add_trajectories(CLI::App& app) {
         o.output = a->output;
         o.config = effective_config(a->config, sets, a->seed);
         o.force = a->force;
-        const auto uavs = pipeline::export_trajectories(o);
-        log("trajectories: wrote {} ({} UAVs, policy {})", a->output, uavs,
-            models::to_string(o.config.params.trajectory.policy));
+        const auto r = pipeline::export_trajectories(o);
+        log("trajectories: wrote {} ({} UAVs, policy {})", a->output, r.uavs, models::to_string(r.policy));
     });
 }
 

@@ -119,9 +119,10 @@ void validate(const Params& p) {
                           fmt::format("invalid length {} of 'trajectory.waypoint_box_m'", t.waypoint_box_m.size()),
                           "must be [x_min, x_max, y_min, y_max]"});
     for (std::size_t i = 0; i < 4; ++i) finite(fmt::format("trajectory.waypoint_box_m[{}]", i), t.waypoint_box_m[i]);
-    if (!(t.waypoint_box_m[0] < t.waypoint_box_m[1]) || !(t.waypoint_box_m[2] < t.waypoint_box_m[3]))
+    // A flat box is one: the area of a straight road (D31) has no height.
+    if (!(t.waypoint_box_m[0] <= t.waypoint_box_m[1]) || !(t.waypoint_box_m[2] <= t.waypoint_box_m[3]))
         throw ParamError({"trajectory.waypoint_box_m", "invalid value of 'trajectory.waypoint_box_m'",
-                          "must be [x_min, x_max, y_min, y_max] with x_min < x_max and y_min < y_max"});
+                          "must be [x_min, x_max, y_min, y_max] with x_min <= x_max and y_min <= y_max"});
     non_negative("trajectory.pause_max_s", t.pause_max_s);
     if (seeded(t.policy)) {
         for (const auto& [key, value] : {std::pair{"trajectory.file", &t.file}, {"trajectory.file_sha256", &t.file_sha256}})

@@ -7,6 +7,7 @@ add_library(davn_pipeline STATIC
   ingest.cpp
   isolated.cpp
   replay.cpp
+  scenario.cpp
   score.cpp
   steps.cpp
   traffic.cpp

@@ -7,6 +7,7 @@
 #include "models/energy.hpp"
 #include "models/rng.hpp"
 #include "pipeline/replay.hpp"
+#include "pipeline/scenario.hpp"
 #include "pipeline/steps.hpp"
 
 #include <fmt/format.h>
@@ -22,8 +23,9 @@ Environment::Environment(const std::filesystem::path& trace_path, Config config,
         config_error(m_config, "trajectory.policy", "cannot start the environment with trajectory.policy \"file\"",
                      "its UAVs start where a seeded policy puts them, or at reset()'s positions");
     }
-    validate(m_config);
-    const auto& p = m_config.params;
+    validate_for_trace(m_config, [&] {
+        return trace_scenario(formats::TraceReader(trace_path), trace_path.filename().string());
+    });
     if (m_options.episode_steps == 0) {
         throw UsageError("an episode needs at least one step (episode_steps >= 1)");
     }
@@ -33,6 +35,14 @@ Environment::Environment(const std::filesystem::path& trace_path, Config config,
 
     const formats::TraceReader trace(trace_path);
     const auto name = trace_path.filename().string();
+    // The effective config over the trace's scenario, as the replay's (D31).
+    const auto scenario = trace_scenario(trace, name);
+    if (scenario.changes_config()) {
+        m_config = scenario_config(m_config, scenario);
+        validate(m_config);
+        settle_road_hover_points(m_config, scenario, trace);
+    }
+    const auto& p = m_config.params;
     check_step_length(trace, name, p.scenario.step_s);
     m_steps = trace.step_count();
     if (m_steps < 2) {

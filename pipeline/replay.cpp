@@ -12,6 +12,7 @@
 #include "models/safety.hpp"
 #include "models/step.hpp"
 #include "pipeline/isolated.hpp"
+#include "pipeline/scenario.hpp"
 #include "pipeline/steps.hpp"
 
 #include <fmt/format.h>
@@ -115,12 +116,19 @@ namespace {
 // The replay proper, writing the dataset at `path` with `config` (whose
 // policy is file when opt.trajectories names one).
 ReplayResult replay_into(const ReplayOptions& opt, Config config, const std::filesystem::path& path) {
+    const formats::TraceReader trace(opt.trace);
+    const auto trace_name = opt.trace.filename().string();
+    // The effective config over the trace's scenario (D31; trace-v1: the given one).
+    const auto scenario = trace_scenario(trace, trace_name);
+    if (scenario.changes_config()) {
+        config = scenario_config(config, scenario);
+        validate(config);
+        settle_road_hover_points(config, scenario, trace);
+    }
     const auto& params = config.params;
 
-    const formats::TraceReader trace(opt.trace);
     const auto& info = trace.info();
     const auto& tables = trace.tables();
-    const auto trace_name = opt.trace.filename().string();
     const std::uint64_t T = trace.step_count();
     const auto& times = tables.time;
     const double step_s = params.scenario.step_s;
@@ -212,7 +220,7 @@ ReplayResult replay(const ReplayOptions& opt) {
                      fmt::format("its positions come with a trajectory file: give --trajectories FILE{}",
                                  sha.empty() ? std::string() : fmt::format(" (the file of sha256 {})", sha)));
     }
-    validate(config);
+    validate_for_trace(config, [&] { return read_trace_scenario(opt.trace); });
     AtomicOutput out(opt.output, opt.force);
     // The trace is read in a child process: HDF5 can crash on a damaged
     // file, and then the child's end is an error naming the trace.

@@ -31,6 +31,9 @@ struct ReplayOptions {
     // trajectory.policy "file" (D28); empty: the config's policy, which may
     // not be "file".
     std::filesystem::path trajectories;
+    // The user's config: the replay layers it over the trace's scenario
+    // (D31, pipeline/scenario.hpp; a trace-v1's is this config) and
+    // validates the result.
     Config config;
     bool per_vehicle = false;
     bool force = false;   // replace an existing output

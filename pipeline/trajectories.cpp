@@ -6,6 +6,7 @@
 #include "formats/trajectories.hpp"
 #include "models/placement.hpp"
 #include "pipeline/isolated.hpp"
+#include "pipeline/scenario.hpp"
 #include "pipeline/steps.hpp"
 
 #include <fmt/format.h>
@@ -14,18 +15,26 @@
 
 namespace davn::pipeline {
 
-std::size_t export_trajectories(const TrajectoryExport& o) {
+TrajectoryExportResult export_trajectories(const TrajectoryExport& o) {
     if (o.config.params.trajectory.policy == models::Policy::file) {
         config_error(o.config, "trajectory.policy", "cannot write the positions of trajectory.policy \"file\"",
                      "they are a trajectory file's already; give a seeded policy (report, hover, random-waypoint, "
                      "greedy)");
     }
-    validate(o.config);
-    const auto& params = o.config.params;
+    validate_for_trace(o.config, [&] { return read_trace_scenario(o.trace); });
     const auto result = read_isolated_json(o.trace, [&] {
         const formats::TraceReader trace(o.trace);
+        // The effective config over the trace's scenario, as the replay's (D31).
+        auto config = o.config;
+        const auto scenario = trace_scenario(trace, o.trace.filename().string());
+        if (scenario.changes_config()) {
+            config = scenario_config(config, scenario);
+            validate(config);
+            settle_road_hover_points(config, scenario, trace);
+        }
+        const auto& params = config.params;
         const auto T = trace.step_count();
-        auto placement = models::make_placement(params, o.config.seed, T);
+        auto placement = models::make_placement(params, config.seed, T);
         models::Positions pos;
         pos.uavs = placement->uavs();
         models::UavStates now;
@@ -42,9 +51,10 @@ std::size_t export_trajectories(const TrajectoryExport& o) {
             pos.z_m.insert(pos.z_m.end(), now.z_m.begin(), now.z_m.end());
         });
         formats::write_trajectories(o.output, trace.tables().time, pos, o.force);
-        return nlohmann::json{{"uavs", pos.uavs}};
+        return nlohmann::json{{"uavs", pos.uavs}, {"policy", models::to_string(params.trajectory.policy)}};
     });
-    return result_field<std::size_t>(result, "uavs", o.trace);
+    return {result_field<std::size_t>(result, "uavs", o.trace),
+            models::parse_policy(result_field<std::string>(result, "policy", o.trace))};
 }
 
 } // namespace davn::pipeline

@@ -19,8 +19,14 @@ struct TrajectoryExport {
     bool force = false;
 };
 
+struct TrajectoryExportResult {
+    std::size_t uavs = 0;
+    models::Policy policy = models::Policy::report;  // the policy flown, over the trace's scenario (D31)
+};
+
 // The trace is read in a child process (formats::read_isolated); the
-// output is written under a temporary name. Returns the UAV count.
-std::size_t export_trajectories(const TrajectoryExport& options);
+// output is written under a temporary name. The config is layered over the
+// trace's scenario as a replay's (pipeline/scenario.hpp).
+TrajectoryExportResult export_trajectories(const TrajectoryExport& options);
 
 } // namespace davn::pipeline

@@ -89,8 +89,7 @@ private:
                                               const std::vector<std::string>& overrides) {
         auto c = path ? davn::pipeline::load_config(*path) : davn::pipeline::Config{};
         for (const auto& o : overrides) davn::pipeline::apply_override(c, o);
-        davn::pipeline::validate(c);
-        return c;
+        return c;  // the environment validates it over the trace's scenario (D31)
     }
 
     py::dict observation() const {

@@ -27,6 +27,10 @@ davn_add_test(test_placement
   LIBS davn_pipeline nlohmann_json::nlohmann_json
   SOURCES placement.cpp)
 
+davn_add_test(test_scenario
+  LIBS davn_pipeline
+  SOURCES scenario.cpp)
+
 davn_add_test(test_validate
   LIBS davn_pipeline
   SOURCES validate.cpp)
