@@ -29,8 +29,9 @@ void add_score(CLI::App& app) {
     sub->add_flag("--json", a->json, "JSON for programs instead of the table");
     sub->footer("One row per dataset: coverage (served / vehicles over all steps), mean request delay and\n"
                 "deadline-miss share over served vehicles, energy per UAV per hour, mean risky and blocking\n"
-                "time of served vehicles, collision events. Datasets of one trace side by side rank\n"
-                "placements (docs/PLACEMENT.md).");
+                "time of served vehicles, collision events; below the table, a note for each dataset whose\n"
+                "UAVs served no vehicle at any step. Datasets of one trace side by side rank placements\n"
+                "(docs/PLACEMENT.md).");
     sub->callback([a] {
         std::vector<std::filesystem::path> datasets;
         for (const auto& d : a->datasets) {

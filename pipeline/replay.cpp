@@ -13,6 +13,7 @@
 #include "models/step.hpp"
 #include "pipeline/isolated.hpp"
 #include "pipeline/scenario.hpp"
+#include "pipeline/score.hpp"
 #include "pipeline/steps.hpp"
 
 #include <fmt/format.h>
@@ -176,6 +177,7 @@ ReplayResult replay_into(const ReplayOptions& opt, Config config, const std::fil
 
     Progress progress("replay", static_cast<double>(T), "steps");
     ReplayResult rr;
+    std::vector<std::uint64_t> served(U, 0);
     const auto on_step = [&](std::uint64_t t, const formats::TraceRecords& rec, std::size_t first, std::size_t n) {
         traffic.step(t, rec, first, n);
         models::StepInput in;
@@ -189,6 +191,7 @@ ReplayResult replay_into(const ReplayOptions& opt, Config config, const std::fil
         in.risky_time_s = traffic.risky_time_s();
         in.blocking_time_s = traffic.blocking_time_s();
         models::evaluate_step(params, in, result);
+        for (std::size_t i = 0; i < U; ++i) served[i] += result.vehicles[i];
         writer.add_step(times[t], {uav.x_m, uav.y_m, uav.z_m, uav.heading}, result, collisions[t],
                         static_cast<std::uint32_t>(n), traffic.vehicle(), traffic.risky_time_s(),
                         traffic.blocking_time_s());
@@ -201,6 +204,9 @@ ReplayResult replay_into(const ReplayOptions& opt, Config config, const std::fil
     writer.finish();
     if (opt.progress) {
         progress.finish();
+    }
+    if (const auto idle = idle_uavs(served); !idle.empty()) {
+        warn("{}", idle_uavs_note(idle));
     }
     rr.steps = T;
     return rr;

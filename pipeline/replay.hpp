@@ -54,6 +54,7 @@ ingest::RecordSelection replay_columns(bool has_leader);
 
 // Writes options.output atomically (temporary sibling, renamed when
 // complete). Throws davn::Error for a trace that cannot be replayed.
+// Warns on stderr naming the UAVs that served no vehicle at any step.
 ReplayResult replay(const ReplayOptions& options);
 
 // D3: collision events per step from the collision rows' steps and pairs:

@@ -44,6 +44,19 @@ nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::js
 
 } // namespace
 
+std::vector<std::size_t> idle_uavs(std::span<const std::uint64_t> served) {
+    std::vector<std::size_t> idle;
+    for (std::size_t i = 0; i < served.size(); ++i)
+        if (served[i] == 0) idle.push_back(i + 1);
+    return idle;
+}
+
+std::string idle_uavs_note(std::span<const std::size_t> uavs) {
+    std::string list;
+    for (std::size_t i = 0; i < uavs.size(); ++i) list += fmt::format("{}{}", i ? ", " : "", uavs[i]);
+    return fmt::format("UAV{} {} served no vehicle over the whole replay", uavs.size() == 1 ? "" : "s", list);
+}
+
 Score score_dataset(const std::filesystem::path& path) {
     const formats::DatasetReader reader(path);
     const auto& info = reader.info();
@@ -62,6 +75,7 @@ Score score_dataset(const std::filesystem::path& path) {
     double vehicles = 0.0, served = 0.0, mean_energy = 0.0;
     Weighted delay, miss, risky, blocking;
     std::vector<double> spent(U, 0.0);
+    std::vector<std::uint64_t> served_by(U, 0);
     for (std::size_t t = 0; t < s.steps; ++t) {
         vehicles += c.vehicles[t];
         s.collisions += c.collisions[t];
@@ -69,6 +83,7 @@ Score score_dataset(const std::filesystem::path& path) {
             const auto o = &c.observations[(t * U + i) * F];
             const auto k = t * U + i;
             served += o[fv];
+            served_by[i] += static_cast<std::uint64_t>(o[fv]);
             delay.add(o[fd], o[fv]);
             miss.add(c.deadline_miss_share[k], o[fv]);
             risky.add(o[fr], o[fv]);
@@ -86,6 +101,7 @@ Score score_dataset(const std::filesystem::path& path) {
     for (const auto e : spent) total += e;
     s.energy_j_per_hour = U > 0 && s.duration_s > 0 ? total / static_cast<double>(U) * 3600.0 / s.duration_s : nan;
     s.mean_energy_j = U > 0 && s.steps > 0 ? mean_energy / static_cast<double>(U * s.steps) : nan;
+    s.idle_uavs = idle_uavs(served_by);
     return s;
 }
 
@@ -111,6 +127,9 @@ std::string score_table(std::span<const Score> scores) {
                            s.energy_j_per_hour / 1e3, s.mean_risky_time_s, s.mean_blocking_time_s, s.collisions,
                            s.trace_content_hash.substr(0, 10));
     }
+    for (const auto& s : scores) {
+        if (!s.idle_uavs.empty()) out += fmt::format("note: {}: {}\n", s.dataset, idle_uavs_note(s.idle_uavs));
+    }
     return out;
 }
 
@@ -131,6 +150,7 @@ nlohmann::json score_row(const Score& s) {
     r["energy_j_per_hour_per_uav"] = number_or_null(s.energy_j_per_hour);
     r["mean_energy_j_per_step"] = number_or_null(s.mean_energy_j);
     r["collisions"] = s.collisions;
+    r["idle_uavs"] = s.idle_uavs;
     return r;
 }
 
@@ -165,6 +185,7 @@ Score score_from_row(const nlohmann::json& r, const std::filesystem::path& file)
         s.energy_j_per_hour = num("energy_j_per_hour_per_uav");
         s.mean_energy_j = num("mean_energy_j_per_step");
         s.collisions = r.at("collisions").get<std::int64_t>();
+        s.idle_uavs = r.at("idle_uavs").get<std::vector<std::size_t>>();
         return s;
     } catch (const nlohmann::json::exception& e) {
         throw Error(fmt::format("cannot read the score of '{}': {}", file.string(), lower_first(e.what())));

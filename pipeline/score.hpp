@@ -40,13 +40,23 @@ struct Score {
     double energy_j_per_hour = 0.0;
     double mean_energy_j = 0.0;
     std::int64_t collisions = 0;    // events (D3)
+    // The UAVs (1..U, as /uav) that served no vehicle at any step: from the
+    // observations' `vehicles`, which hold every UAV's served count.
+    std::vector<std::size_t> idle_uavs;
 };
+
+// The UAVs (1-based) whose served vehicles, summed over a replay's steps
+// (`served`, one sum per UAV), are 0.
+std::vector<std::size_t> idle_uavs(std::span<const std::uint64_t> served);
+// "UAV 2 served no vehicle over the whole replay", "UAVs 2, 3 served ...".
+std::string idle_uavs_note(std::span<const std::size_t> uavs);
 
 // Reads a dataset (proving its content) and scores it.
 Score score_dataset(const std::filesystem::path& path);
 
 // An aligned table for people (delay in microseconds, energy in kJ per
-// hour), and JSON for programs (SI units; non-finite values as null).
+// hour; below it a note for each dataset with idle UAVs), and JSON for
+// programs (SI units; non-finite values as null; idle_uavs a list).
 std::string score_table(std::span<const Score> scores);
 std::string score_json(std::span<const Score> scores);
 // One row of score_json, and back (null as NaN; davn::Error naming `file`,

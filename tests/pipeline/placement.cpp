@@ -332,3 +332,30 @@ TEST_CASE("davn score: coverage, delay, energy and collisions of each dataset", 
     CHECK(bad.status == 1);
     CHECK_THAT(bad.err, Catch::Contains("is a trace (trace-v1), not a dataset"));
 }
+
+TEST_CASE("UAVs that serve no vehicle: replay warns, score notes them", "[pipeline][placement][score]") {
+    TempDir dir;
+    const auto trace = fixture_trace(dir);
+    // UAVs 3 and 4 hover 50 km away from the ring.
+    const auto r = run_davn({"replay", trace.string(), "--set", "trajectory.policy=hover", "--set",
+                             "trajectory.hover_x_m=[637, 0, 50000, 60000]", "--set", "trajectory.hover_y_m=[0, 637, 0, 0]",
+                             "-o", (dir / "far.h5").string(), "-q"});
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, Catch::Contains("warning: UAVs 3, 4 served no vehicle over the whole replay\n"));
+    const auto s = davn::pipeline::score_dataset(dir / "far.h5");
+    CHECK(s.idle_uavs == std::vector<std::size_t>{3, 4});
+    REQUIRE(run_davn({"replay", trace.string(), "--set", "trajectory.policy=hover", "-o", (dir / "hover.h5").string(),
+                      "-q"}).status == 0);
+    const auto table = run_davn({"score", (dir / "far.h5").string(), (dir / "hover.h5").string()});
+    REQUIRE(table.status == 0);
+    CHECK_THAT(table.out, Catch::EndsWith("\nnote: far.h5: UAVs 3, 4 served no vehicle over the whole replay\n"));
+    CHECK_THAT(table.out, !Catch::Contains("note: hover.h5"));
+    const auto j = run_davn({"score", "--json", (dir / "far.h5").string(), (dir / "hover.h5").string()});
+    REQUIRE(j.status == 0);
+    const auto rows = nlohmann::json::parse(j.out)["scores"];
+    CHECK(rows[0]["idle_uavs"] == nlohmann::json::array({3, 4}));
+    CHECK(rows[1]["idle_uavs"] == nlohmann::json::array());
+    // One idle UAV is one.
+    CHECK(davn::pipeline::idle_uavs_note(std::vector<std::size_t>{2}) == "UAV 2 served no vehicle over the whole replay");
+}
