@@ -12,6 +12,8 @@
 #include "models/safety.hpp"
 #include "models/step.hpp"
 #include "pipeline/isolated.hpp"
+#include "pipeline/scenario.hpp"
+#include "pipeline/score.hpp"
 #include "pipeline/steps.hpp"
 
 #include <fmt/format.h>
@@ -115,12 +117,19 @@ namespace {
 // The replay proper, writing the dataset at `path` with `config` (whose
 // policy is file when opt.trajectories names one).
 ReplayResult replay_into(const ReplayOptions& opt, Config config, const std::filesystem::path& path) {
+    const formats::TraceReader trace(opt.trace);
+    const auto trace_name = opt.trace.filename().string();
+    // The effective config over the trace's scenario (D31; trace-v1: the given one).
+    const auto scenario = trace_scenario(trace, trace_name);
+    if (scenario.changes_config()) {
+        config = scenario_config(config, scenario);
+        validate(config);
+        settle_road_hover_points(config, scenario, trace);
+    }
     const auto& params = config.params;
 
-    const formats::TraceReader trace(opt.trace);
     const auto& info = trace.info();
     const auto& tables = trace.tables();
-    const auto trace_name = opt.trace.filename().string();
     const std::uint64_t T = trace.step_count();
     const auto& times = tables.time;
     const double step_s = params.scenario.step_s;
@@ -168,6 +177,7 @@ ReplayResult replay_into(const ReplayOptions& opt, Config config, const std::fil
 
     Progress progress("replay", static_cast<double>(T), "steps");
     ReplayResult rr;
+    std::vector<std::uint64_t> served(U, 0);
     const auto on_step = [&](std::uint64_t t, const formats::TraceRecords& rec, std::size_t first, std::size_t n) {
         traffic.step(t, rec, first, n);
         models::StepInput in;
@@ -181,6 +191,7 @@ ReplayResult replay_into(const ReplayOptions& opt, Config config, const std::fil
         in.risky_time_s = traffic.risky_time_s();
         in.blocking_time_s = traffic.blocking_time_s();
         models::evaluate_step(params, in, result);
+        for (std::size_t i = 0; i < U; ++i) served[i] += result.vehicles[i];
         writer.add_step(times[t], {uav.x_m, uav.y_m, uav.z_m, uav.heading}, result, collisions[t],
                         static_cast<std::uint32_t>(n), traffic.vehicle(), traffic.risky_time_s(),
                         traffic.blocking_time_s());
@@ -193,6 +204,9 @@ ReplayResult replay_into(const ReplayOptions& opt, Config config, const std::fil
     writer.finish();
     if (opt.progress) {
         progress.finish();
+    }
+    if (const auto idle = idle_uavs(served); !idle.empty()) {
+        warn("{}", idle_uavs_note(idle));
     }
     rr.steps = T;
     return rr;
@@ -212,7 +226,7 @@ ReplayResult replay(const ReplayOptions& opt) {
                      fmt::format("its positions come with a trajectory file: give --trajectories FILE{}",
                                  sha.empty() ? std::string() : fmt::format(" (the file of sha256 {})", sha)));
     }
-    validate(config);
+    validate_for_trace(config, [&] { return read_trace_scenario(opt.trace); });
     AtomicOutput out(opt.output, opt.force);
     // The trace is read in a child process: HDF5 can crash on a damaged
     // file, and then the child's end is an error naming the trace.

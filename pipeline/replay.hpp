@@ -31,6 +31,9 @@ struct ReplayOptions {
     // trajectory.policy "file" (D28); empty: the config's policy, which may
     // not be "file".
     std::filesystem::path trajectories;
+    // The user's config: the replay layers it over the trace's scenario
+    // (D31, pipeline/scenario.hpp; a trace-v1's is this config) and
+    // validates the result.
     Config config;
     bool per_vehicle = false;
     bool force = false;   // replace an existing output
@@ -51,6 +54,7 @@ ingest::RecordSelection replay_columns(bool has_leader);
 
 // Writes options.output atomically (temporary sibling, renamed when
 // complete). Throws davn::Error for a trace that cannot be replayed.
+// Warns on stderr naming the UAVs that served no vehicle at any step.
 ReplayResult replay(const ReplayOptions& options);
 
 // D3: collision events per step from the collision rows' steps and pairs:
