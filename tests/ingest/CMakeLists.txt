@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 davn_add_test(test_ingest_reader
   LIBS davn_ingest ZLIB::ZLIB
-  SOURCES fcd_reader.cpp collisions.cpp gzip.cpp)
+  SOURCES fcd_reader.cpp collisions.cpp gzip.cpp net.cpp)
 
 # The trace against Python's own XML parser (Debian's python3-h5py).
 if(EXISTS /usr/bin/python3)

@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: MIT
 #include "ingest/collisions.hpp"
-#include "ingest/net.hpp"
 
 #include "common/error.hpp"
 #include "tests/support/run.hpp"
@@ -58,20 +57,4 @@ TEST_CASE("emergency types come from vClass in the route files", "[ingest][colli
     davn::test::write_file(dir / "b.add.xml", "<additional><vType id=\"fire\" vClass=\"emergency\"/></additional>");
     CHECK(davn::ingest::emergency_types({dir / "a.rou.xml", dir / "b.add.xml"}) ==
           std::vector<std::string>{"amb", "fire"});
-}
-
-TEST_CASE("the lanes of a SUMO network with their lengths", "[ingest][net]") {
-    const auto lanes = davn::ingest::read_net_lanes(davn::test::source_dir() / "data/fixtures/ring-small/ring.net.xml");
-    // netconvert's ring: 2 edges x 3 lanes, lane 0 the outer one (radius 640.2 m,
-    // half a lap 2001.17 m as netconvert measures it, docs/TRAFFIC.md).
-    REQUIRE(lanes.size() == 6);
-    CHECK(lanes[0].id == "north_0");
-    CHECK_THAT(lanes[0].length_m, Catch::WithinAbs(2001.17, 1e-9));
-    davn::test::TempDir dir;
-    davn::test::write_file(dir / "bad.net.xml", "<net>\n  <edge id=\"e\">\n    <lane id=\"e_0\" length=\"-3\"/>\n");
-    CHECK_THROWS_WITH(davn::ingest::read_net_lanes(dir / "bad.net.xml"),
-                      Catch::StartsWith("cannot parse XML at bad.net.xml:"));
-    davn::test::write_file(dir / "bad.net.xml", "<net>\n  <edge id=\"e\">\n    <lane id=\"e_0\" length=\"-3\"/>\n</edge></net>\n");
-    CHECK_THROWS_WITH(davn::ingest::read_net_lanes(dir / "bad.net.xml"),
-                      "cannot read lane 'e_0' at bad.net.xml:3:5: its length '-3' is not a positive number");
 }
