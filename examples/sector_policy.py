@@ -50,8 +50,9 @@ def main():
     ap.add_argument("--speed-kmh", type=float, default=30.0)
     args = ap.parse_args()
     with h5py.File(args.trace, "r") as f:
-        if text(f.attrs["schema_version"]) != "trace-v1":
-            sys.exit(f"{args.trace}: layout {text(f.attrs['schema_version'])}, this script reads trace-v1")
+        # trace-v2 is trace-v1 plus the road (/road), which this script does not need.
+        if text(f.attrs["schema_version"]) not in ("trace-v1", "trace-v2"):
+            sys.exit(f"{args.trace}: layout {text(f.attrs['schema_version'])}, this script reads trace-v1 and trace-v2")
         step = float(f.attrs["step_length"])
         time = f["steps/time"][...]
         offset = f["steps/offset"][...]

@@ -5,12 +5,14 @@
 #include "formats/dataset.hpp"
 #include "formats/h5.hpp"
 #include "formats/hash.hpp"
+#include "formats/trace.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 
 namespace davn::formats {
 
@@ -136,6 +138,26 @@ void dataset(std::string& out, const h5::Dataset& ds, const std::string& path, s
     }
 }
 
+// The road of a trace (D31), in a line or two.
+std::string road_text(const std::filesystem::path& path) {
+    const TraceReader reader(path);
+    const auto road = reader.road();
+    if (!road) return fmt::format("road: none ({} carries no road)\n", reader.info().schema_version);
+    std::set<std::string> edges;
+    std::size_t points = 0;
+    for (const auto& l : road->lanes) {
+        edges.insert(l.edge);
+        points += l.x_m.size();
+    }
+    const auto& a = road->area;
+    const bool network = road->area_source == davn::Road::AreaSource::network;
+    return fmt::format("road: {} lanes on {} edges, {} shape points\n"
+                       "  area x {} to {} m, y {} to {} m ({})\n",
+                       road->lanes.size(), edges.size(), points, num(a.x_min_m), num(a.x_max_m), num(a.y_min_m),
+                       num(a.y_max_m),
+                       network ? "source network: its convBoundary" : "source vehicles: their extent, no network given");
+}
+
 } // namespace
 
 std::string dump_h5(const std::filesystem::path& path, std::size_t full_limit) {
@@ -166,9 +188,9 @@ std::string inspect_text(const std::filesystem::path& path) {
         [&](const std::string& p, const h5::Dataset& ds) {
             out += fmt::format("  {:<34} {:<8} {}\n", p, h5::type_name(ds.type()), fmt::join(ds.dims(), " x "));
         });
-    if (!root.has_attr("schema_version") || !root.attr_string("schema_version").starts_with("dataset-")) {
-        return out;
-    }
+    const auto version = root.has_attr("schema_version") ? root.attr_string("schema_version") : std::string();
+    if (is_trace_layout(version)) return out + road_text(path);
+    if (!version.starts_with("dataset-")) return out;
     const DatasetReader reader(path);
     const auto c = reader.read();
     const auto T = reader.steps();

@@ -29,6 +29,7 @@ AttributeSpec parse_attribute(const json& j) {
     a.required = j.value("required", true);
     a.units = str(j, "units");
     a.description = str(j, "description");
+    a.allowed = j.value("allowed", std::vector<std::string>{});
     return a;
 }
 
@@ -78,6 +79,7 @@ Layout parse_layout(std::string_view name, const char* text) {
                 ds.checks.index_into = str(c, "index_into");
                 ds.checks.allow_minus_one = c.value("allow_minus_one", false);
                 ds.checks.equal_to = str(c, "equal_to");
+                ds.checks.offsets_into = str(c, "offsets_into");
             }
             ds.dims = d.value("dims", std::vector<std::string>{});
             ds.dimension_only = d.value("dimension_only", false);

@@ -31,6 +31,8 @@ struct ValueChecks {
     std::string index_into;      // values index the first dimension of that dataset
     bool allow_minus_one = false;  // with index_into: -1 means "none"
     std::string equal_to;        // the same values as that dataset (a coordinate's copy)
+    // CSR offsets into that dataset's first axis: the first entry 0, the last its size.
+    std::string offsets_into;
 };
 
 struct AttributeSpec {
@@ -41,6 +43,7 @@ struct AttributeSpec {
     bool required = true;
     std::string units;
     std::string description;
+    std::vector<std::string> allowed;  // a string attribute's values, when limited
 };
 
 struct DatasetSpec {
@@ -73,7 +76,7 @@ struct DatasetSpec {
 };
 
 struct Layout {
-    std::string version;  // "trace-v1": the value of the root attribute schema_version
+    std::string version;  // "trace-v2": the value of the root attribute schema_version
     std::string title;
     std::string description;
     std::map<std::string, std::string> dimensions;  // name -> meaning

@@ -29,11 +29,21 @@ namespace {
 
 std::string record_path(const char* name) { return fmt::format("/records/{}", name); }
 
-// The layout, its tables checked against it at the first use.
-const Layout& trace_description() {
-    static const Layout& l = checked_layout(trace_layout, trace_table());
-    return l;
+// Each layout the reader reads (the writer's first), its tables checked
+// against it at the first use.
+const Layout& trace_description(std::string_view version = trace_layout) {
+    static const auto checked = [] {
+        std::vector<const Layout*> out;
+        for (const auto v : trace_layouts) out.push_back(&checked_layout(v, trace_table(v)));
+        return out;
+    }();
+    for (const auto* l : checked) {
+        if (l->version == version) return *l;
+    }
+    throw Error(fmt::format("'{}' is not a trace layout", version));
 }
+
+bool has_road(std::string_view version) { return version != "trace-v1"; }
 
 template <class T> using ColumnWriter = detail::ColumnWriter<T>;
 
@@ -62,6 +72,10 @@ template <class T> void read_whole(const h5::Group& root, const std::string& pat
 
 } // namespace
 
+bool is_trace_layout(std::string_view version) {
+    return std::find(std::begin(trace_layouts), std::end(trace_layouts), version) != std::end(trace_layouts);
+}
+
 bool TraceInfo::has_leader() const {
     return std::find(fcd_attributes.begin(), fcd_attributes.end(), "leader") != fcd_attributes.end();
 }
@@ -78,7 +92,7 @@ std::vector<std::string> TraceInfo::source_lines() const {
     return out;
 }
 
-Table trace_table() {
+Table trace_table(std::string_view version) {
     Table out;
     ingest::RecordColumns records;
     for_each_record_column(
@@ -90,13 +104,83 @@ Table trace_table() {
     for_each_table_column(
         [&]<class T>(const char* path, const std::vector<T>&) { out.columns.push_back({path, column_type<T>()}); },
         tables);
+    if (has_road(version)) {
+        RoadColumns road;
+        for_each_road_column(
+            [&]<class T>(const char* path, const std::vector<T>&) { out.columns.push_back({path, column_type<T>()}); },
+            road);
+    }
     TraceInfo info;
     for_each_trace_attribute([&]<class T>(const char* name, const T&) { out.attributes.push_back({name, attribute_type<T>()}); },
                              info);
     out.attributes.push_back({content_hash_attribute, attribute_type<std::string>()});
     out.attributes.push_back({provenance_hash_attribute, attribute_type<std::string>()});
-    detail::append_run_attributes(out, layout(trace_layout));
+    detail::append_run_attributes(out, layout(version));
     return out;
+}
+
+// --- the road ----------------------------------------------------------------
+
+const char* area_source_name(davn::Road::AreaSource source) {
+    return source == davn::Road::AreaSource::network ? "network" : "vehicles";
+}
+
+RoadColumns road_columns(const davn::Road& road) {
+    RoadColumns c;
+    c.lane_offset.push_back(0);
+    for (const auto& l : road.lanes) {
+        c.lane_id.push_back(l.id);
+        c.lane_edge.push_back(l.edge);
+        c.lane_index.push_back(l.index);
+        c.lane_length.push_back(l.length_m);
+        c.x.insert(c.x.end(), l.x_m.begin(), l.x_m.end());
+        c.y.insert(c.y.end(), l.y_m.begin(), l.y_m.end());
+        c.lane_offset.push_back(c.x.size());
+    }
+    c.area = {road.area.x_min_m, road.area.y_min_m, road.area.x_max_m, road.area.y_max_m};
+    return c;
+}
+
+davn::Road road_of(const RoadColumns& c, std::string_view source) {
+    const auto lanes = c.lane_id.size();
+    if (c.lane_edge.size() != lanes || c.lane_index.size() != lanes || c.lane_length.size() != lanes)
+        throw Error(fmt::format("/road/lane_edge, /road/lane_index and /road/lane_length have {}, {} and {} entries "
+                                "for {} lanes in /road/lane_id",
+                                c.lane_edge.size(), c.lane_index.size(), c.lane_length.size(), lanes));
+    if (c.lane_offset.size() != lanes + 1)
+        throw Error(fmt::format("/road/lane_offset has {} entries for {} lanes", c.lane_offset.size(), lanes));
+    if (c.y.size() != c.x.size())
+        throw Error(fmt::format("/road/y has {} points, /road/x {}", c.y.size(), c.x.size()));
+    if (c.lane_offset.front() != 0 || c.lane_offset.back() != c.x.size())
+        throw Error(fmt::format("/road/lane_offset runs from {} to {}, not over the {} points of /road/x",
+                                c.lane_offset.front(), c.lane_offset.back(), c.x.size()));
+    if (c.area.size() != 4) throw Error(fmt::format("/road/area has {} entries, not 4", c.area.size()));
+    davn::Road road;
+    if (source == "network") road.area_source = davn::Road::AreaSource::network;
+    else if (source == "vehicles") road.area_source = davn::Road::AreaSource::vehicles;
+    else throw Error(fmt::format("/road/area@{} is \"{}\", not \"network\" or \"vehicles\"", road_area_source_attribute,
+                                 source));
+    road.area = {c.area[0], c.area[1], c.area[2], c.area[3]};
+    if (!(road.area.x_min_m <= road.area.x_max_m) || !(road.area.y_min_m <= road.area.y_max_m))
+        throw Error(fmt::format("/road/area [{}, {}, {}, {}] has a minimum above its maximum", c.area[0], c.area[1],
+                                c.area[2], c.area[3]));
+    for (std::size_t r = 0; r < lanes; ++r) {
+        const auto first = c.lane_offset[r], end = c.lane_offset[r + 1];
+        if (end < first || end - first < 2)
+            throw Error(fmt::format("/road/lane_offset gives lane '{}' {}; a lane has at least 2 points", c.lane_id[r],
+                                    end < first ? std::string("an end before its start")
+                                                : fmt::format("{} point{}", end - first, end - first == 1 ? "" : "s")));
+        RoadLane l;
+        l.id = c.lane_id[r];
+        l.edge = c.lane_edge[r];
+        l.index = c.lane_index[r];
+        l.length_m = c.lane_length[r];
+        const auto a = static_cast<std::ptrdiff_t>(first), b = static_cast<std::ptrdiff_t>(end);
+        l.x_m.assign(c.x.begin() + a, c.x.begin() + b);
+        l.y_m.assign(c.y.begin() + a, c.y.begin() + b);
+        road.lanes.push_back(std::move(l));
+    }
+    return road;
 }
 
 void detail::append_run_attributes(Table& table, const Layout& layout) {
@@ -149,6 +233,10 @@ struct TraceWriter::Impl {
     ingest::RecordColumnsOf<ColumnWriter> records;
     std::vector<double> time;
     std::vector<std::uint64_t> offset{0};
+    // The records' extent, the area of a trace without a network.
+    double x_min = std::numeric_limits<double>::infinity(), x_max = -std::numeric_limits<double>::infinity();
+    double y_min = std::numeric_limits<double>::infinity(), y_max = -std::numeric_limits<double>::infinity();
+    davn::Road road;
     bool finished = false;
 
     // Appending and hashing run on a second thread, one batch behind the
@@ -163,6 +251,22 @@ struct TraceWriter::Impl {
         for_each_record_column([](const char*, auto& column, const auto& values) { column.add(values); }, records, b);
         time.insert(time.end(), b.time.begin(), b.time.end());
         for (const auto n : b.count) offset.push_back(offset.back() + n);
+        for (const double v : b.x) {
+            x_min = std::min(x_min, v);
+            x_max = std::max(x_max, v);
+        }
+        for (const double v : b.y) {
+            y_min = std::min(y_min, v);
+            y_max = std::max(y_max, v);
+        }
+    }
+
+    // The vehicles' extent as a road without lanes (all zero without records).
+    davn::Road vehicles_road() const {
+        davn::Road r;
+        r.area_source = davn::Road::AreaSource::vehicles;
+        if (x_min <= x_max && y_min <= y_max) r.area = {x_min, y_min, x_max, y_max};
+        return r;
     }
 
     void run() {
@@ -259,6 +363,10 @@ std::string TraceWriter::finish(const ingest::FcdReader& reader, Ending ending) 
     // Small tables: written whole, contiguous.
     for_each_table_column([&](const char* path, const auto& values) { write_whole(root, d.dataset(path), values); },
                           t);
+    m.road = ending.road ? std::move(*ending.road) : m.vehicles_road();
+    for_each_road_column([&](const char* path, const auto& values) { write_whole(root, d.dataset(path), values); },
+                         road_columns(m.road));
+    root.open_dataset("/road/area").set_attr(road_area_source_attribute, area_source_name(m.road.area_source));
 
     TraceInfo info;
     info.schema_version = d.version;
@@ -293,24 +401,32 @@ std::string TraceWriter::finish(const ingest::FcdReader& reader, Ending ending) 
     return hash;
 }
 
+const davn::Road& TraceWriter::road() const noexcept { return m_impl->road; }
+
 // --- reading -----------------------------------------------------------------
 
 struct TraceReader::Impl {
     h5::File file;
     TraceInfo info;
     TraceTables tables;
+    std::optional<davn::Road> road;
     ingest::RecordColumnsOf<DatasetOf> records;
 };
 
 TraceReader::TraceReader(const std::filesystem::path& path) : m_impl(std::make_unique<Impl>()) {
     auto& m = *m_impl;
     trace_description();
-    m.file = open_layout(path, trace_layout);
+    m.file = open_layout(path, trace_layouts);
     const auto& root = m.file.root();
     for_each_trace_attribute([&](const char* name, auto& value) { root.read_attr(name, value); }, m.info);
     root.read_attr(content_hash_attribute, m.info.content_hash);
-    m.info.traffic = detail::read_run_record(root, trace_description());
+    const auto& d = trace_description(m.info.schema_version);
+    m.info.traffic = detail::read_run_record(root, d);
     for_each_table_column([&](const char* p, auto& values) { read_whole(root, p, values); }, m.tables);
+    RoadColumns road;
+    if (has_road(d.version)) {
+        for_each_road_column([&](const char* p, auto& values) { read_whole(root, p, values); }, road);
+    }
     for_each_record_column([&](const char* name, h5::Dataset& ds) { ds = root.open_dataset(record_path(name)); },
                            m.records);
     verify_hashes(m.file);
@@ -326,6 +442,13 @@ TraceReader::TraceReader(const std::filesystem::path& path) : m_impl(std::make_u
                                         record_path(name), ds.size(), records));
         },
         m.records);
+    if (has_road(d.version)) {
+        try {
+            m.road = road_of(road, root.open_dataset("/road/area").attr_string(road_area_source_attribute));
+        } catch (const Error& e) {
+            throw Error(fmt::format("cannot read '{}': {}", path.string(), e.what()));
+        }
+    }
 }
 
 TraceReader::~TraceReader() = default;
@@ -334,6 +457,7 @@ TraceReader& TraceReader::operator=(TraceReader&&) noexcept = default;
 
 const TraceInfo& TraceReader::info() const noexcept { return m_impl->info; }
 const TraceTables& TraceReader::tables() const noexcept { return m_impl->tables; }
+std::optional<davn::Road> TraceReader::road() const { return m_impl->road; }
 std::uint64_t TraceReader::step_count() const noexcept { return m_impl->tables.time.size(); }
 std::uint64_t TraceReader::record_count() const noexcept { return m_impl->tables.offset.back(); }
 

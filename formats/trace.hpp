@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// Trace files, layout trace-v1 (schemas/trace-v1.json, schemas/trace-v1.md):
+// Trace files, layout trace-v2 (schemas/trace-v2.json, schemas/trace-v2.md):
 // the writer, fed batch by batch by the FCD reader, and the reader the
-// replay streams records back from. Nothing outside formats/ sees an HDF5
-// handle or an attribute name: a trace is a TraceInfo, its small tables and
+// replay streams records back from, which also reads trace-v1 (the same
+// without the road). Nothing outside formats/ sees an HDF5 handle or an
+// attribute name: a trace is a TraceInfo, its small tables, its road and
 // its record columns.
 
+#include "common/road.hpp"
 #include "formats/run_record.hpp"
 #include "ingest/collisions.hpp"
 #include "ingest/fcd_reader.hpp"
@@ -18,14 +20,19 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace davn::formats {
 
-inline constexpr const char* trace_layout = "trace-v1";
+// The layout the writer writes, and those the reader, the validator and
+// the content hash take (newest first).
+inline constexpr const char* trace_layout = "trace-v2";
+inline constexpr std::string_view trace_layouts[] = {"trace-v2", "trace-v1"};
+bool is_trace_layout(std::string_view version);
 
 // Storage of the per-record columns (chunk length in elements; gzip level 0 =
-// none). The defaults are what schemas/trace-v1.md explains. Every chunk
+// none). The defaults are what schemas/trace-v2.md explains. Every chunk
 // carries a Fletcher32 checksum whatever the storage.
 struct TraceStorage {
     std::uint64_t chunk = 1 << 17;
@@ -68,7 +75,7 @@ struct TraceInfo {
     std::vector<std::string> source_lines() const;
 };
 
-// Calls f(name, info.member...) for every root attribute of trace-v1 that
+// Calls f(name, info.member...) for every root attribute of a trace that
 // every trace has, in the order they are written; the traffic_* attributes
 // are the run record's (formats/run_record.hpp).
 template <class F, class... I> void for_each_trace_attribute(F&& f, I&&... i) {
@@ -108,8 +115,8 @@ struct TraceTables {
     ingest::CollisionColumns collisions;
 };
 
-// The one table of trace-v1's datasets beside /records: calls f(path,
-// t.member...) for each, in the order they are written.
+// The one table of a trace's datasets beside /records and /road: calls
+// f(path, t.member...) for each, in the order they are written.
 template <class F, class... T> void for_each_table_column(F&& f, T&&... t) {
     f("/steps/time", t.time...);
     f("/steps/offset", t.offset...);
@@ -128,7 +135,41 @@ template <class F, class... T> void for_each_table_column(F&& f, T&&... t) {
     f("/collisions/victim_speed", t.collisions.victim_speed...);
 }
 
-// Writes one trace file at `path` (normally AtomicOutput::temp_path()).
+// The road as trace-v2 stores it (/road): the lanes' shapes concatenated,
+// lane r owning points lane_offset[r] .. lane_offset[r+1]-1.
+struct RoadColumns {
+    std::vector<std::string> lane_id, lane_edge;
+    std::vector<std::int32_t> lane_index;
+    std::vector<double> lane_length;          // m
+    std::vector<std::uint64_t> lane_offset;   // R + 1, the last entry P
+    std::vector<double> x, y;                 // P, m
+    std::vector<double> area;                 // x_min, y_min, x_max, y_max (m)
+};
+
+// The one table of /road: calls f(path, r.member...) for each dataset, in
+// the order they are written. The area's source is /road/area's attribute
+// road_area_source_attribute ("network" or "vehicles").
+template <class F, class... R> void for_each_road_column(F&& f, R&&... r) {
+    f("/road/lane_id", r.lane_id...);
+    f("/road/lane_edge", r.lane_edge...);
+    f("/road/lane_index", r.lane_index...);
+    f("/road/lane_length", r.lane_length...);
+    f("/road/lane_offset", r.lane_offset...);
+    f("/road/x", r.x...);
+    f("/road/y", r.y...);
+    f("/road/area", r.area...);
+}
+inline constexpr const char* road_area_source_attribute = "source";
+
+RoadColumns road_columns(const davn::Road& road);
+const char* area_source_name(davn::Road::AreaSource source);  // "network", "vehicles"
+// The road of `columns` and the area source named `source`; davn::Error
+// "DATASET ..." naming the dataset that does not hold together (offsets
+// that do not cover the points, a lane of fewer than two points, an area
+// whose minimum lies above its maximum, an unknown source).
+davn::Road road_of(const RoadColumns& columns, std::string_view source);
+
+// Writes one trace-v2 file at `path` (normally AtomicOutput::temp_path()).
 class TraceWriter final : public ingest::FcdHandler {
 public:
     explicit TraceWriter(const std::filesystem::path& path, TraceStorage storage = {});
@@ -146,10 +187,17 @@ public:
         std::vector<std::string> emergency_types;
         std::string manifest_sha256;          // "" unless from a run folder
         RunRecord traffic;
+        // The road of the network the FCD was recorded on (D31). None: no
+        // lanes, and the area is the bounding box of every record's x and y
+        // (all zero without records), area_source vehicles.
+        std::optional<davn::Road> road;
     };
-    // Writes the steps, vehicles, lanes and collisions, the root attributes
-    // and the content hash, then closes the file. Returns the content hash.
+    // Writes the steps, vehicles, lanes, collisions and road, the root
+    // attributes and the content hash, then closes the file. Returns the
+    // content hash.
     std::string finish(const ingest::FcdReader& reader, Ending ending);
+    // The road finish() wrote.
+    const davn::Road& road() const noexcept;
 
 private:
     struct Impl;
@@ -172,8 +220,9 @@ struct TraceRecords : ingest::RecordColumns {
 // is checked by its Fletcher32 checksum.
 class TraceReader {
 public:
-    // davn::Error when the file is not a trace-v1 file (saying what it is),
-    // or when its content does not match its content hash.
+    // davn::Error when the file is not a trace of trace_layouts (saying what
+    // it is), when its content does not match its content hash, or when its
+    // road does not hold together.
     explicit TraceReader(const std::filesystem::path& path);
     ~TraceReader();
     TraceReader(TraceReader&&) noexcept;
@@ -181,6 +230,8 @@ public:
 
     const TraceInfo& info() const noexcept;
     const TraceTables& tables() const noexcept;
+    // The road the trace carries (D31); nullopt for a trace-v1 file.
+    std::optional<davn::Road> road() const;
     std::uint64_t step_count() const noexcept;
     std::uint64_t record_count() const noexcept;
 
@@ -196,9 +247,9 @@ private:
     std::unique_ptr<Impl> m_impl;
 };
 
-// The trace layout's tables as declarations, for check_table().
+// A trace layout's tables as declarations, for check_table().
 struct Table;
-Table trace_table();
+Table trace_table(std::string_view version = trace_layout);
 
 
 } // namespace davn::formats

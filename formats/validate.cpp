@@ -2,6 +2,7 @@
 #include "formats/validate.hpp"
 
 #include "common/error.hpp"
+#include "common/text.hpp"
 #include "formats/hash.hpp"
 #include "formats/layout.hpp"
 
@@ -51,6 +52,9 @@ void check_attributes(const h5::Object& obj, const std::string& where, const std
                 out.push_back({at, fmt::format("has type {}, expected {}", type_of_value(v), a.type)});
             } else if (a.type == "flag" && v.integers.front() != 0 && v.integers.front() != 1) {
                 out.push_back({at, fmt::format("is {}, a flag is 0 or 1", v.integers.front())});
+            } else if (a.type == "string" && !a.allowed.empty() &&
+                       std::find(a.allowed.begin(), a.allowed.end(), v.strings.front()) == a.allowed.end()) {
+                out.push_back({at, fmt::format("is \"{}\", expected {}", v.strings.front(), quoted_choices(a.allowed))});
             }
         } catch (const Error& e) {
             out.push_back({at, e.what()});
@@ -102,7 +106,7 @@ void check_values(const h5::File& file, const DatasetSpec& spec, const h5::Datas
     std::vector<double> allowed = c.allowed;
     for (std::size_t k = 0; k < spec.flags.size(); ++k) allowed.push_back(static_cast<double>(k));
     const bool any = c.min || c.max || !allowed.empty() || c.finite || c.increasing || c.nondecreasing ||
-                     !c.index_into.empty();
+                     !c.index_into.empty() || !c.offsets_into.empty();
     if (!any || spec.dtype == h5::Type::string) {
         return;
     }
@@ -148,6 +152,24 @@ void check_values(const h5::File& file, const DatasetSpec& spec, const h5::Datas
             const bool none = c.allow_minus_one && v == -1;
             if (!none && (v < 0 || v >= static_cast<double>(limit) || v != std::floor(v))) {
                 note(fmt::format("is not an index into {} ({} entries)", c.index_into, limit), i, v);
+            }
+        }
+    }
+    if (!c.offsets_into.empty()) {
+        if (!file.root().exists(c.offsets_into)) {
+            out.push_back({spec.path, fmt::format("holds offsets into {}, which is missing", c.offsets_into)});
+        } else {
+            const auto d = file.root().open_dataset(c.offsets_into).dims();
+            const auto size = static_cast<double>(d.empty() ? 1 : d[0]);
+            if (values.empty()) {
+                out.push_back({spec.path, fmt::format("is empty: offsets into {} have at least one entry", c.offsets_into)});
+            } else if (values.front() != 0) {
+                out.push_back({spec.path, fmt::format("element 0 = {} is not 0: offsets into {} start at 0",
+                                                      values.front(), c.offsets_into)});
+            } else if (values.back() != size) {
+                out.push_back({spec.path, fmt::format("element {} = {} is not the size of {} ({}): the last offset "
+                                                      "ends it",
+                                                      values.size() - 1, values.back(), c.offsets_into, size)});
             }
         }
     }
@@ -270,11 +292,11 @@ std::vector<Violation> check_layout(const h5::File& file, bool values) {
             }
         }
         std::vector<AttributeSpec> attrs = spec.attributes;
-        attrs.push_back({"units", spec.units_list.empty() ? "string" : "string[]", true, "", ""});
-        attrs.push_back({"long_name", "string", true, "", ""});
+        attrs.push_back({"units", spec.units_list.empty() ? "string" : "string[]", true, "", "", {}});
+        attrs.push_back({"long_name", "string", true, "", "", {}});
         if (!spec.flags.empty()) {
-            attrs.push_back({"flag_values", "int8[]", true, "", ""});
-            attrs.push_back({"flag_meanings", "string", true, "", ""});
+            attrs.push_back({"flag_values", "int8[]", true, "", "", {}});
+            attrs.push_back({"flag_meanings", "string", true, "", "", {}});
         }
         check_attributes(ds, spec.path, attrs, out);
         try {

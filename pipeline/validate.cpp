@@ -122,9 +122,13 @@ void check_dataset_invariants(const std::filesystem::path& path, std::vector<Vio
 
 void check_trace_invariants(const std::filesystem::path& path, std::vector<Violation>& out) {
     try {
-        const formats::TraceReader reader(path);  // checks that the offsets and records agree
+        // Checks that the offsets and records agree, and that the road holds
+        // together (each lane two points or more, the area's minimum below
+        // its maximum); its messages name the dataset.
+        const formats::TraceReader reader(path);
     } catch (const Error& e) {
-        out.push_back({"/steps/offset", e.what()});
+        const std::string what = e.what();
+        out.push_back({what.find("/road/") != std::string::npos ? "/road" : "/steps/offset", what});
     }
 }
 
@@ -138,7 +142,7 @@ ValidationReport validate_file(const std::filesystem::path& path, bool quick) {
         try {
             if (formats::is_dataset_layout(r.schema_version)) {
                 check_dataset_invariants(path, r.violations);
-            } else if (r.schema_version == formats::trace_layout) {
+            } else if (formats::is_trace_layout(r.schema_version)) {
                 check_trace_invariants(path, r.violations);
             }
         } catch (const Error& e) {

@@ -39,7 +39,7 @@ json describe_file(const std::filesystem::path& path) {
             const auto score = pipeline::score_dataset(path);
             j["steps"] = score.steps;
             j["score"] = pipeline::score_row(score);
-        } else if (report.schema_version == formats::trace_layout) {
+        } else if (formats::is_trace_layout(report.schema_version)) {
             const formats::TraceReader r(path);
             const auto& i = r.info();
             j["manifest_sha256"] = i.source.manifest_sha256;

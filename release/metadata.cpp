@@ -158,8 +158,9 @@ std::string datasheet(const ReleaseRecord& r, const fs::path& bag) {
     o += "| path | what |\n|---|---|\n";
     o += fmt::format("| `data/datasets/NAME.h5` | the datasets, HDF5 layout `{}` |\n", formats::dataset_layout);
     o += "| `data/configs/NAME.toml` | the effective replay configuration of each dataset |\n";
-    o += "| `data/traces/NAME.h5` | the traffic traces they were replayed from, HDF5 layout `trace-v1` (stored "
-         "compressed) |\n";
+    o += fmt::format("| `data/traces/NAME.h5` | the traffic traces they were replayed from, HDF5 layout `{}` "
+                     "(stored compressed) |\n",
+                     formats::trace_layout);
     o += "| `data/runs/NAME/` | each SUMO run: scenario, network, routes, collisions, logs, manifest";
     o += (r.runs.empty() || r.runs.front().fcd) ? ", FCD (`fcd.xml.gz`) |\n" : " (the FCD is left out) |\n";
     if (!r.sweep_files.empty()) o += "| `data/sweep/` | the sweep file and its index, as `davn sweep` ran them |\n";

@@ -323,11 +323,13 @@ json inspect_file(const fs::path& path, bool dataset) {
     const auto want = dataset ? formats::dataset_layout : formats::trace_layout;
     const auto is = j.at("schema_version").get<std::string>();
     if (is != want) {
+        std::string again;
+        if (dataset && formats::is_dataset_layout(is))
+            again = fmt::format(", and this build releases {} (replay its trace again)", want);
+        else if (!dataset && formats::is_trace_layout(is))
+            again = fmt::format(", and this build releases {} (ingest its run again)", want);
         throw Error(fmt::format("cannot release '{}' as a {}: it is a {}{}", path.string(),
-                                dataset ? "dataset" : "trace", is,
-                                dataset && formats::is_dataset_layout(is)
-                                    ? fmt::format(", and this build releases {} (replay its trace again)", want)
-                                    : ""));
+                                dataset ? "dataset" : "trace", is, again));
     }
     return j;
 }

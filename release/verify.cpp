@@ -151,7 +151,8 @@ void check_contents(const fs::path& bag, const ReleaseRecord& rec, const std::se
         const auto described_file = described(bag, path, out);
         if (!described_file) continue;
         const auto& j = *described_file;
-        if (j.at("schema_version") != formats::trace_layout) {
+        const auto layout = j.at("schema_version").get<std::string>();
+        if (!formats::is_trace_layout(layout)) {
             out.mismatch(path, fmt::format("is a {}, not a trace", j.at("schema_version").get<std::string>()));
             continue;
         }
@@ -179,7 +180,7 @@ void check_contents(const fs::path& bag, const ReleaseRecord& rec, const std::se
                 compare(wrong, "traffic", traffic::parameters_json(run->inputs.parameters), j.at("traffic"));
             }
         }
-        report(out, path, wrong, fmt::format("{}, content hash {}", formats::trace_layout, short_digest(t.content_hash)));
+        report(out, path, wrong, fmt::format("{}, content hash {}", layout, short_digest(t.content_hash)));
     }
 
     for (const auto& run : rec.runs) {

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 davn_add_test(test_formats
   LIBS davn_pipeline davn_formats ZLIB::ZLIB
-  SOURCES h5.cpp trace.cpp layout.cpp released.cpp dataset.cpp)
+  SOURCES h5.cpp trace.cpp road.cpp layout.cpp released.cpp dataset.cpp)
 
 # dataset-v2 through netCDF4 and xarray against h5py (Debian's python3-netcdf4,
 # python3-xarray and python3-h5py: /usr/bin/python3, not a python3 on PATH).

@@ -181,12 +181,20 @@ TEST_CASE("dataset-v2 names every axis by a scale in its own group and stores fl
     }
 }
 
-TEST_CASE("davn release takes datasets of the layout written now and says so for a dataset-v1 file",
+TEST_CASE("davn release takes datasets and traces of the layouts written now and says so for v1 files",
           "[formats][dataset][released][errors]") {
     davn::test::TempDir dir;
-    const auto r = run_davn({"release", released("dataset-v1.h5").string(), "--trace", released("trace-v1.h5").string(),
-                             "-o", (dir / "bag").string(), "--name", "old", "--version", "1.0.0", "--date",
-                             "2024-01-01"});
+    auto r = run_davn({"release", released("dataset-v1.h5").string(), "--trace", released("trace-v1.h5").string(),
+                       "-o", (dir / "bag").string(), "--name", "old", "--version", "1.0.0", "--date", "2024-01-01"});
+    CHECK(r.status == 1);
+    CHECK_THAT(r.err, Catch::Contains("it is a trace-v1, and this build releases trace-v2 (ingest its run again)"));
+    CHECK_FALSE(fs::exists(dir / "bag"));
+    // With a trace of this build, the dataset is the one refused.
+    const auto trace = dir / "trace.h5";
+    REQUIRE(run_davn({"ingest", (davn::test::source_dir() / "data/fixtures/ring-small").string(), "-o",
+                      trace.string()}).status == 0);
+    r = run_davn({"release", released("dataset-v1.h5").string(), "--trace", trace.string(), "-o",
+                  (dir / "bag").string(), "--name", "old", "--version", "1.0.0", "--date", "2024-01-01"});
     CHECK(r.status == 1);
     CHECK_THAT(r.err, Catch::Contains("it is a dataset-v1, and this build releases dataset-v2 (replay its trace again)"));
     CHECK_FALSE(fs::exists(dir / "bag"));

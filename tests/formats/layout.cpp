@@ -22,6 +22,16 @@ TEST_CASE("each layout's column table matches its JSON description", "[formats][
         CHECK_NOTHROW(check_table(layout(v), dataset_table(v)));
         CHECK(dataset_table(v).columns.size() == layout(v).datasets.size());
     }
+    // The trace layouts the reader reads: trace-v1 without the road.
+    for (const auto v : trace_layouts) {
+        INFO(v);
+        CHECK_NOTHROW(check_table(layout(v), trace_table(v)));
+        CHECK(trace_table(v).columns.size() == layout(v).datasets.size());
+    }
+    CHECK(trace_layout == std::string("trace-v2"));
+    CHECK(trace_table("trace-v2").columns.size() == trace_table("trace-v1").columns.size() + 8);
+    CHECK_THROWS_WITH(check_table(layout("trace-v1"), trace_table("trace-v2")),
+                      Catch::Contains("/road/lane_offset is in the table but not described"));
     CHECK(dataset_layout == std::string("dataset-v2"));
     CHECK(dataset_table("dataset-v2").columns.size() == dataset_table("dataset-v1").columns.size() + 5);
     CHECK_THROWS_WITH(check_table(layout("dataset-v1"), dataset_table("dataset-v2")),
@@ -42,7 +52,7 @@ TEST_CASE("a table that drifts from its description is refused with every differ
     table.attributes.back().required = true;         // a traffic attribute made required
     table.attributes.erase(table.attributes.begin());  // @schema_version missing
     CHECK_THROWS_WITH(check_table(layout(trace_layout), table),
-                      "the C++ table of trace-v1 disagrees with schemas/trace-v1.json: /records/x is float32 in the "
+                      "the C++ table of trace-v2 disagrees with schemas/trace-v2.json: /records/x is float32 in the "
                       "table but float64 in the description; /records/slope is in the table but not described; "
                       "/records/vehicle is described but not in the table; @traffic_scenario_sha256 is string in the "
                       "table but string (optional) in the description; @schema_version is described but not in the "

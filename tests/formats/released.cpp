@@ -44,6 +44,8 @@ TEST_CASE("the released trace-v1 file loads", "[formats][released]") {
     CHECK(t.step_count() == 20);
     CHECK(t.record_count() == 800);
     CHECK(t.info().vehicle_count == 40);
+    CHECK(t.info().schema_version == "trace-v1");
+    CHECK_FALSE(t.road().has_value());  // trace-v1 carries no road
     davn::formats::TraceRecords rec;
     t.read_steps(0, 20, rec);
     REQUIRE(rec.x.size() == 800);

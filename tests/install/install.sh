@@ -33,6 +33,7 @@ run "$cmake" --install "$build" --prefix "$prefix"
 for f in bin/davn share/davn/scenarios/ring/ring.nod.xml share/davn/scenarios/ring/ring.edg.xml \
          share/davn/scenarios/ring/vtypes.add.xml share/davn/configs/report.toml \
          share/davn/schemas/dataset-v1.json share/davn/schemas/dataset-v2.json share/davn/schemas/trace-v1.json \
+         share/davn/schemas/trace-v2.json \
          share/davn/workflow/Snakefile share/davn/workflow/profiles/slurm/config.yaml \
          share/doc/davn/README.md share/doc/davn/docs/TRAFFIC.md; do
     [[ -f $prefix/$f ]] || fail "cmake --install left out $f"

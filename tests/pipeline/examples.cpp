@@ -45,7 +45,7 @@ TEST_CASE("examples load and plot a dataset made by the pipeline", "[pipeline][e
     SECTION("the loader refuses a file of another layout") {
         r = run(python, {(examples / "load_dataset.py").string(), (dir / "trace.h5").string()});
         CHECK(r.status != 0);
-        CHECK_THAT(r.err, Catch::Contains("layout trace-v1, this loader reads dataset-v1"));
+        CHECK_THAT(r.err, Catch::Contains("layout trace-v2, this loader reads dataset-v1"));
     }
 }
 

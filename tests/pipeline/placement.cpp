@@ -330,5 +330,5 @@ TEST_CASE("davn score: coverage, delay, energy and collisions of each dataset", 
     // A trace is no dataset.
     const auto bad = run_davn({"score", trace.string()});
     CHECK(bad.status == 1);
-    CHECK_THAT(bad.err, Catch::Contains("is a trace (trace-v1), not a dataset"));
+    CHECK_THAT(bad.err, Catch::Contains("is a trace (trace-v2), not a dataset"));
 }

@@ -24,7 +24,7 @@ davn::traffic::RunInputs inputs() {
 
 TEST_CASE("every layout describes the run record the traffic table makes", "[pipeline][traffic][layout]") {
     const auto record = davn::pipeline::run_record(inputs());
-    for (const char* version : {"trace-v1", "dataset-v1", "dataset-v2"}) {
+    for (const char* version : {"trace-v1", "trace-v2", "dataset-v1", "dataset-v2"}) {
         INFO(version);
         std::vector<const davn::formats::AttributeSpec*> described;
         for (const auto& a : davn::formats::layout(version).attributes) {

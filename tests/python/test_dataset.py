@@ -144,7 +144,7 @@ def test_opening_reads_no_data(path, h5_reads):
 def test_other_layouts_are_refused_naming_the_file(split_sweep, tmp_path):
     with open(split_sweep) as f:
         trace = os.path.join(os.path.dirname(split_sweep), json.load(f)["datasets"][0]["trace"])
-    with pytest.raises(ValueError, match=f"{trace}: layout trace-v1; davn.open_dataset reads dataset-v1"):
+    with pytest.raises(ValueError, match=f"{trace}: layout trace-v2; davn.open_dataset reads dataset-v1"):
         davn.open_dataset(trace)
     other = tmp_path / "v9.h5"
     with h5py.File(other, "w") as f:
