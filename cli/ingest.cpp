@@ -18,6 +18,7 @@ namespace {
 struct IngestArgs {
     std::string input;
     std::string collisions;
+    std::string net;
     std::vector<std::string> emergency_types;
     std::string out;
     bool allow_truncated = false;
@@ -45,6 +46,10 @@ void add_ingest(CLI::App& app) {
         ->required();
     sub->add_option("-o,--output", args->out, "the trace file to write (.h5)")->required();
     sub->add_option("--collisions", args->collisions, "SUMO collision output to include (FCD file input only)");
+    sub->add_option("--net", args->net,
+                    "the SUMO network (.net.xml) the FCD was recorded on: the trace's road, its lanes and area "
+                    "(FCD file input only; a run folder brings its own). Without it the area is the vehicles' "
+                    "extent and the trace has no lanes");
     sub->add_option("--emergency-type", args->emergency_types,
                     "a base vehicle type that counts as emergency (repeatable; FCD file input only)");
     sub->add_flag("--allow-truncated", args->allow_truncated,
@@ -62,14 +67,15 @@ void add_ingest(CLI::App& app) {
         if (args->if_missing && keep_existing(args->out, args->force, "--if-missing", "davn ingest: keeping")) return;
         pipeline::IngestOptions o;
         if (fs::is_directory(args->input)) {
-            if (!args->collisions.empty() || !args->emergency_types.empty())
-                throw UsageError("--collisions and --emergency-type apply to FCD file input; a run folder "
+            if (!args->collisions.empty() || !args->emergency_types.empty() || !args->net.empty())
+                throw UsageError("--collisions, --emergency-type and --net apply to FCD file input; a run folder "
                                  "brings its own");
             o = pipeline::ingest_options_for_run(args->input);
         } else {
             if (!fs::exists(args->input)) throw Error(fmt::format("cannot read '{}': no such file or folder", args->input));
             o.fcd = args->input;
             o.collisions = args->collisions;
+            o.net = args->net;
             o.emergency_types = args->emergency_types;
         }
         o.output = args->out;

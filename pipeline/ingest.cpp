@@ -6,9 +6,11 @@
 #include "common/log.hpp"
 #include "common/sha256.hpp"
 #include "ingest/collisions.hpp"
+#include "ingest/net.hpp"
 #include "ingest/source.hpp"
 #include "pipeline/traffic.hpp"
 #include "traffic/manifest.hpp"
+#include "traffic/run.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -50,6 +52,19 @@ void warn_no_emergency_types(const ingest::FcdReader& reader) {
                                         fmt::join(suspects, " --emergency-type ")));
 }
 
+// A trace without a network: its area is what the vehicles covered.
+void warn_no_network(const IngestOptions& options, const Area& a) {
+    const auto extent = fmt::format("the trace's area is the vehicles' extent, x {} to {} m, y {} to {} m, and it "
+                                    "has no lanes",
+                                    a.x_min_m, a.x_max_m, a.y_min_m, a.y_max_m);
+    if (options.manifest_sha256.empty()) {
+        warn("no network given: {}; give --net NET for the road", extent);
+    } else {
+        warn("run folder '{}' holds no network ({} or {}): {}", options.fcd.parent_path().string(),
+             traffic::network_file_name, traffic::legacy_network_file_name, extent);
+    }
+}
+
 } // namespace
 
 IngestOptions ingest_options_for_run(const fs::path& run_dir) {
@@ -64,6 +79,12 @@ IngestOptions ingest_options_for_run(const fs::path& run_dir) {
     if (o.fcd.empty())
         throw Error(fmt::format("cannot ingest run '{}': it holds neither fcd.xml.gz nor fcd.xml", run_dir.string()));
     if (fs::exists(run_dir / "collisions.xml")) o.collisions = run_dir / "collisions.xml";
+    for (const char* name : {traffic::network_file_name, traffic::legacy_network_file_name}) {
+        if (fs::exists(run_dir / name)) {
+            o.net = run_dir / name;
+            break;
+        }
+    }
     // Emergency vehicles are those whose vType has vClass="emergency", in
     // the route and type files the manifest lists.
     for (const auto& [name, digest] : manifest.files)
@@ -88,6 +109,11 @@ std::optional<ingest::CollisionLog> collisions_of(const IngestOptions& options) 
     return ingest::read_collisions(options.collisions);
 }
 
+std::optional<Road> road_of(const IngestOptions& options) {
+    if (options.net.empty()) return std::nullopt;
+    return ingest::read_net_road(options.net);
+}
+
 ingest::FcdOptions fcd_options(const IngestOptions& options) {
     ingest::FcdOptions fo;
     fo.allow_truncated = options.allow_truncated;
@@ -98,8 +124,8 @@ ingest::FcdOptions fcd_options(const IngestOptions& options) {
 
 // Completes a trace whose FCD has been read: the one ending of both ways in.
 IngestResult complete(const IngestOptions& options, const std::vector<std::string>& types,
-                      const std::optional<ingest::CollisionLog>& collisions, ingest::FcdReader& reader,
-                      formats::TraceWriter& writer, AtomicOutput& out) {
+                      const std::optional<ingest::CollisionLog>& collisions, std::optional<Road> road,
+                      ingest::FcdReader& reader, formats::TraceWriter& writer, AtomicOutput& out) {
     IngestResult r;
     formats::TraceWriter::Ending ending;
     if (collisions) {
@@ -110,11 +136,14 @@ IngestResult complete(const IngestOptions& options, const std::vector<std::strin
     ending.emergency_types = types;
     ending.manifest_sha256 = options.manifest_sha256;
     if (options.traffic) ending.traffic = run_record(*options.traffic);
+    const bool network = road.has_value();
+    ending.road = std::move(road);
     r.content_hash = writer.finish(reader, std::move(ending));
     out.commit();
     if (types.empty()) {
         warn_no_emergency_types(reader);
     }
+    if (!network) warn_no_network(options, writer.road().area);
     r.summary = reader.summary();
     r.vehicles = reader.vehicle_ids().size();
     r.lanes = reader.lane_ids().size();
@@ -129,11 +158,12 @@ IngestResult ingest_trace(const IngestOptions& options) {
     const auto types = emergency_types_of(options);
     // Collisions first: a bad collision file fails before the long part.
     const auto collisions = collisions_of(options);
+    auto road = road_of(options);
     AtomicOutput out(options.output, options.force);
     ingest::FcdReader reader(options.fcd, fcd_options(options));
     formats::TraceWriter writer(out.temp_path(), options.storage);
     reader.read(writer);
-    auto r = complete(options, types, collisions, reader, writer, out);
+    auto r = complete(options, types, collisions, std::move(road), reader, writer, out);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
 }
@@ -198,7 +228,8 @@ IngestResult LiveIngest::finish(const std::filesystem::path& run_dir) {
     }
     const auto types = emergency_types_of(options);
     const auto collisions = collisions_of(options);
-    auto r = complete(options, types, collisions, *m.reader, *m.writer, m.out);
+    auto road = road_of(options);  // the committed run's network, as davn ingest RUN_DIR reads it
+    auto r = complete(options, types, collisions, std::move(road), *m.reader, *m.writer, m.out);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - m.start).count();
     return r;
 }

@@ -22,6 +22,9 @@ namespace davn::pipeline {
 struct IngestOptions {
     std::filesystem::path fcd;
     std::filesystem::path collisions;                  // empty: none
+    // The SUMO network the FCD was recorded on: the trace's road (D31).
+    // Empty: no lanes, the area the vehicles' extent.
+    std::filesystem::path net;
     std::vector<std::string> emergency_types;          // base type names
     std::vector<std::filesystem::path> type_files;     // SUMO route/additional files: vClass="emergency" types
     std::filesystem::path output;
@@ -43,13 +46,17 @@ struct IngestResult {
 
 // The options for a run folder written by `davn traffic`: refuses a run
 // whose manifest does not say status "ok"; takes fcd.xml.gz (or fcd.xml),
-// collisions.xml, the emergency types of its route and type files, and the
-// run's inputs (recorded in the trace).
+// collisions.xml, the network (traffic::network_file_name, or
+// legacy_network_file_name in a folder made before; none when neither is
+// there), the emergency types of its route and type files, and the run's
+// inputs (recorded in the trace).
 IngestOptions ingest_options_for_run(const std::filesystem::path& run_dir);
 
 // Streams the FCD into a trace at options.output, written under a temporary
-// name and renamed into place only when complete. Without emergency types
-// it warns that blocking times will be 0, naming the FCD's vehicle types.
+// name and renamed into place only when complete; the network, like the
+// collisions, is read first. Warns without emergency types that blocking
+// times will be 0, naming the FCD's vehicle types; and without a network
+// that the trace's area is the vehicles' extent.
 IngestResult ingest_trace(const IngestOptions& options);
 
 // A trace made while its run is recorded (davn traffic --trace): the FCD is

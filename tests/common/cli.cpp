@@ -79,6 +79,9 @@ TEST_CASE("every subcommand exits 2 for its command line and 1 for its files", "
                                                     "\"uav.rnge_m\" = [300]\n");
     davn::test::write_file(dir / "fcd.xml", "<fcd-export>\n  <timestep time=\"0.00\">\n    <vehicle id=\"v\" x=\"a\" "
                                             "y=\"0\" speed=\"0\" lane=\"e_0\"/>\n  </timestep>\n</fcd-export>\n");
+    davn::test::write_file(dir / "bad.net.xml", "<net>\n  <location convBoundary=\"0,0,10,10\"/>\n  <edge id=\"e\">\n"
+                                                "    <lane id=\"e_0\" index=\"0\" length=\"10\"/>\n  </edge>\n</net>\n");
+    const auto fcd = fixture + "/fcd.xml.gz";
     davn::test::write_file(dir / "damaged.h5", "not HDF5\n");
     davn::test::write_file(dir / "mine.csv", "time,uav,x,y,z\n0,1,0,0\n");
 
@@ -100,6 +103,12 @@ TEST_CASE("every subcommand exits 2 for its command line and 1 for its files", "
         {{"ingest", "{dir}/none.xml", "-o", "{dir}/t.h5"}, 1, "cannot read '{dir}/none.xml': no such file or folder"},
         {{"ingest", "{dir}/fcd.xml", "-o", "{dir}/t.h5"}, 1, "fcd.xml:3:"},
         {{"ingest", "{dir}/fcd.xml", "--colour", "-o", "{dir}/t.h5"}, 2, "not expected: --colour"},
+        {{"ingest", fcd, "--net", "{dir}/none.net.xml", "-o", "{dir}/t.h5"}, 1,
+         "cannot read network '{dir}/none.net.xml': no such file"},
+        {{"ingest", fcd, "--net", "{dir}/bad.net.xml", "-o", "{dir}/t.h5"}, 1,
+         "cannot read lane 'e_0' at bad.net.xml:4:5: it has no shape"},
+        {{"ingest", fixture, "--net", "{dir}/bad.net.xml", "-o", "{dir}/t.h5"}, 2,
+         "--collisions, --emergency-type and --net apply to FCD file input; a run folder brings its own"},
         // replay: the trace, the config file and its keys, --set, --trajectories
         {{"replay", "{dir}/none.h5", "-o", "{dir}/x.h5"}, 1, "cannot open '{dir}/none.h5': no such file"},
         {{"replay", "{dir}/damaged.h5", "-o", "{dir}/x.h5"}, 1, "{dir}/damaged.h5"},

@@ -8,15 +8,18 @@
 #include "formats/trace.hpp"
 #include "formats/validate.hpp"
 #include "ingest/fcd_reader.hpp"
+#include "ingest/net.hpp"
 #include "pipeline/validate.hpp"
 #include "tests/support/run.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <thread>
 
 namespace fs = std::filesystem;
 namespace h5 = davn::formats::h5;
@@ -203,4 +206,90 @@ TEST_CASE("validate names the dataset of a damaged road", "[formats][trace][road
         CHECK(has(davn::pipeline::validate_file(path).violations, "/road",
                   "/road/area [1, 0, -1, 1] has a minimum above its maximum"));
     }
+}
+
+// --- davn ingest: the road from --net or the run folder -----------------------
+
+namespace {
+
+fs::path fixture(const std::string& name) { return davn::test::source_dir() / "data" / "fixtures" / name; }
+
+std::optional<davn::Road> road_of(const fs::path& trace) { return davn::formats::TraceReader(trace).road(); }
+
+} // namespace
+
+TEST_CASE("davn ingest --net gives the trace the network's road, the same bytes every time", "[formats][trace][road][cli]") {
+    davn::test::TempDir dir;
+    const auto fcd = fixture("ring-small") / "fcd.xml.gz";
+    const auto net = fixture("ring-small") / "ring.net.xml";
+    const auto a = dir / "a.h5", b = dir / "b.h5";
+    const auto r = davn::test::run_davn({"ingest", fcd.string(), "--net", net.string(), "-o", a.string()});
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, !Catch::Contains("no network given"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // HDF5 timestamps have 1 s resolution
+    REQUIRE(davn::test::run_davn({"ingest", fcd.string(), "--net", net.string(), "-o", b.string()}).status == 0);
+    CHECK(davn::test::read_file(a) == davn::test::read_file(b));
+    const auto road = road_of(a);
+    REQUIRE(road.has_value());
+    CHECK(*road == davn::ingest::read_net_road(net));
+    CHECK(road->area_source == davn::Road::AreaSource::network);
+    CHECK(road->lanes.size() == 6);
+    // The run folder's ingest reads the same network (ring.net.xml, its name
+    // before scenarios): the same road.
+    REQUIRE(davn::test::run_davn({"ingest", fixture("ring-small").string(), "-o", (dir / "run.h5").string()}).status == 0);
+    CHECK(road_of(dir / "run.h5") == road);
+    const auto inspect = davn::test::run_davn({"inspect", a.string()});
+    CHECK_THAT(inspect.out, Catch::Contains("road: 6 lanes on 2 edges, 1086 shape points\n"
+                                            "  area x -637 to 637 m, y -637 to 637 m (source network: its convBoundary)"));
+}
+
+TEST_CASE("davn ingest without a network: the vehicles' extent, said once", "[formats][trace][road][cli]") {
+    davn::test::TempDir dir;
+    const auto out = dir / "t.h5";
+    const auto r = davn::test::run_davn({"ingest", (fixture("ring-small") / "fcd.xml.gz").string(), "-o", out.string()});
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const davn::formats::TraceReader t(out);
+    const auto road = t.road();
+    REQUIRE(road.has_value());
+    CHECK(road->area_source == davn::Road::AreaSource::vehicles);
+    CHECK(road->lanes.empty());
+    davn::formats::TraceRecords rec;
+    t.read_steps(0, t.step_count(), rec);
+    REQUIRE(rec.x.size() == 6000);  // the fixture's records
+    const auto [x0, x1] = std::minmax_element(rec.x.begin(), rec.x.end());
+    const auto [y0, y1] = std::minmax_element(rec.y.begin(), rec.y.end());
+    CHECK(road->area == davn::Area{*x0, *y0, *x1, *y1});
+    const std::string said = "warning: no network given: the trace's area is the vehicles' extent, x -640.2 to 640.19 "
+                             "m, y -640.19 to 640.19 m, and it has no lanes; give --net NET for the road\n";
+    CHECK_THAT(r.err, Catch::Contains(said));
+    CHECK(r.err.find("no network given") == r.err.rfind("no network given"));
+}
+
+TEST_CASE("a run folder's network is network.net.xml, or ring.net.xml in a folder made before", "[formats][trace][road]") {
+    davn::test::TempDir dir;
+    const auto run = dir / "run";
+    fs::copy(fixture("ring-small"), run, fs::copy_options::recursive);
+    REQUIRE(davn::test::run_davn({"ingest", run.string(), "-o", (dir / "legacy.h5").string()}).status == 0);
+    // A network under the new name wins; here a copy with one lane less.
+    const auto text = davn::test::read_file(run / "ring.net.xml");
+    const auto cut = text.find("        <lane id=\"south_2\"");
+    REQUIRE(cut != std::string::npos);
+    davn::test::write_file(run / "network.net.xml", text.substr(0, cut) + text.substr(text.find('\n', cut) + 1));
+    REQUIRE(davn::test::run_davn({"ingest", run.string(), "-o", (dir / "new.h5").string()}).status == 0);
+    CHECK(road_of(dir / "legacy.h5")->lanes.size() == 6);
+    CHECK(road_of(dir / "new.h5")->lanes.size() == 5);
+    // Neither: the vehicles' extent, and the folder says so.
+    fs::remove(run / "network.net.xml");
+    fs::remove(run / "ring.net.xml");
+    const auto r = davn::test::run_davn({"ingest", run.string(), "-o", (dir / "none.h5").string()});
+    REQUIRE(r.status == 0);
+    CHECK(road_of(dir / "none.h5")->area_source == davn::Road::AreaSource::vehicles);
+    CHECK_THAT(r.err, Catch::Contains("warning: run folder '" + run.string() + "' holds no network (network.net.xml or "
+                                      "ring.net.xml): the trace's area is the vehicles' extent"));
+    // The three traces differ in their roads only, and so in their hashes.
+    const auto hash = [&](const char* name) { return davn::formats::TraceReader(dir / name).info().content_hash; };
+    CHECK(hash("legacy.h5") != hash("new.h5"));
+    CHECK(hash("legacy.h5") != hash("none.h5"));
 }

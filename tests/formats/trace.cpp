@@ -300,7 +300,7 @@ TEST_CASE("ingest without emergency types warns that blocking will be zero", "[i
                                       "(--emergency-type Ambulance)"));
     r = run_davn({"ingest", (dir / "fcd.xml").string(), "--emergency-type", "Ambulance", "-o", (dir / "b.h5").string()});
     REQUIRE(r.status == 0);
-    CHECK_THAT(r.err, !Catch::Contains("warning"));
+    CHECK_THAT(r.err, !Catch::Contains("emergency vehicle types"));
     // A run folder brings its types (vClass="emergency" in its vType file): no warning.
     r = run_davn({"ingest", fixture("ring-small").string(), "-o", (dir / "c.h5").string()});
     REQUIRE(r.status == 0);

@@ -233,6 +233,10 @@ TEST_CASE("davn traffic --trace makes the trace davn ingest makes, byte for byte
     CHECK_THAT(r.err, !Catch::Contains("read again"));
     REQUIRE(run_davn({"ingest", run.string(), "-o", (tmp / "after.h5").string()}).status == 0);
     CHECK(read_file(trace) == read_file(tmp / "after.h5"));
+    // With the road of the network netconvert made for the run (D31).
+    CHECK_THAT(run_davn({"inspect", trace.string()}).out,
+               Catch::Contains("road: 6 lanes on 2 edges") && Catch::Contains("(source network: its convBoundary)"));
+    CHECK_THAT(r.err, !Catch::Contains("no network"));
     // The run is the one made without --trace.
     const auto plain = tmp / "plain";
     REQUIRE(run_davn({"traffic", "--density", "10", "--seed", "3", "--duration", "20", "-o", plain.string()}).status ==
