@@ -52,6 +52,12 @@ void warn_no_emergency_types(const ingest::FcdReader& reader) {
                                         fmt::join(suspects, " --emergency-type ")));
 }
 
+// Risky and blocking times (D24, D25) need each vehicle's leader.
+void warn_no_leader() {
+    warn("the FCD has no leader attributes (leaderID, leaderSpeed, leaderGap): risky and blocking times will be NaN "
+         "in datasets made from this trace; SUMO writes them with --fcd-output.max-leader-distance DIST");
+}
+
 // A trace without a network: its area is what the vehicles covered.
 void warn_no_network(const IngestOptions& options, const Area& a) {
     const auto extent = fmt::format("the trace's area is the vehicles' extent, x {} to {} m, y {} to {} m, and it "
@@ -143,6 +149,7 @@ IngestResult complete(const IngestOptions& options, const std::vector<std::strin
     if (types.empty()) {
         warn_no_emergency_types(reader);
     }
+    if (!(reader.summary().present & ingest::attr_leader)) warn_no_leader();
     if (!network) warn_no_network(options, writer.road().area);
     r.summary = reader.summary();
     r.vehicles = reader.vehicle_ids().size();

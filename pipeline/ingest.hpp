@@ -55,8 +55,9 @@ IngestOptions ingest_options_for_run(const std::filesystem::path& run_dir);
 // Streams the FCD into a trace at options.output, written under a temporary
 // name and renamed into place only when complete; the network, like the
 // collisions, is read first. Warns without emergency types that blocking
-// times will be 0, naming the FCD's vehicle types; and without a network
-// that the trace's area is the vehicles' extent.
+// times will be 0, naming the FCD's vehicle types; without leader
+// attributes that risky and blocking times will be NaN; and without a
+// network that the trace's area is the vehicles' extent.
 IngestResult ingest_trace(const IngestOptions& options);
 
 // A trace made while its run is recorded (davn traffic --trace): the FCD is

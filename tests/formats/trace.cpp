@@ -307,6 +307,26 @@ TEST_CASE("ingest without emergency types warns that blocking will be zero", "[i
     CHECK_THAT(r.err, !Catch::Contains("warning"));
 }
 
+TEST_CASE("ingest of an FCD without leader attributes warns, once, that risky and blocking times will be NaN",
+          "[ingest][trace]") {
+    TempDir dir;
+    write_file(dir / "fcd.xml", "<fcd-export>\n<timestep time=\"0.00\">\n"
+                                "<vehicle id=\"a\" x=\"1\" y=\"1\" speed=\"1\"/>\n"
+                                "<vehicle id=\"b\" x=\"2\" y=\"1\" speed=\"1\"/>\n"
+                                "</timestep>\n</fcd-export>\n");
+    auto r = run_davn({"ingest", (dir / "fcd.xml").string(), "-o", (dir / "a.h5").string()});
+    REQUIRE(r.status == 0);
+    const std::string said = "warning: the FCD has no leader attributes (leaderID, leaderSpeed, leaderGap): risky and "
+                             "blocking times will be NaN in datasets made from this trace; SUMO writes them with "
+                             "--fcd-output.max-leader-distance DIST\n";
+    CHECK_THAT(r.err, Catch::Contains(said));
+    CHECK(r.err.find("leader attributes") == r.err.rfind("leader attributes"));
+    // The fixtures' FCD has them (davn traffic asks SUMO for leaders within 100 m).
+    r = run_davn({"ingest", (fixture("ring-small") / "fcd.xml.gz").string(), "-o", (dir / "b.h5").string()});
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, !Catch::Contains("leader"));
+}
+
 TEST_CASE("a trace proves its content when opened and its records when read", "[ingest][trace][integrity]") {
     TempDir dir;
     const auto trace = dir / "trace.h5";
