@@ -59,20 +59,7 @@ public:
 
     std::string fcd_attributes() const override { return ingest::fcd_vehicle_attributes; }
 
-    Road road(const fs::path& net) override {
-        Road road;
-        for (auto& l : ingest::read_net_lanes(net)) {
-            if (l.id.starts_with(":")) continue;
-            const auto cut = l.id.rfind('_');
-            RoadLane lane;
-            lane.edge = l.id.substr(0, cut);
-            lane.index = std::atoi(l.id.c_str() + cut + 1);
-            lane.id = std::move(l.id);
-            lane.length_m = l.length_m;
-            road.lanes.push_back(std::move(lane));
-        }
-        return road;
-    }
+    Road road(const fs::path& net) override { return ingest::read_net_road(net); }
 
     std::optional<std::string> unknown_route_edge(const fs::path& file, const std::set<std::string>& edges) override {
         return ingest::unknown_route_edge(file, edges);

@@ -120,7 +120,7 @@ constexpr double area_margin_m = 10.0;
 // many every timestep holds (demand by density), or nothing (vehicles come
 // and go). `road`: the box every position lies in.
 std::optional<std::string> check_fcd(const FcdRecord& s, const Parameters& p, std::optional<int> vehicles,
-                                     const std::optional<Area>& box) {
+                                     const Area& road) {
     if (!s.closed) {
         return "fcd.xml.gz is not closed (no </fcd-export>)";
     }
@@ -151,8 +151,6 @@ std::optional<std::string> check_fcd(const FcdRecord& s, const Parameters& p, st
         return "fcd.xml.gz holds no vehicle: the demand put none on the road";
     }
     const auto& e = s.extent;
-    if (!box) return std::nullopt;
-    const auto& road = *box;
     if (e.x_min_m < road.x_min_m - area_margin_m || e.y_min_m < road.y_min_m - area_margin_m ||
         e.x_max_m > road.x_max_m + area_margin_m || e.y_max_m > road.y_max_m + area_margin_m) {
         return fmt::format("fcd.xml.gz has positions in x {:.2f} to {:.2f} m, y {:.2f} to {:.2f} m, outside the "
@@ -265,7 +263,7 @@ Area road_box(const Road& road) {
 // What the run check holds the FCD to.
 struct Expected {
     std::optional<int> vehicles;  // in every timestep
-    std::optional<Area> box;      // holds every position; none for a road without shapes
+    Area box;                     // holds every position
     std::string failed_log;       // of the program that failed before SUMO, if one did
 };
 
@@ -301,7 +299,7 @@ std::optional<std::string> prepare_inputs(const fs::path& dir, const Scenario& s
     }
     const auto road = reader.road(dir / network_file_name);
     if (road.lanes.empty()) return fmt::format("the network of scenario '{}' has no lane", scenario.name);
-    if (!road.lanes.front().x_m.empty()) expected.box = road_box(road);
+    expected.box = road_box(road);
     Demanded demand;
     const auto failure = make_demand(scenario, p, road, dir, env, reader, demand);
     if (demand.counts) manifest.vehicles = *demand.counts;
