@@ -9,7 +9,6 @@
 #include "ingest/net.hpp"
 #include "ingest/source.hpp"
 #include "ingest/routes.hpp"
-#include "traffic/manifest.hpp"
 
 #include <fmt/format.h>
 
@@ -129,12 +128,11 @@ std::optional<traffic::RunInputs> run_inputs(const formats::RunRecord& record, c
     traffic::for_each_run_attribute(
         [&]<class T>(const std::string& name, T& v) {
             const auto it = find(name);
-            // Traces made before scenarios are of the ring and say nothing of it.
-            if (it == record.end() && name == traffic::scenario_name_attribute) return;
-            if (it == record.end() && name == traffic::scenario_replay_attribute) {
-                if constexpr (std::is_same_v<T, std::string>) v = traffic::ring_replay_defaults();
+            // Traces made before scenarios (trace-v1) are of the ring and say
+            // nothing of it; their replays keep the user's config as it is.
+            if (it == record.end() &&
+                (name == traffic::scenario_name_attribute || name == traffic::scenario_replay_attribute))
                 return;
-            }
             if (it == record.end() || !std::holds_alternative<T>(it->value)) {
                 throw Error(fmt::format("cannot read the traffic run of '{}': it has no attribute {} of the type "
                                         "this davn reads",

@@ -171,8 +171,7 @@ ReleaseRecord release_from_json(const std::string& text, const std::string& sour
             run.inputs.parameters = traffic::parameters_from_json(x.at("parameters"));
             run.inputs.sumo_version = x.at("sumo_version").get<std::string>();
             run.inputs.scenario_sha256 = x.at("scenario_sha256").get<std::string>();
-            // Releases made before scenarios are of the ring.
-            run.inputs.scenario_name = x.value("scenario", std::string("ring"));
+            run.inputs.scenario_name = x.value("scenario", std::string("ring"));  // releases before scenarios
             run.fcd = x.at("fcd").get<bool>();
             r.runs.push_back(std::move(run));
         }
@@ -339,9 +338,11 @@ json inspect_file(const fs::path& path, bool dataset) {
 
 // d075-s1: each traffic parameter's label and value (a whole density with
 // three digits before the point), the demand's amount and the seed always,
-// the others where the release's runs differ in them.
-std::string run_label(const traffic::Parameters& p, const std::set<std::string>& varying) {
-    std::string label;
+// the others where the release's runs differ in them; the scenario's name
+// first where they differ in it (highway-x1-s1).
+std::string run_label(const traffic::Parameters& p, const std::set<std::string>& varying,
+                      const std::string& scenario = {}) {
+    std::string label = varying.contains("scenario") && !scenario.empty() ? slug(scenario) : "";
     traffic::for_each_parameter_of(
         [&]<class T>(const traffic::ParameterInfo& info, const T& v) {
             const bool always = &info == &traffic::demand_parameter(p.demand) || &info == &traffic::parameter::seed;
@@ -648,10 +649,7 @@ ReleaseRecord make_record(const ReleaseOptions& o, const Contents& c) {
     std::vector<std::string> trace_names, trace_keys;
     for (std::size_t t = 0; t < trace_files.size(); ++t) {
         const auto& ti = trace_infos.at(trace_files[t].string());
-        // A release of several scenarios names each run's: highway-x1-s1.
-        if (manifests[t])
-            trace_names.push_back((varying.contains("scenario") ? slug(manifests[t]->inputs.scenario_name) + "-" : "") +
-                                  run_label(manifests[t]->inputs.parameters, varying));
+        if (manifests[t]) trace_names.push_back(run_label(manifests[t]->inputs.parameters, varying, manifests[t]->inputs.scenario_name));
         else if (ti.contains("traffic")) trace_names.push_back(run_label(traffic::parameters_from_json(ti.at("traffic")), varying));
         else trace_names.push_back(fmt::format("trace{}", t + 1));
         trace_keys.push_back(ti.at("content_hash").get<std::string>());

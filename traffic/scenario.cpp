@@ -330,21 +330,26 @@ Scenario load_scenario(const fs::path& dir) {
 
 void check_demand(const Scenario& s, const std::vector<std::string>& given) {
     const auto& takes = demand_parameter(s.demand);
-    const auto check_one = [&](const ParameterInfo& info) {
-        const bool named = std::find(given.begin(), given.end(), info.name) != given.end();
-        if (named && !applies(info, s.demand)) {
+    const auto named = [&](const ParameterInfo& info) {
+        return std::find(given.begin(), given.end(), info.name) != given.end();
+    };
+    const auto check_foreign = [&](const ParameterInfo& info) {
+        if (named(info) && !applies(info, s.demand)) {
             throw UsageError(fmt::format("--{} does not apply to scenario '{}' ('{}'), whose demand is by {}: "
                                          "give --{}",
                                          info.name, s.name, s.dir.string(), to_string(s.demand), takes.name));
         }
-        if (!named && info.required && applies(info, s.demand)) {
+    };
+    const auto check_missing = [&](const ParameterInfo& info) {
+        if (!named(info) && info.required && applies(info, s.demand)) {
             if (&info != &takes) throw UsageError(fmt::format("missing --{}", info.name));
             throw UsageError(fmt::format("missing --{}: scenario '{}' ('{}') takes its demand by {}", info.name,
                                          s.name, s.dir.string(), to_string(s.demand)));
         }
     };
     const Parameters any;
-    for_each_parameter([&](const ParameterInfo& info, const auto&) { check_one(info); }, any);
+    for_each_parameter([&](const ParameterInfo& info, const auto&) { check_foreign(info); }, any);
+    for_each_parameter([&](const ParameterInfo& info, const auto&) { check_missing(info); }, any);
 }
 
 std::vector<LoopEdge> loop_on_road(const Scenario& s, const Road& road) {

@@ -176,7 +176,7 @@ TEST_CASE("every subcommand exits 2 for its command line and 1 for its files", "
          "unknown config key 'uav.rnge_m' at {dir}/sweep-grid.toml:6:1 (replay.grid); did you mean 'uav.range_m'?"},
         {{"sweep", "{dir}/sweep-key.toml", "-j", "0"}, 2, "--jobs: Value 0 not in range 1 to 256"},
         {{"sweep", "{dir}/sweep-demand.toml", "--plan", "-o", "{dir}/out"}, 1,
-         "'traffic.densities' at {dir}/sweep-demand.toml:4:1 does not apply to scenario 'highway', whose demand is by "
+         "'traffic.densities' at {dir}/sweep-demand.toml:4:13 does not apply to scenario 'highway', whose demand is by "
          "scale: give 'traffic.scales'"},
         // release
         {{"release", "{dir}/none.json", "-o", "{dir}/rel", "--name", "a", "--version", "1.0.0", "--date",

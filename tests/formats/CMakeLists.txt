@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-davn_add_test(test_formats
+davn_add_test(test_formats DATA
   LIBS davn_pipeline davn_formats ZLIB::ZLIB
   SOURCES h5.cpp trace.cpp road.cpp layout.cpp released.cpp dataset.cpp)
 

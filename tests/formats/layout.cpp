@@ -54,7 +54,7 @@ TEST_CASE("a table that drifts from its description is refused with every differ
     CHECK_THROWS_WITH(check_table(layout(trace_layout), table),
                       "the C++ table of trace-v2 disagrees with schemas/trace-v2.json: /records/x is float32 in the "
                       "table but float64 in the description; /records/slope is in the table but not described; "
-                      "/records/vehicle is described but not in the table; @traffic_scenario_sha256 is string in the "
+                      "/records/vehicle is described but not in the table; @traffic_scenario_replay is string in the "
                       "table but string (optional) in the description; @schema_version is described but not in the "
                       "table");
 }

@@ -1,37 +1,37 @@
 # SPDX-License-Identifier: MIT
-davn_add_test(test_config
+davn_add_test(test_config DATA
   LIBS davn_pipeline
   SOURCES config.cpp)
 
-davn_add_test(test_replay
+davn_add_test(test_replay DATA
   LIBS davn_pipeline
   SOURCES replay.cpp isolated.cpp)
 
-davn_add_test(test_sweep
+davn_add_test(test_sweep DATA
   LIBS davn_pipeline nlohmann_json::nlohmann_json
   SOURCES sweep.cpp)
 
-davn_add_test(test_plan
+davn_add_test(test_plan DATA
   LIBS davn_pipeline nlohmann_json::nlohmann_json
   SOURCES plan.cpp)
 
-davn_add_test(test_golden
+davn_add_test(test_golden DATA
   LIBS davn_pipeline
   SOURCES golden.cpp)
 
-davn_add_test(test_examples
+davn_add_test(test_examples DATA
   LIBS davn_pipeline
   SOURCES examples.cpp)
 
-davn_add_test(test_placement
+davn_add_test(test_placement DATA
   LIBS davn_pipeline nlohmann_json::nlohmann_json
   SOURCES placement.cpp)
 
-davn_add_test(test_scenario
+davn_add_test(test_scenario DATA
   LIBS davn_pipeline
   SOURCES scenario.cpp)
 
-davn_add_test(test_validate
+davn_add_test(test_validate DATA
   LIBS davn_pipeline
   SOURCES validate.cpp)
 
@@ -45,18 +45,18 @@ add_test(NAME damage_campaign
          COMMAND damage_campaign $<TARGET_FILE:davn> ${PROJECT_SOURCE_DIR}/data/fixtures/ring-collision
                  ${CMAKE_CURRENT_BINARY_DIR}/damage 400 1)
 
-davn_add_test(test_identity
+davn_add_test(test_identity DATA
   LIBS davn_formats fmt::fmt
   SOURCES identity.cpp)
 
-davn_add_test(test_split
+davn_add_test(test_split DATA
   LIBS davn_pipeline nlohmann_json::nlohmann_json
   SOURCES split.cpp)
 
-davn_add_test(test_env
+davn_add_test(test_env DATA
   LIBS davn_pipeline
   SOURCES env.cpp)
 
-davn_add_test(test_traffic_record
+davn_add_test(test_traffic_record DATA
   LIBS davn_pipeline
   SOURCES traffic.cpp)

@@ -128,7 +128,7 @@ TEST_CASE("sweep --plan writes what an engine needs and runs nothing", "[pipelin
             std::erase_if(*d, [](const auto& kv) { return kv.first.starts_with("logs/"); });
         }
         CHECK(made == again);
-        CHECK(made.size() == 2 + 2 + 2 + 1 + 11 + 2);  // sweep/, configs, datasets, trace, run, jobs and index
+        CHECK(made.size() == 2 + 2 + 2 + 1 + 13 + 2);  // sweep/, configs, datasets, trace, run, jobs and index
     }
     SECTION("--index names what is missing and failed, and exits 1") {
         davn::test::write_file(out / jobs[0]["log"].get<std::string>(), "sumo: killed\n");

@@ -96,13 +96,10 @@ Vehicles along_the_road() {
 } // namespace
 
 TEST_CASE("a trace-v1 keeps the user's config exactly", "[pipeline][scenario]") {
-    davn::test::TempDir dir;
-    const auto trace = dir / "trace.h5";
-    const auto r = davn::test::run_davn(
-        {"ingest", (davn::test::source_dir() / "data/fixtures/ring-collision").string(), "-o", trace.string()});
-    REQUIRE(r.status == 0);
+    // The released trace-v1 file: no road, no scenario.
+    const auto trace = davn::test::source_dir() / "tests/formats/released/trace-v1.h5";
     const auto s = read_trace_scenario(trace);
-    CHECK(s.trace == "trace.h5");
+    CHECK(s.trace == "trace-v1.h5");
     CHECK_FALSE(s.area.has_value());
     CHECK(s.replay_defaults.empty());
     CHECK_FALSE(s.changes_config());

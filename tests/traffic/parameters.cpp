@@ -109,7 +109,7 @@ TEST_CASE("a run's flags are the table's, in its order, and read back", "[traffi
     REQUIRE(args.size() == 12);
     CHECK(args[5] == "60.4");
     Parameters q;
-    for_each_parameter(
+    for_each_parameter_of(
         [&](const ParameterInfo& info, auto& v) {
             const auto at = std::find(args.begin(), args.end(), "--" + std::string(info.name));
             REQUIRE(at != args.end());

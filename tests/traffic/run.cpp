@@ -217,7 +217,9 @@ TEST_CASE("the same job run twice gives the same bytes in every file", "[traffic
         CHECK(davn::sha256_file(e.path()) == davn::sha256_file(tmp / "b/run" / rel));
         ++files;
     }
-    CHECK(files == 11);
+    // fcd, collisions, manifest, run.sumocfg, network, routes, two logs, and
+    // the ring's five files under scenario/.
+    CHECK(files == 13);
     CHECK_THAT(davn::test::read_file(tmp / "a/run/collisions.xml"), Catch::Contains("generated on 1970-01-01 00:00:00"));
 }
 
