@@ -7,6 +7,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <string_view>
+
 #include <variant>
 
 namespace {
@@ -23,22 +26,37 @@ davn::traffic::RunInputs inputs() {
 } // namespace
 
 TEST_CASE("every layout describes the run record the traffic table makes", "[pipeline][traffic][layout]") {
-    const auto record = davn::pipeline::run_record(inputs());
     for (const char* version : {"trace-v1", "trace-v2", "dataset-v1", "dataset-v2"}) {
         INFO(version);
-        std::vector<const davn::formats::AttributeSpec*> described;
-        for (const auto& a : davn::formats::layout(version).attributes) {
-            if (a.name.starts_with(davn::formats::run_attribute_prefix)) described.push_back(&a);
+        // The released v1 layouts know runs by density of the ring alone,
+        // without the scenario's name and replay defaults.
+        const bool v1 = std::string_view(version).ends_with("-v1");
+        const auto& attributes = davn::formats::layout(version).attributes;
+        for (const auto demand : {davn::traffic::Demand::density, davn::traffic::Demand::scale,
+                                  davn::traffic::Demand::rate}) {
+            if (v1 && demand != davn::traffic::Demand::density) continue;
+            auto in = inputs();
+            in.parameters.demand = demand;
+            auto record = davn::pipeline::run_record(in);
+            if (v1) std::erase_if(record, [](const auto& a) { return a.name.starts_with("traffic_scenario_") &&
+                                                                      !a.name.ends_with("sha256"); });
+            std::size_t at = 0;  // in the layout's order
+            for (const auto& a : record) {
+                INFO(a.name);
+                const auto it = std::find_if(attributes.begin() + static_cast<std::ptrdiff_t>(at), attributes.end(),
+                                             [&](const auto& d) { return d.name == a.name; });
+                REQUIRE(it != attributes.end());
+                at = static_cast<std::size_t>(it - attributes.begin()) + 1;
+                CHECK_FALSE(it->required);  // FCD recorded elsewhere has none
+                const char* type =
+                    std::visit([]<class T>(const T&) { return davn::formats::attribute_type<T>(); }, a.value);
+                CHECK(it->type == type);
+            }
         }
-        REQUIRE(described.size() == record.size());
-        for (std::size_t i = 0; i < record.size(); ++i) {
-            INFO(record[i].name);
-            CHECK(described[i]->name == record[i].name);
-            CHECK_FALSE(described[i]->required);  // FCD recorded elsewhere has none
-            const char* type = std::visit([]<class T>(const T&) { return davn::formats::attribute_type<T>(); },
-                                          record[i].value);
-            CHECK(described[i]->type == type);
-        }
+        // And nothing described that no run record has.
+        std::size_t traffic = 0;
+        for (const auto& d : attributes) traffic += d.name.starts_with(davn::formats::run_attribute_prefix) ? 1 : 0;
+        CHECK(traffic == (v1 ? 8u : 12u));
     }
 }
 

@@ -352,7 +352,7 @@ TEST_CASE("verify --regenerate=scratch reruns SUMO and finds the same content ha
     CHECK_THAT(r.out, Catch::Contains("ok       data/datasets/d010-s3-range_m450.h5: regenerated from scratch: the "
                                       "same content hash"));
     // Under the frozen clock the run is the same bytes, too.
-    CHECK_THAT(r.out, Catch::Contains("ok       data/runs/d010-s3: regenerated from scratch: its 10 files the same "
+    CHECK_THAT(r.out, Catch::Contains("ok       data/runs/d010-s3: regenerated from scratch: its 12 files the same "
                                       "bytes, the manifest aside"));
 
     SECTION("a SUMO that simulates other traffic is named, file by file") {
