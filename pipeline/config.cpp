@@ -624,11 +624,14 @@ std::string value_text(const Config& config, std::string_view key) {
     return {};
 }
 
-std::string normalised_text(const Config& config) {
+namespace {
+
+std::string text_of(const Config& config, bool set_keys_only) {
     std::string out = fmt::format("seed = {}\n", config.seed);
     std::string table;
     for (const auto& f : fields()) {
         if (!applies(config, f)) continue;
+        if (set_keys_only && find_setting(config, f.key) == nullptr) continue;
         const auto dot = f.key.find('.');
         const auto t = f.key.substr(0, dot);
         if (t != table) {
@@ -639,5 +642,10 @@ std::string normalised_text(const Config& config) {
     }
     return out;
 }
+
+} // namespace
+
+std::string normalised_text(const Config& config) { return text_of(config, false); }
+std::string set_keys_text(const Config& config) { return text_of(config, true); }
 
 } // namespace davn::pipeline

@@ -99,4 +99,10 @@ std::string value_text(const Config& config, std::string_view key);
 // trajectory.file and file_sha256 name the file (they apply to it alone).
 std::string normalised_text(const Config& config);
 
+// normalised_text of the keys the config set (Config::set_at) and its seed
+// alone: a config to layer over a trace's scenario (pipeline/scenario.hpp),
+// as a sweep writes its replays' configs. Keys at their defaults are left
+// for the scenario and its road to give.
+std::string set_keys_text(const Config& config);
+
 } // namespace davn::pipeline

@@ -12,6 +12,7 @@
 #include "formats/trace.hpp"
 #include "models/version.hpp"
 #include "pipeline/config.hpp"
+#include "pipeline/scenario.hpp"
 #include "traffic/parameters.hpp"
 #include "traffic/scenario.hpp"
 
@@ -295,6 +296,8 @@ SweepSpec load_sweep(const fs::path& path) {
     const auto scenario =
         traffic::load_scenario(s.scenario.empty() ? traffic::default_scenario_dir() : s.scenario);
     s.runs = traffic_runs(tr, path, scenario);
+    s.scenario_replay = scenario.replay;
+    s.scenario_file = scenario.dir / traffic::scenario_file_name;
     for (const auto& [k, node] : tr) {
         s.traffic_places[std::string(k.str())] = place(path, node.source());
     }
@@ -359,6 +362,7 @@ fs::path in_store(const fs::path& store, const fs::path& p) { return store == ".
 // hash what they find there.
 void copy_scenario(const fs::path& from, const fs::path& to) {
     const auto scenario = traffic::load_scenario(from);
+    fs::create_directories(to.parent_path());
     AtomicOutput out(to, true, AtomicOutput::Kind::directory);
     for (const auto& f : scenario.files) {
         const auto target = out.temp_path() / f;
@@ -415,9 +419,17 @@ std::vector<Replay> plan_replays(const SweepSpec& spec, SweepPlan& plan) {
             if (dataset_seed) {
                 c.seed = *dataset_seed;
             }
-            validate(c);  // the combination, once every grid value is in
+            // The combination, once every grid value is in, over the
+            // scenario's replay defaults and a road (its area comes with
+            // each trace).
+            TraceScenario over;
+            over.trace = spec.scenario_file.string();
+            over.area = Area{};
+            over.has_lanes = true;
+            over.replay_defaults = spec.scenario_replay;
+            validate(scenario_config(c, over));
             Replay r;
-            r.text = normalised_text(c);
+            r.text = set_keys_text(c);
             r.config_file = in_store(store, fs::path("configs") / (short_digest(sha256_hex(r.text)) + ".toml"));
             for (const auto& [k, v] : variant) {
                 r.parameters.emplace_back(k, v);

@@ -32,11 +32,15 @@ struct SweepSpec {
     // demand kind (traffic/parameters.hpp); every combination is one SUMO
     // run, the table's first parameter varying slowest.
     std::filesystem::path scenario;
+    std::string scenario_replay;  // its replay defaults (scenario.toml's [replay]), which the replays layer under theirs
+    std::filesystem::path scenario_file;  // its scenario.toml, for messages
     std::vector<traffic::Parameters> runs;
     std::map<std::string, std::string> traffic_places;  // sweep key -> "file:line:column" of its value
 
     // [replay]: the base config and the grid of keys given lists of values
     // (each value kept as TOML text, e.g. "500.0" or "[0.0, 90.0, 0.0, 90.0]").
+    // A replay's config holds the keys these set (pipeline::set_keys_text);
+    // the trace's scenario and road give the rest when it runs.
     std::filesystem::path base_config;  // empty: the built-in defaults
     struct Axis {
         std::string key;

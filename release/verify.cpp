@@ -41,6 +41,18 @@ bool VerifyResult::ok() const {
 
 namespace {
 
+// Whether a dataset's effective config (its `config` text) has every key a
+// config file sets, with its value: a sweep's config holds only those, and
+// the trace's scenario gave the rest (pipeline/scenario.hpp).
+bool agrees(const pipeline::Config& file, const std::string& effective_text) {
+    const auto effective = pipeline::parse_config(effective_text, "the dataset's config");
+    if (file.seed != effective.seed) return false;
+    for (const auto& s : file.set_at)
+        if (pipeline::value_text(file, s.key) != pipeline::value_text(effective, s.key)) return false;
+    return true;
+}
+
+
 class Findings {
 public:
     Findings(VerifyResult& r, const std::function<void(const Finding&)>& report) : m_r(r), m_report(report) {}
@@ -259,8 +271,7 @@ void check_contents(const fs::path& bag, const ReleaseRecord& rec, const std::se
             // file that normalises to it with this build.
             const auto text = read_file(bag / config_path(d));
             if (sha256_hex(text) != j.at("config_sha256") &&
-                sha256_hex(pipeline::normalised_text(pipeline::load_config(bag / config_path(d)))) !=
-                    j.at("config_sha256")) {
+                !agrees(pipeline::load_config(bag / config_path(d)), j.at("config").get<std::string>())) {
                 wrong.push_back(fmt::format("made with another config than {}", config_path(d)));
             }
             // The parameters the record gives the dataset (a sweep's index):

@@ -9,6 +9,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <set>
+
 namespace fs = std::filesystem;
 using davn::test::run_davn;
 using davn::test::TempDir;
@@ -153,4 +156,45 @@ TEST_CASE("a failed sweep counts each job once, and its error agrees with its su
     REQUIRE(lines.size() >= 2);
     CHECK(lines[lines.size() - 2] == "sweep t: 0 ran, 0 reused, 1 failed, 3 skipped");
     CHECK(lines.back() == "davn: error: sweep t: 1 job failed, 3 skipped (they need a failed one); see the logs above");
+}
+
+TEST_CASE("a sweep over another scenario runs its demand kind over its road", "[pipeline][sweep][scenario]") {
+    TempDir dir;
+    // The highway's own flows at two scales: its demand is by scale, and its
+    // replays take the scenario's defaults (hover over the road, D31).
+    davn::test::write_file(dir / "s.toml", fmt::format(R"(name = "hw"
+[traffic]
+scenario = "{}"
+scales = [1, 2]
+seeds = [3]
+duration = 20
+warmup = 20
+[replay.grid]
+"uav.range_m" = [300.0, 500.0]
+)",
+                                                       (davn::test::source_dir() / "data/scenarios/highway").string()));
+    const auto out = dir / "out";
+    auto r = run_davn({"sweep", (dir / "s.toml").string(), "-o", out.string(), "-j", "2"});
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const auto plan = read_json(out / "jobs.json");
+    CHECK(plan["scenario"] == "sweep/scenarios/highway");
+    CHECK(fs::exists(out / "sweep/scenarios/highway/highway.rou.xml"));
+    const auto& first = plan["jobs"][0]["command"];
+    CHECK(std::find(first.begin(), first.end(), "--scale") != first.end());
+    CHECK(std::find(first.begin(), first.end(), "--density") == first.end());
+    // A replay's config holds what the sweep set: the grid's key and the seed.
+    CHECK(davn::test::read_file(out / plan["jobs"][2]["inputs"][1].get<std::string>()) ==
+          "seed = 1\n\n[uav]\nrange_m = 300.0\n");
+    const auto index = read_json(out / "index.json");
+    REQUIRE(index["datasets"].size() == 4);
+    std::set<double> scales;
+    for (const auto& d : index["datasets"]) {
+        scales.insert(d["parameters"]["scale"].get<double>());
+        const auto file = out / d["dataset"].get<std::string>();
+        CHECK(davn::pipeline::validate_file(file).violations.empty());
+        const auto shown = run_davn({"inspect", file.string()});
+        CHECK_THAT(shown.out, Catch::Contains("policy hover") || Catch::Contains("policy = \"hover\""));
+    }
+    CHECK(scales == std::set<double>{1.0, 2.0});
 }
