@@ -1,15 +1,19 @@
 # SPDX-License-Identifier: MIT
 """davn datasets in Python: one file or a whole sweep as xarray Datasets,
-lazily read through h5py, and (davn.torch) windows of them for PyTorch.
+lazily read through h5py, (davn.torch) windows of them for PyTorch, and
+the road of a trace.
 
     import davn
     ds = davn.open_dataset("out/report/datasets/KEY.h5", delay_unit="us")
     sweep = davn.open_sweep("out/report/index.json", split="train")
+    road = davn.read_road("out/report/traces/KEY.h5")
 """
 from davn.dataset import DELAY_UNITS, LAYOUTS, config, open_dataset, traffic, variable
 from davn.sweep import open_sweep, read_index
+from davn.trace import TRACE_LAYOUTS, Area, Road, read_road
 
-__all__ = ["DELAY_UNITS", "LAYOUTS", "config", "open_dataset", "open_sweep", "read_index", "traffic", "variable"]
+__all__ = ["DELAY_UNITS", "LAYOUTS", "TRACE_LAYOUTS", "Area", "Road", "config", "open_dataset", "open_sweep",
+           "read_index", "read_road", "traffic", "variable"]
 
 # The environment needs the native module _davn (built with davn); the data
 # loaders do not, so it is imported on first use.

@@ -55,6 +55,21 @@ def ragged_sweep(tmp_path_factory, davn):
     return d / "out" / "index.json"
 
 
+@pytest.fixture(scope="session")
+def highway(tmp_path_factory, davn):
+    """A trace of data/scenarios/highway (trace-v2 with its road: 2 km x 120
+    m, 60 s after 30 s of warm-up) and its replay with a config of policy
+    hover, whose hover points are the k-means points of the road (D31).
+    Returns (trace, dataset)."""
+    d = tmp_path_factory.mktemp("highway")
+    trace, dataset, config = d / "hw.h5", d / "hw-hover.h5", d / "hover.toml"
+    run([davn, "traffic", "--scenario", os.path.join(SOURCE, "data/scenarios/highway"), "--scale", "1", "--seed", "1",
+         "--duration", "60", "--warmup", "30", "-o", str(d / "run"), "--trace", str(trace)])
+    config.write_text('[trajectory]\npolicy = "hover"\n')
+    run([davn, "replay", str(trace), "--config", str(config), "-o", str(dataset), "-q"])
+    return trace, dataset
+
+
 class Reads(list):
     """The names of the HDF5 datasets read through h5py, in order; `real`
     reads without counting."""
