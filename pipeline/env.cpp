@@ -29,8 +29,13 @@ Environment::Environment(const std::filesystem::path& trace_path, Config config,
     if (m_options.episode_steps == 0) {
         throw UsageError("an episode needs at least one step (episode_steps >= 1)");
     }
-    if (!(m_options.grid_half_width_m > 0.0)) {
-        throw UsageError(fmt::format("the density grid's half width must be > 0 m, not {}", m_options.grid_half_width_m));
+    if (const auto& a = m_options.density_area) {
+        if (!std::isfinite(a->x_min_m) || !std::isfinite(a->y_min_m) || !std::isfinite(a->x_max_m) ||
+            !std::isfinite(a->y_max_m) || !(a->x_min_m < a->x_max_m) || !(a->y_min_m < a->y_max_m)) {
+            throw UsageError(fmt::format("the density grid's box (x_min {}, y_min {}, x_max {}, y_max {}) m must be "
+                                         "finite, with x_min < x_max and y_min < y_max",
+                                         a->x_min_m, a->y_min_m, a->x_max_m, a->y_max_m));
+        }
     }
 
     const formats::TraceReader trace(trace_path);
@@ -41,6 +46,21 @@ Environment::Environment(const std::filesystem::path& trace_path, Config config,
         m_config = scenario_config(m_config, scenario);
         validate(m_config);
         settle_road_hover_points(m_config, scenario, trace);
+    }
+    if (m_options.density_area) {
+        m_density_area = *m_options.density_area;
+    } else if (scenario.area) {
+        // D31: the map spans the road's area.
+        m_density_area = *scenario.area;
+        m_density_counts_outside = true;
+        const auto& a = m_density_area;
+        if (m_options.density_grid > 0 && !(a.x_min_m < a.x_max_m && a.y_min_m < a.y_max_m)) {
+            throw UsageError(fmt::format("cannot span the density grid over the road's area of '{}' (x_min {}, y_min "
+                                         "{}, x_max {}, y_max {}) m: it has no extent along {}; give the grid's box "
+                                         "(density_area)",
+                                         name, a.x_min_m, a.y_min_m, a.x_max_m, a.y_max_m,
+                                         a.x_min_m < a.x_max_m ? "y" : "x"));
+        }
     }
     const auto& p = m_config.params;
     check_step_length(trace, name, p.scenario.step_s);
@@ -240,16 +260,20 @@ void Environment::evaluate() {
 
     if (const auto G = m_options.density_grid; G > 0) {
         std::fill(m_density.begin(), m_density.end(), 0.0);
-        const double w = m_options.grid_half_width_m;
-        const double cell = 2.0 * w / static_cast<double>(G);
+        const auto& a = m_density_area;
+        const double width = (a.x_max_m - a.x_min_m) / static_cast<double>(G);
+        const double height = (a.y_max_m - a.y_min_m) / static_cast<double>(G);
+        // The cell of a coordinate d metres past the box's low side; before
+        // it the first, from its high side on the last.
+        const auto cell = [G](double d, double size) {
+            return d > 0.0 ? static_cast<std::size_t>(std::min(static_cast<double>(G - 1), d / size)) : std::size_t{0};
+        };
         for (std::size_t j = 0; j < n; ++j) {
             const double x = in.vehicle_x_m[j], y = in.vehicle_y_m[j];
-            if (x < -w || x > w || y < -w || y > w) {
+            if (!m_density_counts_outside && (x < a.x_min_m || x > a.x_max_m || y < a.y_min_m || y > a.y_max_m)) {
                 continue;
             }
-            const auto ix = std::min(G - 1, static_cast<std::size_t>((x + w) / cell));
-            const auto iy = std::min(G - 1, static_cast<std::size_t>((y + w) / cell));
-            m_density[iy * G + ix] += 1.0;
+            m_density[cell(y - a.y_min_m, height) * G + cell(x - a.x_min_m, width)] += 1.0;
         }
     }
     m_truncated = m_k >= m_options.episode_steps || m_t + 1 >= m_steps;

@@ -11,6 +11,7 @@
 // every step, when the environment is made. An episode is a window of
 // the trace starting at a seeded step (docs/ENV.md).
 
+#include "common/road.hpp"
 #include "models/placement.hpp"
 #include "models/step.hpp"
 #include "pipeline/config.hpp"
@@ -37,11 +38,15 @@ struct EnvOptions {
     // step() calls per episode; an episode also ends at the trace's last step.
     std::uint64_t episode_steps = 750;  // 300 s of 0.4 s steps
     RewardWeights reward;
-    // Cells per side of the optional vehicle-count grid over |x|, |y| <=
-    // grid_half_width_m (row-major, y rows, x columns); 0 for none.
+    // Cells per side of the optional vehicle-count grid (row-major, y rows,
+    // x columns); 0 for none.
     std::size_t density_grid = 0;
-    double grid_half_width_m = 700.0;
+    // The grid's box; none for the trace's (density_area() below).
+    std::optional<Area> density_area;
 };
+
+// A trace without a road (trace-v1): the grid's box is the ring's square.
+inline constexpr Area ring_density_area{-700.0, -700.0, 700.0, 700.0};
 
 class Environment {
 public:
@@ -58,6 +63,14 @@ public:
     double max_vertical_mps() const noexcept;
     // E_ref of the reward, J.
     double reference_energy_j() const noexcept { return m_reference_energy_j; }
+    // The density grid's box (D31): EnvOptions::density_area when given,
+    // else the road's area of a trace-v2, else ring_density_area. Over the
+    // road's area a vehicle beyond it (on an outer lane of an edge at the
+    // border: the network's boundary bounds the edges' centre lines) counts
+    // in the nearest cell, so the grid holds every vehicle on the road; over
+    // a given box or the ring's square a vehicle outside is not counted.
+    const Area& density_area() const noexcept { return m_density_area; }
+    bool density_counts_outside() const noexcept { return m_density_counts_outside; }
 
     // The episode's first step for a seed: uniform over the steps that
     // leave a whole episode, by xoshiro256** seeded with splitmix64_mix(seed).
@@ -106,6 +119,8 @@ private:
     std::uint64_t m_steps = 0;
     std::vector<double> m_max_horizontal_mps;
     double m_reference_energy_j = 0.0;
+    Area m_density_area = ring_density_area;
+    bool m_density_counts_outside = false;
 
     // The traffic side, per step t: rows [m_offset[t], m_offset[t + 1]).
     std::vector<double> m_time;

@@ -5,6 +5,7 @@
 // them); the step itself runs without the GIL.
 
 #include "common/error.hpp"
+#include "common/road.hpp"
 #include "formats/dataset.hpp"
 #include "pipeline/config.hpp"
 #include "pipeline/env.hpp"
@@ -13,6 +14,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -37,10 +39,10 @@ class Core {
 public:
     Core(const std::string& trace, const std::optional<std::string>& config, const std::vector<std::string>& overrides,
          std::uint64_t episode_steps, double coverage_weight, double energy_weight, std::size_t density_grid,
-         double grid_half_width_m)
+         const std::optional<std::array<double, 4>>& density_area)
         : m_env(trace, make_config(config, overrides),
                 davn::pipeline::EnvOptions{episode_steps, {coverage_weight, energy_weight}, density_grid,
-                                           grid_half_width_m}) {}
+                                           area(density_area)}) {}
 
     const Environment& env() const { return m_env; }
 
@@ -85,6 +87,12 @@ public:
     }
 
 private:
+    // (x_min, y_min, x_max, y_max), as /road/area stores it.
+    static std::optional<davn::Area> area(const std::optional<std::array<double, 4>>& a) {
+        if (!a) return std::nullopt;
+        return davn::Area{(*a)[0], (*a)[1], (*a)[2], (*a)[3]};
+    }
+
     static davn::pipeline::Config make_config(const std::optional<std::string>& path,
                                               const std::vector<std::string>& overrides) {
         auto c = path ? davn::pipeline::load_config(*path) : davn::pipeline::Config{};
@@ -161,10 +169,10 @@ PYBIND11_MODULE(_davn, m) {
                                                        davn::formats::feature_names().end());
     py::class_<Core>(m, "Core")
         .def(py::init<const std::string&, const std::optional<std::string>&, const std::vector<std::string>&,
-                      std::uint64_t, double, double, std::size_t, double>(),
+                      std::uint64_t, double, double, std::size_t, const std::optional<std::array<double, 4>>&>(),
              py::arg("trace"), py::arg("config"), py::arg("overrides"), py::arg("episode_steps"),
              py::arg("coverage_weight"), py::arg("energy_weight"), py::arg("density_grid"),
-             py::arg("grid_half_width_m"))
+             py::arg("density_area"))
         .def("reset", &Core::reset, py::arg("start"), py::arg("positions") = py::none())
         .def("step", &Core::step, py::arg("action"))
         .def("vehicle_positions", &Core::vehicle_positions)
@@ -183,6 +191,11 @@ PYBIND11_MODULE(_davn, m) {
                                [](const Core& c) {
                                    const auto& t = c.env().config().params.trajectory;
                                    return std::make_pair(t.z_min_m, t.z_max_m);
+                               })
+        .def_property_readonly("density_area",
+                               [](const Core& c) {
+                                   const auto& a = c.env().density_area();
+                                   return py::make_tuple(a.x_min_m, a.y_min_m, a.x_max_m, a.y_max_m);
                                })
         .def_property_readonly("dataset_seed", [](const Core& c) { return c.env().config().seed; })
         .def_property_readonly("reference_energy_j", [](const Core& c) { return c.env().reference_energy_j(); })

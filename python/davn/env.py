@@ -18,6 +18,7 @@ import tomllib
 import numpy as np
 
 import _davn
+from davn.trace import Area, read_road
 
 try:  # Debian 12 does not package gymnasium
     import gymnasium as _gym
@@ -107,7 +108,10 @@ class Env(_Base):
     dataset seed); the k-th reset after reset(seed=s) starts where seed
     s + k says. reward: weights {"coverage": 1.0, "energy": 0.1} (D30).
     density_grid: cells per side of an optional vehicle-count grid in the
-    observation.
+    observation, over `density_area` (x_min, y_min, x_max, y_max) in m; by
+    default the trace's road area (D31), or |x|, |y| <= 700 m for a trace
+    without a road (trace-v1). grid_half_width_m=w is density_area
+    (-w, -w, w, w).
 
     Observation: {"uav": [U, 9] of the dataset's features (FEATURES, D27),
     "collisions": events beginning at the step, "density": [G, G] counts}.
@@ -119,7 +123,7 @@ class Env(_Base):
     metadata = {"render_modes": []}
 
     def __init__(self, trace, config=None, seed=None, episode_steps=750, reward=None, density_grid=0,
-                 grid_half_width_m=700.0, config_overrides=None):
+                 grid_half_width_m=None, config_overrides=None, density_area=None):
         for name, value in (("episode_steps", episode_steps), ("density_grid", density_grid)):
             if int(value) != value or value < (1 if name == "episode_steps" else 0):
                 raise ValueError(f"{name} must be a whole number >= {1 if name == 'episode_steps' else 0}, "
@@ -129,6 +133,15 @@ class Env(_Base):
             if key not in weights:
                 raise ValueError(f"unknown reward weight {key!r}: use {sorted(weights)}")
             weights[key] = float(value)
+        if grid_half_width_m is not None:
+            if density_area is not None:
+                raise ValueError("give density_area or grid_half_width_m, not both")
+            w = float(grid_half_width_m)
+            density_area = (-w, -w, w, w)
+        if density_area is not None:
+            density_area = tuple(float(v) for v in density_area)
+            if len(density_area) != 4:
+                raise ValueError(f"density_area must be (x_min, y_min, x_max, y_max), not {density_area!r}")
         path = None
         overrides = dict(config_overrides or {})
         if isinstance(config, dict):
@@ -137,7 +150,7 @@ class Env(_Base):
             path = os.fspath(config)
         self._core = _davn.Core(os.fspath(trace), path, [f"{k}={_toml_value(v)}" for k, v in overrides.items()],
                                 int(episode_steps), weights["coverage"], weights["energy"], int(density_grid),
-                                float(grid_half_width_m))
+                                density_area)
         self.reward_weights = weights
         self.episode_steps = int(episode_steps)
         self.trace = os.fspath(trace)
@@ -148,6 +161,9 @@ class Env(_Base):
         self.config_text = self._core.config_text  # the effective config, normalised TOML
         self.config = tomllib.loads(self.config_text)
         self.reference_energy_j = self._core.reference_energy_j
+        # The density grid's box: the one given, the road's area or the ring's square (docs/ENV.md).
+        self.density_area = Area(*self._core.density_area)
+        self._road = None
         h = np.asarray(self._core.max_horizontal_mps)
         v = self._core.max_vertical_mps
         z_min, z_max = self._core.z_range_m
@@ -159,12 +175,23 @@ class Env(_Base):
         low[:, FEATURES.index("z")], high[:, FEATURES.index("z")] = z_min, z_max
         low[:, FEATURES.index("heading")], high[:, FEATURES.index("heading")] = -1, 1
         low[:, FEATURES.index("vehicles")] = 0
+        # x and y stay unbounded: commands move the UAVs anywhere (D30), also
+        # beyond the road's area (self.road.area), whose border edges' vehicles
+        # a UAV may serve from outside it.
         spaces = {"uav": _box(low, high, (U, len(FEATURES)), np.float64),
                   "collisions": _box(0, np.iinfo(np.int32).max, (), np.int32)}
         if density_grid:
             spaces["density"] = _box(0, np.inf, (int(density_grid),) * 2, np.float64)
         self.observation_space = _dict(spaces)
         self._seed = None if seed is None else int(seed)
+
+    @property
+    def road(self):
+        """The trace's road (davn.Road: lanes and area, D31), None for a
+        trace-v1; read on first use."""
+        if self._road is None:
+            self._road = (read_road(self.trace),)
+        return self._road[0]
 
     @property
     def trace_steps(self):

@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace fs = std::filesystem;
@@ -212,7 +213,33 @@ TEST_CASE("env: the density grid counts every vehicle of the step once", "[env]"
     REQUIRE(g.size() == 64);
     double total = 0.0;
     for (const double c : g) total += c;
-    CHECK(total == 40.0);  // the ring (radius about 637 m) lies inside |x|, |y| <= 700 m
-    // The ring's centre cells (rows and columns 3 and 4 of 8, |x|, |y| < 175 m) are empty.
+    CHECK(total == 40.0);
+    // The ring's centre cells (rows and columns 3 and 4 of 8, |x|, |y| < 159.25 m) are empty.
     CHECK(g[3 * 8 + 3] + g[3 * 8 + 4] + g[4 * 8 + 3] + g[4 * 8 + 4] == 0.0);
+}
+
+TEST_CASE("env: the density grid spans the road's area, or the box given", "[env]") {
+    EnvOptions o;
+    o.density_grid = 2;
+    // The ring's network boundary bounds the edges' centre lines (radius 637
+    // m); the outer lane's vehicles, beyond it, count in the border cells.
+    Environment env(small_trace(), Config{}, o);
+    CHECK(env.density_area() == davn::Area{-637.0, -637.0, 637.0, 637.0});
+    CHECK(env.density_counts_outside());
+    env.reset(3);
+    CHECK(env.density()[0] + env.density()[1] + env.density()[2] + env.density()[3] == 40.0);
+    // A given box counts the vehicles inside it only: here the half with x >= 0.
+    o.density_area = davn::Area{0.0, -700.0, 700.0, 700.0};
+    Environment half(small_trace(), Config{}, o);
+    CHECK(half.density_area() == *o.density_area);
+    CHECK_FALSE(half.density_counts_outside());
+    half.reset(3);
+    const auto x = half.vehicle_x();
+    const auto east = std::count_if(x.begin(), x.end(), [](double v) { return v >= 0.0; });
+    const auto g = half.density();
+    CHECK(g[0] + g[1] + g[2] + g[3] == static_cast<double>(east));
+    CHECK(east > 0);
+    CHECK(east < 40);
+    o.density_area = davn::Area{0.0, 0.0, 0.0, 10.0};
+    CHECK_THROWS_WITH(Environment(small_trace(), Config{}, o), Catch::Contains("x_min < x_max"));
 }

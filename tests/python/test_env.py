@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import davn
-from conftest import PYTHON, SOURCE, run
+from conftest import PYTHON, SOURCE, davn_binary, run
 
 DETAILS = ["vehicles_in_range", "energy_d2v_mean", "energy_d2v_sum", "energy_d2d", "energy_move",
            "delay_safety_mean", "delay_state_mean", "deadline_miss_share", "queue_sojourn_safety",
@@ -219,3 +219,147 @@ def test_random_agent_example_runs(replayed):
         assert "mean return" in line and "steps/s" in line
         value = float(line.split("mean return")[1].split()[0])
         assert np.isfinite(value)
+
+
+# Any scenario (D31): the environment over a trace's road. The highway's
+# trace (conftest.highway) has its road, 2 km x 120 m; the released
+# trace-v1 (tests/formats/released) has none and keeps the ring's rules.
+
+RELEASED_V1 = os.path.join(SOURCE, "tests/formats/released/trace-v1.h5")
+
+
+def grid_of(xy, area, cells, counts_outside):
+    """The density grid by hand: cells along x (columns) and y (rows) over
+    `area`; outside it either the nearest cell or nothing."""
+    x0, y0, x1, y1 = area
+    inside = (xy[:, 0] >= x0) & (xy[:, 0] <= x1) & (xy[:, 1] >= y0) & (xy[:, 1] <= y1)
+    if not counts_outside:
+        xy = xy[inside]
+    col = np.clip(np.floor((xy[:, 0] - x0) / ((x1 - x0) / cells)), 0, cells - 1).astype(int)
+    row = np.clip(np.floor((xy[:, 1] - y0) / ((y1 - y0) / cells)), 0, cells - 1).astype(int)
+    grid = np.zeros((cells, cells))
+    np.add.at(grid, (row, col), 1.0)
+    return grid
+
+
+def test_over_a_highway_the_density_grid_spans_the_roads_area(highway):
+    trace = highway[0]
+    with h5py.File(trace, "r") as f:
+        area = tuple(float(v) for v in f["road/area"][...])
+    assert area == (0.0, 0.0, 2000.0, 120.0)
+    env = davn.Env(trace, episode_steps=10, density_grid=8)
+    assert tuple(env.density_area) == area == tuple(env.road.area)
+    for start in (0, 60, 120):
+        obs, info = env.reset(options={"start": start})
+        assert env.observation_space.contains(obs)
+        xy = env.vehicle_positions()
+        # Every vehicle on the road counts, one on a lane beyond the area
+        # (an edge's outer lane at its border) in the nearest cell.
+        assert obs["density"].sum() == info["vehicles"] > 0
+        np.testing.assert_array_equal(obs["density"], grid_of(xy, area, 8, counts_outside=True))
+
+
+def test_a_density_box_given_counts_the_vehicles_inside_it(highway):
+    trace = highway[0]
+    box = (0.0, 0.0, 1000.0, 120.0)
+    env = davn.Env(trace, episode_steps=10, density_grid=4, density_area=box)
+    assert tuple(env.density_area) == box
+    obs, info = env.reset(options={"start": 30})
+    want = grid_of(env.vehicle_positions(), box, 4, counts_outside=False)
+    np.testing.assert_array_equal(obs["density"], want)
+    assert 0 < want.sum() < info["vehicles"]
+    square = davn.Env(trace, episode_steps=10, density_grid=4, grid_half_width_m=500)
+    assert tuple(square.density_area) == (-500.0, -500.0, 500.0, 500.0)
+    with pytest.raises(ValueError, match="density_area or grid_half_width_m, not both"):
+        davn.Env(trace, density_grid=4, density_area=box, grid_half_width_m=500)
+    with pytest.raises(ValueError, match="x_min < x_max and y_min < y_max"):
+        davn.Env(trace, density_grid=4, density_area=(0, 0, 1000, 0))
+    with pytest.raises(ValueError, match=r"density_area must be \(x_min, y_min, x_max, y_max\)"):
+        davn.Env(trace, density_grid=4, density_area=(0, 0, 1000))
+
+
+def test_an_area_without_extent_takes_no_grid_but_a_box(tmp_path):
+    # An FCD without a network: the area is the vehicles' extent, here a
+    # line along x (trace-v2 attribute source "vehicles").
+    fcd = tmp_path / "line.xml"
+    fcd.write_text('<fcd-export>\n' + "".join(
+        f'<timestep time="{0.4 * t:.2f}"><vehicle id="v0" x="{10 + 4 * t}.00" y="5.00" angle="90.00" type="car" '
+        f'speed="10.00" pos="{10 + 4 * t}.00" lane="e_0"/></timestep>\n' for t in range(3)) + '</fcd-export>\n')
+    run([davn_binary(), "ingest", str(fcd), "-o", str(tmp_path / "line.h5")])
+    road = davn.read_road(tmp_path / "line.h5")
+    assert road.area_source == "vehicles" and len(road) == 0
+    assert tuple(road.area) == (10.0, 5.0, 18.0, 5.0)
+    with pytest.raises(ValueError, match="no extent along y; give the grid's box"):
+        davn.Env(tmp_path / "line.h5", episode_steps=1, density_grid=4)
+    env = davn.Env(tmp_path / "line.h5", episode_steps=1, density_grid=4, density_area=(0, 0, 40, 40))
+    obs, info = env.reset(options={"start": 0})
+    assert obs["density"].sum() == 1
+
+
+def test_over_a_highway_the_uavs_start_where_its_hover_replay_has_them(highway):
+    # davn replay --config (policy hover) over the same trace: the road's
+    # k-means hover points (D31), from the same effective config.
+    trace, dataset = highway
+    with h5py.File(dataset, "r") as f:
+        want = f["observations"][...]
+    ds = davn.open_dataset(dataset)
+    env = davn.Env(trace, config={"trajectory.policy": "hover"}, episode_steps=10, seed=11)
+    assert env.config["trajectory"]["hover_x_m"] == davn.config(ds)["trajectory"]["hover_x_m"]
+    assert env.config["trajectory"]["hover_y_m"] == davn.config(ds)["trajectory"]["hover_y_m"]
+    x, y = (davn.FEATURES.index(n) for n in ("x", "y"))
+    a = env.road.area
+    assert ((want[0, :, x] > a.x_min) & (want[0, :, x] < a.x_max)).all()  # over the highway, not the ring
+    for start in (0, 37, 140):
+        obs, info = env.reset(options={"start": start})
+        np.testing.assert_array_equal(obs["uav"][:, [x, y]], want[0][:, [x, y]])
+        # Hovering UAVs: the whole observation is the replay's at that step.
+        np.testing.assert_array_equal(obs["uav"], want[start])
+    # Without a config the scenario's default (hover, D31) starts them there too.
+    obs, _ = davn.Env(trace, episode_steps=10).reset(options={"start": 0})
+    np.testing.assert_array_equal(obs["uav"], want[0])
+
+
+def test_over_a_highway_two_environments_step_alike(highway):
+    trace = highway[0]
+
+    def episode():
+        env = davn.Env(trace, seed=3, episode_steps=25, density_grid=6)
+        rng = np.random.default_rng(7)
+        obs, info = env.reset()
+        out, rewards, done = [obs], [], False
+        while not done:
+            obs, reward, _, done, info = env.step(rng.uniform(env.action_space.low, env.action_space.high))
+            out.append(obs)
+            rewards.append(reward)
+        return out, rewards, info["step"]
+
+    (a, ra, ta), (b, rb, tb) = episode(), episode()
+    assert ta == tb and len(a) == len(b) == 26
+    for oa, ob in zip(a, b):
+        for k in ("uav", "density"):
+            np.testing.assert_array_equal(oa[k], ob[k])
+        assert oa["collisions"] == ob["collisions"]
+    np.testing.assert_array_equal(ra, rb)
+
+
+def test_a_trace_v1_keeps_the_rings_square_and_starts(tmp_path):
+    # No road: the grid over |x|, |y| <= 700 m with the vehicles outside it
+    # not counted, and the UAVs where the replay of that trace has them.
+    run([davn_binary(), "replay", RELEASED_V1, "-o", str(tmp_path / "v1.h5"), "-q"])
+    with h5py.File(tmp_path / "v1.h5", "r") as f:
+        want = f["observations"][...]
+    env = davn.Env(RELEASED_V1, episode_steps=5, density_grid=4)
+    assert env.road is None
+    assert tuple(env.density_area) == (-700.0, -700.0, 700.0, 700.0)
+    for start in (0, 7):
+        obs, info = env.reset(options={"start": start})
+        np.testing.assert_array_equal(obs["uav"], want[start])
+        np.testing.assert_array_equal(
+            obs["density"], grid_of(env.vehicle_positions(), (-700, -700, 700, 700), 4, counts_outside=False))
+        assert obs["density"].sum() == info["vehicles"] == 40
+    np.testing.assert_array_equal(
+        davn.Env(RELEASED_V1, episode_steps=5, density_grid=4, grid_half_width_m=700.0)
+        .reset(options={"start": 7})[0]["density"], obs["density"])
+    hover = davn.Env(RELEASED_V1, config={"trajectory.policy": "hover"}, episode_steps=5)
+    obs, _ = hover.reset(options={"start": 0})
+    np.testing.assert_allclose(obs["uav"][:, :2], [[637, 0], [0, 637], [-637, 0], [0, -637]], rtol=0, atol=1e-9)
