@@ -53,12 +53,17 @@ def test_plot_dataset_writes_into_the_current_folder(split_sweep, tmp_path):
     assert os.path.exists(tmp_path / "p-features.png")
 
 
-def test_plot_title_names_the_traffic(split_sweep):
+def plot_module():
     spec = importlib.util.spec_from_file_location("plot_dataset", os.path.join(EXAMPLES, "plot_dataset.py"))
     plot = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(plot)
+    return plot
+
+
+def test_plot_title_names_the_traffic(split_sweep):
+    plot = plot_module()
     ds = davn.open_dataset(davn.open_sweep(split_sweep)["path"].values[1])
-    assert plot.title(ds) == "50 veh/km, traffic seed 1, policy hover"
+    assert plot.title(ds) == "ring: 50 veh/km, traffic seed 1, policy hover"
     v = np.array([1.0, -1.0, np.nan, 1.0, 1.0])
     np.testing.assert_allclose(plot.rolling_mean(v, 2), [1.0, 0.0, -1.0, 1.0, 1.0])
 
@@ -69,3 +74,33 @@ def test_load_dataset(split_sweep):
     assert r.returncode == 0, r.stderr
     assert "150 steps of 0.4 s, 4 UAVs, 9 features" in r.stdout
     assert "traffic: 50 veh/km, seed 1" in r.stdout
+
+
+def test_plot_dataset_draws_a_highways_road(highway, tmp_path):
+    trace, dataset = highway
+    r = example("plot_dataset.py", dataset, "--trace", trace, "--step", 10, "--out", tmp_path / "hw")
+    assert r.returncode == 0, r.stderr
+    for name in ("hw-scenario.png", "hw-features.png"):
+        assert (tmp_path / name).read_bytes()[:4] == b"\x89PNG" and os.path.getsize(tmp_path / name) > 10000
+    r = example("plot_dataset.py", dataset, "--out", tmp_path / "alone")  # the dataset alone: UAVs, no road
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "alone-scenario.png").read_bytes()[:4] == b"\x89PNG"
+
+    import argparse
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import LineCollection
+
+    plot = plot_module()
+    ds = davn.open_dataset(dataset)
+    road = davn.read_road(trace)
+    assert plot.title(ds) == "highway: scale 1, traffic seed 1, policy hover"
+    fig, ax = plot.scenario_figure(ds, argparse.Namespace(trace=str(trace), step=10))
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    assert x0 <= road.area.x_min and road.area.x_max <= x1 and y0 <= road.area.y_min and road.area.y_max <= y1
+    lanes = [c for c in ax.collections if isinstance(c, LineCollection)]
+    assert len(lanes) == 1 and len(lanes[0].get_paths()) == len(road)
+    plt.close(fig)
+    # Hover: no ellipse drawn, though the config holds the defaults' (D4).
+    cfg = davn.config(ds)
+    assert "semi_axis_a_m" in cfg["trajectory"] and plot.ellipse(cfg, 0) is None
+
