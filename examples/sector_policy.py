@@ -6,7 +6,10 @@
 
 A stand-in for a learned placement: at every step of the trace, UAV i
 flies, at most at its speed, toward the centroid of the vehicles in the
-i-th of U equal sectors of the ring (an empty sector: it holds). davn
+i-th of U equal sectors around the centre of the road's area (an empty
+sector: it holds), starting over the sector's middle on the circle
+inscribed in the area: the ring's middle line on the ring. A trace-v1
+has no road: its scenario is the ring (centre 0, 0; radius 637 m). davn
 charges the move energy of whatever the file says (D28), so a policy that
 jumps pays for it. Replace
 `positions_at` with your model; the rest is what any policy needs: one row
@@ -27,10 +30,15 @@ def text(value):
     return value.decode() if isinstance(value, bytes) else str(value)
 
 
-def positions_at(x, y, uavs, reach, previous):
+# The ring (data/scenarios/ring, D1), for a trace-v1: x_min, y_min, x_max, y_max.
+RING_AREA = (-637.0, -637.0, 637.0, 637.0)
+
+
+def positions_at(x, y, uavs, reach, previous, centre=(0.0, 0.0)):
     """UAV positions (U x 3) for one step's vehicle positions x, y, moving
-    each at most `reach` metres from `previous`."""
-    sector = np.floor((np.arctan2(y, x) % (2 * math.pi)) / (2 * math.pi / uavs)).astype(int) % uavs
+    each at most `reach` metres from `previous`; sectors around `centre`."""
+    angle = np.arctan2(y - centre[1], x - centre[0])
+    sector = np.floor((angle % (2 * math.pi)) / (2 * math.pi / uavs)).astype(int) % uavs
     out = previous.copy()
     for i in range(uavs):
         inside = sector == i
@@ -50,24 +58,29 @@ def main():
     ap.add_argument("--speed-kmh", type=float, default=30.0)
     args = ap.parse_args()
     with h5py.File(args.trace, "r") as f:
-        # trace-v2 is trace-v1 plus the road (/road), which this script does not need.
-        if text(f.attrs["schema_version"]) not in ("trace-v1", "trace-v2"):
-            sys.exit(f"{args.trace}: layout {text(f.attrs['schema_version'])}, this script reads trace-v1 and trace-v2")
+        # trace-v2 is trace-v1 plus the road (/road), whose area this script takes.
+        layout = text(f.attrs["schema_version"])
+        if layout not in ("trace-v1", "trace-v2"):
+            sys.exit(f"{args.trace}: layout {layout}, this script reads trace-v1 and trace-v2")
+        x_min, y_min, x_max, y_max = (float(v) for v in f["road/area"][...]) if layout == "trace-v2" else RING_AREA
         step = float(f.attrs["step_length"])
         time = f["steps/time"][...]
         offset = f["steps/offset"][...]
         x_all = f["records/x"][...]
         y_all = f["records/y"][...]
-    # Start over the sector centres, on the ring's middle line (637 m).
+    # Start over the sectors' middles, on the area's inscribed circle (the ring's middle line, 637 m).
+    centre = ((x_min + x_max) / 2, (y_min + y_max) / 2)
+    radius = min(x_max - x_min, y_max - y_min) / 2
     angle = (np.arange(args.uavs) + 0.5) * 2 * math.pi / args.uavs
-    pos = np.column_stack([637 * np.cos(angle), 637 * np.sin(angle), np.full(args.uavs, args.height)])
+    pos = np.column_stack([centre[0] + radius * np.cos(angle), centre[1] + radius * np.sin(angle),
+                           np.full(args.uavs, args.height)])
     with open(args.out, "w", newline="") as out:
         w = csv.writer(out)
         w.writerow(["time", "uav", "x", "y", "z"])
         for t in range(len(time)):
             a, b = offset[t], offset[t + 1]
             if t > 0:
-                pos = positions_at(x_all[a:b], y_all[a:b], args.uavs, args.speed_kmh / 3.6 * step, pos)
+                pos = positions_at(x_all[a:b], y_all[a:b], args.uavs, args.speed_kmh / 3.6 * step, pos, centre)
             for i in range(args.uavs):
                 # repr() of a float is its shortest round-trip form.
                 w.writerow([repr(float(time[t])), i + 1, *(repr(float(v)) for v in pos[i])])

@@ -5,10 +5,11 @@ import os
 import re
 import subprocess
 
+import h5py
 import numpy as np
 
 import davn
-from conftest import PYTHON, SOURCE
+from conftest import PYTHON, SOURCE, davn_binary, run
 
 EXAMPLES = os.path.join(SOURCE, "examples")
 
@@ -104,3 +105,17 @@ def test_plot_dataset_draws_a_highways_road(highway, tmp_path):
     cfg = davn.config(ds)
     assert "semi_axis_a_m" in cfg["trajectory"] and plot.ellipse(cfg, 0) is None
 
+
+def test_sector_policy_flies_over_a_highway(highway, tmp_path):
+    trace = highway[0]
+    r = example("sector_policy.py", trace, tmp_path / "sector.csv", "--uavs", 2)
+    assert r.returncode == 0, r.stderr
+    with h5py.File(trace, "r") as f:
+        steps = f.attrs["step_count"]
+    assert r.stdout == f"{tmp_path / 'sector.csv'}: {steps} steps x 2 UAVs\n"
+    rows = np.loadtxt(tmp_path / "sector.csv", delimiter=",", skiprows=1)
+    # They start on the circle inscribed in the area (2000 m x 120 m), around its centre.
+    np.testing.assert_allclose(np.hypot(rows[:2, 2] - 1000.0, rows[:2, 3] - 60.0), 60.0)
+    run([davn_binary(), "replay", str(trace), "--trajectories", str(tmp_path / "sector.csv"), "-o",
+         str(tmp_path / "sector.h5"), "-q"])
+    assert davn.open_dataset(tmp_path / "sector.h5").sizes["uav"] == 2
