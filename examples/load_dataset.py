@@ -87,8 +87,14 @@ def main(argv):
     print(f"{argv[1]}: {T} steps of {d['config']['scenario']['step_s']} s, {U} UAVs, {F} features")
     if d["traffic"]:
         t = d["traffic"]
-        print(f"traffic: {t['density_veh_per_km']:g} veh/km, seed {t['seed']}, "
-              f"{t['aggressive_share']:g} aggressive, {t['emergency_share']:g} emergency")
+        # One demand parameter per scenario: density (the ring), scale or rate (docs/SCENARIOS.md).
+        demand = (f"{t['density_veh_per_km']:g} veh/km" if "density_veh_per_km" in t else
+                  f"{t['rate_veh_per_h']:g} veh/h" if "rate_veh_per_h" in t else
+                  f"scale {t['scale']:g}" if "scale" in t else "demand not recorded")
+        kinds = (f", {t['aggressive_share']:g} aggressive, {t['emergency_share']:g} emergency"
+                 if "aggressive_share" in t else "")  # demand by scale brings its own vehicle types
+        where = f", scenario {t['scenario_name']}" if "scenario_name" in t else ""
+        print(f"traffic: {demand}, seed {t['seed']}{kinds}{where}")
     print(f"seed {d['seed']}, trace {d['trace_content_hash'][:16]}, "
           f"{int(d['collisions'].sum())} collision events")
     served = feature(d, "vehicles")

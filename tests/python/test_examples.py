@@ -119,3 +119,9 @@ def test_sector_policy_flies_over_a_highway(highway, tmp_path):
     run([davn_binary(), "replay", str(trace), "--trajectories", str(tmp_path / "sector.csv"), "-o",
          str(tmp_path / "sector.h5"), "-q"])
     assert davn.open_dataset(tmp_path / "sector.h5").sizes["uav"] == 2
+
+
+def test_load_dataset_names_any_scenarios_demand(highway):
+    r = example("load_dataset.py", highway[1])
+    assert r.returncode == 0, r.stderr
+    assert "traffic: scale 1, seed 1, scenario highway" in r.stdout
