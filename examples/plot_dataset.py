@@ -71,7 +71,16 @@ RING_RADIUS_M = 637.0
 def title(ds):
     """The dataset's traffic and trajectories, for plot titles."""
     t = davn.traffic(ds)
-    where = f"{t['density_veh_per_km']:g} veh/km, traffic seed {t['seed']}" if t else "FCD recorded elsewhere"
+    if not t:
+        return f"FCD recorded elsewhere, {ds.attrs['trajectory_source']}"
+    # The run's demand parameter (docs/SCENARIOS.md): density, scale or rate.
+    if "density_veh_per_km" in t:
+        demand = f"{t['density_veh_per_km']:g} veh/km"
+    elif "scale" in t:
+        demand = f"{t.get('scenario_name', '')} scale {t['scale']:g}"
+    else:
+        demand = f"{t.get('scenario_name', '')} {t['rate_veh_per_h']:g} veh/h"
+    where = f"{demand}, traffic seed {t['seed']}"
     return f"{where}, {ds.attrs['trajectory_source']}"
 
 
