@@ -86,7 +86,7 @@ def title(ds):
     """The dataset's scenario, traffic and trajectories, for plot titles."""
     t = davn.traffic(ds)
     where = f"{demand(t)}, traffic seed {t['seed']}" if t else "FCD recorded elsewhere"
-    if "scenario_name" in t:
+    if t and "scenario_name" in t:
         where = f"{t['scenario_name']}: {where}"
     return f"{where}, {ds.attrs['trajectory_source']}"
 
