@@ -448,7 +448,10 @@ std::vector<Replay> plan_replays(const SweepSpec& spec, SweepPlan& plan) {
 void plan_chain(const SweepSpec& spec, const traffic::Parameters& parameters, const std::vector<Replay>& replays,
                 SweepPlan& plan) {
     const auto& store = plan.store;
-    traffic::RunInputs inputs{parameters, plan.sumo_version, plan.scenario_sha256};
+    traffic::RunInputs inputs;  // what the key takes: the scenario by its hash
+    inputs.parameters = parameters;
+    inputs.sumo_version = plan.sumo_version;
+    inputs.scenario_sha256 = plan.scenario_sha256;
     if (const auto problem = traffic::check(parameters)) {
         throw traffic_problem(spec, *problem);
     }
