@@ -93,8 +93,13 @@ IngestOptions ingest_options_for_run(const fs::path& run_dir) {
     }
     // Emergency vehicles are those whose vType has vClass="emergency", in
     // the route and type files the manifest lists.
-    for (const auto& [name, digest] : manifest.files)
+    for (const auto& [name, digest] : manifest.files) {
+        // What SUMO read: the run's own files and the scenario's top level
+        // (a scenario's subfolders are kept, not given to SUMO).
+        const auto in = name.starts_with("scenario/") ? name.substr(9) : name;
+        if (in.find('/') != std::string::npos) continue;
         if (name.ends_with(".rou.xml") || name.ends_with(".add.xml")) o.type_files.push_back(run_dir / name);
+    }
     for (const auto& t : manifest.emergency_types) o.emergency_types.push_back(t);
     o.manifest_sha256 = sha256_file(run_dir / "manifest.json");
     o.traffic = manifest.inputs;

@@ -83,7 +83,8 @@ std::string scenarios_text(const ReleaseRecord& r) {
         const auto& info = traffic::demand_parameter(seen.first->demand);
         std::string amounts;
         for (const auto v : seen.second) amounts += (amounts.empty() ? "" : ", ") + traffic::value_text(v);
-        out += fmt::format("{}'{}' ({} {})", out.empty() ? "" : ", ", name, info.name, amounts + " " + std::string(info.unit));
+        const auto unit = info.unit == "1" ? std::string() : " " + std::string(info.unit);
+        out += fmt::format("{}'{}' ({} {}{})", out.empty() ? "" : ", ", name, info.name, amounts, unit);
     }
     return out;
 }
@@ -231,15 +232,15 @@ std::string datasheet(const ReleaseRecord& r, const fs::path& bag) {
     for (const auto& run : r.runs) sumo.insert(run.inputs.sumo_version);
     for (const auto& d : r.datasets) builds.insert(fmt::format("davn {} ({}), model version {}", d.davn_version,
                                                                d.davn_commit, d.model_version));
-    for (const auto& s : sumo) o += fmt::format("- Traffic: {}, the ring scenario stored in each run's `scenario/` "
-                                                "folder.\n", s);
+    for (const auto& s : sumo) o += fmt::format("- Traffic: {}, on the scenario stored in each run's `scenario/` "
+                                                "folder (docs/SCENARIOS.md).\n", s);
     for (const auto& b : builds) o += fmt::format("- Datasets: {}.\n", b);
     if (!r.runs.empty()) {
         // One column per traffic parameter, then what the run made.
         std::string head = "\n| run |", rule = "|---|";
         traffic::for_each_parameter(
             [&](const traffic::ParameterInfo& info, const auto&) {
-                head += fmt::format(" {} |", info.heading);
+                head += fmt::format(" {} |", info.heading);  // "-" below where it does not apply
                 rule += "---:|";
             },
             traffic::Parameters{});
@@ -250,8 +251,12 @@ std::string datasheet(const ReleaseRecord& r, const fs::path& bag) {
                 if (x.run == run.name) t = &x;
             }
             o += fmt::format("| `{}` |", run.name);
-            traffic::for_each_parameter([&](const traffic::ParameterInfo&, const auto& v) { o += fmt::format(" {} |", traffic::value_text(v)); },
-                                        run.inputs.parameters);
+            traffic::for_each_parameter(
+                [&](const traffic::ParameterInfo& info, const auto& v) {
+                    const bool applies = traffic::applies(info, run.inputs.parameters.demand);
+                    o += fmt::format(" {} |", applies ? traffic::value_text(v) : "-");
+                },
+                run.inputs.parameters);
             o += fmt::format(" {} | {} |\n", t ? t->vehicles : 0, t ? t->steps : 0);
         }
     }

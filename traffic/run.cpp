@@ -14,6 +14,7 @@
 #include "traffic/sumo.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <chrono>
 #include <cmath>
@@ -293,8 +294,10 @@ std::optional<std::string> prepare_inputs(const fs::path& dir, const Scenario& s
         write_file(dir / "netconvert.log", built.output);
         if (!built.status.ok()) {
             expected.failed_log = "netconvert.log";
-            return fmt::format("netconvert exited with status {} on the network of scenario '{}'",
-                               built.status.shell_code(), scenario.name);
+            std::vector<std::string> inputs;
+            for (const auto& f : scenario.network_files) inputs.push_back((scenario.dir / f).string());
+            return fmt::format("netconvert exited with status {} on the network of scenario '{}' ({})",
+                               built.status.shell_code(), scenario.name, fmt::join(inputs, ", "));
         }
     }
     const auto road = reader.road(dir / network_file_name);
@@ -409,8 +412,24 @@ std::string in_user_terms(std::string text, const fs::path& dir, const Scenario&
             text.replace(at, from.size(), to);
     };
     replace_all((dir / "").string(), "");
-    replace_all("scenario/", (s.dir / "").string());
-    if (s.network == NetworkKind::net) replace_all(network_file_name, (s.dir / s.network_files.front()).string());
+    // A run folder's name only where a path starts: at the start, or after
+    // a space or quote.
+    const auto at_start = [&](const std::string& from, const std::string& to) {
+        std::string out;
+        for (std::size_t i = 0; i < text.size();) {
+            const bool boundary = i == 0 || text[i - 1] == ' ' || text[i - 1] == '\'' || text[i - 1] == '"' ||
+                                  text[i - 1] == '(';
+            if (boundary && text.compare(i, from.size(), from) == 0) {
+                out += to;
+                i += from.size();
+            } else {
+                out += text[i++];
+            }
+        }
+        text = std::move(out);
+    };
+    at_start("scenario/", (s.dir / "").string());
+    if (s.network == NetworkKind::net) at_start(network_file_name, (s.dir / s.network_files.front()).string());
     return text;
 }
 

@@ -12,6 +12,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <map>
 #include <set>
@@ -41,6 +42,9 @@ bool ends_with_any(std::string_view name, std::initializer_list<std::string_view
 
 std::vector<std::string> folder_files(const fs::path& dir) {
     std::error_code ec;
+    if (fs::is_regular_file(dir, ec)) {
+        throw Error(fmt::format("'{}' is a file, not a scenario folder: give the folder that holds it", dir.string()));
+    }
     if (!fs::is_directory(dir, ec)) throw Error(fmt::format("cannot find scenario folder '{}'", dir.string()));
     std::vector<std::string> files;
     for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator(); ++it) {
@@ -49,7 +53,15 @@ std::vector<std::string> folder_files(const fs::path& dir) {
             if (it->is_directory()) it.disable_recursion_pending();
             continue;
         }
-        if (it->is_regular_file()) files.push_back(fs::relative(it->path(), dir).generic_string());
+        if (!it->is_regular_file()) continue;
+        // The entry's own path, a link's too: a linked file is the scenario's
+        // under its name in the folder.
+        const auto rel = it->path().lexically_relative(dir).generic_string();
+        if (rel.empty() || rel.starts_with("..")) {
+            throw Error(fmt::format("cannot read scenario folder '{}': '{}' lies outside it", dir.string(),
+                                    it->path().string()));
+        }
+        files.push_back(rel);
     }
     std::sort(files.begin(), files.end());
     return files;
@@ -301,6 +313,8 @@ Scenario load_scenario(const fs::path& dir) {
         }
         s.loop_edges = d.texts("demand.loop");
         s.loop_length_km = d.number("demand.length_km");
+        if (s.loop_length_km && !(*s.loop_length_km > 0.0 && std::isfinite(*s.loop_length_km)))
+            d.fail("demand.length_km", d.node("demand.length_km"), "must be a length in km above 0");
         if (auto v = d.text("vehicles.ordinary")) s.vehicle_types.ordinary = *v;
         if (auto v = d.text("vehicles.aggressive")) s.vehicle_types.aggressive = *v;
         if (auto v = d.text("vehicles.emergency")) s.vehicle_types.emergency = *v;
@@ -335,6 +349,12 @@ void check_demand(const Scenario& s, const std::vector<std::string>& given) {
     };
     const auto check_foreign = [&](const ParameterInfo& info) {
         if (named(info) && !applies(info, s.demand)) {
+            // A share has no place where the scenario's routes bring their own types.
+            if (info.demands != static_cast<unsigned>(Demand::density) &&
+                info.demands != static_cast<unsigned>(Demand::scale) && info.demands != static_cast<unsigned>(Demand::rate))
+                throw UsageError(fmt::format("--{} does not apply to scenario '{}' ('{}'), whose demand is by {}: "
+                                             "its routes' vehicle types say which vehicles are of which kind",
+                                             info.name, s.name, s.dir.string(), to_string(s.demand)));
             throw UsageError(fmt::format("--{} does not apply to scenario '{}' ('{}'), whose demand is by {}: "
                                          "give --{}",
                                          info.name, s.name, s.dir.string(), to_string(s.demand), takes.name));

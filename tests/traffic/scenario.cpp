@@ -115,6 +115,21 @@ TEST_CASE("the scenario hash covers every file of the folder", "[traffic][scenar
     CHECK(load_scenario(other.path()).sha256 == h3);
 }
 
+TEST_CASE("a linked file is the scenario's under its own name", "[traffic][scenario]") {
+    TempDir dir("davn-scenario");
+    make_files(dir, {"road/a.net.xml", "shared/types.add.xml"});
+    fs::create_symlink(dir / "shared/types.add.xml", dir / "road/types.add.xml");
+    const auto linked = load_scenario(dir / "road");
+    CHECK(linked.files == std::vector<std::string>{"a.net.xml", "types.add.xml"});
+    CHECK(linked.additional_files == std::vector<std::string>{"types.add.xml"});
+    // The same bytes as a plain file: the same scenario.
+    TempDir plain("davn-scenario");
+    make_files(plain, {"a.net.xml"});
+    fs::copy_file(dir / "road/a.net.xml", plain / "a.net.xml", fs::copy_options::overwrite_existing);
+    fs::copy_file(dir / "shared/types.add.xml", plain / "types.add.xml");
+    CHECK(load_scenario(plain.path()).sha256 == linked.sha256);
+}
+
 TEST_CASE("a folder that is not a scenario is refused, naming it", "[traffic][scenario][errors]") {
     TempDir dir("davn-scenario");
     const auto folder = dir.path().string();
@@ -133,6 +148,19 @@ TEST_CASE("a folder that is not a scenario is refused, naming it", "[traffic][sc
     SECTION("nodes without edges") {
         make_files(dir, {"a.nod.xml"});
         CHECK_THROWS_WITH(load_scenario(dir.path()), Catch::Contains("has 'a.nod.xml' but no *.edg.xml"));
+    }
+    SECTION("a file for a folder") {
+        make_files(dir, {"a.net.xml"});
+        CHECK_THROWS_WITH(load_scenario(dir / "a.net.xml"),
+                          fmt::format("'{}' is a file, not a scenario folder: give the folder that holds it",
+                                      (dir / "a.net.xml").string()));
+    }
+    SECTION("a loop length that is none") {
+        make_files(dir, {"a.net.xml"});
+        write_file(dir / "scenario.toml", "[demand]\nkind = \"density\"\nloop = [\"e\"]\nlength_km = -4.0\n");
+        CHECK_THROWS_WITH(load_scenario(dir.path()),
+                          Catch::StartsWith((dir / "scenario.toml").string() + ":4:") &&
+                              Catch::Contains("'demand.length_km': must be a length in km above 0"));
     }
     SECTION("no such folder") {
         CHECK_THROWS_WITH(load_scenario(dir / "nowhere"),

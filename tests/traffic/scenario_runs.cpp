@@ -164,6 +164,20 @@ TEST_CASE("bad scenarios fail naming the user's file", "[traffic][scenario][sumo
         CHECK_THAT(r.err, Catch::Contains((tmp / "bad-route/road.rou.xml").string()));
         CHECK_THAT(r.err, !Catch::Contains(".tmp-"));
     }
+    SECTION("a loop edge the network lacks, in a folder named scenario") {
+        // The user's path is named as it is: "scenario/" in it is no run folder's.
+        const auto folder = tmp / "my/scenario";
+        fs::create_directories(folder.parent_path());
+        fs::copy(bundled("ring"), folder, fs::copy_options::recursive);
+        auto toml = read_file(folder / "scenario.toml");
+        const std::string loop = "loop = [\"north\", \"south\"]";
+        toml.replace(toml.find(loop), loop.size(), "loop = [\"north\", \"west\"]");
+        write_file(folder / "scenario.toml", toml);
+        const auto r = traffic(folder, {"--density", "10"});
+        CHECK(r.status == 1);
+        CHECK_THAT(r.err, Catch::Contains(fmt::format("has no edge 'west', which demand.loop in '{}' names",
+                                                      (folder / "scenario.toml").string())));
+    }
     SECTION("a network that is not XML") {
         fs::create_directories(tmp / "bad-net");
         write_file(tmp / "bad-net/road.net.xml", "<net>\n  <edge id=\"e\">\n");
