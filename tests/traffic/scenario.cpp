@@ -211,7 +211,8 @@ TEST_CASE("a parameter of another demand kind is refused, naming the one it take
     CHECK_NOTHROW(check_demand(highway, {"seed"}));  // scale defaults to 1
     CHECK_THROWS_WITH(check_demand(highway, {"seed", "aggressive"}),
                       Catch::StartsWith("--aggressive does not apply to scenario 'highway'") &&
-                          Catch::EndsWith("give --scale"));
+                          Catch::EndsWith("whose demand is by scale: its routes' vehicle types say which vehicles "
+                                          "are of which kind"));
     const auto town = load_scenario(bundled("town"));
     CHECK_THROWS_WITH(check_demand(town, {"seed"}), Catch::StartsWith("missing --rate: scenario 'town'"));
 }
