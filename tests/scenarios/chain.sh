@@ -23,27 +23,12 @@ if [[ $# -ne 3 ]]; then
 	exit 2
 fi
 name=$1 davn=$(realpath "$2") src=$(realpath "$3")
-python=/usr/bin/python3
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/davn-scenario-$name.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
-
-fail() {
-	echo "FAIL ($name): $*" >&2
-	exit 1
-}
-
-# Runs a command, its output kept in $log; shown when it fails.
-log=$tmp/log
-run() {
-	local status=0
-	"$@" >"$log" 2>&1 || status=$?
-	[[ $status -eq 0 ]] || { cat "$log" >&2; fail "exit $status: $*"; }
-}
+. "$(dirname "$0")/lib.sh" "scenario-$name"
 
 for program in sumo netconvert; do
 	command -v "$program" >/dev/null || fail "$program is not installed (Debian's sumo package)"
 done
-"$python" -c "import numpy, h5py, matplotlib, xarray" 2>"$log" || { cat "$log" >&2; fail "$python lacks numpy, h5py, matplotlib or xarray"; }
+needs_python numpy h5py matplotlib xarray
 
 # The scenario, its demand, and a warm-up that fills its roads; 60 s of
 # traffic recorded (150 steps) keeps SUMO to about a second.

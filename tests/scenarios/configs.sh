@@ -16,20 +16,8 @@ if [[ $# -ne 2 ]]; then
 	exit 2
 fi
 davn=$(realpath "$1") src=$(realpath "$2")
-python=/usr/bin/python3
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/davn-recompute.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
-fail() {
-	echo "FAIL: $*" >&2
-	exit 1
-}
-log=$tmp/log
-run() {
-	local status=0
-	"$@" >"$log" 2>&1 || status=$?
-	[[ $status -eq 0 ]] || { cat "$log" >&2; fail "exit $status: $*"; }
-}
-"$python" -c "import numpy, h5py" 2>"$log" || { cat "$log" >&2; fail "$python lacks numpy or h5py"; }
+. "$(dirname "$0")/lib.sh" recompute
+needs_python numpy h5py
 
 cd "$tmp"
 run "$davn" ingest "$src/data/fixtures/ring-collision" -o trace.h5
