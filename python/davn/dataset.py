@@ -42,12 +42,13 @@ def attr_value(v):
     return v
 
 
-def layout_of(f, path):
-    """The file's layout name; ValueError naming the file for any other."""
+def layout_of(f, path, layouts=LAYOUTS, reader="davn.open_dataset"):
+    """The file's layout name, one of `layouts`; ValueError naming the file
+    and what `reader` reads for any other."""
     version = text(f.attrs["schema_version"]) if "schema_version" in f.attrs else None
-    if version not in LAYOUTS:
+    if version not in layouts:
         raise ValueError(f"{path}: layout {version or 'unknown (no schema_version attribute)'}; "
-                         f"davn.open_dataset reads {', '.join(LAYOUTS)}")
+                         f"{reader} reads {', '.join(layouts)}")
     return version
 
 

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import h5py
 import numpy as np
 
-from davn.dataset import text
+from davn.dataset import layout_of, text
 
 TRACE_LAYOUTS = ("trace-v1", "trace-v2")
 
@@ -77,11 +77,7 @@ class Road:
 
 def trace_layout(f, path):
     """The layout of an open trace file; ValueError naming the file for any other."""
-    version = text(f.attrs["schema_version"]) if "schema_version" in f.attrs else None
-    if version not in TRACE_LAYOUTS:
-        raise ValueError(f"{path}: layout {version or 'unknown (no schema_version attribute)'}; "
-                         f"davn.read_road reads {', '.join(TRACE_LAYOUTS)}")
-    return version
+    return layout_of(f, path, TRACE_LAYOUTS, "davn.read_road")
 
 
 def _strings(dset):
