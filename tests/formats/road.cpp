@@ -93,6 +93,21 @@ void rehash(const fs::path& path) {
     f.close();
 }
 
+// A trace without a network: no lanes, and the area is the extent of its
+// `records` records, recomputed from the record columns.
+void check_vehicles_area(const davn::formats::TraceReader& t, std::size_t records) {
+    const auto road = t.road();
+    REQUIRE(road.has_value());
+    CHECK(road->area_source == davn::Road::AreaSource::vehicles);
+    CHECK(road->lanes.empty());
+    davn::formats::TraceRecords rec;
+    t.read_steps(0, t.step_count(), rec);
+    REQUIRE(rec.x.size() == records);
+    const auto [x0, x1] = std::minmax_element(rec.x.begin(), rec.x.end());
+    const auto [y0, y1] = std::minmax_element(rec.y.begin(), rec.y.end());
+    CHECK(road->area == davn::Area{*x0, *y0, *x1, *y1});
+}
+
 } // namespace
 
 TEST_CASE("the road a trace is given reads back bit for bit", "[formats][trace][road]") {
@@ -119,18 +134,8 @@ TEST_CASE("without a network the area is the records' extent", "[formats][trace]
     davn::test::TempDir dir;
     write_trace(dir / "t.h5", std::nullopt);
     const davn::formats::TraceReader t(dir / "t.h5");
-    const auto road = t.road();
-    REQUIRE(road.has_value());
-    CHECK(road->area_source == davn::Road::AreaSource::vehicles);
-    CHECK(road->lanes.empty());
-    // The extent recomputed from the record columns.
-    davn::formats::TraceRecords rec;
-    t.read_steps(0, t.step_count(), rec);
-    REQUIRE(rec.x.size() == 5);
-    const auto [x0, x1] = std::minmax_element(rec.x.begin(), rec.x.end());
-    const auto [y0, y1] = std::minmax_element(rec.y.begin(), rec.y.end());
-    CHECK(road->area == davn::Area{*x0, *y0, *x1, *y1});
-    CHECK(road->area == davn::Area{-12.5, -8.0, 42.0, 3.5});  // the FCD's numbers
+    check_vehicles_area(t, 5);
+    CHECK(t.road()->area == davn::Area{-12.5, -8.0, 42.0, 3.5});  // the FCD's numbers
     CHECK(davn::formats::check_layout(h5::File::open(dir / "t.h5")).empty());
 }
 
@@ -251,16 +256,7 @@ TEST_CASE("davn ingest without a network: the vehicles' extent, said once", "[fo
     INFO(r.err);
     REQUIRE(r.status == 0);
     const davn::formats::TraceReader t(out);
-    const auto road = t.road();
-    REQUIRE(road.has_value());
-    CHECK(road->area_source == davn::Road::AreaSource::vehicles);
-    CHECK(road->lanes.empty());
-    davn::formats::TraceRecords rec;
-    t.read_steps(0, t.step_count(), rec);
-    REQUIRE(rec.x.size() == 6000);  // the fixture's records
-    const auto [x0, x1] = std::minmax_element(rec.x.begin(), rec.x.end());
-    const auto [y0, y1] = std::minmax_element(rec.y.begin(), rec.y.end());
-    CHECK(road->area == davn::Area{*x0, *y0, *x1, *y1});
+    check_vehicles_area(t, 6000);  // the fixture's records
     const std::string said = "warning: no network given: the trace's area is the vehicles' extent, x -640.2 to 640.19 "
                              "m, y -640.19 to 640.19 m, and it has no lanes; give --net NET for the road\n";
     CHECK_THAT(r.err, Catch::Contains(said));
