@@ -6,7 +6,6 @@
 #include "pipeline/plan.hpp"
 #include "pipeline/slurm.hpp"
 #include "pipeline/sweep.hpp"
-#include "traffic/scenario.hpp"
 #include "traffic/sumo.hpp"
 
 #include <fmt/format.h>
@@ -112,9 +111,7 @@ void add_sweep(CLI::App& app) {
             if (!a->output.empty()) spec->output_dir = a->output;
             if (!a->store.empty()) spec->store_dir = a->store;
             const auto sumo = traffic::sumo_version();
-            const auto scenario =
-                traffic::load_scenario(spec->scenario.empty() ? traffic::default_scenario_dir() : spec->scenario).sha256;
-            plan = pipeline::plan_sweep(*spec, sumo, scenario);
+            plan = pipeline::plan_sweep(*spec, sumo, spec->scenario_sha256);
             out = spec->output_dir;
             if (a->status || a->list || a->index) {
                 pipeline::check_sweep_folder(out, plan.name);  // --plan and a run check in write_plan

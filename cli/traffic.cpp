@@ -118,7 +118,7 @@ void add_traffic(CLI::App& app) {
         o.run.parameters = args->parameters(scenario);
         o.run.force = args->force;
         o.run.run_dir = args->out;
-        o.run.scenario_dir = args->scenario;
+        o.run.scenario = scenario;
         o.run.expect_sumo_version = args->expect_sumo;
         o.run.expect_scenario_sha256 = args->expect_scenario;
         o.run.command_line = command_line();

@@ -298,6 +298,7 @@ SweepSpec load_sweep(const fs::path& path) {
     s.runs = traffic_runs(tr, path, scenario);
     s.scenario_replay = scenario.replay;
     s.scenario_file = scenario.dir / traffic::scenario_file_name;
+    s.scenario_sha256 = scenario.sha256;
     for (const auto& [k, node] : tr) {
         s.traffic_places[std::string(k.str())] = place(path, node.source());
     }

@@ -34,6 +34,7 @@ struct SweepSpec {
     std::filesystem::path scenario;
     std::string scenario_replay;  // its replay defaults (scenario.toml's [replay]), which the replays layer under theirs
     std::filesystem::path scenario_file;  // its scenario.toml, for messages
+    std::string scenario_sha256;          // its hash, which the traffic keys take
     std::vector<traffic::Parameters> runs;
     std::map<std::string, std::string> traffic_places;  // sweep key -> "file:line:column" of its value
 

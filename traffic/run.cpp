@@ -490,7 +490,7 @@ RunResult run_traffic(const RunOptions& o, RunReader& reader) {
         throw UsageError("missing -o RUN_DIR");
     }
     const auto wall_start = std::chrono::steady_clock::now();
-    const auto scenario = load_scenario(o.scenario_dir.empty() ? default_scenario_dir() : o.scenario_dir);
+    const auto scenario = o.scenario ? *o.scenario : load_scenario(default_scenario_dir());
     if (o.parameters.demand != scenario.demand) {
         throw UsageError(fmt::format("scenario '{}' takes its demand by {}, not by {}", scenario.name,
                                      to_string(scenario.demand), to_string(o.parameters.demand)));

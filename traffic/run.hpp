@@ -12,6 +12,7 @@
 #include "common/road.hpp"
 #include "traffic/parameters.hpp"
 #include "traffic/routes.hpp"
+#include "traffic/scenario.hpp"
 
 #include <chrono>
 #include <cstdint>
@@ -84,7 +85,9 @@ public:
 struct RunOptions {
     Parameters parameters;
     std::filesystem::path run_dir;
-    std::filesystem::path scenario_dir;     // empty: default_scenario_dir()
+    // The scenario, read (load_scenario) by whoever checked the parameters
+    // against its demand kind; empty: davn's ring.
+    std::optional<Scenario> scenario;
     // A planned job's SUMO and scenario: a run on a machine with others
     // fails (davn::Error) before it starts. Empty: not checked.
     std::string expect_sumo_version;
