@@ -167,10 +167,4 @@ davn::Road read_net_road(const std::filesystem::path& path) {
     return road;
 }
 
-std::vector<NetLane> read_net_lanes(const std::filesystem::path& net) {
-    std::vector<NetLane> out;
-    for (auto& l : read_net_road(net).lanes) out.push_back({std::move(l.id), l.length_m});
-    return out;
-}
-
 } // namespace davn::ingest

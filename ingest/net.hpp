@@ -22,13 +22,4 @@ namespace davn::ingest {
 // throws davn::Error naming file:line:column; a missing file names it.
 davn::Road read_net_road(const std::filesystem::path& net);
 
-// One lane of the road with its length (what a traffic run needs).
-struct NetLane {
-    std::string id;        // "north_0"
-    double length_m = 0.0;
-};
-
-// The lanes of read_net_road(net), in its order.
-std::vector<NetLane> read_net_lanes(const std::filesystem::path& net);
-
 } // namespace davn::ingest

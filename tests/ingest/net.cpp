@@ -10,7 +10,6 @@
 #include <string>
 
 namespace fs = std::filesystem;
-using davn::ingest::read_net_lanes;
 using davn::ingest::read_net_road;
 
 namespace {
@@ -61,11 +60,6 @@ TEST_CASE("the road of a hand-written net: its non-internal lanes in file order,
     CHECK(road.lanes[0] == a0);
     CHECK(road.lanes[1] == a1);
     CHECK(road.lanes[2] == b0);
-    // The traffic run's view: the same lanes with their lengths.
-    const auto lanes = read_net_lanes(dir / "two.net.xml");
-    REQUIRE(lanes.size() == 3);
-    CHECK(lanes[1].id == "a_1");
-    CHECK(lanes[1].length_m == 100.01);
 }
 
 TEST_CASE("the road of netconvert's ring", "[ingest][net]") {
@@ -91,7 +85,6 @@ TEST_CASE("the road of netconvert's ring", "[ingest][net]") {
             CHECK((l.y_m[i] >= -637.0 - 3.2 - 1e-9 && l.y_m[i] <= 637.0 + 3.2 + 1e-9));
         }
     }
-    CHECK(read_net_lanes(davn::test::source_dir() / "data/fixtures/ring-small/ring.net.xml").size() == 6);
 }
 
 TEST_CASE("a net that cannot give its road is refused with its place", "[ingest][net][errors]") {
