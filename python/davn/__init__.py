@@ -1,19 +1,22 @@
 # SPDX-License-Identifier: MIT
 """davn datasets in Python: one file or a whole sweep as xarray Datasets,
 lazily read through h5py, (davn.torch) windows of them for PyTorch, and
-the road of a trace.
+traces: a whole trace file (its records step by step, vehicles,
+collisions, road and attributes) or only its road.
 
     import davn
     ds = davn.open_dataset("out/report/datasets/KEY.h5", delay_unit="us")
     sweep = davn.open_sweep("out/report/index.json", split="train")
+    with davn.open_trace("out/report/traces/KEY.h5") as trace:
+        step = trace.step(100)   # step.x, step.y, step.speed, ...
     road = davn.read_road("out/report/traces/KEY.h5")
 """
 from davn.dataset import DELAY_UNITS, LAYOUTS, config, open_dataset, traffic, variable
 from davn.sweep import open_sweep, read_index
-from davn.trace import TRACE_LAYOUTS, Area, Road, read_road
+from davn.trace import RECORD_COLUMNS, TRACE_LAYOUTS, Area, Road, Trace, open_trace, read_road
 
-__all__ = ["DELAY_UNITS", "LAYOUTS", "TRACE_LAYOUTS", "Area", "Road", "config", "open_dataset", "open_sweep",
-           "read_index", "read_road", "traffic", "variable"]
+__all__ = ["DELAY_UNITS", "LAYOUTS", "RECORD_COLUMNS", "TRACE_LAYOUTS", "Area", "Road", "Trace", "config",
+           "open_dataset", "open_sweep", "open_trace", "read_index", "read_road", "traffic", "variable"]
 
 # The environment needs the native module _davn (built with davn); the data
 # loaders do not, so it is imported on first use.
