@@ -14,7 +14,7 @@ every step, as a rolling mean over --smooth seconds). Any scenario's
 dataset plots; without --trace, or with a trace-v1 (no road), the plot
 shows what the dataset and the vehicles say. PREFIX defaults to the
 dataset's name in the current folder: nothing is written beside the
-datasets. Reads the files with davn.open_dataset and davn.read_road
+datasets. Reads the files with davn.open_dataset and davn.open_trace
 (python/davn).
 """
 import argparse
@@ -57,18 +57,12 @@ def ellipse(cfg, i):
             t["center_y_m"][i] + np.sin(rot) * x + np.cos(rot) * y)
 
 
-def trace_step(path, step):
-    """Vehicle x, y, kind and trace-wide index at one step of a trace file."""
-    import h5py
-    from davn.dataset import text
-    with h5py.File(path, "r") as f:
-        lo, hi = f["steps/offset"][step], f["steps/offset"][step + 1]
-        vehicle = f["records/vehicle"][lo:hi]
-        types = [text(s) for s in f["vehicles/type"][...]]
-        emergency = f["vehicles/emergency"][...]
-        kind = ["emergency" if emergency[v] else ("aggressive" if types[v] == "aggressive" else "ordinary")
-                for v in vehicle]
-        return f["records/x"][lo:hi], f["records/y"][lo:hi], kind, lo, hi
+def trace_step(trace, step):
+    """Vehicle x, y, kind and trace-wide index range at one step of an open trace."""
+    s, v = trace.step(step), trace.vehicles
+    kind = ["emergency" if v.emergency[i] else ("aggressive" if v.type[i] == "aggressive" else "ordinary")
+            for i in s.vehicle]
+    return s.x, s.y, kind, s.start, s.stop
 
 
 def demand(t):
@@ -108,7 +102,10 @@ def scenario_figure(ds, args):
     from matplotlib.collections import LineCollection
     cfg = davn.config(ds)
     step = args.step
-    road = davn.read_road(args.trace) if args.trace else None
+    road = vehicles = None
+    if args.trace:
+        with davn.open_trace(args.trace) as trace:
+            road, vehicles = trace.road, trace_step(trace, step)
     fig, ax = plt.subplots(figsize=(8, 8))
     if road is not None and len(road):
         ax.add_collection(LineCollection(road.polylines(), colors="0.6", linewidths=0.6, zorder=1))
@@ -125,8 +122,8 @@ def scenario_figure(ds, args):
         ax.add_patch(plt.Circle((x, y), cfg["uav"]["range_m"], color=c, alpha=0.07))
         ax.plot(x, y, marker="^", ms=12, color=c, label=f"UAV {uavs[i]}: {int(served)} served")
         seen.append((x, y))
-    if args.trace:
-        x, y, kind, lo, hi = trace_step(args.trace, step)
+    if vehicles is not None:
+        x, y, kind, lo, hi = vehicles
         styles = {"ordinary": ("0.3", 10), "aggressive": ("gold", 18), "emergency": ("red", 30)}
         if "per_vehicle_serving_uav" in ds:
             serving = ds["per_vehicle_serving_uav"][lo:hi].values
