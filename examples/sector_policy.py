@@ -15,20 +15,21 @@ jumps pays for it. Replace
 `positions_at` with your model; the rest is what any policy needs: one row
 per step and UAV, with the trace's own step times, UAVs numbered from 1.
 The CSV is what pandas' `DataFrame.to_csv(index=False)` writes for columns
-time, uav, x, y, z.
+time, uav, x, y, z. Reads the trace with davn.open_trace (python/davn).
 """
 import argparse
 import csv
 import math
+import os
 import sys
 
-import h5py
 import numpy as np
 
-
-def text(value):
-    return value.decode() if isinstance(value, bytes) else str(value)
-
+try:
+    import davn
+except ImportError:  # run from a source tree without PYTHONPATH
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+    import davn
 
 # The ring (data/scenarios/ring, D1), for a trace-v1: x_min, y_min, x_max, y_max.
 RING_AREA = (-637.0, -637.0, 637.0, 637.0)
@@ -57,17 +58,16 @@ def main():
     ap.add_argument("--height", type=float, default=125.0)
     ap.add_argument("--speed-kmh", type=float, default=30.0)
     args = ap.parse_args()
-    with h5py.File(args.trace, "r") as f:
-        # trace-v2 is trace-v1 plus the road (/road), whose area this script takes.
-        layout = text(f.attrs["schema_version"])
-        if layout not in ("trace-v1", "trace-v2"):
-            sys.exit(f"{args.trace}: layout {layout}, this script reads trace-v1 and trace-v2")
-        x_min, y_min, x_max, y_max = (float(v) for v in f["road/area"][...]) if layout == "trace-v2" else RING_AREA
-        step = float(f.attrs["step_length"])
-        time = f["steps/time"][...]
-        offset = f["steps/offset"][...]
-        x_all = f["records/x"][...]
-        y_all = f["records/y"][...]
+    try:
+        trace = davn.open_trace(args.trace)
+    except ValueError as e:  # not a trace
+        sys.exit(str(e))
+    with trace:
+        # A trace-v2 has its road, whose area this script takes; a trace-v1 is the ring.
+        x_min, y_min, x_max, y_max = trace.road.area if trace.road is not None else RING_AREA
+        step = trace.step_length
+        time, offset = trace.time, trace.offset
+        x_all, y_all = trace.records.x, trace.records.y  # whole columns: one read each, not one per step
     # Start over the sectors' middles, on the area's inscribed circle (the ring's middle line, 637 m).
     centre = ((x_min + x_max) / 2, (y_min + y_max) / 2)
     radius = min(x_max - x_min, y_max - y_min) / 2
