@@ -12,7 +12,7 @@ PREFIX ?= /usr/local
 # Python package (python/: xarray, netCDF4, PyTorch, pybind11, pytest).
 DEBIAN_PACKAGES := build-essential cmake pkg-config git \
   libeigen3-dev libpugixml-dev libhdf5-dev zlib1g-dev libdeflate-dev libisal-dev libssl-dev \
-  libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev catch2 \
+  libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libboost-dev catch2 \
   sumo sumo-tools libfaketime \
   python3-h5py python3-numpy python3-matplotlib \
   python3-dev pybind11-dev python3-xarray python3-netcdf4 python3-pytest python3-torch \

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "cli/commands.hpp"
-#include "pipeline/isolated.hpp"
-#include "pipeline/score.hpp"
-#include "pipeline/sweep.hpp"
+#include "common/error.hpp"
+#include "common/text.hpp"
+#include "pipeline/score_table.hpp"
 
 #include <fmt/format.h>
 
@@ -13,9 +13,15 @@ namespace davn::cli {
 
 namespace {
 
+namespace fs = std::filesystem;
+
 struct ScoreArgs {
     std::vector<std::string> datasets;
-    bool json = false;
+    bool json = false, csv = false;
+    std::string sort = "reward";
+    std::vector<std::string> by;
+    std::string split;
+    pipeline::RewardWeights weights;
 };
 
 } // namespace
@@ -26,28 +32,37 @@ void add_score(CLI::App& app) {
     sub->add_option("DATASET", a->datasets,
                     "datasets made by 'davn replay' (.h5), or a sweep's output folder (its index.json's datasets)")
         ->required();
-    sub->add_flag("--json", a->json, "JSON for programs instead of the table");
-    sub->footer("One row per dataset: coverage (served / vehicles over all steps), mean request delay and\n"
-                "deadline-miss share over served vehicles, energy per UAV per hour, mean risky and blocking\n"
-                "time of served vehicles, collision events; below the table, a note for each dataset whose\n"
-                "UAVs served no vehicle at any step. Datasets of one trace side by side rank placements\n"
-                "(docs/PLACEMENT.md).");
+    auto* json = sub->add_flag("--json", a->json, "JSON for programs instead of the table");
+    sub->add_flag("--csv", a->csv, "CSV for programs: one row per dataset (or group), every parameter a column")
+        ->excludes(json);
+    sub->add_option("--sort", a->sort, "metric to sort by, best first (default reward; coverage, mean_delay_s, ...)");
+    sub->add_option("--by", a->by,
+                    "group over traffic seeds by these parameters (e.g. density,policy): mean and 95 % interval")
+        ->delimiter(',');
+    sub->add_option("--split", a->split, "only the datasets of this split of a sweep (train, val, test)");
+    sub->add_option("--coverage-weight", a->weights.coverage, "the reward's weight of coverage (D30; default 1)");
+    sub->add_option("--energy-weight", a->weights.energy, "the reward's weight of energy (D30, w_E; default 0.1)");
+    sub->footer("One row per dataset, sorted best first: the parameters that differ between the rows, then the\n"
+                "reward (D30), coverage (served / vehicles over all steps), mean request delay and deadline-miss\n"
+                "share over served vehicles, energy per UAV per hour, mean risky and blocking time of served\n"
+                "vehicles, collision events, and the trace (its file name in a sweep); below the table, a note for\n"
+                "each dataset whose UAVs served no vehicle at any step. --by groups the rows over traffic seeds\n"
+                "(Student's t interval; every group needs 2 seeds or more). docs/PLACEMENT.md.");
     sub->callback([a] {
-        std::vector<std::filesystem::path> datasets;
-        for (const auto& d : a->datasets) {
-            if (std::filesystem::is_directory(d)) {
-                for (const auto& p : pipeline::sweep_datasets(d)) datasets.push_back(p);
-            } else {
-                datasets.emplace_back(d);
-            }
+        const auto& sort = pipeline::find_metric(a->sort, "--sort");
+        auto scores = pipeline::score_inputs(a->datasets, a->split, a->weights);
+        if (!a->by.empty()) {
+            auto groups = pipeline::group_scores(scores, a->by);
+            pipeline::sort_groups(groups, sort);
+            if (a->json) fmt::print("{}", pipeline::group_json(scores, groups, sort));
+            else if (a->csv) fmt::print("{}", pipeline::group_csv(scores, groups, a->by));
+            else fmt::print("{}{}", pipeline::score_heading(scores, sort), pipeline::group_table(scores, groups, a->by));
+            return;
         }
-        std::vector<pipeline::Score> scores;
-        for (const auto& d : datasets) {
-            // Each dataset is read in a child process (damaged HDF5 can crash the library).
-            const auto row = pipeline::read_isolated_json(d, [&] { return pipeline::score_row(pipeline::score_dataset(d)); });
-            scores.push_back(pipeline::score_from_row(row, d));
-        }
-        fmt::print("{}", a->json ? pipeline::score_json(scores) : pipeline::score_table(scores));
+        pipeline::sort_scores(scores, sort);
+        if (a->json) fmt::print("{}", pipeline::score_json(scores, sort));
+        else if (a->csv) fmt::print("{}", pipeline::score_csv(scores));
+        else fmt::print("{}{}", pipeline::score_heading(scores, sort), pipeline::score_table(scores));
     });
 }
 

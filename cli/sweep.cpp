@@ -49,13 +49,6 @@ void print_status(const pipeline::PlanStatus& s, const std::string& name) {
                s.running, s.failed, s.missing);
 }
 
-// "2 jobs failed, 6 skipped (they need a failed one)": each job once, as the summary counts it.
-std::string failures(const pipeline::SweepSummary& s) {
-    auto text = fmt::format("{} job{} failed", s.failed, s.failed == 1 ? "" : "s");
-    if (s.skipped > 0) text += fmt::format(", {} skipped (they need a failed one)", s.skipped);
-    return text;
-}
-
 } // namespace
 
 void add_sweep(CLI::App& app) {
@@ -162,7 +155,7 @@ void add_sweep(CLI::App& app) {
         }
         fmt::print("{}\n", (out / "index.json").string());
         if (s.failed > 0 || s.skipped > 0) {
-            throw Error(fmt::format("sweep {}: {}; see the logs above", spec->name, failures(s)));
+            throw Error(fmt::format("sweep {}: {}; see the logs above", spec->name, pipeline::failures_text(s)));
         }
     });
 }

@@ -146,4 +146,15 @@ std::string file_place(std::string_view file, std::size_t line, std::size_t colu
     return line == 0 ? std::string(file) : fmt::format("{}:{}:{}", file, line, column);
 }
 
+std::string slug(std::string_view s) {
+    std::string out;
+    for (const char c : s) {
+        const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_';
+        if (keep) out += c;
+        else if (!out.empty() && out.back() != '_') out += '_';
+    }
+    while (!out.empty() && out.back() == '_') out.pop_back();
+    return out;
+}
+
 } // namespace davn

@@ -46,4 +46,8 @@ std::string quoted_choices(std::span<const std::string> words);
 // alone when the line is not known (0).
 std::string file_place(std::string_view file, std::size_t line, std::size_t column);
 
+// A name part from a value: letters, digits, '.', '-' and '_' kept, any
+// run of others one '_' ("uav.range_m=400" -> "uav.range_m_400").
+std::string slug(std::string_view s);
+
 } // namespace davn

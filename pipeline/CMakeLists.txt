@@ -9,6 +9,8 @@ add_library(davn_pipeline STATIC
   replay.cpp
   scenario.cpp
   score.cpp
+  score_table.cpp
+  statistics.cpp
   steps.cpp
   traffic.cpp
   trajectories.cpp
@@ -19,4 +21,4 @@ add_library(davn_pipeline STATIC
 target_include_directories(davn_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(davn_pipeline
   PUBLIC davn_formats davn_traffic davn_ingest davn_models davn_common nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus)
+  PRIVATE tomlplusplus::tomlplusplus Boost::headers)

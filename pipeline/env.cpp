@@ -178,6 +178,7 @@ void Environment::reset(std::uint64_t start, std::span<const double> positions) 
     m_t = start;
     m_k = 0;
     m_started = true;
+    m_score.emplace(m_uavs, m_options.reward, m_reference_energy_j);
     m_truncated = false;
     std::fill(m_clipped.begin(), m_clipped.end(), std::uint8_t{0});
     evaluate();
@@ -253,9 +254,16 @@ void Environment::evaluate() {
     m_reward = 0.0;
     for (std::size_t i = 0; i < m_uavs; ++i) {
         formats::observation_row(uavs, m_result, i, std::span<double>(m_observation).subspan(i * F, F));
-        const double served = n > 0 ? static_cast<double>(m_result.vehicles[i]) / static_cast<double>(n) : 0.0;
-        m_reward += m_options.reward.coverage * served -
-                    m_options.reward.energy * m_result.mean_energy_j[i] / m_reference_energy_j;
+        m_reward += reward_term(m_options.reward, m_result.vehicles[i], m_vehicles, m_result.mean_energy_j[i],
+                                m_reference_energy_j);
+    }
+    // The score reads what a dataset of these steps would store.
+    m_score->add_step(m_vehicles, collisions());
+    const auto& r = m_result;
+    for (std::size_t i = 0; i < m_uavs; ++i) {
+        m_score->add_uav(i, r.vehicles[i], r.mean_delay_s[i], r.miss_share[i], r.mean_risky_time_s[i],
+                         r.mean_blocking_time_s[i], r.mean_energy_j[i],
+                         r.move_energy_j[i] + r.d2d_energy_sum_j[i] + r.d2v_energy_sum_j[i]);
     }
 
     if (const auto G = m_options.density_grid; G > 0) {
@@ -277,6 +285,14 @@ void Environment::evaluate() {
         }
     }
     m_truncated = m_k >= m_options.episode_steps || m_t + 1 >= m_steps;
+}
+
+Score Environment::episode_score() const {
+    if (!m_score) throw UsageError("call reset() before asking for the episode's score");
+    Score s;
+    s.trajectory_source = "environment";
+    m_score->finish(s, step_s());
+    return s;
 }
 
 } // namespace davn::pipeline

@@ -15,6 +15,7 @@
 #include "models/placement.hpp"
 #include "models/step.hpp"
 #include "pipeline/config.hpp"
+#include "pipeline/score.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -25,14 +26,6 @@
 #include <vector>
 
 namespace davn::pipeline {
-
-// D30: reward of a step = sum over UAVs of
-//   coverage * (vehicles served / vehicles on the road) - energy * E_i / E_ref
-// with E_i the UAV's D18 energy observation and E_ref = P(0) * step_s.
-struct RewardWeights {
-    double coverage = 1.0;
-    double energy = 0.1;  // w_E
-};
 
 struct EnvOptions {
     // step() calls per episode; an episode also ends at the trace's last step.
@@ -106,6 +99,9 @@ public:
     std::span<const double> vehicle_y() const { return step_rows(m_y); }
     const models::UavStates& uav_states() const noexcept { return m_uav; }
     const models::StepResult& result() const noexcept { return m_result; }
+    // The score of the steps since the last reset() (pipeline/score.hpp), as
+    // davn score gives it for a replay of the same positions; nothing before it.
+    Score episode_score() const;
 
 private:
     void evaluate();
@@ -141,6 +137,7 @@ private:
     std::uint32_t m_vehicles = 0;
     models::UavStates m_uav, m_before;
     models::StepResult m_result;
+    std::optional<ScoreSum> m_score;
     std::vector<double> m_observation, m_density;
     std::vector<std::uint8_t> m_clipped;
 };

@@ -38,6 +38,18 @@ json node_json(const toml::node& n) {
     return nullptr;
 }
 
+json split_json(const Split& split) {
+    json out = json::object();
+    for (const auto& [name, seeds] : split) out[name] = seeds;
+    return out;
+}
+
+// A temporary older than this on another host belongs to a killed job: a
+// live SUMO run or ingest touches its files every few seconds.
+constexpr std::chrono::hours stale_after{6};
+
+} // namespace
+
 // A parameter (TOML text, as the sweep file gave it) as a typed JSON value.
 json parameter_json(const std::string& text) {
     try {
@@ -46,6 +58,16 @@ json parameter_json(const std::string& text) {
     } catch (const toml::parse_error&) {
         return text;
     }
+}
+
+std::string parameter_text(const json& v) {
+    if (v.is_string()) return json(v.get<std::string>()).dump();  // TOML basic strings escape as JSON does
+    if (v.is_array()) {
+        std::string out = "[";
+        for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + parameter_text(v[i]);
+        return out + "]";
+    }
+    return v.dump();
 }
 
 json parameters_json(const std::vector<std::pair<std::string, std::string>>& parameters) {
@@ -60,17 +82,6 @@ json parameters_json(const std::vector<std::pair<std::string, std::string>>& par
     return out;
 }
 
-json split_json(const Split& split) {
-    json out = json::object();
-    for (const auto& [name, seeds] : split) out[name] = seeds;
-    return out;
-}
-
-// A temporary older than this on another host belongs to a killed job: a
-// live SUMO run or ingest touches its files every few seconds.
-constexpr std::chrono::hours stale_after{6};
-
-} // namespace
 
 std::optional<std::string> split_of(const Split& split, std::uint64_t traffic_seed) {
     for (const auto& [name, seeds] : split) {

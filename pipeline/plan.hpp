@@ -7,6 +7,8 @@
 // where every command runs; the store (runs/, traces/, configs/, datasets/)
 // may be that folder or a folder shared by several sweeps.
 
+#include <nlohmann/json.hpp>
+
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -67,6 +69,14 @@ struct SweepPlan {
     // their content, shared by every chain that replays with them.
     std::vector<std::pair<std::filesystem::path, std::string>> configs;
 };
+
+// Parameters as (key, TOML text of the value) pairs, as JSON with typed
+// values: "400.0" a number, "\"hover\"" a string; text that is no TOML
+// value stays a string.
+nlohmann::json parameter_json(const std::string& text);
+nlohmann::json parameters_json(const std::vector<std::pair<std::string, std::string>>& parameters);
+// The inverse of parameter_json: a typed JSON value as TOML text.
+std::string parameter_text(const nlohmann::json& value);
 
 // Writes jobs.json of a plan, deterministic; `davn` is the program engines run.
 void write_plan_json(std::ostream& to, const SweepPlan& plan, const std::filesystem::path& davn);

@@ -4,10 +4,16 @@
 #include "common/error.hpp"
 #include "common/text.hpp"
 #include "formats/dataset.hpp"
+#include "models/energy.hpp"
+#include "pipeline/config.hpp"
+#include "pipeline/isolated.hpp"
+#include "pipeline/plan.hpp"
+#include "pipeline/sweep.hpp"
 #include "pipeline/traffic.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <toml++/toml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -28,17 +34,16 @@ std::size_t feature(const char* name) {
     return names.size();
 }
 
-// A mean over served vehicle-steps, each UAV-step weighted by its vehicles.
-struct Weighted {
-    double sum = 0.0, weight = 0.0;
-    void add(double value, double served) {
-        if (served > 0.0) {
-            sum += value * served;
-            weight += served;
-        }
-    }
-    double mean() const { return weight > 0.0 ? sum / weight : nan; }
-};
+// Where a parameter key stands in score_parameters' order.
+std::size_t parameter_rank(const std::string& key) {
+    static const auto order = [] {
+        std::vector<std::string> keys{"scenario"};
+        for (const auto& info : traffic::parameter_infos()) keys.emplace_back(info.index_key);
+        for (auto& k : config_keys()) keys.push_back(std::move(k));
+        return keys;
+    }();
+    return static_cast<std::size_t>(std::find(order.begin(), order.end(), key) - order.begin());
+}
 
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
@@ -57,116 +62,223 @@ std::string idle_uavs_note(std::span<const std::size_t> uavs) {
     return fmt::format("UAV{} {} served no vehicle over the whole replay", uavs.size() == 1 ? "" : "s", list);
 }
 
-Score score_dataset(const std::filesystem::path& path) {
+double reward_term(const RewardWeights& w, std::uint32_t served, std::uint32_t vehicles, double mean_energy_j,
+                   double reference_energy_j) {
+    const double share = vehicles > 0 ? static_cast<double>(served) / static_cast<double>(vehicles) : 0.0;
+    return w.coverage * share - w.energy * mean_energy_j / reference_energy_j;
+}
+
+const std::string* Score::parameter(std::string_view key) const {
+    for (const auto& [k, v] : parameters)
+        if (k == key) return &v;
+    return nullptr;
+}
+
+std::span<const Metric> metrics() {
+    static const Metric table[] = {
+        {"reward", "reward", 1.0, 4, "1", true, &Score::reward,
+         "D30 reward per step, mean over the steps: sum over UAVs of w_coverage * served / vehicles on the road - "
+         "w_energy * E_i / E_ref, E_i the UAV's mean_energy (D18), E_ref = P(0) * step"},
+        {"coverage", "coverage", 1.0, 4, "1", true, &Score::coverage,
+         "vehicles served by some UAV / vehicles on the road, summed over all steps (D8)"},
+        {"mean_delay_s", "delay us", 1e6, 3, "s", false, &Score::mean_delay_s,
+         "mean request delay over served vehicle-steps (D23)"},
+        {"deadline_miss_share", "miss", 1.0, 4, "1", false, &Score::deadline_miss_share,
+         "share of served requests over the deadline (D23)"},
+        {"energy_j_per_hour_per_uav", "kJ/h/UAV", 1e-3, 1, "J/h", false, &Score::energy_j_per_hour,
+         "energy spent per UAV per hour of trace: move + D2D + D2V over its served vehicles (D14-D17), mean over "
+         "the UAVs"},
+        {"mean_energy_j_per_step", "E J/step", 1.0, 3, "J", false, &Score::mean_energy_j,
+         "the observation mean_energy (D18), mean over UAVs and steps"},
+        {"mean_risky_time_s", "risky s", 1.0, 3, "s", false, &Score::mean_risky_time_s,
+         "mean risky time of served vehicles (D26); null without leader attributes"},
+        {"mean_blocking_time_s", "block s", 1.0, 3, "s", false, &Score::mean_blocking_time_s,
+         "mean blocking time of served vehicles (D26); null without leader attributes"},
+    };
+    return table;
+}
+
+const Metric& find_metric(std::string_view key, std::string_view flag) {
+    std::vector<std::string> names;
+    for (const auto& m : metrics()) {
+        if (m.key == key) return m;
+        names.emplace_back(m.key);
+    }
+    throw UsageError(fmt::format("invalid {} '{}': no such metric{}", flag, key, did_you_mean(key, names)));
+}
+
+void ScoreSum::Weighted::add(double value, double served) {
+    if (served > 0.0) {
+        sum += value * served;
+        weight += served;
+    }
+}
+
+double ScoreSum::Weighted::mean() const { return weight > 0.0 ? sum / weight : nan; }
+
+ScoreSum::ScoreSum(std::size_t uavs, RewardWeights weights, double reference_energy_j)
+    : m_weights(weights), m_reference_energy_j(reference_energy_j), m_spent(uavs, 0.0), m_served_by(uavs, 0) {}
+
+void ScoreSum::add_step(std::uint32_t vehicles, std::int64_t collisions) {
+    ++m_steps;
+    m_step_vehicles = vehicles;
+    m_vehicles += vehicles;
+    m_collisions += collisions;
+}
+
+void ScoreSum::add_uav(std::size_t i, std::uint32_t served, double mean_delay_s, double miss_share, double risky_s,
+                       double blocking_s, double mean_energy_j, double spent_j) {
+    const double w = served;
+    m_served += w;
+    m_served_by[i] += served;
+    m_delay.add(mean_delay_s, w);
+    m_miss.add(miss_share, w);
+    m_risky.add(risky_s, w);
+    m_blocking.add(blocking_s, w);
+    m_mean_energy += mean_energy_j;
+    m_spent[i] += spent_j;
+    m_reward += reward_term(m_weights, served, m_step_vehicles, mean_energy_j, m_reference_energy_j);
+}
+
+void ScoreSum::finish(Score& s, double step_s) const {
+    const auto U = m_spent.size();
+    s.steps = m_steps;
+    s.uavs = U;
+    s.duration_s = static_cast<double>(m_steps) * step_s;
+    s.weights = m_weights;
+    s.collisions = m_collisions;
+    s.reward = m_steps > 0 ? m_reward / static_cast<double>(m_steps) : nan;
+    s.coverage = m_vehicles > 0.0 ? m_served / m_vehicles : nan;
+    s.mean_delay_s = m_delay.mean();
+    s.deadline_miss_share = m_miss.mean();
+    s.mean_risky_time_s = m_risky.mean();
+    s.mean_blocking_time_s = m_blocking.mean();
+    double total = 0.0;
+    for (const auto e : m_spent) total += e;
+    s.energy_j_per_hour = U > 0 && s.duration_s > 0 ? total / static_cast<double>(U) * 3600.0 / s.duration_s : nan;
+    s.mean_energy_j = U > 0 && m_steps > 0 ? m_mean_energy / static_cast<double>(U * m_steps) : nan;
+    s.idle_uavs = idle_uavs(m_served_by);
+}
+
+std::vector<std::pair<std::string, std::string>> score_parameters(const std::optional<traffic::RunInputs>& run,
+                                                                  std::string_view config_text) {
+    std::vector<std::pair<std::string, std::string>> out;
+    if (run) {
+        if (!run->scenario_name.empty()) out.emplace_back("scenario", fmt::format("\"{}\"", run->scenario_name));
+        for (auto& p : traffic::index_parameters(run->parameters)) out.push_back(std::move(p));
+    }
+    // The keys the effective config holds (normalised text leaves out those
+    // that do not apply), in the config's order, with davn's value text.
+    Config c;
+    apply_config_text(c, config_text, "the dataset's config");
+    const auto doc = toml::parse(config_text);
+    for (const auto& key : config_keys()) {
+        if (!doc.at_path(key)) continue;
+        if (auto v = value_text(c, key); !v.empty()) out.emplace_back(key, std::move(v));
+    }
+    return out;
+}
+
+Score score_dataset(const std::filesystem::path& path, const RewardWeights& weights) {
     const formats::DatasetReader reader(path);
     const auto& info = reader.info();
     const auto c = reader.read();
     Score s;
-    s.dataset = path.filename().string();
+    s.dataset = path.string();
     s.trajectory_source = info.trajectory_source;
     s.trace_content_hash = info.trace_content_hash;
     s.traffic = run_inputs(info.traffic, path);
-    s.steps = c.time.size();
-    s.uavs = static_cast<std::size_t>(info.uav_count);
-    s.duration_s = static_cast<double>(s.steps) * info.step_length;
-    const auto U = s.uavs, F = formats::feature_count;
+    s.parameters = score_parameters(s.traffic, info.config);
+    Config config;
+    apply_config_text(config, info.config, path.string());
+    const auto& p = config.params;
+    ScoreSum sum(static_cast<std::size_t>(info.uav_count), weights,
+                 models::propulsion_power_w(0.0, p.energy) * info.step_length);
+    const auto U = static_cast<std::size_t>(info.uav_count), F = formats::feature_count;
     const auto fv = feature("vehicles"), fd = feature("mean_delay"), fe = feature("mean_energy"),
                fr = feature("mean_risky_time"), fb = feature("mean_blocking_time");
-    double vehicles = 0.0, served = 0.0, mean_energy = 0.0;
-    Weighted delay, miss, risky, blocking;
-    std::vector<double> spent(U, 0.0);
-    std::vector<std::uint64_t> served_by(U, 0);
-    for (std::size_t t = 0; t < s.steps; ++t) {
-        vehicles += c.vehicles[t];
-        s.collisions += c.collisions[t];
+    for (std::size_t t = 0; t < c.time.size(); ++t) {
+        sum.add_step(static_cast<std::uint32_t>(c.vehicles[t]), c.collisions[t]);
         for (std::size_t i = 0; i < U; ++i) {
             const auto o = &c.observations[(t * U + i) * F];
             const auto k = t * U + i;
-            served += o[fv];
-            served_by[i] += static_cast<std::uint64_t>(o[fv]);
-            delay.add(o[fd], o[fv]);
-            miss.add(c.deadline_miss_share[k], o[fv]);
-            risky.add(o[fr], o[fv]);
-            blocking.add(o[fb], o[fv]);
-            mean_energy += o[fe];
-            spent[i] += c.energy_move[k] + c.energy_d2d[k] + c.energy_d2v_sum[k];
+            sum.add_uav(i, static_cast<std::uint32_t>(o[fv]), o[fd], c.deadline_miss_share[k], o[fr], o[fb], o[fe],
+                        c.energy_move[k] + c.energy_d2d[k] + c.energy_d2v_sum[k]);
         }
     }
-    s.coverage = vehicles > 0.0 ? served / vehicles : nan;
-    s.mean_delay_s = delay.mean();
-    s.deadline_miss_share = miss.mean();
-    s.mean_risky_time_s = risky.mean();
-    s.mean_blocking_time_s = blocking.mean();
-    double total = 0.0;
-    for (const auto e : spent) total += e;
-    s.energy_j_per_hour = U > 0 && s.duration_s > 0 ? total / static_cast<double>(U) * 3600.0 / s.duration_s : nan;
-    s.mean_energy_j = U > 0 && s.steps > 0 ? mean_energy / static_cast<double>(U * s.steps) : nan;
-    s.idle_uavs = idle_uavs(served_by);
+    sum.finish(s, info.step_length);
     return s;
 }
 
-std::string score_table(std::span<const Score> scores) {
-    std::size_t name_width = 7, source_width = 12;
-    const auto source_of = [](const Score& s) {
-        auto source = s.trajectory_source.substr(0, s.trajectory_source.find(" sha256"));
-        return source.starts_with("policy ") ? source.substr(7) : source;
+std::vector<Score> score_inputs(const std::vector<std::string>& inputs, const std::string& split,
+                                const RewardWeights& weights) {
+    namespace fs = std::filesystem;
+    std::vector<Score> scores;
+    const auto score = [&](const fs::path& file) {
+        const auto row = read_isolated_json(file, [&] { return score_row(score_dataset(file, weights)); });
+        return score_from_row(row, file);
     };
-    for (const auto& s : scores) {
-        name_width = std::max(name_width, s.dataset.size());
-        source_width = std::max(source_width, source_of(s).size());
+    bool any_index = false;
+    for (const auto& d : inputs) {
+        if (!fs::is_directory(d)) {
+            scores.push_back(score(d));
+            continue;
+        }
+        any_index = true;
+        const auto index = read_sweep_index(d);
+        if (!split.empty()) {
+            std::vector<std::string> names;
+            for (const auto& [name, seeds] : index.split) names.push_back(name);
+            if (names.empty()) {
+                throw UsageError(fmt::format("invalid --split '{}': sweep '{}' in {} declares no [split]", split,
+                                             index.sweep, d));
+            }
+            if (std::find(names.begin(), names.end(), split) == names.end()) {
+                throw UsageError(fmt::format("invalid --split '{}': sweep '{}' has the splits {}{}", split, index.sweep,
+                                             quoted_choices(names), did_you_mean(split, names)));
+            }
+        }
+        for (const auto& e : index.datasets) {
+            if (!split.empty() && e.split != split) continue;
+            auto s = score(fs::path(d) / e.dataset);
+            s.dataset = e.dataset.lexically_normal().string();
+            s.trace = e.trace.stem().string();
+            s.split = e.split;
+            scores.push_back(std::move(s));
+        }
     }
-    std::string out = fmt::format("{:<{}} {:>12} {:>5} {:<{}} {:>8} {:>10} {:>7} {:>10} {:>9} {:>9} {:>6} {:>10}\n",
-                                  "dataset", name_width, "demand",
-                                  traffic::parameter::seed.heading, "trajectories", source_width, "coverage", "delay us", "miss",
-                                  "kJ/h/UAV", "risky s", "block s", "coll.", "trace");
-    for (const auto& s : scores) {
-        const auto density = s.traffic ? traffic::demand_text(s.traffic->parameters) : "-";
-        const auto seed = s.traffic ? traffic::value_text(s.traffic->parameters.seed) : "-";
-        out += fmt::format("{:<{}} {:>12} {:>5} {:<{}} {:>8.4f} {:>10.3f} {:>7.4f} {:>10.1f} {:>9.3f} {:>9.3f} {:>6} {:>10}\n",
-                           s.dataset, name_width, density, seed, source_of(s), source_width, s.coverage, s.mean_delay_s * 1e6, s.deadline_miss_share,
-                           s.energy_j_per_hour / 1e3, s.mean_risky_time_s, s.mean_blocking_time_s, s.collisions,
-                           s.trace_content_hash.substr(0, 10));
+    if (!split.empty() && !any_index) {
+        throw UsageError("--split needs a sweep's output folder: its index says which traffic seeds each split holds");
     }
-    for (const auto& s : scores) {
-        if (!s.idle_uavs.empty()) out += fmt::format("note: {}: {}\n", s.dataset, idle_uavs_note(s.idle_uavs));
-    }
-    return out;
+    if (scores.empty()) throw UsageError(fmt::format("no dataset to score in split '{}'", split));
+    return scores;
 }
 
 nlohmann::json score_row(const Score& s) {
     nlohmann::json r;
     r["dataset"] = s.dataset;
+    r["trace"] = s.trace.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.trace);
+    if (s.split) r["split"] = *s.split;
     r["trajectory_source"] = s.trajectory_source;
     r["trace_content_hash"] = s.trace_content_hash;
     r["traffic"] = s.traffic ? traffic::parameters_json(s.traffic->parameters) : nlohmann::json(nullptr);
+    r["parameters"] = parameters_json(s.parameters);
     r["steps"] = s.steps;
     r["uavs"] = s.uavs;
     r["duration_s"] = s.duration_s;
-    r["coverage"] = number_or_null(s.coverage);
-    r["mean_delay_s"] = number_or_null(s.mean_delay_s);
-    r["deadline_miss_share"] = number_or_null(s.deadline_miss_share);
-    r["mean_risky_time_s"] = number_or_null(s.mean_risky_time_s);
-    r["mean_blocking_time_s"] = number_or_null(s.mean_blocking_time_s);
-    r["energy_j_per_hour_per_uav"] = number_or_null(s.energy_j_per_hour);
-    r["mean_energy_j_per_step"] = number_or_null(s.mean_energy_j);
+    r["reward_weights"] = {{"coverage", s.weights.coverage}, {"energy", s.weights.energy}};
+    for (const auto& m : metrics()) r[std::string(m.key)] = number_or_null(s.*m.member);
     r["collisions"] = s.collisions;
     r["idle_uavs"] = s.idle_uavs;
     return r;
 }
 
-std::string score_json(std::span<const Score> scores) {
-    auto rows = nlohmann::json::array();
-    for (const auto& s : scores) {
-        rows.push_back(score_row(s));
-    }
-    return nlohmann::json({{"scores", rows}}).dump(2) + "\n";
-}
-
 Score score_from_row(const nlohmann::json& r, const std::filesystem::path& file) {
     try {
-        const auto num = [&](const char* key) { return r.at(key).is_null() ? nan : r.at(key).get<double>(); };
         Score s;
         s.dataset = r.at("dataset").get<std::string>();
+        if (!r.at("trace").is_null()) s.trace = r.at("trace").get<std::string>();
+        if (r.contains("split")) s.split = r.at("split").get<std::string>();
         s.trajectory_source = r.at("trajectory_source").get<std::string>();
         s.trace_content_hash = r.at("trace_content_hash").get<std::string>();
         if (!r.at("traffic").is_null()) {
@@ -174,16 +286,19 @@ Score score_from_row(const nlohmann::json& r, const std::filesystem::path& file)
             in.parameters = traffic::parameters_from_json(r.at("traffic"));
             s.traffic = in;
         }
+        for (const auto& [k, v] : r.at("parameters").items()) s.parameters.emplace_back(k, parameter_text(v));
+        // JSON objects are unordered: back to score_parameters' order.
+        std::stable_sort(s.parameters.begin(), s.parameters.end(),
+                         [](const auto& a, const auto& b) { return parameter_rank(a.first) < parameter_rank(b.first); });
         s.steps = r.at("steps").get<std::uint64_t>();
         s.uavs = r.at("uavs").get<std::size_t>();
         s.duration_s = r.at("duration_s").get<double>();
-        s.coverage = num("coverage");
-        s.mean_delay_s = num("mean_delay_s");
-        s.deadline_miss_share = num("deadline_miss_share");
-        s.mean_risky_time_s = num("mean_risky_time_s");
-        s.mean_blocking_time_s = num("mean_blocking_time_s");
-        s.energy_j_per_hour = num("energy_j_per_hour_per_uav");
-        s.mean_energy_j = num("mean_energy_j_per_step");
+        s.weights.coverage = r.at("reward_weights").at("coverage").get<double>();
+        s.weights.energy = r.at("reward_weights").at("energy").get<double>();
+        for (const auto& m : metrics()) {
+            const auto& v = r.at(std::string(m.key));
+            s.*m.member = v.is_null() ? nan : v.get<double>();
+        }
         s.collisions = r.at("collisions").get<std::int64_t>();
         s.idle_uavs = r.at("idle_uavs").get<std::vector<std::size_t>>();
         return s;

@@ -2,7 +2,9 @@
 #pragma once
 
 // `davn score`: what a placement achieved over its trace, from the dataset
-// a replay made of it. Datasets of one trace side by side rank placements.
+// a replay made of it, or from an environment's episode over a whole trace.
+// The comparison of many scores (sorting, grouping over traffic seeds, the
+// tables) is pipeline/score_table.hpp's.
 
 #include "traffic/parameters.hpp"
 
@@ -13,18 +15,46 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace davn::pipeline {
 
+// D30: reward of a step = sum over UAVs of
+//   coverage * (vehicles served / vehicles on the road) - energy * E_i / E_ref
+// with E_i the UAV's D18 energy observation and E_ref = P(0) * step_s.
+struct RewardWeights {
+    double coverage = 1.0;
+    double energy = 0.1;  // w_E
+};
+
+// One UAV's term of the D30 reward at a step with `vehicles` on the road
+// (a step without vehicles has no coverage term).
+double reward_term(const RewardWeights& w, std::uint32_t served, std::uint32_t vehicles, double mean_energy_j,
+                   double reference_energy_j);
+
 struct Score {
-    std::string dataset;            // file name
-    std::string trajectory_source;  // "policy report", "file traj.csv SHA256", ...
+    // Where the score came from, as tables show it: the dataset's path
+    // (relative to the sweep's folder for an index's datasets), the trace's
+    // file name without .h5 when an index names it, and the index's split.
+    std::string dataset;
+    std::string trace;
+    std::optional<std::string> split;
+    std::string trajectory_source;  // "policy report", "file traj.csv sha256 HEX", ...
     std::string trace_content_hash;
     std::optional<traffic::RunInputs> traffic;
+    // What made the placement: the run's parameters by index key (density,
+    // traffic_seed, ...; scenario when the trace names one), then every key
+    // of the effective config ("uav.range_m", "seed" the dataset seed), each
+    // as TOML text.
+    std::vector<std::pair<std::string, std::string>> parameters;
     std::uint64_t steps = 0;
     std::size_t uavs = 0;
     double duration_s = 0.0;        // steps * step length
+    RewardWeights weights;
+    // Mean over steps of the D30 reward with `weights`.
+    double reward = 0.0;
     // Over all vehicle-steps: the share served by some UAV (D8).
     double coverage = 0.0;
     // Over the served vehicle-steps: the mean request delay (D23), the share
@@ -43,6 +73,56 @@ struct Score {
     // The UAVs (1..U, as /uav) that served no vehicle at any step: from the
     // observations' `vehicles`, which hold every UAV's served count.
     std::vector<std::size_t> idle_uavs;
+
+    // The value of a parameter, or nullptr.
+    const std::string* parameter(std::string_view key) const;
+};
+
+// The metrics a score compares by, in table order: one home for their
+// names, units, direction and meaning.
+struct Metric {
+    std::string_view key;          // the JSON key and --sort's name
+    std::string_view heading;      // the table's column
+    double table_scale;            // the table shows value * scale
+    int decimals;                  // with this many decimals
+    std::string_view unit;         // of the JSON value
+    bool higher_is_better;
+    double Score::*member;
+    std::string_view description;
+};
+std::span<const Metric> metrics();
+// The metric named `key`; davn::UsageError naming `flag` with the nearest name.
+const Metric& find_metric(std::string_view key, std::string_view flag);
+
+// Adds up a score step by step, from a dataset's columns or an environment:
+// add_step, then add_uav for each UAV of that step in order.
+class ScoreSum {
+public:
+    ScoreSum(std::size_t uavs, RewardWeights weights, double reference_energy_j);
+    void add_step(std::uint32_t vehicles, std::int64_t collisions);
+    // One UAV at the step: its served vehicles and observations (mean delay,
+    // D18 mean energy, risky and blocking time), its deadline-miss share and
+    // the energy it spent (move + D2D + D2V sum).
+    void add_uav(std::size_t uav, std::uint32_t served, double mean_delay_s, double miss_share, double risky_s,
+                 double blocking_s, double mean_energy_j, double spent_j);
+    // The metrics, steps, UAVs and idle UAVs of the sum into `s`.
+    void finish(Score& s, double step_s) const;
+
+private:
+    struct Weighted {
+        double sum = 0.0, weight = 0.0;
+        void add(double value, double served);
+        double mean() const;
+    };
+    RewardWeights m_weights;
+    double m_reference_energy_j;
+    std::uint64_t m_steps = 0;
+    std::uint32_t m_step_vehicles = 0;
+    double m_vehicles = 0.0, m_served = 0.0, m_mean_energy = 0.0, m_reward = 0.0;
+    std::int64_t m_collisions = 0;
+    Weighted m_delay, m_miss, m_risky, m_blocking;
+    std::vector<double> m_spent;
+    std::vector<std::uint64_t> m_served_by;
 };
 
 // The UAVs (1-based) whose served vehicles, summed over a replay's steps
@@ -51,16 +131,25 @@ std::vector<std::size_t> idle_uavs(std::span<const std::uint64_t> served);
 // "UAV 2 served no vehicle over the whole replay", "UAVs 2, 3 served ...".
 std::string idle_uavs_note(std::span<const std::size_t> uavs);
 
-// Reads a dataset (proving its content) and scores it.
-Score score_dataset(const std::filesystem::path& path);
+// The parameters of a score (Score::parameters) from the effective config's
+// text and the run's inputs.
+std::vector<std::pair<std::string, std::string>> score_parameters(const std::optional<traffic::RunInputs>& run,
+                                                                  std::string_view config_text);
 
-// An aligned table for people (delay in microseconds, energy in kJ per
-// hour; below it a note for each dataset with idle UAVs), and JSON for
-// programs (SI units; non-finite values as null; idle_uavs a list).
-std::string score_table(std::span<const Score> scores);
-std::string score_json(std::span<const Score> scores);
-// One row of score_json, and back (null as NaN; davn::Error naming `file`,
-// the dataset scored, for a row that lacks a field).
+// Reads a dataset (proving its content) and scores it; `dataset` is its path.
+Score score_dataset(const std::filesystem::path& path, const RewardWeights& weights = {});
+
+// Scores datasets and sweep folders (each the datasets its index lists, in
+// its order, shown by their paths relative to the folder, with their traces'
+// file names and splits); `split` keeps one split of the folders' datasets.
+// Each dataset is read in a child process (damaged HDF5 can crash the
+// library). davn::UsageError for a split no folder has, or no dataset.
+std::vector<Score> score_inputs(const std::vector<std::string>& inputs, const std::string& split,
+                                const RewardWeights& weights);
+
+// One score as JSON (SI units; non-finite values as null; parameters with
+// typed values), and back (null as NaN; davn::Error naming `file`, the
+// dataset scored, for a row that lacks a field).
 nlohmann::json score_row(const Score& score);
 Score score_from_row(const nlohmann::json& row, const std::filesystem::path& file);
 

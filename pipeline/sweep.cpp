@@ -456,12 +456,7 @@ void plan_chain(const SweepSpec& spec, const traffic::Parameters& parameters, co
     if (const auto problem = traffic::check(parameters)) {
         throw traffic_problem(spec, *problem);
     }
-    std::vector<std::pair<std::string, std::string>> traffic_params;
-    traffic::for_each_parameter_of(
-        [&](const traffic::ParameterInfo& info, const auto& v) {
-            traffic_params.emplace_back(info.index_key, traffic::value_text(v));
-        },
-        parameters);
+    const auto traffic_params = traffic::index_parameters(parameters);
     const auto chain = fmt::format("{} {} seed {}", traffic::demand_parameter(parameters.demand).name,
                                    traffic::value_text(traffic::demand_amount(parameters)), parameters.seed);
 
@@ -648,18 +643,33 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepPlan& plan, const fs::p
     return summary;
 }
 
-std::vector<fs::path> sweep_datasets(const fs::path& output_dir) {
+std::string failures_text(const SweepSummary& s) {
+    auto text = fmt::format("{} job{} failed", s.failed, s.failed == 1 ? "" : "s");
+    if (s.skipped > 0) text += fmt::format(", {} skipped (they need a failed one)", s.skipped);
+    return text;
+}
+
+SweepIndex read_sweep_index(const fs::path& output_dir) {
     const auto index = output_dir / "index.json";
     std::error_code ec;
     if (!fs::exists(index, ec)) {
         throw Error(fmt::format("cannot read the sweep folder {}: it has no index.json (made when 'davn sweep' ends)",
                                 output_dir.string()));
     }
-    std::vector<fs::path> out;
+    SweepIndex out;
     try {
         const auto j = json::parse(read_file(index));
+        out.sweep = j.at("sweep").get<std::string>();
+        if (j.contains("split")) {
+            for (const auto& [name, seeds] : j.at("split").items())
+                out.split.emplace_back(name, seeds.get<std::vector<std::uint64_t>>());
+        }
         for (const auto& d : j.at("datasets")) {
-            out.push_back(output_dir / d.at("dataset").get<std::string>());
+            IndexedDataset e;
+            e.dataset = d.at("dataset").get<std::string>();
+            e.trace = d.at("trace").get<std::string>();
+            if (d.contains("split") && !d.at("split").is_null()) e.split = d.at("split").get<std::string>();
+            out.datasets.push_back(std::move(e));
         }
     } catch (const json::exception& e) {
         throw Error(fmt::format("cannot read {}: {}", index.string(), lower_first(e.what())));

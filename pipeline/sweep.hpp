@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -74,14 +75,27 @@ struct SweepSummary {
     std::vector<std::filesystem::path> datasets;  // every dataset of the sweep, in plan order
 };
 
+// "2 jobs failed, 6 skipped (they need a failed one)": each job once, as the summary counts it.
+std::string failures_text(const SweepSummary& s);
+
 // Writes the plan, then runs the missing jobs with up to `parallel`
 // processes of `davn_binary` in the output folder, then writes index.json.
 // A failed job's log stays under logs/; its dependants are skipped.
 SweepSummary run_sweep(const SweepSpec& spec, const SweepPlan& plan, const std::filesystem::path& davn_binary,
                        unsigned parallel, bool progress);
 
-// The datasets a finished sweep lists in OUTPUT_DIR/index.json, in plan
-// order (traffic first, then the grid); errors name the index and place.
-std::vector<std::filesystem::path> sweep_datasets(const std::filesystem::path& output_dir);
+// What OUTPUT_DIR/index.json lists of one dataset: its path and its
+// trace's, relative to OUTPUT_DIR as the index holds them, and its split.
+struct IndexedDataset {
+    std::filesystem::path dataset, trace;
+    std::optional<std::string> split;
+};
+struct SweepIndex {
+    std::string sweep;
+    Split split;  // empty: the sweep declares none
+    std::vector<IndexedDataset> datasets;  // in plan order (traffic first, then the grid)
+};
+// Reads a finished sweep's index; errors name the index and place.
+SweepIndex read_sweep_index(const std::filesystem::path& output_dir);
 
 } // namespace davn::pipeline

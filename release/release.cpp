@@ -112,8 +112,6 @@ json to_json(const ReleaseRecord& r) {
 
 namespace {
 
-std::string slug(const std::string& s);
-
 // Names become paths in the bag: plain names only, each once, and every
 // reference resolved.
 void check_record(const ReleaseRecord& r, const std::string& source) {
@@ -334,40 +332,6 @@ json inspect_file(const fs::path& path, bool dataset) {
                                 dataset ? "dataset" : "trace", is, again));
     }
     return j;
-}
-
-// d075-s1: each traffic parameter's label and value (a whole density with
-// three digits before the point), the demand's amount and the seed always,
-// the others where the release's runs differ in them; the scenario's name
-// first where they differ in it (highway-x1-s1).
-std::string run_label(const traffic::Parameters& p, const std::set<std::string>& varying,
-                      const std::string& scenario = {}) {
-    std::string label = varying.contains("scenario") && !scenario.empty() ? slug(scenario) : "";
-    traffic::for_each_parameter_of(
-        [&]<class T>(const traffic::ParameterInfo& info, const T& v) {
-            const bool always = &info == &traffic::demand_parameter(p.demand) || &info == &traffic::parameter::seed;
-            if (!always && !varying.contains(std::string(info.name))) return;
-            auto text = traffic::value_text(v);
-            if constexpr (std::is_same_v<T, double>) {
-                if (&info == &traffic::parameter::density && v == std::floor(v) && v < 1000)
-                    text = fmt::format("{:03}", static_cast<int>(v));
-            }
-            label += fmt::format("{}{}{}", label.empty() ? "" : "-", info.label, text);
-        },
-        p);
-    return label;
-}
-
-// A name part from a value: letters, digits, '.', '-' and '_' kept.
-std::string slug(const std::string& s) {
-    std::string out;
-    for (const char c : s) {
-        const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_';
-        if (keep) out += c;
-        else if (!out.empty() && out.back() != '_') out += '_';
-    }
-    while (!out.empty() && out.back() == '_') out.pop_back();
-    return out;
 }
 
 // The parameters of a sweep's index that are not the replay grid: the
@@ -649,8 +613,8 @@ ReleaseRecord make_record(const ReleaseOptions& o, const Contents& c) {
     std::vector<std::string> trace_names, trace_keys;
     for (std::size_t t = 0; t < trace_files.size(); ++t) {
         const auto& ti = trace_infos.at(trace_files[t].string());
-        if (manifests[t]) trace_names.push_back(run_label(manifests[t]->inputs.parameters, varying, manifests[t]->inputs.scenario_name));
-        else if (ti.contains("traffic")) trace_names.push_back(run_label(traffic::parameters_from_json(ti.at("traffic")), varying));
+        if (manifests[t]) trace_names.push_back(traffic::run_label(manifests[t]->inputs.parameters, varying, manifests[t]->inputs.scenario_name));
+        else if (ti.contains("traffic")) trace_names.push_back(traffic::run_label(traffic::parameters_from_json(ti.at("traffic")), varying));
         else trace_names.push_back(fmt::format("trace{}", t + 1));
         trace_keys.push_back(ti.at("content_hash").get<std::string>());
     }

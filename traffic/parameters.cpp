@@ -192,6 +192,30 @@ std::vector<std::string> command_args(const Parameters& p) {
     return args;
 }
 
+std::vector<std::pair<std::string, std::string>> index_parameters(const Parameters& p) {
+    std::vector<std::pair<std::string, std::string>> out;
+    for_each_parameter_of([&](const ParameterInfo& info, const auto& v) { out.emplace_back(info.index_key, value_text(v)); },
+                          p);
+    return out;
+}
+
+std::string run_label(const Parameters& p, const std::set<std::string>& varying, const std::string& scenario) {
+    std::string label = varying.contains("scenario") && !scenario.empty() ? slug(scenario) : "";
+    for_each_parameter_of(
+        [&]<class T>(const ParameterInfo& info, const T& v) {
+            const bool always = &info == &demand_parameter(p.demand) || &info == &parameter::seed;
+            if (!always && !varying.contains(std::string(info.name))) return;
+            auto text = value_text(v);
+            if constexpr (std::is_same_v<T, double>) {
+                if (&info == &parameter::density && v == std::floor(v) && v < 1000)
+                    text = fmt::format("{:03}", static_cast<int>(v));
+            }
+            label += fmt::format("{}{}{}", label.empty() ? "" : "-", info.label, text);
+        },
+        p);
+    return label;
+}
+
 nlohmann::json parameters_json(const Parameters& p) {
     auto j = nlohmann::json::object();
     for_each_parameter_of([&](const ParameterInfo& info, const auto& v) { j[std::string(info.json_key)] = v; }, p);

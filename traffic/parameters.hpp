@@ -11,8 +11,10 @@
 
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
@@ -196,6 +198,16 @@ void validate(const Parameters& p);
 // "--seed", "1", ... in the table's order. The one way sweeps, verify and
 // release records write a run's command.
 std::vector<std::string> command_args(const Parameters& p);
+
+// The parameters of p's demand kind as (index_key, value_text) pairs, in
+// the table's order: what a sweep's index and a score row list for a run.
+std::vector<std::pair<std::string, std::string>> index_parameters(const Parameters& p);
+
+// A run's short name, as releases and benchmarks name files: the demand's
+// amount (a density with three digits before the point) and the seed
+// always, the parameters named in `varying` (by name) only; the scenario's
+// name first when "scenario" is among them (highway-x1-s1, d075-s1-w60).
+std::string run_label(const Parameters& p, const std::set<std::string>& varying, const std::string& scenario = {});
 
 // The parameters of p's demand kind as the manifest's "parameters" object
 // holds them, and back (the kind is the one whose parameter is present;

@@ -318,15 +318,18 @@ TEST_CASE("davn score: coverage, delay, energy and collisions of each dataset", 
 
     const auto r = run_davn({"score", (dir / "report.h5").string(), (dir / "hover.h5").string()});
     REQUIRE(r.status == 0);
-    CHECK_THAT(r.out, Catch::StartsWith("dataset ") && Catch::Contains("report.h5") && Catch::Contains("hover.h5") &&
-                          Catch::Contains(" hover "));
+    CHECK_THAT(r.out, Catch::StartsWith("reward: ") && Catch::Contains("\ndataset ") && Catch::Contains("report.h5") &&
+                          Catch::Contains("hover.h5") && Catch::Contains(" hover "));
     const auto j = run_davn({"score", "--json", (dir / "report.h5").string(), (dir / "hover.h5").string()});
     REQUIRE(j.status == 0);
     const auto rows = nlohmann::json::parse(j.out)["scores"];
     REQUIRE(rows.size() == 2);
-    CHECK(rows[0]["coverage"].get<double>() == s.coverage);
-    CHECK(rows[1]["coverage"].get<double>() == 1.0);
-    CHECK(rows[1]["trajectory_source"] == "policy hover");
+    // Best first by reward: hover serves every vehicle here, the report's ellipses do not.
+    CHECK(rows[0]["dataset"] == (dir / "hover.h5").string());
+    CHECK(rows[1]["coverage"].get<double>() == s.coverage);
+    CHECK(rows[0]["coverage"].get<double>() == 1.0);
+    CHECK(rows[0]["trajectory_source"] == "policy hover");
+    CHECK(rows[0]["parameters"]["trajectory.policy"] == "hover");
     // A trace is no dataset.
     const auto bad = run_davn({"score", trace.string()});
     CHECK(bad.status == 1);
@@ -349,13 +352,14 @@ TEST_CASE("UAVs that serve no vehicle: replay warns, score notes them", "[pipeli
                       "-q"}).status == 0);
     const auto table = run_davn({"score", (dir / "far.h5").string(), (dir / "hover.h5").string()});
     REQUIRE(table.status == 0);
-    CHECK_THAT(table.out, Catch::EndsWith("\nnote: far.h5: UAVs 3, 4 served no vehicle over the whole replay\n"));
-    CHECK_THAT(table.out, !Catch::Contains("note: hover.h5"));
+    CHECK_THAT(table.out, Catch::EndsWith("far.h5: UAVs 3, 4 served no vehicle over the whole replay\n"));
+    CHECK_THAT(table.out, !Catch::Contains("hover.h5: UAV"));
     const auto j = run_davn({"score", "--json", (dir / "far.h5").string(), (dir / "hover.h5").string()});
     REQUIRE(j.status == 0);
-    const auto rows = nlohmann::json::parse(j.out)["scores"];
-    CHECK(rows[0]["idle_uavs"] == nlohmann::json::array({3, 4}));
-    CHECK(rows[1]["idle_uavs"] == nlohmann::json::array());
+    for (const auto& row : nlohmann::json::parse(j.out)["scores"]) {
+        const bool far = row["dataset"] == (dir / "far.h5").string();
+        CHECK(row["idle_uavs"] == (far ? nlohmann::json::array({3, 4}) : nlohmann::json::array()));
+    }
     // One idle UAV is one.
     CHECK(davn::pipeline::idle_uavs_note(std::vector<std::size_t>{2}) == "UAV 2 served no vehicle over the whole replay");
 }

@@ -54,15 +54,28 @@ TEST_CASE("a sweep runs each stage once and reuses what is stored", "[pipeline][
     CHECK(davn::test::read_file(out / index["base_config"].get<std::string>()) ==
           davn::test::read_file(davn::test::source_dir() / "data/configs/report.toml"));
 
-    SECTION("davn score of the sweep folder scores its datasets in index order") {
+    SECTION("davn score of the sweep folder scores every dataset of its index, best first, with its parameters") {
         r = run_davn({"score", "--json", out.string()});
         INFO(r.err);
         REQUIRE(r.status == 0);
-        const auto rows = nlohmann::json::parse(r.out)["scores"];
+        const auto doc = nlohmann::json::parse(r.out);
+        CHECK(doc["sort"] == "reward");
+        const auto rows = doc["scores"];
         REQUIRE(rows.size() == 2);
+        std::set<std::string> listed, scored;
+        for (const auto& d : index["datasets"]) listed.insert(d["dataset"].get<std::string>());
         for (std::size_t i = 0; i < 2; ++i) {
-            CHECK(rows[i]["dataset"] == fs::path(files[i]).filename().string());
+            // Paths as the index holds them, the trace by its file's name, every parameter.
+            scored.insert(rows[i]["dataset"].get<std::string>());
+            const auto entry = std::find_if(index["datasets"].begin(), index["datasets"].end(),
+                                            [&](const auto& d) { return d["dataset"] == rows[i]["dataset"]; });
+            REQUIRE(entry != index["datasets"].end());
+            CHECK(rows[i]["trace"] == fs::path((*entry)["trace"].get<std::string>()).stem().string());
+            CHECK(rows[i]["parameters"]["uav.range_m"] == (*entry)["parameters"]["uav.range_m"]);
+            CHECK(rows[i]["parameters"]["density"] == 10);
         }
+        CHECK(scored == listed);
+        CHECK(rows[0]["reward"].get<double>() >= rows[1]["reward"].get<double>());
         r = run_davn({"score", dir.path().string()});
         CHECK(r.status == 1);
         CHECK_THAT(r.err, Catch::Contains("it has no index.json"));
