@@ -10,6 +10,7 @@ add_executable(davn
   sweep.cpp
   trajectories.cpp
   score.cpp
+  benchmark.cpp
   release.cpp
   verify.cpp)
 target_link_libraries(davn PRIVATE davn_release davn_pipeline davn_common CLI11::CLI11 nlohmann_json::nlohmann_json davn_flags)

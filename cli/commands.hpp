@@ -23,6 +23,7 @@ void add_inspect(CLI::App& app);
 void add_sweep(CLI::App& app);
 void add_trajectories(CLI::App& app);
 void add_score(CLI::App& app);
+void add_benchmark(CLI::App& app);
 void add_release(CLI::App& app);
 void add_verify(CLI::App& app);
 

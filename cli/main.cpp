@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
     davn::cli::add_replay(app);
     davn::cli::add_trajectories(app);
     davn::cli::add_score(app);
+    davn::cli::add_benchmark(app);
     davn::cli::add_validate(app);
     davn::cli::add_inspect(app);
     davn::cli::add_sweep(app);
@@ -42,8 +43,18 @@ int main(int argc, char** argv) {
     std::string sub;
     if (argc >= 2 && argv[1][0] != '-') {
         try {
-            app.get_subcommand(argv[1]);
+            const auto* command = app.get_subcommand(argv[1]);
             sub = argv[1];
+            // A command of commands (davn benchmark make): the same for its word.
+            if (!command->get_subcommands({}).empty() && argc >= 3 && argv[2][0] != '-') {
+                try {
+                    command->get_subcommand(argv[2]);
+                } catch (const CLI::OptionNotFound&) {
+                    davn::log_line(fmt::format("davn: error: unknown subcommand '{} {}'; see 'davn {} --help'", sub,
+                                               argv[2], sub));
+                    return 2;
+                }
+            }
         } catch (const CLI::OptionNotFound&) {
             davn::log_line(fmt::format("davn: error: unknown subcommand '{}'; see 'davn --help'", argv[1]));
             return 2;

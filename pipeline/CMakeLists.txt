@@ -11,6 +11,7 @@ add_library(davn_pipeline STATIC
   score.cpp
   score_table.cpp
   statistics.cpp
+  benchmark.cpp
   steps.cpp
   traffic.cpp
   trajectories.cpp

@@ -160,6 +160,18 @@ TEST_CASE("every subcommand exits 2 for its command line and 1 for its files", "
         {{"score", "{dir}/none.h5"}, 1, "cannot open '{dir}/none.h5': no such file"},
         {{"score", "{dir}/trace.h5"}, 1, "'{dir}/trace.h5' is a trace"},
         {{"score", "{dir}/ds.h5", "--colour"}, 2, "not expected: --colour"},
+        {{"score", "{dir}/ds.h5", "--sort", "coverag"}, 2,
+         "invalid --sort 'coverag': no such metric; did you mean 'coverage'?"},
+        {{"score", "{dir}/ds.h5", "--split", "test"}, 2, "--split needs a sweep's output folder"},
+        {{"score", "{dir}/ds.h5", "--by", "polcy"}, 2,
+         "invalid --by 'polcy': no parameter of these scores is named so; did you mean 'policy'?"},
+        {{"score", "{dir}/ds.h5", "--by", "policy"}, 2, "it has 1 traffic seed"},
+        // benchmark
+        {{"benchmark", "make", "{dir}/none.toml", "-o", "{dir}/b"}, 1, "cannot read task '{dir}/none.toml': no such file"},
+        {{"benchmark", "score", "{dir}", "{dir}/sub"}, 1,
+         "cannot read the benchmark folder {dir}: it has no task.json (made by 'davn benchmark make')"},
+        {{"benchmark", "score", "{dir}"}, 2, "SUBMISSION is required"},
+        {{"benchmark", "mak"}, 2, "unknown subcommand 'benchmark mak'; see 'davn benchmark --help'"},
         // validate
         {{"validate", "{dir}/none.h5"}, 1, "cannot open '{dir}/none.h5': no such file"},
         {{"validate", "{dir}/damaged.h5"}, 1, "{dir}/damaged.h5"},
@@ -209,6 +221,6 @@ TEST_CASE("every subcommand exits 2 for its command line and 1 for its files", "
         CHECK_THAT(last, Catch::StartsWith("davn: error: ") && Catch::Contains(expand(row.message)));
         covered.insert(row.args.front());
     }
-    CHECK(covered == std::set<std::string>{"traffic", "ingest", "replay", "trajectories", "score", "validate",
-                                           "inspect", "sweep", "release", "verify"});
+    CHECK(covered == std::set<std::string>{"traffic", "ingest", "replay", "trajectories", "score", "benchmark",
+                                           "validate", "inspect", "sweep", "release", "verify"});
 }

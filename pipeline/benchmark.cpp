@@ -1,0 +1,517 @@
+// SPDX-License-Identifier: MIT
+#include "pipeline/benchmark.hpp"
+
+#include "common/error.hpp"
+#include "common/files.hpp"
+#include "common/sha256.hpp"
+#include "common/text.hpp"
+#include "common/version.hpp"
+#include "pipeline/config.hpp"
+#include "pipeline/isolated.hpp"
+#include "pipeline/replay.hpp"
+#include "traffic/parameters.hpp"
+#include "traffic/scenario.hpp"
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace davn::pipeline {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+
+std::string place(const fs::path& file, const toml::source_region& r) {
+    return file_place(file.string(), r.begin.line, r.begin.column);
+}
+
+std::string node_text(const toml::node& n) {
+    std::ostringstream out;
+    n.visit([&](const auto& v) { out << v; });
+    return out.str();
+}
+
+void check_keys(const toml::table& t, const std::vector<std::string>& allowed, const std::string& prefix,
+                const fs::path& file) {
+    for (const auto& [k, v] : t) {
+        if (std::find(allowed.begin(), allowed.end(), k.str()) != allowed.end()) continue;
+        std::vector<std::string> keys;
+        for (const auto& a : allowed) keys.push_back(prefix + a);
+        throw Error(fmt::format("unknown task key '{}{}' at {}{}", prefix, k.str(), place(file, k.source()),
+                                did_you_mean(prefix + std::string(k.str()), keys)));
+    }
+}
+
+const toml::table& table_at(const toml::table& doc, const std::string& key, const fs::path& file, bool required) {
+    static const toml::table empty;
+    const auto* n = doc.get(key);
+    if (n == nullptr) {
+        if (required) throw Error(fmt::format("missing [{}] in task {}", key, file.string()));
+        return empty;
+    }
+    if (!n->is_table()) throw Error(fmt::format("wrong type for '{}' at {}: expected a table", key, place(file, n->source())));
+    return *n->as_table();
+}
+
+// Every leaf of a table as a dotted key: [replay] "uav.range_m" = 400 or [replay.uav] range_m = 400.
+void leaves(const toml::table& t, const std::string& prefix, std::vector<std::pair<std::string, const toml::node*>>& out) {
+    for (const auto& [k, v] : t) {
+        const auto key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+        if (const auto* sub = v.as_table()) leaves(*sub, key, out);
+        else out.emplace_back(key, &v);
+    }
+}
+
+// A bundled scenario by name (data/scenarios/NAME), or a folder relative to the task.
+fs::path scenario_folder(const std::string& name, const fs::path& file) {
+    const auto beside = file.parent_path() / name;
+    std::error_code ec;
+    if (fs::is_directory(beside, ec)) return fs::absolute(beside).lexically_normal();
+    const auto bundled = traffic::default_scenario_dir().parent_path() / name;
+    if (fs::is_directory(bundled, ec)) return bundled;
+    throw Error(fmt::format("task {}: no scenario '{}': neither a folder beside the task nor one of davn's scenarios "
+                            "({})",
+                            file.string(), name, bundled.parent_path().string()));
+}
+
+std::string seeds_text(const std::vector<std::uint64_t>& seeds) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < seeds.size(); ++i) out += fmt::format("{}{}", i ? ", " : "", seeds[i]);
+    return out + "]";
+}
+
+json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+} // namespace
+
+BenchmarkTask load_task(const fs::path& path) {
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) throw Error(fmt::format("cannot read task '{}': no such file", path.string()));
+    toml::table doc;
+    try {
+        doc = toml::parse_file(path.string());
+    } catch (const toml::parse_error& e) {
+        throw Error(fmt::format("cannot parse {}: {}", place(path, e.source()), e.description()));
+    }
+    check_keys(doc, {"name", "version", "description", "traffic", "split", "replay", "metric", "baselines"}, "", path);
+    BenchmarkTask t;
+    t.file = path;
+    t.name = doc["name"].value_or(std::string());
+    if (t.name.empty() || slug(t.name) != t.name) {
+        throw Error(fmt::format("task {}: 'name' must be a plain name (letters, digits, '.', '-', '_')", path.string()));
+    }
+    const auto version = doc["version"].value<std::int64_t>();
+    if (!version || *version < 1) throw Error(fmt::format("task {}: 'version' must be a whole number >= 1", path.string()));
+    t.version = *version;
+    t.description = doc["description"].value_or(std::string());
+
+    // [traffic]: the sweep's keys but the seeds, which the split gives.
+    const auto& tr = table_at(doc, "traffic", path, true);
+    for (const auto& [k, v] : tr) {
+        const std::string key(k.str());
+        if (key == "seeds") {
+            throw Error(fmt::format("'traffic.seeds' at {}: a task's traffic seeds are its [split]'s",
+                                    place(path, k.source())));
+        }
+        if (key == "scenario") continue;
+        t.traffic_toml += fmt::format("{} = {}\n", key, node_text(v));
+    }
+    const auto scenario = tr["scenario"].value_or(std::string("ring"));
+    const auto folder = scenario_folder(scenario, path);
+    const auto loaded = traffic::load_scenario(folder);
+    t.scenario = folder == traffic::default_scenario_dir() ? fs::path() : folder;
+    t.scenario_name = loaded.name;
+    t.scenario_sha256 = loaded.sha256;
+
+    // [split]: train, val, test; the test seeds make the board, so at least two.
+    const auto& sp = table_at(doc, "split", path, true);
+    check_keys(sp, {"train", "val", "test"}, "split.", path);
+    std::set<std::uint64_t> seen;
+    for (const char* name : {"train", "val", "test"}) {
+        const auto* n = sp.get(name);
+        if (n == nullptr) continue;
+        const auto* arr = n->as_array();
+        std::vector<std::uint64_t> seeds;
+        for (std::size_t i = 0; arr && i < arr->size(); ++i) {
+            const auto v = arr->get(i)->value<std::int64_t>();
+            if (!v || *v < 0) arr = nullptr;
+            else seeds.push_back(static_cast<std::uint64_t>(*v));
+        }
+        if (arr == nullptr) {
+            throw Error(fmt::format("wrong type for 'split.{}' at {}: expected a list of traffic seeds >= 0", name,
+                                    place(path, n->source())));
+        }
+        for (const auto s : seeds) {
+            if (!seen.insert(s).second) {
+                throw Error(fmt::format("seed {} in 'split.{}' at {} is in another split too", s, name,
+                                        place(path, n->source())));
+            }
+        }
+        t.split.emplace_back(name, seeds);
+    }
+    const auto test = std::find_if(t.split.begin(), t.split.end(), [](const auto& s) { return s.first == "test"; });
+    if (test == t.split.end() || test->second.size() < 2) {
+        throw Error(fmt::format("task {}: 'split.test' must list 2 traffic seeds or more: the board's intervals are "
+                                "over them",
+                                path.string()));
+    }
+
+    // [replay]: one config for every entrant, checked key by key.
+    Config config;
+    std::vector<std::pair<std::string, const toml::node*>> keys;
+    leaves(table_at(doc, "replay", path, false), "", keys);
+    for (const auto& [key, node] : keys) {
+        if (key == "trajectory.policy" || key.starts_with("trajectory.file")) {
+            throw Error(fmt::format("'replay.{}' at {}: the entrants choose their trajectories; a task fixes the rest",
+                                    key, place(path, node->source())));
+        }
+        if (key == "seed") {
+            if (const auto v = node->value<std::int64_t>(); v && *v >= 0) config.seed = static_cast<std::uint64_t>(*v);
+            else throw Error(fmt::format("invalid 'replay.seed' at {}: a whole number >= 0", place(path, node->source())));
+            config.set_at.push_back({"seed", place(path, node->source())});
+            continue;
+        }
+        apply_value_text(config, key, node_text(*node), place(path, node->source()));
+    }
+    t.replay_toml = set_keys_text(config);
+
+    // [metric] and the baselines.
+    const auto& metric = table_at(doc, "metric", path, false);
+    check_keys(metric, {"sort", "coverage_weight", "energy_weight"}, "metric.", path);
+    t.sort = metric["sort"].value_or(std::string("reward"));
+    try {
+        find_metric(t.sort, "metric.sort");
+    } catch (const UsageError& e) {
+        throw Error(fmt::format("task {}: {}", path.string(), e.what()));
+    }
+    t.weights.coverage = metric["coverage_weight"].value_or(1.0);
+    t.weights.energy = metric["energy_weight"].value_or(0.1);
+    if (const auto* b = doc.get("baselines")) {
+        const auto* arr = b->as_array();
+        for (std::size_t i = 0; arr && i < arr->size(); ++i) {
+            const auto v = arr->get(i)->value<std::string>();
+            if (!v) arr = nullptr;
+            else t.baselines.push_back(*v);
+        }
+        if (arr == nullptr || t.baselines.empty()) {
+            throw Error(fmt::format("wrong type for 'baselines' at {}: expected a list of trajectory.policy names",
+                                    place(path, b->source())));
+        }
+    } else {
+        // The report's ellipses exist where the scenario defines them (D31).
+        const bool ellipses = t.scenario.empty() || loaded.replay.find("center_x_m") != std::string::npos;
+        if (ellipses) t.baselines.push_back("report");
+        t.baselines.insert(t.baselines.end(), {"hover", "random-waypoint", "greedy"});
+    }
+    if (std::find(t.baselines.begin(), t.baselines.end(), "hover") == t.baselines.end()) {
+        throw Error(fmt::format("task {}: 'baselines' must include \"hover\": the UAVs start at its points", path.string()));
+    }
+
+    json content = {{"name", t.name},       {"version", t.version},   {"description", t.description},
+                    {"traffic", t.traffic_toml}, {"split", json::object()}, {"replay", t.replay_toml},
+                    {"baselines", t.baselines},  {"sort", t.sort},
+                    {"weights", {{"coverage", t.weights.coverage}, {"energy", t.weights.energy}}}};
+    for (const auto& [name, seeds] : t.split) content["split"][name] = seeds;
+    t.sha256 = sha256_hex(fmt::format("davn benchmark task v1\n{}\nscenario {}\n", content.dump(), t.scenario_sha256));
+    return t;
+}
+
+std::string task_sweep_text(const BenchmarkTask& t) {
+    std::vector<std::uint64_t> seeds;
+    for (const auto& [name, s] : t.split) seeds.insert(seeds.end(), s.begin(), s.end());
+    std::sort(seeds.begin(), seeds.end());
+    std::string out = fmt::format("# The sweep of benchmark task '{}' version {} ({}), written by davn benchmark make.\n"
+                                  "name = \"benchmark-{}\"\noutput = \".\"\n\n[traffic]\n",
+                                  t.name, t.version, t.file.filename().string(), t.name);
+    if (!t.scenario.empty()) out += fmt::format("scenario = {}\n", json(t.scenario.string()).dump());
+    out += t.traffic_toml;
+    out += fmt::format("seeds = {}\n\n[replay]\nconfig = \"task-config.toml\"\n\n[replay.grid]\n\"trajectory.policy\" = [",
+                       seeds_text(seeds));
+    for (std::size_t i = 0; i < t.baselines.size(); ++i) out += fmt::format("{}\"{}\"", i ? ", " : "", t.baselines[i]);
+    out += "]\n\n[split]\n";
+    for (const auto& [name, s] : t.split) out += fmt::format("{} = {}\n", name, seeds_text(s));
+    return out;
+}
+
+std::vector<const TaskTrace*> TaskRecord::test_traces() const {
+    std::vector<const TaskTrace*> out;
+    for (const auto& t : traces)
+        if (t.split == "test") out.push_back(&t);
+    return out;
+}
+
+void write_task_record(const BenchmarkTask& task, const SweepPlan& plan, const fs::path& dir) {
+    json traces = json::array();
+    std::map<std::string, json> baselines;
+    std::set<std::string> names;
+    for (const auto& run : plan.jobs) {
+        if (run.kind != "traffic") continue;
+        // The run's parameters back from the index form.
+        traffic::Parameters p;
+        p.demand = traffic::Demand::density;
+        const auto j = parameters_json(run.parameters);
+        for (const auto d : {traffic::Demand::scale, traffic::Demand::rate})
+            if (j.contains(std::string(traffic::demand_parameter(d).index_key))) p.demand = d;
+        traffic::for_each_parameter_of(
+            [&]<class T>(const traffic::ParameterInfo& info, T& v) {
+                const auto& value = j.at(std::string(info.index_key));
+                if constexpr (std::is_same_v<T, std::int64_t>) v = std::llround(value.get<double>() * 1000.0);
+                else v = value.get<T>();
+            },
+            p);
+        const auto name = traffic::run_label(p, {}, task.scenario_name);
+        if (!names.insert(name).second) throw Error(fmt::format("task {}: two traces named {}", task.file.string(), name));
+        const auto split = split_of(task.split, p.seed);
+        fs::path trace;
+        for (const auto& ingest : plan.jobs) {
+            if (ingest.kind != "ingest" || plan.jobs[ingest.depends.front()].key != run.key) continue;
+            trace = ingest.output;
+            for (const auto& r : plan.jobs) {
+                if (r.kind != "replay" || plan.jobs[r.depends.front()].key != ingest.key) continue;
+                const auto policy = parameters_json(r.parameters).at("trajectory.policy").get<std::string>();
+                baselines[policy][name] = r.output.string();
+            }
+        }
+        traces.push_back({{"name", name}, {"split", split ? json(*split) : json(nullptr)}, {"path", trace.string()},
+                          {"parameters", j}});
+    }
+    json base = json::array();
+    for (const auto& policy : task.baselines) base.push_back({{"policy", policy}, {"datasets", baselines[policy]}});
+    const json doc = {{"format", benchmark_format},
+                      {"task", task.name},
+                      {"version", task.version},
+                      {"sha256", task.sha256},
+                      {"description", task.description},
+                      {"scenario", task.scenario_name},
+                      {"davn_version", std::string(version())},
+                      {"metric", {{"sort", task.sort}, {"reward_weights", {{"coverage", task.weights.coverage},
+                                                                           {"energy", task.weights.energy}}}}},
+                      {"config", "task-config.toml"},
+                      {"start", "the hover baseline's points at the first step (D31)"},
+                      {"traces", traces},
+                      {"baselines", base}};
+    write_file_atomically(dir / "task.json", doc.dump(2) + "\n");
+}
+
+TaskRecord read_task_record(const fs::path& dir) {
+    const auto file = dir / "task.json";
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) {
+        throw Error(fmt::format("cannot read the benchmark folder {}: it has no task.json (made by 'davn benchmark "
+                                "make')",
+                                dir.string()));
+    }
+    TaskRecord r;
+    r.dir = dir;
+    try {
+        const auto j = json::parse(read_file(file));
+        if (j.at("format").get<std::string>() != benchmark_format) {
+            throw Error(fmt::format("cannot read {}: format '{}', this davn reads '{}'", file.string(),
+                                    j.at("format").get<std::string>(), benchmark_format));
+        }
+        r.task = j.at("task").get<std::string>();
+        r.version = j.at("version").get<std::int64_t>();
+        r.sha256 = j.at("sha256").get<std::string>();
+        r.davn_version = j.at("davn_version").get<std::string>();
+        r.sort = j.at("metric").at("sort").get<std::string>();
+        r.weights.coverage = j.at("metric").at("reward_weights").at("coverage").get<double>();
+        r.weights.energy = j.at("metric").at("reward_weights").at("energy").get<double>();
+        r.config = j.at("config").get<std::string>();
+        for (const auto& t : j.at("traces")) {
+            TaskTrace tt;
+            tt.name = t.at("name").get<std::string>();
+            tt.split = t.at("split").is_null() ? "" : t.at("split").get<std::string>();
+            tt.path = t.at("path").get<std::string>();
+            tt.traffic_seed = t.at("parameters").at(std::string(traffic::parameter::seed.index_key)).get<std::uint64_t>();
+            r.traces.push_back(std::move(tt));
+        }
+        for (const auto& b : j.at("baselines")) {
+            std::map<std::string, fs::path> datasets;
+            for (const auto& [name, path] : b.at("datasets").items()) datasets[name] = path.get<std::string>();
+            r.baselines.emplace_back(b.at("policy").get<std::string>(), std::move(datasets));
+        }
+    } catch (const json::exception& e) {
+        throw Error(fmt::format("cannot read {}: {}", file.string(), lower_first(e.what())));
+    }
+    return r;
+}
+
+std::vector<fs::path> submission_files(const TaskRecord& task, const fs::path& submission) {
+    std::error_code ec;
+    if (!fs::is_directory(submission, ec)) {
+        throw Error(fmt::format("cannot read submission '{}': no such folder (one NAME.csv or NAME.h5 per test trace)",
+                                submission.string()));
+    }
+    const auto tests = task.test_traces();
+    std::vector<std::string> test_names;
+    for (const auto* t : tests) test_names.push_back(t->name);
+    std::map<std::string, fs::path> found;
+    std::vector<fs::path> entries;
+    for (const auto& e : fs::directory_iterator(submission)) entries.push_back(e.path());
+    std::sort(entries.begin(), entries.end());
+    for (const auto& p : entries) {
+        const auto name = p.stem().string();
+        const auto ext = p.extension().string();
+        if (ext != ".csv" && ext != ".h5") {
+            throw Error(fmt::format("{}: not a trajectory file (NAME.csv or NAME.h5, NAME a test trace of task '{}')",
+                                    p.string(), task.task));
+        }
+        if (std::find(test_names.begin(), test_names.end(), name) == test_names.end()) {
+            const auto other = std::find_if(task.traces.begin(), task.traces.end(), [&](const auto& t) { return t.name == name; });
+            if (other != task.traces.end()) {
+                throw Error(fmt::format("{}: '{}' is a {} trace of task '{}'; a submission holds its test traces only ({})",
+                                        p.string(), name, other->split.empty() ? "unsplit" : other->split, task.task,
+                                        quoted_choices(test_names)));
+            }
+            throw Error(fmt::format("{}: task '{}' has no test trace '{}' (its test traces: {}){}", p.string(), task.task,
+                                    name, quoted_choices(test_names), did_you_mean(name, test_names)));
+        }
+        if (const auto [it, added] = found.emplace(name, p); !added) {
+            throw Error(fmt::format("{} and {}: two files for test trace '{}'", it->second.string(), p.string(), name));
+        }
+    }
+    std::vector<fs::path> out;
+    for (const auto& name : test_names) {
+        const auto it = found.find(name);
+        if (it == found.end()) {
+            throw Error(fmt::format("submission {} has no file for test trace '{}' of task '{}' ({}.csv or {}.h5)",
+                                    submission.string(), name, task.task, name, name));
+        }
+        out.push_back(it->second);
+    }
+    return out;
+}
+
+LeaderRow leader_row(const TaskRecord& task, std::string name, bool baseline, std::span<const Score> scores) {
+    const auto tests = task.test_traces();
+    if (scores.size() != tests.size()) {
+        throw Error(fmt::format("{}: {} scores for the {} test traces of task '{}'", name, scores.size(), tests.size(),
+                                task.task));
+    }
+    LeaderRow row;
+    row.name = std::move(name);
+    row.baseline = baseline;
+    row.traces = scores.size();
+    for (const auto* t : tests)
+        if (std::find(row.traffic_seeds.begin(), row.traffic_seeds.end(), t->traffic_seed) == row.traffic_seeds.end())
+            row.traffic_seeds.push_back(t->traffic_seed);
+    for (const auto& m : metrics()) {
+        // Each seed's mean over its traces, then the mean and interval over the seeds.
+        std::vector<double> per_seed;
+        for (const auto seed : row.traffic_seeds) {
+            double sum = 0.0;
+            std::size_t n = 0;
+            for (std::size_t i = 0; i < tests.size(); ++i) {
+                if (tests[i]->traffic_seed != seed) continue;
+                sum += scores[i].*m.member;
+                ++n;
+            }
+            per_seed.push_back(sum / static_cast<double>(n));
+        }
+        row.metrics.push_back(mean_interval(per_seed));
+    }
+    return row;
+}
+
+json leader_row_json(const LeaderRow& row) {
+    json r = {{"name", row.name}, {"baseline", row.baseline}, {"traces", row.traces}, {"traffic_seeds", row.traffic_seeds}};
+    for (std::size_t m = 0; m < metrics().size(); ++m) {
+        const auto& v = row.metrics[m];
+        r[std::string(metrics()[m].key)] = {
+            {"mean", number_or_null(v.mean)}, {"low", number_or_null(v.low())}, {"high", number_or_null(v.high())}};
+    }
+    return r;
+}
+
+std::vector<Score> score_baseline(const TaskRecord& task, const std::string& policy) {
+    const auto it = std::find_if(task.baselines.begin(), task.baselines.end(), [&](const auto& b) { return b.first == policy; });
+    std::vector<Score> out;
+    for (const auto* t : task.test_traces()) {
+        const auto path = task.dir / it->second.at(t->name);
+        const auto row = read_isolated_json(path, [&] { return score_row(score_dataset(path, task.weights)); });
+        out.push_back(score_from_row(row, path));
+    }
+    return out;
+}
+
+std::vector<Score> score_submission(const TaskRecord& task, const fs::path& submission) {
+    const auto files = submission_files(task, submission);
+    const auto tests = task.test_traces();
+    // The replays' datasets are scratch: only their scores stay.
+    const AtomicOutput scratch(fs::temp_directory_path() / "davn-benchmark-score", true, AtomicOutput::Kind::directory);
+    std::vector<Score> out;
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        ReplayOptions opt;
+        opt.trace = task.dir / tests[i]->path;
+        opt.output = scratch.temp_path() / (tests[i]->name + ".h5");
+        opt.trajectories = files[i];
+        opt.config = load_config(task.dir / task.config);
+        fly_trajectory_file(opt.config, files[i].string());
+        opt.progress = false;
+        replay(opt);
+        const auto row = read_isolated_json(opt.output, [&] { return score_row(score_dataset(opt.output, task.weights)); });
+        out.push_back(score_from_row(row, opt.output));
+    }
+    return out;
+}
+
+void rank_rows(const TaskRecord& task, std::vector<LeaderRow>& rows) {
+    const auto& metric = find_metric(task.sort, "metric.sort");
+    const auto m = static_cast<std::size_t>(&metric - metrics().data());
+    std::stable_sort(rows.begin(), rows.end(), [&](const LeaderRow& a, const LeaderRow& b) {
+        const double x = a.metrics[m].mean, y = b.metrics[m].mean;
+        if (std::isnan(x) || std::isnan(y)) return !std::isnan(x) && std::isnan(y);
+        return metric.higher_is_better ? x > y : x < y;
+    });
+}
+
+std::string leaderboard_markdown(const TaskRecord& task, const std::vector<LeaderRow>& rows) {
+    std::string out = fmt::format("Task `{}` version {}, sha256 `{}`; davn {}.\n", task.task, task.version, task.sha256,
+                                  version());
+    const auto tests = task.test_traces();
+    out += fmt::format("{} test traces over traffic seeds {}; sorted by {}; reward weights coverage {}, energy {} "
+                       "(D30). Each cell: mean over the seeds ± half-width of the 95 % interval (Student's t).\n\n",
+                       tests.size(), rows.empty() ? "" : seeds_text(rows.front().traffic_seeds), task.sort,
+                       task.weights.coverage, task.weights.energy);
+    out += "| rank | entry |";
+    std::string rule = "|---:|---|";
+    for (const auto& m : metrics()) {
+        out += fmt::format(" {} |", m.heading);
+        rule += "---:|";
+    }
+    out += "\n" + rule + "\n";
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+        const auto& row = rows[r];
+        out += fmt::format("| {} | {} |", r + 1, row.baseline ? row.name + " (baseline)" : "**" + row.name + "**");
+        for (std::size_t m = 0; m < metrics().size(); ++m) {
+            const auto& v = row.metrics[m];
+            const auto& metric = metrics()[m];
+            if (!std::isfinite(v.mean)) out += " - |";
+            else out += fmt::format(" {:.{}f} ± {:.{}f} |", v.mean * metric.table_scale, metric.decimals,
+                                    v.half_width * metric.table_scale, metric.decimals);
+        }
+        out += "\n";
+    }
+    return out;
+}
+
+std::string leaderboard_json(const TaskRecord& task, const LeaderRow& submission, const std::vector<LeaderRow>& rows) {
+    json board = json::array();
+    for (const auto& r : rows) board.push_back(leader_row_json(r));
+    const json doc = {{"task", {{"name", task.task}, {"version", task.version}, {"sha256", task.sha256}}},
+                      {"davn_version", std::string(version())},
+                      {"metric", {{"sort", task.sort},
+                                  {"reward_weights", {{"coverage", task.weights.coverage}, {"energy", task.weights.energy}}}}},
+                      {"interval", {{"level", 0.95}, {"method", "Student's t over the test traffic seeds, n - 1 degrees of freedom"}}},
+                      {"submission", leader_row_json(submission)},
+                      {"leaderboard", board}};
+    return doc.dump(2) + "\n";
+}
+
+} // namespace davn::pipeline
