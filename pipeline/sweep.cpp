@@ -661,8 +661,9 @@ SweepIndex read_sweep_index(const fs::path& output_dir) {
         const auto j = json::parse(read_file(index));
         out.sweep = j.at("sweep").get<std::string>();
         if (j.contains("split")) {
-            for (const auto& [name, seeds] : j.at("split").items())
-                out.split.emplace_back(name, seeds.get<std::vector<std::uint64_t>>());
+            for (const char* name : {"train", "val", "test"})  // the order sweep files give them
+                if (j.at("split").contains(name))
+                    out.split.emplace_back(name, j.at("split").at(name).get<std::vector<std::uint64_t>>());
         }
         for (const auto& d : j.at("datasets")) {
             IndexedDataset e;

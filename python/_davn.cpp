@@ -7,8 +7,10 @@
 #include "common/error.hpp"
 #include "common/road.hpp"
 #include "formats/dataset.hpp"
+#include "pipeline/benchmark.hpp"
 #include "pipeline/config.hpp"
 #include "pipeline/env.hpp"
+#include "pipeline/score.hpp"
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -200,5 +202,35 @@ PYBIND11_MODULE(_davn, m) {
         .def_property_readonly("dataset_seed", [](const Core& c) { return c.env().config().seed; })
         .def_property_readonly("reference_energy_j", [](const Core& c) { return c.env().reference_energy_j(); })
         .def_property_readonly("config_text",
-                               [](const Core& c) { return davn::pipeline::normalised_text(c.env().config()); });
+                               [](const Core& c) { return davn::pipeline::normalised_text(c.env().config()); })
+        // The score of the episode so far, as davn score's JSON row.
+        .def("episode_score", [](const Core& c) { return davn::pipeline::score_row(c.env().episode_score()).dump(); });
+
+    py::list metrics;
+    for (const auto& metric : davn::pipeline::metrics()) {
+        metrics.append(py::make_tuple(std::string(metric.key), std::string(metric.unit), std::string(metric.description)));
+    }
+    m.attr("metrics") = metrics;  // (key, unit, description) of davn score's metrics
+    m.def(
+        "score",
+        [](const std::vector<std::string>& inputs, const std::string& split, double coverage_weight,
+           double energy_weight) {
+            const auto scores = davn::pipeline::score_inputs(inputs, split, {coverage_weight, energy_weight});
+            auto rows = nlohmann::json::array();
+            for (const auto& s : scores) rows.push_back(davn::pipeline::score_row(s));
+            return rows.dump();
+        },
+        py::arg("inputs"), py::arg("split"), py::arg("coverage_weight"), py::arg("energy_weight"),
+        "davn score's rows (JSON) of datasets and sweep folders");
+    m.def(
+        "benchmark_row",
+        [](const std::string& dir, const std::string& name, const std::vector<std::string>& scores) {
+            const auto task = davn::pipeline::read_task_record(dir);
+            std::vector<davn::pipeline::Score> parsed;
+            for (const auto& s : scores)
+                parsed.push_back(davn::pipeline::score_from_row(nlohmann::json::parse(s), dir));
+            return davn::pipeline::leader_row_json(davn::pipeline::leader_row(task, name, false, parsed)).dump();
+        },
+        py::arg("dir"), py::arg("name"), py::arg("scores"),
+        "a leaderboard row (JSON) of one score per test trace of the task in DIR");
 }

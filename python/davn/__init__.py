@@ -10,6 +10,8 @@ collisions, road and attributes) or only its road.
     with davn.open_trace("out/report/traces/KEY.h5") as trace:
         step = trace.step(100)   # step.x, step.y, step.speed, ...
     road = davn.read_road("out/report/traces/KEY.h5")
+    scores = davn.score("out/report")                 # davn score's table, an xarray.Dataset
+    row = davn.benchmark.evaluate(policy, "bench/ring")  # a policy's leaderboard row
 """
 from davn.dataset import DELAY_UNITS, LAYOUTS, config, open_dataset, traffic, variable
 from davn.sweep import open_sweep, read_index
@@ -20,7 +22,7 @@ __all__ = ["DELAY_UNITS", "LAYOUTS", "RECORD_COLUMNS", "TRACE_LAYOUTS", "Area", 
 
 # The environment needs the native module _davn (built with davn); the data
 # loaders do not, so it is imported on first use.
-__all__ += ["Env", "FEATURES"]
+__all__ += ["Env", "FEATURES", "benchmark", "score"]
 
 
 def __getattr__(name):
@@ -28,4 +30,12 @@ def __getattr__(name):
         from davn import env
 
         return getattr(env, name)
+    if name == "score":
+        from davn.score import score
+
+        return score
+    if name == "benchmark":
+        import davn.benchmark
+
+        return davn.benchmark
     raise AttributeError(f"module 'davn' has no attribute {name!r}")

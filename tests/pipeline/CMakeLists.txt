@@ -60,3 +60,11 @@ davn_add_test(test_env DATA
 davn_add_test(test_traffic_record DATA
   LIBS davn_pipeline
   SOURCES traffic.cpp)
+
+davn_add_test(test_score DATA
+  LIBS davn_pipeline nlohmann_json::nlohmann_json
+  SOURCES score.cpp)
+
+davn_add_test(test_benchmark DATA
+  LIBS davn_pipeline
+  SOURCES benchmark.cpp)
