@@ -13,6 +13,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 namespace davn::cli {
 
@@ -75,16 +76,21 @@ void add_score_board(CLI::App& parent) {
     auto* sub = parent.add_subcommand("score", "score a submission over a task's test traces, beside the baselines");
     sub->add_option("DIR", a->dir, "benchmark folder made by 'davn benchmark make'")->required();
     sub->add_option("SUBMISSION", a->submission,
-                    "folder with NAME.csv or NAME.h5 (a trajectory file, docs/PLACEMENT.md) for every test trace")
-        ->required();
+                    "folder with NAME.csv or NAME.h5 (a trajectory file, docs/PLACEMENT.md) for every test trace; "
+                    "without it, the baselines' board");
     sub->add_option("--name", a->name, "the entry's name on the board (default: the folder's name)");
     sub->add_flag("--json", a->json, "JSON for programs instead of Markdown");
     sub->callback([a] {
+        if (a->submission.empty() && !a->name.empty()) throw UsageError("--name names a submission: give its folder");
         const auto task = pipeline::read_task_record(a->dir);
-        auto name = a->name.empty() ? fs::path(a->submission).lexically_normal().filename().string() : a->name;
-        if (name.empty()) name = fs::absolute(a->submission).lexically_normal().parent_path().filename().string();
-        const auto submission = pipeline::leader_row(task, name, false, pipeline::score_submission(task, a->submission));
-        std::vector<pipeline::LeaderRow> rows{submission};
+        std::optional<pipeline::LeaderRow> submission;
+        if (!a->submission.empty()) {
+            auto name = a->name.empty() ? fs::path(a->submission).lexically_normal().filename().string() : a->name;
+            if (name.empty()) name = fs::absolute(a->submission).lexically_normal().parent_path().filename().string();
+            submission = pipeline::leader_row(task, name, false, pipeline::score_submission(task, a->submission));
+        }
+        std::vector<pipeline::LeaderRow> rows;
+        if (submission) rows.push_back(*submission);
         for (const auto& [policy, datasets] : task.baselines) {
             rows.push_back(pipeline::leader_row(task, policy, true, pipeline::score_baseline(task, policy)));
         }

@@ -501,7 +501,8 @@ std::string leaderboard_markdown(const TaskRecord& task, const std::vector<Leade
     return out;
 }
 
-std::string leaderboard_json(const TaskRecord& task, const LeaderRow& submission, const std::vector<LeaderRow>& rows) {
+std::string leaderboard_json(const TaskRecord& task, const std::optional<LeaderRow>& submission,
+                             const std::vector<LeaderRow>& rows) {
     json board = json::array();
     for (const auto& r : rows) board.push_back(leader_row_json(r));
     const json doc = {{"task", {{"name", task.task}, {"version", task.version}, {"sha256", task.sha256}}},
@@ -509,7 +510,7 @@ std::string leaderboard_json(const TaskRecord& task, const LeaderRow& submission
                       {"metric", {{"sort", task.sort},
                                   {"reward_weights", {{"coverage", task.weights.coverage}, {"energy", task.weights.energy}}}}},
                       {"interval", {{"level", 0.95}, {"method", "Student's t over the test traffic seeds, n - 1 degrees of freedom"}}},
-                      {"submission", leader_row_json(submission)},
+                      {"submission", submission ? leader_row_json(*submission) : json(nullptr)},
                       {"leaderboard", board}};
     return doc.dump(2) + "\n";
 }

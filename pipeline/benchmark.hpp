@@ -104,7 +104,9 @@ std::vector<Score> score_submission(const TaskRecord& task, const std::filesyste
 // The leaderboard, best first by the task's metric: Markdown for a README
 // and JSON for programs; both name the task, its hash and the davn version.
 std::string leaderboard_markdown(const TaskRecord& task, const std::vector<LeaderRow>& rows);
-std::string leaderboard_json(const TaskRecord& task, const LeaderRow& submission, const std::vector<LeaderRow>& rows);
+// `submission` is null in the JSON of a board of the baselines alone.
+std::string leaderboard_json(const TaskRecord& task, const std::optional<LeaderRow>& submission,
+                             const std::vector<LeaderRow>& rows);
 // Sorts rows best first by the task's metric.
 void rank_rows(const TaskRecord& task, std::vector<LeaderRow>& rows);
 

@@ -35,7 +35,7 @@ config = "$src/data/configs/report.toml"
 "channel.interference" = ["all", "none"]
 TOML
 cd "$tmp"
-"$davn" sweep s.toml -o ref -j 2 -q >/dev/null
+if [[ $mode != benchmark-snakemake ]]; then "$davn" sweep s.toml -o ref -j 2 -q >/dev/null; fi
 
 # Every file but the engines' own logs and state: the same bytes.
 same_as_ref() {
@@ -106,6 +106,29 @@ for j in json.load(open("broken/jobs.json"))["jobs"]:
 	grep -Eq "^replay +2( |$)" rerun.log || { cat rerun.log >&2; fail "the rerun did not redo the 2 replays"; }
 	! grep -Eq "^(traffic|ingest)[_0-9a-f]* +[0-9]" rerun.log || { cat rerun.log >&2; fail "the rerun redid traffic or ingest"; }
 	same_as_ref broken
+	;;
+benchmark-snakemake)
+	# A task of two test seeds at one density, 20 s: three chains, four baselines each.
+	cat >"$tmp/task.toml" <<-TOML
+		name = "engines"
+		version = 1
+		[traffic]
+		densities = [10]
+		duration = 20
+		[split]
+		train = [3]
+		test = [4, 5]
+	TOML
+	"$davn" benchmark make task.toml -o ref -j 2 -q >/dev/null
+	"$davn" benchmark make task.toml --plan -o smk >/dev/null
+	[[ -f smk/task.json && -f smk/jobs.json ]] || fail "benchmark make --plan wrote no task.json or jobs.json"
+	snakemake -s "$src/workflow/Snakefile" -d smk -j 2 -q >smk.log 2>&1 || { cat smk.log >&2; fail "snakemake failed"; }
+	diff -r -x logs -x .snakemake ref smk >&2 || fail "the benchmark under snakemake differs from davn benchmark make's"
+	[[ $(find smk/datasets -name '*.h5' | wc -l) == 12 ]] || fail "smk has not 12 datasets"
+	"$davn" benchmark score ref --json >ref.json
+	"$davn" benchmark score smk --json >smk.json
+	cmp ref.json smk.json || fail "the boards differ"
+	grep -q '"name": "hover"' smk.json || fail "the board has no hover baseline"
 	;;
 slurm-snakemake)
 	start_cluster

@@ -170,7 +170,7 @@ TEST_CASE("every subcommand exits 2 for its command line and 1 for its files", "
         {{"benchmark", "make", "{dir}/none.toml", "-o", "{dir}/b"}, 1, "cannot read task '{dir}/none.toml': no such file"},
         {{"benchmark", "score", "{dir}", "{dir}/sub"}, 1,
          "cannot read the benchmark folder {dir}: it has no task.json (made by 'davn benchmark make')"},
-        {{"benchmark", "score", "{dir}"}, 2, "SUBMISSION is required"},
+        {{"benchmark", "score", "{dir}", "--name", "x"}, 2, "--name names a submission: give its folder"},
         {{"benchmark", "mak"}, 2, "unknown subcommand 'benchmark mak'; see 'davn benchmark --help'"},
         // validate
         {{"validate", "{dir}/none.h5"}, 1, "cannot open '{dir}/none.h5': no such file"},
