@@ -60,3 +60,7 @@ davn_add_test(test_env DATA
 davn_add_test(test_traffic_record DATA
   LIBS davn_pipeline
   SOURCES traffic.cpp)
+
+davn_add_test(test_score_fields
+  LIBS davn_pipeline nlohmann_json::nlohmann_json
+  SOURCES score_fields.cpp)
