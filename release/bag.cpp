@@ -112,14 +112,18 @@ std::vector<std::string> odd_entries_below(const fs::path& dir) {
     return out;
 }
 
-void finish_bag(const fs::path& dir, const BagInfo& info) {
+void finish_bag(const fs::path& dir, const BagInfo& info, const std::function<TagFiles()>& make_tags) {
     write_file(dir / "bagit.txt", "BagIt-Version: 1.0\nTag-File-Character-Encoding: UTF-8\n");
     std::vector<std::string> payload, tags;
     for (const auto& p : files_below(dir)) {
-        if (p == manifest_name || p == tagmanifest_name || p == "bag-info.txt") continue;
-        (is_payload(p) ? payload : tags).push_back(p);
+        if (is_payload(p)) payload.push_back(p);
     }
     write_file(dir / manifest_name, manifest_text(dir, payload));
+    for (const auto& [name, text] : make_tags()) write_file(dir / name, text);
+    for (const auto& p : files_below(dir)) {
+        if (p == manifest_name || p == tagmanifest_name || p == "bag-info.txt" || is_payload(p)) continue;
+        tags.push_back(p);
+    }
     std::string text;
     for (const auto& [k, v] : info) text += fmt::format("{}: {}\n", k, v);
     text += fmt::format("Payload-Oxum: {}\n", payload_oxum(dir, payload));
@@ -128,6 +132,12 @@ void finish_bag(const fs::path& dir, const BagInfo& info) {
     tags.push_back(manifest_name);
     std::sort(tags.begin(), tags.end());
     write_file(dir / tagmanifest_name, manifest_text(dir, tags));
+}
+
+std::map<std::string, std::string> payload_digests(const fs::path& dir) {
+    auto m = read_manifest(dir, manifest_name);
+    if (!m.problems.empty()) throw Error(fmt::format("cannot read {}: {}", (dir / manifest_name).string(), m.problems.front()));
+    return std::move(m.digests);
 }
 
 BagInfo read_bag_info(const fs::path& dir) {

@@ -6,6 +6,8 @@
 // -c` reads, so a reader can check it without davn.
 
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,12 +17,20 @@ namespace davn::release {
 // bag-info.txt fields in the order given; Payload-Oxum is added.
 using BagInfo = std::vector<std::pair<std::string, std::string>>;
 
+// Tag files by name, with their text.
+using TagFiles = std::vector<std::pair<std::string, std::string>>;
+
 // Completes the bag in `dir`, whose payload is under dir/data and whose
 // other files are tag files: writes bagit.txt, manifest-sha256.txt (every
-// payload file), bag-info.txt (`info`, then Payload-Oxum) and
+// payload file), then the tag files `tags` gives (made after the manifest,
+// so they may read it), bag-info.txt (`info`, then Payload-Oxum) and
 // tagmanifest-sha256.txt (every tag file but itself). Paths in sorted
 // order, so the same files give the same bytes.
-void finish_bag(const std::filesystem::path& dir, const BagInfo& info);
+void finish_bag(const std::filesystem::path& dir, const BagInfo& info, const std::function<TagFiles()>& tags);
+
+// manifest-sha256.txt's digest of each payload file, by its path ("data/...");
+// davn::Error naming a line that is no 'SHA256  PATH'.
+std::map<std::string, std::string> payload_digests(const std::filesystem::path& dir);
 
 // One file's outcome: "ok", "MISMATCH", "MISSING" or "EXTRA", with why.
 struct FileCheck {

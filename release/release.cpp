@@ -759,8 +759,7 @@ void write_bag(const ReleaseOptions& o, const Contents& c, const ReleaseRecord& 
     }
     write_file(data / "release.json", to_json(rec).dump(2) + "\n");
 
-    for (const auto& [name, text] : tag_files(rec, bag)) write_file(bag / name, text);
-    finish_bag(bag, bag_info(rec));
+    finish_bag(bag, bag_info(rec), [&] { return tag_files(rec, bag); });
     // Modes from no one's umask or source files: the archive stores them.
     for (const auto& e : fs::recursive_directory_iterator(bag)) {
         fs::permissions(e.path(), e.is_directory() ? fs::perms(0755) : fs::perms(0644));
