@@ -26,16 +26,9 @@ namespace davn::release {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-namespace {
+using namespace detail;
 
-// The report the model follows (davn docs/MODEL.md).
-constexpr const char* report_title = "Dataset Generation for Drone Optimal Placement Using Machine Learning";
-constexpr const char* report_author_family = "Hao";
-constexpr const char* report_author_given = "Jialin";
-constexpr const char* report_publisher = "Télécom SudParis, Institut Polytechnique de Paris";
-constexpr const char* report_year = "2022";
-// SUMO: Lopez et al., Microscopic Traffic Simulation using SUMO, ITSC 2018.
-constexpr const char* sumo_doi = "10.1109/ITSC.2018.8569938";
+namespace {
 
 struct License {
     const char* id;
@@ -55,19 +48,6 @@ const License* known_license(const std::string& id) {
     }
     return nullptr;
 }
-
-// "Family, Given" is a person; anything else an organisation.
-struct Creator {
-    std::string name, family, given;
-    bool person() const { return !family.empty(); }
-};
-Creator creator(const std::string& s) {
-    const auto comma = s.find(',');
-    if (comma == std::string::npos) return {s, "", ""};
-    return {s, trim(s.substr(0, comma)), trim(s.substr(comma + 1))};
-}
-
-std::string title(const ReleaseRecord& r) { return fmt::format("{} {}", r.name, r.version); }
 
 // The runs' scenarios and the amounts of their demand: "scenario 'ring'
 // (10, 25 veh/km)", in name order.
@@ -89,6 +69,23 @@ std::string scenarios_text(const ReleaseRecord& r) {
     return out;
 }
 
+} // namespace
+
+namespace detail {
+
+Creator creator(const std::string& s) {
+    const auto comma = s.find(',');
+    if (comma == std::string::npos) return {s, "", ""};
+    return {s, trim(s.substr(0, comma)), trim(s.substr(comma + 1))};
+}
+
+std::string license_uri(const std::string& spdx) {
+    const auto* l = known_license(spdx);
+    return l ? l->uri : "";
+}
+
+std::string title(const ReleaseRecord& r) { return fmt::format("{} {}", r.name, r.version); }
+
 std::string abstract(const ReleaseRecord& r) {
     const auto scenarios = scenarios_text(r);
     return fmt::format(
@@ -100,6 +97,81 @@ std::string abstract(const ReleaseRecord& r) {
         r.datasets.size(), r.traces.size(), scenarios.empty() ? "" : " of the davn scenarios " + scenarios,
         report_title, report_author_given, report_author_family, report_year);
 }
+
+std::vector<BagEntry> bag_contents(const ReleaseRecord& r) {
+    std::vector<BagEntry> out{
+        {"`data/datasets/NAME.h5`", "data/datasets/",
+         fmt::format("the datasets, HDF5 layout `{}`", formats::dataset_layout)},
+        {"`data/configs/NAME.toml`", "data/configs/", "the effective replay configuration of each dataset"},
+        {"`data/traces/NAME.h5`", "data/traces/",
+         fmt::format("the traffic traces they were replayed from, HDF5 layout `{}` (stored compressed)",
+                     formats::trace_layout)},
+        {"`data/runs/NAME/`", "data/runs/",
+         std::string("each SUMO run: scenario, network, routes, collisions, logs, manifest") +
+             ((r.runs.empty() || r.runs.front().fcd) ? ", FCD (`fcd.xml.gz`)" : " (the FCD is left out)")},
+    };
+    if (!r.sweep_files.empty()) {
+        out.push_back({"`data/sweep/`", "data/sweep/", "the sweep file and its index, as `davn sweep` ran them"});
+    }
+    out.push_back({"`data/release.json`", "data/release.json", "this release's record of every file (read by `davn verify`)"});
+    out.push_back({"`CITATION.cff`, `datacite.json`", "", "citation metadata (CFF 1.2, DataCite 4)"});
+    out.push_back({"`provenance.json`", "", "how every file was made (W3C PROV-JSON)"});
+    return out;
+}
+
+std::vector<Feature> features() {
+    const auto& obs = formats::layout(formats::dataset_layout).dataset("/observations");
+    const auto names = formats::feature_names();
+    std::vector<Feature> out;
+    for (std::size_t f = 0; f < names.size(); ++f) {
+        out.push_back({names[f], f < obs.units_list.size() ? obs.units_list[f] : "",
+                       f < obs.meanings.size() ? obs.meanings[f] : ""});
+    }
+    return out;
+}
+
+std::vector<std::string> known_limits(const ReleaseRecord& r, const fs::path& bag) {
+    std::vector<std::string> out;
+    double max_delay = 0.0, max_miss = 0.0;
+    bool any_delay = false;
+    for (const auto& d : r.datasets) {
+        if (d.score.value("mean_delay_s", json()).is_number()) {
+            max_delay = std::max(max_delay, d.score.at("mean_delay_s").get<double>());
+            any_delay = true;
+        }
+        if (d.score.value("deadline_miss_share", json()).is_number()) {
+            max_miss = std::max(max_miss, d.score.at("deadline_miss_share").get<double>());
+        }
+    }
+    std::set<std::string> deadlines;
+    for (const auto& d : r.datasets) {
+        const auto values = config_values(read_file(bag / config_path(d)));
+        if (const auto it = values.find("delay.deadline_s"); it != values.end()) deadlines.insert(it->second);
+    }
+    if (any_delay) {
+        out.push_back(fmt::format(
+            "Delay: the largest mean request delay of any dataset here is {:.3g} us{}; the share of requests over "
+            "the deadline ({} s) is at most {:.3g}. With these parameters the queue hardly binds: delay carries "
+            "little signal, and in seconds its values are so small that learners with absolute tolerances stop "
+            "early (scale it, e.g. to microseconds).",
+            max_delay * 1e6, max_delay < 1e-6 ? " (under a microsecond)" : "",
+            deadlines.empty() ? std::string("?") : *deadlines.begin(), max_miss));
+    }
+    out.push_back("Energy is nearly all propulsion (D16, D17): the radio's D2V and D2D energies are joules per hour "
+                  "against hundreds of kilojoules of flight.");
+    out.push_back("Traffic does not react to the UAVs; each trace is of one scenario's road (its lanes are in the "
+                  "trace, D31); coverage is a horizontal radius (D8), and a vehicle is served by the in-range UAV of "
+                  "best SINR.");
+    out.push_back("The report leaves parts of the model open or gets them wrong; davn's reading of each equation "
+                  "(D1-D30) and every departure from the report are listed in its `docs/MODEL.md`.");
+    out.push_back("Traces depend on the SUMO version; a regeneration from scratch with another SUMO gives other "
+                  "traffic.");
+    return out;
+}
+
+} // namespace detail
+
+namespace {
 
 std::string yaml_quote(const std::string& s) {
     std::string out = "\"";
@@ -173,17 +245,8 @@ std::string datasheet(const ReleaseRecord& r, const fs::path& bag) {
     o += "## Contents\n\nThis folder is a BagIt bag (RFC 8493): the payload under `data/`, checksummed in "
          "`manifest-sha256.txt`, and tag files beside it.\n\n";
     o += "| path | what |\n|---|---|\n";
-    o += fmt::format("| `data/datasets/NAME.h5` | the datasets, HDF5 layout `{}` |\n", formats::dataset_layout);
-    o += "| `data/configs/NAME.toml` | the effective replay configuration of each dataset |\n";
-    o += fmt::format("| `data/traces/NAME.h5` | the traffic traces they were replayed from, HDF5 layout `{}` "
-                     "(stored compressed) |\n",
-                     formats::trace_layout);
-    o += "| `data/runs/NAME/` | each SUMO run: scenario, network, routes, collisions, logs, manifest";
-    o += (r.runs.empty() || r.runs.front().fcd) ? ", FCD (`fcd.xml.gz`) |\n" : " (the FCD is left out) |\n";
-    if (!r.sweep_files.empty()) o += "| `data/sweep/` | the sweep file and its index, as `davn sweep` ran them |\n";
-    o += "| `data/release.json` | this release's record of every file (read by `davn verify`) |\n";
-    o += "| `CITATION.cff`, `datacite.json` | citation metadata (CFF 1.2, DataCite 4) |\n";
-    o += "| `provenance.json` | how every file was made (W3C PROV-JSON) |\n\n";
+    for (const auto& e : bag_contents(r)) o += fmt::format("| {} | {} |\n", e.shown, e.what);
+    o += "\n";
 
     o += "## Datasets\n\n";
     o += "| dataset | scenario | demand | traffic seed | trajectories | steps | UAVs | coverage | mean delay (us) | "
@@ -208,11 +271,9 @@ std::string datasheet(const ReleaseRecord& r, const fs::path& bag) {
     const auto& layout = formats::layout(formats::dataset_layout);
     o += "## Features\n\n`/observations` [T, U, F] float64 holds, for every step (`/time`, s) and UAV (`/uav`), "
          "these features (`/feature`):\n\n| # | feature | unit | meaning |\n|---:|---|---|---|\n";
-    const auto& obs = layout.dataset("/observations");
-    const auto names = formats::feature_names();
-    for (std::size_t f = 0; f < names.size(); ++f) {
-        o += fmt::format("| {} | `{}` | {} | {} |\n", f, names[f], f < obs.units_list.size() ? obs.units_list[f] : "",
-                         f < obs.meanings.size() ? obs.meanings[f] : "");
+    const auto all = features();
+    for (std::size_t f = 0; f < all.size(); ++f) {
+        o += fmt::format("| {} | `{}` | {} | {} |\n", f, all[f].name, all[f].unit, all[f].meaning);
     }
     o += "\nThe terms behind them, per step [T] or per step and UAV [T, U]:\n\n| dataset | unit | meaning |\n"
          "|---|---|---|\n";
@@ -326,36 +387,7 @@ std::string datasheet(const ReleaseRecord& r, const fs::path& bag) {
          "for a seed and a SUMO version: a rerun with the same SUMO gives traces with the same content hash.\n\n";
 
     o += "## Known limits\n\n";
-    double max_delay = 0.0, max_miss = 0.0;
-    bool any_delay = false;
-    for (const auto& d : r.datasets) {
-        if (d.score.value("mean_delay_s", json()).is_number()) {
-            max_delay = std::max(max_delay, d.score.at("mean_delay_s").get<double>());
-            any_delay = true;
-        }
-        if (d.score.value("deadline_miss_share", json()).is_number()) {
-            max_miss = std::max(max_miss, d.score.at("deadline_miss_share").get<double>());
-        }
-    }
-    std::set<std::string> deadlines;
-    if (values.contains("delay.deadline_s")) {
-        for (const auto& [d, v] : values.at("delay.deadline_s")) deadlines.insert(v);
-    }
-    if (any_delay) {
-        o += fmt::format("- Delay: the largest mean request delay of any dataset here is {:.3g} us{}; the share of "
-                         "requests over the deadline ({} s) is at most {:.3g}. With these parameters the queue "
-                         "hardly binds: delay carries little signal, and in seconds its values are so small that "
-                         "learners with absolute tolerances stop early (scale it, e.g. to microseconds).\n",
-                         max_delay * 1e6, max_delay < 1e-6 ? " (under a microsecond)" : "",
-                         deadlines.empty() ? std::string("?") : *deadlines.begin(), max_miss);
-    }
-    o += "- Energy is nearly all propulsion (D16, D17): the radio's D2V and D2D energies are joules per hour "
-         "against hundreds of kilojoules of flight.\n"
-         "- Traffic does not react to the UAVs; each trace is of one scenario's road (its lanes are in the trace, "
-         "D31); coverage is a horizontal radius (D8), and a vehicle is served by the in-range UAV of best SINR.\n"
-         "- The report leaves parts of the model open or gets them wrong; davn's reading of each equation "
-         "(D1-D30) and every departure from the report are listed in its `docs/MODEL.md`.\n"
-         "- Traces depend on the SUMO version; a regeneration from scratch with another SUMO gives other traffic.\n";
+    for (const auto& l : known_limits(r, bag)) o += "- " + l + "\n";
     return o;
 }
 
@@ -379,7 +411,8 @@ std::string citation_cff(const ReleaseRecord& r) {
             o += "  - name: " + yaml_quote(cr.name) + "\n";
         }
     }
-    o += "keywords:\n  - UAV placement\n  - drone-assisted vehicular network\n  - SUMO\n  - machine learning\n";
+    o += "keywords:\n";
+    for (const auto* k : keywords) o += fmt::format("  - {}\n", k);
     o += "references:\n";
     o += "  - type: report\n    title: " + yaml_quote(report_title) + "\n    authors:\n      - family-names: " +
          yaml_quote(report_author_family) + "\n        given-names: " + yaml_quote(report_author_given) +

@@ -35,4 +35,51 @@ std::vector<std::pair<std::string, std::string>> tag_files(const ReleaseRecord& 
 // bag-info.txt's fields, Payload-Oxum left to finish_bag().
 BagInfo bag_info(const ReleaseRecord& r);
 
+// What the tag files say alike, each said once.
+namespace detail {
+
+std::string title(const ReleaseRecord& r);     // "NAME VERSION"
+std::string abstract(const ReleaseRecord& r);  // the datasheet's first paragraph
+
+// "Family, Given" is a person; anything else an organisation.
+struct Creator {
+    std::string name, family, given;
+    bool person() const { return !family.empty(); }
+};
+Creator creator(const std::string& s);
+
+// The legal code's URL of a licence davn knows by its SPDX identifier, or "".
+std::string license_uri(const std::string& spdx);
+
+inline constexpr const char* keywords[] = {"UAV placement", "drone-assisted vehicular network", "SUMO",
+                                           "machine learning"};
+
+// The report the model follows (davn docs/MODEL.md), and SUMO's paper:
+// Lopez et al., Microscopic Traffic Simulation using SUMO, ITSC 2018.
+inline constexpr const char* report_title = "Dataset Generation for Drone Optimal Placement Using Machine Learning";
+inline constexpr const char* report_author_family = "Hao";
+inline constexpr const char* report_author_given = "Jialin";
+inline constexpr const char* report_publisher = "Télécom SudParis, Institut Polytechnique de Paris";
+inline constexpr const char* report_year = "2022";
+inline constexpr const char* sumo_doi = "10.1109/ITSC.2018.8569938";
+
+// One row of the datasheet's table of the bag's contents.
+struct BagEntry {
+    std::string shown;   // the path(s) as the table shows them: "`data/datasets/NAME.h5`"
+    std::string prefix;  // what the paths of its payload files begin with; "" for tag files
+    std::string what;
+};
+std::vector<BagEntry> bag_contents(const ReleaseRecord& r);
+
+// One feature of /observations' last axis, as the dataset layout gives it.
+struct Feature {
+    std::string name, unit, meaning;
+};
+std::vector<Feature> features();
+
+// The datasheet's "Known limits", one sentence each. Reads the configs in `bag`.
+std::vector<std::string> known_limits(const ReleaseRecord& r, const std::filesystem::path& bag);
+
+} // namespace detail
+
 } // namespace davn::release
