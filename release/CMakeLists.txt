@@ -4,6 +4,7 @@
 add_library(davn_release STATIC
   archive.cpp
   bag.cpp
+  croissant.cpp
   describe.cpp
   metadata.cpp
   release.cpp

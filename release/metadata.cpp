@@ -2,6 +2,7 @@
 #include "release/metadata.hpp"
 
 #include "common/files.hpp"
+#include "release/croissant.hpp"
 #include "common/sha256.hpp"
 #include "common/text.hpp"
 #include "formats/dataset.hpp"
@@ -116,6 +117,9 @@ std::vector<BagEntry> bag_contents(const ReleaseRecord& r) {
     out.push_back({"`data/release.json`", "data/release.json", "this release's record of every file (read by `davn verify`)"});
     out.push_back({"`CITATION.cff`, `datacite.json`", "", "citation metadata (CFF 1.2, DataCite 4)"});
     out.push_back({"`provenance.json`", "", "how every file was made (W3C PROV-JSON)"});
+    out.push_back({"`croissant.json`", "",
+                   "machine-learning metadata (Croissant 1.0 with its Responsible-AI fields): every payload file "
+                   "with its sha256, the scores, the sweep's index and the features as record sets"});
     return out;
 }
 
@@ -564,7 +568,8 @@ std::vector<std::pair<std::string, std::string>> tag_files(const ReleaseRecord& 
     return {{"README.md", datasheet(r, bag)},
             {"CITATION.cff", citation_cff(r)},
             {"datacite.json", datacite_json(r)},
-            {"provenance.json", provenance_json(r, bag)}};
+            {"provenance.json", provenance_json(r, bag)},
+            {"croissant.json", croissant_json(r, bag)}};
 }
 
 BagInfo bag_info(const ReleaseRecord& r) {

@@ -3,8 +3,9 @@
 
 // A release's tag files, generated from its record and the staged bag: the
 // datasheet (README.md), citation metadata (CITATION.cff, CFF 1.2;
-// datacite.json, DataCite 4 properties) and the provenance graph
-// (provenance.json, W3C PROV-JSON). Deterministic: no clock, no host.
+// datacite.json, DataCite 4 properties), the provenance graph
+// (provenance.json, W3C PROV-JSON) and the machine-learning metadata
+// (croissant.json, release/croissant.hpp). Deterministic: no clock, no host.
 
 #include "release/bag.hpp"
 #include "release/release.hpp"
@@ -28,8 +29,9 @@ std::string provenance_json(const ReleaseRecord& r, const std::filesystem::path&
 // shortest form, strings bare, lists in brackets.
 std::map<std::string, std::string> config_values(const std::string& toml_text);
 
-// The four above by file name, in the order written. verify rebuilds them
-// to check that they say what the record and the payload say.
+// The tag files by file name, in the order written. They read the bag's
+// payload manifest (payload_digests()), so they are made after it; verify
+// rebuilds them to check that they say what the record and the payload say.
 std::vector<std::pair<std::string, std::string>> tag_files(const ReleaseRecord& r, const std::filesystem::path& bag);
 
 // bag-info.txt's fields, Payload-Oxum left to finish_bag().

@@ -2,6 +2,7 @@
 // davn release and davn verify end to end, over a sweep of real SUMO runs of
 // 20 simulated seconds (one run, one trace, two datasets).
 #include "common/sha256.hpp"
+#include "formats/dataset.hpp"
 #include "formats/h5.hpp"
 #include "tests/support/run.hpp"
 
@@ -129,7 +130,7 @@ TEST_CASE("a release is a BagIt bag that verifies and that sha256sum checks", "[
     const auto index = json::parse(read_file(sweep() / "index.json"));
     // Readable names for the datasets, the trace and the run.
     for (const char* f : {"bagit.txt", "bag-info.txt", "manifest-sha256.txt", "tagmanifest-sha256.txt", "README.md",
-                          "CITATION.cff", "datacite.json", "provenance.json", "data/release.json",
+                          "CITATION.cff", "datacite.json", "provenance.json", "croissant.json", "data/release.json",
                           "data/datasets/d010-s3-range_m400.h5", "data/datasets/d010-s3-range_m450.h5",
                           "data/configs/d010-s3-range_m400.toml", "data/traces/d010-s3.h5",
                           "data/runs/d010-s3/manifest.json", "data/runs/d010-s3/fcd.xml.gz",
@@ -222,6 +223,11 @@ TEST_CASE("verify names the file of every kind of damage and exits 1", "[release
         flip_byte(bag / file, 3);
         expect();
     }
+    SECTION("a flipped byte in croissant.json") {
+        file = "croissant.json";
+        flip_byte(bag / file, fs::file_size(bag / file) / 2);
+        expect();
+    }
     SECTION("a missing file") {
         file = "data/runs/d010-s3/collisions.xml";
         status = "MISSING";
@@ -294,6 +300,14 @@ TEST_CASE("verify names the file of every kind of damage and exits 1", "[release
         auto text = read_file(bag / file);
         text.replace(text.find("CC-BY-4.0"), 9, "CC0-1.0");
         write_file(bag / file, text);
+        reseal(bag);
+        expect();
+    }
+    SECTION("a sha256 in croissant.json edited, and the tag manifest made to match") {
+        file = "croissant.json";
+        auto j = json::parse(read_file(bag / file));
+        j["distribution"][0]["sha256"] = std::string(64, '0');
+        write_file(bag / file, j.dump(2) + "\n");
         reseal(bag);
         expect();
     }
@@ -568,6 +582,84 @@ TEST_CASE("the tag files describe the release: datasheet, CITATION.cff, DataCite
         std::set<std::string> kinds;
         for (const auto& [id, a] : p["activity"].items()) kinds.insert(a["prov:type"].get<std::string>());
         CHECK(kinds == std::set<std::string>{"davn:traffic", "davn:ingest", "davn:replay"});
+    }
+}
+
+TEST_CASE("croissant.json lists every payload file with the manifest's sha256, and the scores and features",
+          "[release][croissant]") {
+    const auto& bag = pristine();
+    const auto c = json::parse(read_file(bag / "croissant.json"));
+    const auto rec = json::parse(read_file(bag / "data/release.json"));
+    CHECK(c["@context"].is_object());  // inline: a JSON-LD reader fetches nothing
+    CHECK(c["conformsTo"] == "http://mlcommons.org/croissant/1.0");
+    CHECK(c["rai:hasSyntheticData"] == true);
+    CHECK(c["datePublished"] == "2026-12-01");
+
+    SECTION("one FileObject per line of manifest-sha256.txt, with its sha256 and size") {
+        std::map<std::string, std::string> manifest, listed;
+        std::istringstream in(read_file(bag / "manifest-sha256.txt"));
+        for (std::string line; std::getline(in, line);) manifest[line.substr(66)] = line.substr(0, 64);
+        for (const auto& f : c["distribution"]) {
+            REQUIRE(f["@type"] == "cr:FileObject");
+            const auto path = f["contentUrl"].get<std::string>();
+            INFO(path);
+            CHECK(listed.emplace(path, f["sha256"].get<std::string>()).second);
+            CHECK(f["@id"] == path);
+            CHECK(f["contentSize"] == fmt::format("{} B", fs::file_size(bag / path)));
+            CHECK(f["encodingFormat"].is_string());
+        }
+        CHECK(listed == manifest);
+        CHECK(manifest.size() == tree(bag / "data").size());
+        const auto format_of = [&](const std::string& path) {
+            for (const auto& f : c["distribution"]) {
+                if (f["contentUrl"] == path) return f["encodingFormat"].get<std::string>();
+            }
+            return std::string();
+        };
+        CHECK(format_of("data/datasets/d010-s3-range_m400.h5") == "application/x-hdf5");
+        CHECK(format_of("data/release.json") == "application/json");
+        CHECK(format_of("data/configs/d010-s3-range_m400.toml") == "application/toml");
+        CHECK(format_of("data/runs/d010-s3/fcd.xml.gz") == "application/gzip");
+        CHECK(format_of("data/runs/d010-s3/routes.rou.xml") == "application/xml");
+        CHECK(format_of("data/runs/d010-s3/sumo.log") == "text/plain");
+    }
+    SECTION("the scores are a record set of a field per score key, read from data/release.json") {
+        std::map<std::string, json> sets;
+        for (const auto& s : c["recordSet"]) sets[s["@id"].get<std::string>()] = s;
+        REQUIRE(sets.contains("scores"));
+        CHECK(sets.contains("index"));
+        std::set<std::string> fields, keys;
+        for (const auto& f : sets["scores"]["field"]) {
+            fields.insert(f["name"].get<std::string>());
+            CHECK(f["description"].is_string());
+            if (f.contains("source")) {
+                CHECK(f["source"]["fileObject"]["@id"] == "data/release.json");
+                CHECK(f["source"]["extract"]["jsonPath"] == "$.datasets[*].score." + f["name"].get<std::string>());
+            }
+        }
+        for (const auto& [k, v] : rec["datasets"][0]["score"].items()) keys.insert(k);
+        CHECK(fields == keys);
+    }
+    SECTION("the features are the layout's, each with its unit and meaning") {
+        json features;
+        for (const auto& s : c["recordSet"]) {
+            if (s["@id"] == "features") features = s["data"];
+        }
+        const auto names = davn::formats::feature_names();
+        REQUIRE(features.size() == names.size());
+        for (std::size_t f = 0; f < names.size(); ++f) {
+            INFO(names[f]);
+            CHECK(features[f]["features/name"] == names[f]);
+            CHECK(features[f]["features/index"] == f);
+            CHECK_FALSE(features[f]["features/unit"].get<std::string>().empty());
+            CHECK_FALSE(features[f]["features/description"].get<std::string>().empty());
+        }
+    }
+    SECTION("the limits are the datasheet's") {
+        const auto readme = read_file(bag / "README.md");
+        REQUIRE(c["rai:dataLimitations"].size() >= 4);
+        for (const auto& l : c["rai:dataLimitations"]) CHECK_THAT(readme, Catch::Contains("- " + l.get<std::string>()));
+        CHECK_THAT(readme, Catch::Contains("| `croissant.json` |"));
     }
 }
 
