@@ -9,12 +9,13 @@ PREFIX ?= /usr/local
 
 # Debian 12 packages davn needs to build, test, package (dpkg-dev) and make
 # datasets, alone or as a Snakemake workflow on Slurm (workflow/), and its
-# Python package (python/: xarray, netCDF4, PyTorch, pybind11, pytest).
+# Python package (python/: xarray, netCDF4, PyTorch, pybind11, pytest); rdflib
+# reads a release's croissant.json in its test.
 DEBIAN_PACKAGES := build-essential cmake pkg-config git \
   libeigen3-dev libpugixml-dev libhdf5-dev zlib1g-dev libdeflate-dev libisal-dev libssl-dev \
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev catch2 \
   sumo sumo-tools libfaketime \
-  python3-h5py python3-numpy python3-matplotlib \
+  python3-h5py python3-numpy python3-matplotlib python3-rdflib \
   python3-dev pybind11-dev python3-xarray python3-netcdf4 python3-pytest python3-torch \
   clang-14 libclang-rt-14-dev time dpkg-dev \
   snakemake slurm-wlm munge
