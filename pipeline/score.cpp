@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "pipeline/score.hpp"
+#include "pipeline/score_fields.hpp"
 
 #include "common/error.hpp"
 #include "common/text.hpp"
@@ -254,11 +255,35 @@ std::vector<Score> score_inputs(const std::vector<std::string>& inputs, const st
     return scores;
 }
 
+std::vector<ScoreField> score_fields() {
+    // clang-format off
+    std::vector<ScoreField> out{
+        {"dataset", ScoreKind::text, "", "the dataset's path (relative to its sweep's folder; in a release, its name in data/datasets/)"},
+        {"trace", ScoreKind::text, "", "the trace's file name without .h5 when a sweep's index names it; null otherwise"},
+        {"split", ScoreKind::text, "", "the dataset's split in its sweep (train, val, test); null where the sweep declares none"},
+        {"trajectory_source", ScoreKind::text, "",
+         "where the UAVs' positions came from: 'policy NAME', or 'file NAME SHA256' for a trajectory file"},
+        {"trace_content_hash", ScoreKind::text, "", "content hash of the trace the dataset was replayed from"},
+        {"traffic", ScoreKind::parameters, "", "the traffic parameters of the SUMO run that made the trace"},
+        {"parameters", ScoreKind::object, "",
+         "every parameter of the placement: the run's by index key, then every key of the effective config"},
+        {"steps", ScoreKind::integer, "1", "steps replayed"},
+        {"uavs", ScoreKind::integer, "1", "UAVs placed"},
+        {"duration_s", ScoreKind::number, "s", "time replayed: steps times the step length"},
+        {"reward_weights", ScoreKind::object, "", "the weights of the reward's coverage and energy terms (D30)"},
+    };
+    // clang-format on
+    for (const auto& m : metrics()) out.push_back({m.key, ScoreKind::number, m.unit, m.description});
+    out.push_back({"collisions", ScoreKind::integer, "1", "collision events in the trace (D3)"});
+    out.push_back({"idle_uavs", ScoreKind::integers, "1", "the UAVs (1..U, as /uav) that served no vehicle at any step"});
+    return out;
+}
+
 nlohmann::json score_row(const Score& s) {
     nlohmann::json r;
     r["dataset"] = s.dataset;
     r["trace"] = s.trace.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.trace);
-    if (s.split) r["split"] = *s.split;
+    r["split"] = s.split ? nlohmann::json(*s.split) : nlohmann::json(nullptr);
     r["trajectory_source"] = s.trajectory_source;
     r["trace_content_hash"] = s.trace_content_hash;
     r["traffic"] = s.traffic ? traffic::parameters_json(s.traffic->parameters) : nlohmann::json(nullptr);
@@ -278,7 +303,7 @@ Score score_from_row(const nlohmann::json& r, const std::filesystem::path& file)
         Score s;
         s.dataset = r.at("dataset").get<std::string>();
         if (!r.at("trace").is_null()) s.trace = r.at("trace").get<std::string>();
-        if (r.contains("split")) s.split = r.at("split").get<std::string>();
+        if (!r.at("split").is_null()) s.split = r.at("split").get<std::string>();
         s.trajectory_source = r.at("trajectory_source").get<std::string>();
         s.trace_content_hash = r.at("trace_content_hash").get<std::string>();
         if (!r.at("traffic").is_null()) {

@@ -63,7 +63,7 @@ davn_add_test(test_traffic_record DATA
 
 davn_add_test(test_score DATA
   LIBS davn_pipeline nlohmann_json::nlohmann_json
-  SOURCES score.cpp)
+  SOURCES score.cpp score_fields.cpp)
 
 davn_add_test(test_benchmark DATA
   LIBS davn_pipeline
