@@ -68,7 +68,7 @@ file(CREATE_LINK ${PROJECT_SOURCE_DIR}/workflow ${DAVN_BUILD_DATA}/workflow SYMB
 
 # Installed: PREFIX/bin/davn (cli/) and copies in PREFIX/share/davn. The
 # paths are fixed, not GNUInstallDirs', since data_dir() looks exactly there.
-install(DIRECTORY data/scenarios data/configs DESTINATION share/davn)
+install(DIRECTORY data/scenarios data/configs data/benchmarks DESTINATION share/davn)
 install(DIRECTORY schemas DESTINATION share/davn
         FILES_MATCHING PATTERN "*.json" PATTERN "*.md")
 install(DIRECTORY workflow DESTINATION share/davn USE_SOURCE_PERMISSIONS

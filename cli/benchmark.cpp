@@ -35,7 +35,9 @@ struct ScoreArgs {
 void add_make(CLI::App& parent) {
     auto a = std::make_shared<MakeArgs>();
     auto* sub = parent.add_subcommand("make", "make a task's traces and the baselines' datasets, and DIR/task.json");
-    sub->add_option("TASK", a->task, "task file (data/benchmarks/*.toml)")->required();
+    sub->add_option("TASK", a->task, "task file, or the name of one of davn's (ring, ring-quick, highway: "
+                                     "data/benchmarks/NAME.toml)")
+        ->required();
     sub->add_option("-o,--output", a->output, "benchmark folder")->required();
     sub->add_option("--store", a->store, "store folder for runs, traces, configs and datasets (default: the folder)");
     sub->add_option("-j,--jobs", a->jobs, "jobs to run at once (default 1)")->check(CLI::Range(1u, 256u));
@@ -46,7 +48,7 @@ void add_make(CLI::App& parent) {
                 "and traffic seed of its splits, each replayed with every baseline policy. DIR/task.json lists\n"
                 "every trace (name, split, path) and baseline dataset; docs/BENCHMARK.md.");
     sub->callback([a] {
-        const auto task = pipeline::load_task(a->task);
+        const auto task = pipeline::load_task(pipeline::find_task(a->task));
         const fs::path dir = a->output;
         fs::create_directories(dir);
         write_file_atomically(dir / "task-config.toml", task.replay_toml);

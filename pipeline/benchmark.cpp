@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "pipeline/benchmark.hpp"
 
+#include "common/data.hpp"
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "common/sha256.hpp"
@@ -89,6 +90,20 @@ std::string seeds_text(const std::vector<std::uint64_t>& seeds) {
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 } // namespace
+
+fs::path find_task(const std::string& file_or_name) {
+    std::error_code ec;
+    if (fs::exists(file_or_name, ec) || file_or_name.find('/') != std::string::npos || file_or_name.ends_with(".toml"))
+        return file_or_name;
+    const auto shipped = data_dir() / "benchmarks" / (file_or_name + ".toml");
+    if (fs::is_regular_file(shipped, ec)) return shipped;
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(data_dir() / "benchmarks", ec))
+        if (e.path().extension() == ".toml") names.push_back(e.path().stem().string());
+    std::sort(names.begin(), names.end());
+    throw Error(fmt::format("cannot read task '{}': no such file, nor a task of davn's ({}){}", file_or_name,
+                            quoted_choices(names), did_you_mean(file_or_name, names)));
+}
 
 BenchmarkTask load_task(const fs::path& path) {
     std::error_code ec;

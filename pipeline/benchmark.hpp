@@ -46,6 +46,8 @@ struct BenchmarkTask {
 
 // Reads and checks a task file; davn::Error naming the file and place.
 BenchmarkTask load_task(const std::filesystem::path& path);
+// A task file, or the name of one of davn's (data/benchmarks/NAME.toml).
+std::filesystem::path find_task(const std::string& file_or_name);
 
 // The sweep file that makes a task's traces and baseline datasets in DIR.
 std::string task_sweep_text(const BenchmarkTask& task);

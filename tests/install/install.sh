@@ -33,7 +33,7 @@ run "$cmake" --install "$build" --prefix "$prefix"
 for f in bin/davn share/davn/scenarios/ring/ring.nod.xml share/davn/scenarios/ring/ring.edg.xml \
          share/davn/scenarios/ring/vtypes.add.xml share/davn/configs/report.toml \
          share/davn/schemas/dataset-v1.json share/davn/schemas/dataset-v2.json share/davn/schemas/trace-v1.json \
-         share/davn/schemas/trace-v2.json \
+         share/davn/schemas/trace-v2.json share/davn/benchmarks/ring.toml share/davn/benchmarks/ring-quick.toml \
          share/davn/workflow/Snakefile share/davn/workflow/profiles/slurm/config.yaml \
          share/doc/davn/README.md share/doc/davn/docs/TRAFFIC.md; do
     [[ -f $prefix/$f ]] || fail "cmake --install left out $f"
@@ -55,6 +55,9 @@ pipeline() {  # BIN_DIR DIR
     cd "$tmp"
 }
 pipeline "$prefix/bin" "$tmp/installed"
+# A shipped benchmark task by name, planned from outside the sources.
+PATH=$prefix/bin:$PATH run davn benchmark make ring-quick --plan -o "$tmp/bench"
+grep -q '"task": "ring-quick"' "$tmp/bench/task.json" || fail "benchmark make ring-quick wrote no task.json of it"
 pipeline "$(dirname "$build_davn")" "$tmp/build"
 for f in run/manifest.json run/fcd.xml.gz trace.h5 dataset.h5; do
     cmp "$tmp/build/$f" "$tmp/installed/$f" || fail "the installed davn made another $f than the build tree's"
