@@ -68,6 +68,10 @@ file(CREATE_LINK ${PROJECT_SOURCE_DIR}/workflow ${DAVN_BUILD_DATA}/workflow SYMB
 
 # Installed: PREFIX/bin/davn (cli/) and copies in PREFIX/share/davn. The
 # paths are fixed, not GNUInstallDirs', since data_dir() looks exactly there.
+# Installing (and cpack, through CMake's preinstall) takes the build as it
+# stands: a build started by a package test would relink davn under the
+# tests running beside it. `make install` and `make package` build first.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 install(DIRECTORY data/scenarios data/configs data/benchmarks DESTINATION share/davn)
 install(DIRECTORY schemas DESTINATION share/davn
         FILES_MATCHING PATTERN "*.json" PATTERN "*.md")

@@ -89,11 +89,11 @@ dataset-quick: davn
 bench: build
 	bench/run $(BUILD)
 
-install: davn
+install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)
 
-# cpack installs the whole project, building everything first (CMake's
-# preinstall), so the build is explicit here.
+# cpack installs the whole project as built (CMAKE_SKIP_INSTALL_ALL_DEPENDENCY),
+# so the build is explicit here.
 package: build
 	cd $(BUILD) && cpack -G DEB
 	@ls $(BUILD)/package/*.deb
