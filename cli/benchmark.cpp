@@ -57,9 +57,10 @@ void add_make(CLI::App& parent) {
         if (!a->store.empty()) spec.store_dir = a->store;
         const auto plan = pipeline::plan_sweep(spec, traffic::sumo_version(), spec.scenario_sha256);
         const auto self = this_program();
+        const auto record = pipeline::task_record(task, spec, plan);
         if (a->plan) {
             pipeline::write_plan(spec, plan, self);
-            pipeline::write_task_record(task, plan, dir);
+            write_file_atomically(dir / "task.json", record.dump(2) + "\n");
             fmt::print("{}\n{}\n", (dir / "jobs.json").string(), (dir / "task.json").string());
             return;
         }
@@ -68,7 +69,7 @@ void add_make(CLI::App& parent) {
         if (s.failed > 0 || s.skipped > 0) {
             throw Error(fmt::format("benchmark {}: {}; see the logs above", task.name, pipeline::failures_text(s)));
         }
-        pipeline::write_task_record(task, plan, dir);
+        write_file_atomically(dir / "task.json", record.dump(2) + "\n");
         fmt::print("{}\n", (dir / "task.json").string());
     });
 }
@@ -87,8 +88,10 @@ void add_score_board(CLI::App& parent) {
         const auto task = pipeline::read_task_record(a->dir);
         std::optional<pipeline::LeaderRow> submission;
         if (!a->submission.empty()) {
-            auto name = a->name.empty() ? fs::path(a->submission).lexically_normal().filename().string() : a->name;
-            if (name.empty()) name = fs::absolute(a->submission).lexically_normal().parent_path().filename().string();
+            // By default the folder's own name, also for "." or "sub/".
+            auto folder = fs::absolute(a->submission).lexically_normal();
+            if (folder.filename().empty()) folder = folder.parent_path();
+            const auto name = a->name.empty() ? folder.filename().string() : a->name;
             submission = pipeline::leader_row(task, name, false, pipeline::score_submission(task, a->submission));
         }
         std::vector<pipeline::LeaderRow> rows;

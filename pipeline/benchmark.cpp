@@ -7,9 +7,12 @@
 #include "common/sha256.hpp"
 #include "common/text.hpp"
 #include "common/version.hpp"
+#include "formats/dataset.hpp"
 #include "pipeline/config.hpp"
 #include "pipeline/isolated.hpp"
+#include "models/version.hpp"
 #include "pipeline/replay.hpp"
+#include "pipeline/sweep.hpp"
 #include "traffic/parameters.hpp"
 #include "traffic/scenario.hpp"
 
@@ -60,6 +63,23 @@ const toml::table& table_at(const toml::table& doc, const std::string& key, cons
     return *n->as_table();
 }
 
+// A key's value of one type, or its default; davn::Error naming the place for another type.
+std::string text_at(const toml::table& t, const std::string& key, const std::string& fallback,
+                    const std::string& prefix, const fs::path& file) {
+    const auto* n = t.get(key);
+    if (n == nullptr) return fallback;
+    if (const auto v = n->value<std::string>()) return *v;
+    throw Error(fmt::format("wrong type for '{}{}' at {}: expected a string", prefix, key, place(file, n->source())));
+}
+
+double number_at(const toml::table& t, const std::string& key, double fallback, const std::string& prefix,
+                 const fs::path& file) {
+    const auto* n = t.get(key);
+    if (n == nullptr) return fallback;
+    if (const auto v = n->value<double>(); v && std::isfinite(*v)) return *v;
+    throw Error(fmt::format("wrong type for '{}{}' at {}: expected a number", prefix, key, place(file, n->source())));
+}
+
 // Every leaf of a table as a dotted key: [replay] "uav.range_m" = 400 or [replay.uav] range_m = 400.
 void leaves(const toml::table& t, const std::string& prefix, std::vector<std::pair<std::string, const toml::node*>>& out) {
     for (const auto& [k, v] : t) {
@@ -93,7 +113,8 @@ json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr
 
 fs::path find_task(const std::string& file_or_name) {
     std::error_code ec;
-    if (fs::exists(file_or_name, ec) || file_or_name.find('/') != std::string::npos || file_or_name.ends_with(".toml"))
+    if (fs::is_regular_file(file_or_name, ec) || file_or_name.find('/') != std::string::npos ||
+        file_or_name.ends_with(".toml"))
         return file_or_name;
     const auto shipped = data_dir() / "benchmarks" / (file_or_name + ".toml");
     if (fs::is_regular_file(shipped, ec)) return shipped;
@@ -117,14 +138,14 @@ BenchmarkTask load_task(const fs::path& path) {
     check_keys(doc, {"name", "version", "description", "traffic", "split", "replay", "metric", "baselines"}, "", path);
     BenchmarkTask t;
     t.file = path;
-    t.name = doc["name"].value_or(std::string());
+    t.name = text_at(doc, "name", "", "", path);
     if (t.name.empty() || slug(t.name) != t.name) {
         throw Error(fmt::format("task {}: 'name' must be a plain name (letters, digits, '.', '-', '_')", path.string()));
     }
     const auto version = doc["version"].value<std::int64_t>();
     if (!version || *version < 1) throw Error(fmt::format("task {}: 'version' must be a whole number >= 1", path.string()));
     t.version = *version;
-    t.description = doc["description"].value_or(std::string());
+    t.description = text_at(doc, "description", "", "", path);
 
     // [traffic]: the sweep's keys but the seeds, which the split gives.
     const auto& tr = table_at(doc, "traffic", path, true);
@@ -134,10 +155,15 @@ BenchmarkTask load_task(const fs::path& path) {
             throw Error(fmt::format("'traffic.seeds' at {}: a task's traffic seeds are its [split]'s",
                                     place(path, k.source())));
         }
-        if (key == "scenario") continue;
-        t.traffic_toml += fmt::format("{} = {}\n", key, node_text(v));
     }
-    const auto scenario = tr["scenario"].value_or(std::string("ring"));
+    std::vector<std::string> traffic_keys{"scenario"};
+    for (const auto& info : traffic::parameter_infos()) traffic_keys.emplace_back(info.sweep_key);
+    traffic_keys.erase(std::remove(traffic_keys.begin(), traffic_keys.end(), "seeds"), traffic_keys.end());
+    check_keys(tr, traffic_keys, "traffic.", path);
+    for (const auto& [k, v] : tr) {
+        if (k.str() != "scenario") t.traffic_toml += fmt::format("{} = {}\n", k.str(), node_text(v));
+    }
+    const auto scenario = text_at(tr, "scenario", "ring", "traffic.", path);
     const auto folder = scenario_folder(scenario, path);
     const auto loaded = traffic::load_scenario(folder);
     t.scenario = folder == traffic::default_scenario_dir() ? fs::path() : folder;
@@ -199,14 +225,14 @@ BenchmarkTask load_task(const fs::path& path) {
     // [metric] and the baselines.
     const auto& metric = table_at(doc, "metric", path, false);
     check_keys(metric, {"sort", "coverage_weight", "energy_weight"}, "metric.", path);
-    t.sort = metric["sort"].value_or(std::string("reward"));
+    t.sort = text_at(metric, "sort", "reward", "metric.", path);
     try {
-        find_metric(t.sort, "metric.sort");
+        find_metric(t.sort, "'metric.sort'");
     } catch (const UsageError& e) {
-        throw Error(fmt::format("task {}: {}", path.string(), e.what()));
+        throw Error(fmt::format("{} at {}", e.what(), place(path, metric.get("sort")->source())));
     }
-    t.weights.coverage = metric["coverage_weight"].value_or(1.0);
-    t.weights.energy = metric["energy_weight"].value_or(0.1);
+    t.weights.coverage = number_at(metric, "coverage_weight", 1.0, "metric.", path);
+    t.weights.energy = number_at(metric, "energy_weight", 0.1, "metric.", path);
     if (const auto* b = doc.get("baselines")) {
         const auto* arr = b->as_array();
         for (std::size_t i = 0; arr && i < arr->size(); ++i) {
@@ -218,9 +244,16 @@ BenchmarkTask load_task(const fs::path& path) {
             throw Error(fmt::format("wrong type for 'baselines' at {}: expected a list of trajectory.policy names",
                                     place(path, b->source())));
         }
+        const std::vector<std::string> policies{"report", "hover", "random-waypoint", "greedy"};
+        for (const auto& name : t.baselines) {
+            if (std::find(policies.begin(), policies.end(), name) == policies.end()) {
+                throw Error(fmt::format("invalid baseline '{}' at {}: a baseline is one of {}{}", name,
+                                        place(path, b->source()), quoted_choices(policies), did_you_mean(name, policies)));
+            }
+        }
     } else {
         // The report's ellipses exist where the scenario defines them (D31).
-        const bool ellipses = t.scenario.empty() || loaded.replay.find("center_x_m") != std::string::npos;
+        const bool ellipses = t.scenario.empty() || static_cast<bool>(toml::parse(loaded.replay).at_path("trajectory.center_x_m"));
         if (ellipses) t.baselines.push_back("report");
         t.baselines.insert(t.baselines.end(), {"hover", "random-waypoint", "greedy"});
     }
@@ -261,25 +294,15 @@ std::vector<const TaskTrace*> TaskRecord::test_traces() const {
     return out;
 }
 
-void write_task_record(const BenchmarkTask& task, const SweepPlan& plan, const fs::path& dir) {
+nlohmann::json task_record(const BenchmarkTask& task, const SweepSpec& spec, const SweepPlan& plan) {
     json traces = json::array();
     std::map<std::string, json> baselines;
     std::set<std::string> names;
+    // The traffic jobs are planned in the order of the sweep's runs.
+    std::size_t run_index = 0;
     for (const auto& run : plan.jobs) {
         if (run.kind != "traffic") continue;
-        // The run's parameters back from the index form.
-        traffic::Parameters p;
-        p.demand = traffic::Demand::density;
-        const auto j = parameters_json(run.parameters);
-        for (const auto d : {traffic::Demand::scale, traffic::Demand::rate})
-            if (j.contains(std::string(traffic::demand_parameter(d).index_key))) p.demand = d;
-        traffic::for_each_parameter_of(
-            [&]<class T>(const traffic::ParameterInfo& info, T& v) {
-                const auto& value = j.at(std::string(info.index_key));
-                if constexpr (std::is_same_v<T, std::int64_t>) v = std::llround(value.get<double>() * 1000.0);
-                else v = value.get<T>();
-            },
-            p);
+        const auto& p = spec.runs.at(run_index++);
         const auto name = traffic::run_label(p, {}, task.scenario_name);
         if (!names.insert(name).second) throw Error(fmt::format("task {}: two traces named {}", task.file.string(), name));
         const auto split = split_of(task.split, p.seed);
@@ -294,24 +317,24 @@ void write_task_record(const BenchmarkTask& task, const SweepPlan& plan, const f
             }
         }
         traces.push_back({{"name", name}, {"split", split ? json(*split) : json(nullptr)}, {"path", trace.string()},
-                          {"parameters", j}});
+                          {"parameters", parameters_json(run.parameters)}});
     }
     json base = json::array();
     for (const auto& policy : task.baselines) base.push_back({{"policy", policy}, {"datasets", baselines[policy]}});
-    const json doc = {{"format", benchmark_format},
-                      {"task", task.name},
-                      {"version", task.version},
-                      {"sha256", task.sha256},
-                      {"description", task.description},
-                      {"scenario", task.scenario_name},
-                      {"davn_version", std::string(version())},
-                      {"metric", {{"sort", task.sort}, {"reward_weights", {{"coverage", task.weights.coverage},
-                                                                           {"energy", task.weights.energy}}}}},
-                      {"config", "task-config.toml"},
-                      {"start", "the hover baseline's points at the first step (D31)"},
-                      {"traces", traces},
-                      {"baselines", base}};
-    write_file_atomically(dir / "task.json", doc.dump(2) + "\n");
+    return {{"format", benchmark_format},
+            {"task", task.name},
+            {"version", task.version},
+            {"sha256", task.sha256},
+            {"description", task.description},
+            {"scenario", task.scenario_name},
+            {"davn_version", std::string(version())},
+            {"model_version", models::model_version},
+            {"metric", {{"sort", task.sort},
+                        {"reward_weights", {{"coverage", task.weights.coverage}, {"energy", task.weights.energy}}}}},
+            {"config", "task-config.toml"},
+            {"start", "the hover baseline's positions at each trace's first step (D31)"},
+            {"traces", traces},
+            {"baselines", base}};
 }
 
 TaskRecord read_task_record(const fs::path& dir) {
@@ -334,6 +357,7 @@ TaskRecord read_task_record(const fs::path& dir) {
         r.version = j.at("version").get<std::int64_t>();
         r.sha256 = j.at("sha256").get<std::string>();
         r.davn_version = j.at("davn_version").get<std::string>();
+        r.model_version = j.at("model_version").get<std::int64_t>();
         r.sort = j.at("metric").at("sort").get<std::string>();
         r.weights.coverage = j.at("metric").at("reward_weights").at("coverage").get<double>();
         r.weights.energy = j.at("metric").at("reward_weights").at("energy").get<double>();
@@ -444,11 +468,82 @@ json leader_row_json(const LeaderRow& row) {
     return r;
 }
 
-std::vector<Score> score_baseline(const TaskRecord& task, const std::string& policy) {
+namespace {
+
+// The dataset of `policy` over test trace `name`; davn::Error naming task.json when it lists none.
+fs::path baseline_dataset(const TaskRecord& task, const std::string& policy, const std::string& name) {
     const auto it = std::find_if(task.baselines.begin(), task.baselines.end(), [&](const auto& b) { return b.first == policy; });
+    if (it == task.baselines.end() || !it->second.contains(name)) {
+        throw Error(fmt::format("cannot read {}: no {} dataset for trace '{}'", (task.dir / "task.json").string(),
+                                policy, name));
+    }
+    return task.dir / it->second.at(name);
+}
+
+// The replay's model must be the baselines': a board compares one model.
+void check_model_version(const TaskRecord& task) {
+    if (task.model_version != models::model_version) {
+        throw Error(fmt::format("cannot score on {}: its baselines were made with model version {} (davn {}), this "
+                                "davn replays with model version {}; make the benchmark again",
+                                task.dir.string(), task.model_version, task.davn_version, models::model_version));
+    }
+}
+
+// The first problem of a submission's positions (the replay's dataset)
+// against the task's rules: the UAVs start where the hover baseline's are
+// at the first step, and move no faster than their speeds (D30's limits,
+// which davn.Env clips to); none when they keep them.
+std::string rule_broken(const fs::path& file, const fs::path& dataset, const fs::path& hover) {
+    const formats::DatasetReader mine(dataset), start(hover);
+    const auto a = mine.read(), b = start.read();
+    Config c;
+    apply_config_text(c, mine.info().config, dataset.string());
+    const auto& p = c.params;
+    const auto U = static_cast<std::size_t>(mine.info().uav_count), F = formats::feature_count;
+    if (U != static_cast<std::size_t>(start.info().uav_count)) {
+        return fmt::format("{}: {} UAVs; the task flies {}", file.string(), U, start.info().uav_count);
+    }
+    const auto xyz = [&](const formats::DatasetColumns& d, std::size_t t, std::size_t i) {
+        const auto* o = &d.observations[(t * U + i) * F];
+        return std::array<double, 3>{o[0], o[1], o[2]};
+    };
+    constexpr double start_tolerance_m = 1e-3;
+    for (std::size_t i = 0; i < U; ++i) {
+        const auto m = xyz(a, 0, i), h = xyz(b, 0, i);
+        if (std::hypot(m[0] - h[0], m[1] - h[1], m[2] - h[2]) > start_tolerance_m) {
+            return fmt::format("{}: UAV {} starts at ({}, {}, {}), not at the task's start position ({}, {}, {}) (the "
+                               "hover baseline's first step, within 1 mm)",
+                               file.string(), i + 1, m[0], m[1], m[2], h[0], h[1], h[2]);
+        }
+    }
+    const double dt = p.scenario.step_s, vz = p.trajectory.vertical_speed_kmh / 3.6;
+    constexpr double rounding = 1.0 + 1e-9;
+    for (std::size_t t = 1; t < a.time.size(); ++t) {
+        for (std::size_t i = 0; i < U; ++i) {
+            const auto from = xyz(a, t - 1, i), to = xyz(a, t, i);
+            const double vh = p.uav.speeds_kmh.at(i) / 3.6;
+            const double h = std::hypot(to[0] - from[0], to[1] - from[1]), v = std::abs(to[2] - from[2]);
+            if (h > vh * dt * rounding + 1e-9 || v > vz * dt * rounding + 1e-9) {
+                return fmt::format("{}: UAV {} moves {:.3f} m across and {:.3f} m up or down from step {} to {} (t = "
+                                   "{} s): more than its {} km/h and {} km/h allow in a {} s step",
+                                   file.string(), i + 1, h, v, t - 1, t, a.time[t], p.uav.speeds_kmh.at(i),
+                                   p.trajectory.vertical_speed_kmh, dt);
+            }
+            if (to[2] < p.trajectory.z_min_m - 1e-9 || to[2] > p.trajectory.z_max_m + 1e-9) {
+                return fmt::format("{}: UAV {} is at z = {} m at step {} (t = {} s), outside [{}, {}] m", file.string(),
+                                   i + 1, to[2], t, a.time[t], p.trajectory.z_min_m, p.trajectory.z_max_m);
+            }
+        }
+    }
+    return {};
+}
+
+} // namespace
+
+std::vector<Score> score_baseline(const TaskRecord& task, const std::string& policy) {
     std::vector<Score> out;
     for (const auto* t : task.test_traces()) {
-        const auto path = task.dir / it->second.at(t->name);
+        const auto path = baseline_dataset(task, policy, t->name);
         const auto row = read_isolated_json(path, [&] { return score_row(score_dataset(path, task.weights)); });
         out.push_back(score_from_row(row, path));
     }
@@ -456,8 +551,10 @@ std::vector<Score> score_baseline(const TaskRecord& task, const std::string& pol
 }
 
 std::vector<Score> score_submission(const TaskRecord& task, const fs::path& submission) {
+    check_model_version(task);
     const auto files = submission_files(task, submission);
     const auto tests = task.test_traces();
+    const auto config = load_config(task.dir / task.config);
     // The replays' datasets are scratch: only their scores stay.
     const AtomicOutput scratch(fs::temp_directory_path() / "davn-benchmark-score", true, AtomicOutput::Kind::directory);
     std::vector<Score> out;
@@ -466,18 +563,26 @@ std::vector<Score> score_submission(const TaskRecord& task, const fs::path& subm
         opt.trace = task.dir / tests[i]->path;
         opt.output = scratch.temp_path() / (tests[i]->name + ".h5");
         opt.trajectories = files[i];
-        opt.config = load_config(task.dir / task.config);
-        fly_trajectory_file(opt.config, files[i].string());
+        opt.config = config;
         opt.progress = false;
         replay(opt);
-        const auto row = read_isolated_json(opt.output, [&] { return score_row(score_dataset(opt.output, task.weights)); });
-        out.push_back(score_from_row(row, opt.output));
+        const auto hover = baseline_dataset(task, "hover", tests[i]->name);
+        const auto row = read_isolated_json(opt.output, [&] {
+            return nlohmann::json{{"broken", rule_broken(files[i], opt.output, hover)},
+                                  {"score", score_row(score_dataset(opt.output, task.weights))}};
+        });
+        if (const auto broken = row.at("broken").get<std::string>(); !broken.empty()) throw Error(broken);
+        out.push_back(score_from_row(row.at("score"), opt.output));
     }
     return out;
 }
 
 void rank_rows(const TaskRecord& task, std::vector<LeaderRow>& rows) {
-    const auto& metric = find_metric(task.sort, "metric.sort");
+    const auto found = std::find_if(metrics().begin(), metrics().end(), [&](const Metric& m) { return m.key == task.sort; });
+    if (found == metrics().end()) {
+        throw Error(fmt::format("cannot read {}: no metric '{}' to sort by", (task.dir / "task.json").string(), task.sort));
+    }
+    const auto& metric = *found;
     const auto m = static_cast<std::size_t>(&metric - metrics().data());
     std::stable_sort(rows.begin(), rows.end(), [&](const LeaderRow& a, const LeaderRow& b) {
         const double x = a.metrics[m].mean, y = b.metrics[m].mean;
@@ -487,8 +592,10 @@ void rank_rows(const TaskRecord& task, std::vector<LeaderRow>& rows) {
 }
 
 std::string leaderboard_markdown(const TaskRecord& task, const std::vector<LeaderRow>& rows) {
-    std::string out = fmt::format("Task `{}` version {}, sha256 `{}`; davn {}.\n", task.task, task.version, task.sha256,
-                                  version());
+    std::string out = fmt::format("Task `{}` version {}, sha256 `{}`; baselines made by davn {}, scored by davn {} "
+                                  "(model version {}).\n",
+                                  task.task, task.version, task.sha256, task.davn_version, version(),
+                                  models::model_version);
     const auto tests = task.test_traces();
     out += fmt::format("{} test traces over traffic seeds {}; sorted by {}; reward weights coverage {}, energy {} "
                        "(D30). Each cell: mean over the seeds ± half-width of the 95 % interval (Student's t).\n\n",
@@ -503,7 +610,10 @@ std::string leaderboard_markdown(const TaskRecord& task, const std::vector<Leade
     out += "\n" + rule + "\n";
     for (std::size_t r = 0; r < rows.size(); ++r) {
         const auto& row = rows[r];
-        out += fmt::format("| {} | {} |", r + 1, row.baseline ? row.name + " (baseline)" : "**" + row.name + "**");
+        // A '|' in a name would end its cell.
+        std::string name;
+        for (const char c : row.name) name += c == '|' ? std::string("\\|") : std::string(1, c);
+        out += fmt::format("| {} | {} |", r + 1, row.baseline ? name + " (baseline)" : "**" + name + "**");
         for (std::size_t m = 0; m < metrics().size(); ++m) {
             const auto& v = row.metrics[m];
             const auto& metric = metrics()[m];
@@ -522,6 +632,8 @@ std::string leaderboard_json(const TaskRecord& task, const std::optional<LeaderR
     for (const auto& r : rows) board.push_back(leader_row_json(r));
     const json doc = {{"task", {{"name", task.task}, {"version", task.version}, {"sha256", task.sha256}}},
                       {"davn_version", std::string(version())},
+                      {"baselines_davn_version", task.davn_version},
+                      {"model_version", models::model_version},
                       {"metric", {{"sort", task.sort},
                                   {"reward_weights", {{"coverage", task.weights.coverage}, {"energy", task.weights.energy}}}}},
                       {"interval", {{"level", 0.95}, {"method", "Student's t over the test traffic seeds, n - 1 degrees of freedom"}}},

@@ -11,6 +11,7 @@
 #include "pipeline/plan.hpp"
 #include "pipeline/score.hpp"
 #include "pipeline/statistics.hpp"
+#include "pipeline/sweep.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -62,8 +63,8 @@ struct TaskTrace {
 // What DIR/task.json records.
 struct TaskRecord {
     std::filesystem::path dir;
-    std::string task, sha256, davn_version;
-    std::int64_t version = 0;
+    std::string task, sha256, davn_version;  // davn_version: the davn that made the baselines
+    std::int64_t version = 0, model_version = 0;
     std::string sort;
     RewardWeights weights;
     std::filesystem::path config;  // the replay config, relative to DIR
@@ -74,8 +75,9 @@ struct TaskRecord {
     std::vector<const TaskTrace*> test_traces() const;
 };
 
-// Writes DIR/task.json of a task whose sweep's plan is `plan` (in DIR).
-void write_task_record(const BenchmarkTask& task, const SweepPlan& plan, const std::filesystem::path& dir);
+// DIR/task.json of a task whose sweep `spec` was planned as `plan` (in DIR);
+// davn::Error for two traces of one name.
+nlohmann::json task_record(const BenchmarkTask& task, const SweepSpec& spec, const SweepPlan& plan);
 // Reads DIR/task.json; davn::Error naming the file.
 TaskRecord read_task_record(const std::filesystem::path& dir);
 

@@ -219,39 +219,50 @@ std::vector<Score> score_inputs(const std::vector<std::string>& inputs, const st
         const auto row = read_isolated_json(file, [&] { return score_row(score_dataset(file, weights)); });
         return score_from_row(row, file);
     };
-    bool any_index = false;
+    // A sweep's folder, or its index.json, stands for its datasets.
+    std::vector<fs::path> folders;
     for (const auto& d : inputs) {
-        if (!fs::is_directory(d)) {
+        if (fs::is_directory(d)) folders.emplace_back(d);
+        else if (fs::path(d).filename() == "index.json") folders.push_back(fs::path(d).parent_path().empty() ? "." : fs::path(d).parent_path());
+    }
+    if (!split.empty() && folders.size() != inputs.size()) {
+        throw UsageError("--split needs sweeps' output folders only: their indexes say which traffic seeds each split "
+                         "holds, a dataset file does not");
+    }
+    for (const auto& d : inputs) {
+        const bool folder = fs::is_directory(d) || fs::path(d).filename() == "index.json";
+        if (!folder) {
             scores.push_back(score(d));
             continue;
         }
-        any_index = true;
-        const auto index = read_sweep_index(d);
+        const fs::path dir = fs::is_directory(d) ? fs::path(d) : fs::path(d).parent_path().empty() ? fs::path(".") : fs::path(d).parent_path();
+        const auto index = read_sweep_index(dir);
         if (!split.empty()) {
             std::vector<std::string> names;
             for (const auto& [name, seeds] : index.split) names.push_back(name);
             if (names.empty()) {
                 throw UsageError(fmt::format("invalid --split '{}': sweep '{}' in {} declares no [split]", split,
-                                             index.sweep, d));
+                                             index.sweep, dir.string()));
             }
             if (std::find(names.begin(), names.end(), split) == names.end()) {
                 throw UsageError(fmt::format("invalid --split '{}': sweep '{}' has the splits {}{}", split, index.sweep,
                                              quoted_choices(names), did_you_mean(split, names)));
             }
         }
+        if (index.datasets.empty()) {
+            throw Error(fmt::format("nothing to score in {}: its index lists no dataset", (dir / "index.json").string()));
+        }
         for (const auto& e : index.datasets) {
             if (!split.empty() && e.split != split) continue;
-            auto s = score(fs::path(d) / e.dataset);
-            s.dataset = e.dataset.lexically_normal().string();
+            auto s = score(dir / e.dataset);
+            // Relative to the folder; with several folders, their datasets apart.
+            s.dataset = (folders.size() > 1 ? dir / e.dataset : e.dataset).lexically_normal().string();
             s.trace = e.trace.stem().string();
             s.split = e.split;
             scores.push_back(std::move(s));
         }
     }
-    if (!split.empty() && !any_index) {
-        throw UsageError("--split needs a sweep's output folder: its index says which traffic seeds each split holds");
-    }
-    if (scores.empty()) throw UsageError(fmt::format("no dataset to score in split '{}'", split));
+    if (scores.empty()) throw UsageError(fmt::format("no dataset of split '{}' to score", split));
     return scores;
 }
 

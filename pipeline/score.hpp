@@ -143,7 +143,9 @@ Score score_dataset(const std::filesystem::path& path, const RewardWeights& weig
 // its order, shown by their paths relative to the folder, with their traces'
 // file names and splits); `split` keeps one split of the folders' datasets.
 // Each dataset is read in a child process (damaged HDF5 can crash the
-// library). davn::UsageError for a split no folder has, or no dataset.
+// library). A sweep's index.json stands for its folder. davn::UsageError
+// for a split a folder lacks or with a dataset file; davn::Error for an
+// index that lists no dataset.
 std::vector<Score> score_inputs(const std::vector<std::string>& inputs, const std::string& split,
                                 const RewardWeights& weights);
 

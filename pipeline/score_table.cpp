@@ -93,7 +93,7 @@ std::string resolve_key(const std::string& name, const std::vector<std::string>&
 }
 
 std::string csv_field(const std::string& v) {
-    if (v.find_first_of(",\"\n") == std::string::npos) return v;
+    if (v.find_first_of(",\"\r\n") == std::string::npos) return v;
     std::string out = "\"";
     for (const char c : v) out += c == '"' ? std::string("\"\"") : std::string(1, c);
     return out + "\"";
@@ -189,10 +189,14 @@ std::vector<ScoreGroup> group_scores(std::span<const Score> scores, std::span<co
         g.traffic_seeds.push_back(seed);
         g.rows.push_back(r);
     }
+    // A group is named by the keys given and every other that varies.
+    std::vector<std::string> shown = named;
+    for (const auto& k : varying_parameters(scores))
+        if (!replicate_key(k) && std::find(shown.begin(), shown.end(), k) == shown.end()) shown.push_back(k);
     for (auto& g : groups) {
         if (g.rows.size() < 2) {
             std::string setting;
-            for (const auto& k : named) setting += fmt::format(" {}={}", k, value_of(scores[g.rows.front()], k));
+            for (const auto& k : shown) setting += fmt::format(" {}={}", k, value_of(scores[g.rows.front()], k));
             throw UsageError(fmt::format("cannot give a 95 % interval for{} from {}: it has 1 traffic seed ({}); an "
                                          "interval needs 2 or more",
                                          setting.empty() ? " the group" : setting, scores[g.rows.front()].dataset,
@@ -227,30 +231,32 @@ std::string score_table(std::span<const Score> scores) {
     const auto extra = extra_columns(scores);
     const auto heads = headings(extra);
     std::vector<std::size_t> width(extra.size());
-    std::size_t name_width = 7, source_width = 12, trace_width = 10;
+    std::size_t name_width = 7, source_width = 12;
     for (std::size_t c = 0; c < extra.size(); ++c) width[c] = heads[c].size();
     for (const auto& s : scores) {
         name_width = std::max(name_width, s.dataset.size());
         source_width = std::max(source_width, trajectories_of(s).size());
-        trace_width = std::max(trace_width, trace_of(s).size());
         for (std::size_t c = 0; c < extra.size(); ++c) width[c] = std::max(width[c], value_of(s, extra[c]).size());
     }
-    const auto params = [&](auto&& cell) {
-        std::string out;
-        for (std::size_t c = 0; c < extra.size(); ++c) out += fmt::format(" {:<{}}", cell(c), width[c]);
-        return out;
+    const auto line = [&](const std::string& name, const std::string& demand, const std::string& seed,
+                          const std::string& source, auto&& param, auto&& metric, const std::string& collisions,
+                          const std::string& trace) {
+        std::string l = fmt::format("{:<{}} {:>12} {:>5} {:<{}}", name, name_width, demand, seed, source, source_width);
+        for (std::size_t c = 0; c < extra.size(); ++c) l += fmt::format(" {:<{}}", param(c), width[c]);
+        for (const auto& m : metrics()) l += fmt::format(" {:>10}", metric(m));
+        return l + fmt::format(" {:>6} {}\n", collisions, trace);
     };
-    std::string out = fmt::format("{:<{}} {:>12} {:>5} {:<{}}{} {:>8} {:>8} {:>10} {:>7} {:>10} {:>9} {:>9} {:>6} {}\n",
-                                  "dataset", name_width, "demand", traffic::parameter::seed.heading, "trajectories",
-                                  source_width, params([&](std::size_t c) { return heads[c]; }), "reward", "coverage",
-                                  "delay us", "miss", "kJ/h/UAV", "risky s", "block s", "coll.", "trace");
+    std::string out = line("dataset", "demand", std::string(traffic::parameter::seed.heading), "trajectories",
+                           [&](std::size_t c) { return heads[c]; }, [](const Metric& m) { return std::string(m.heading); },
+                           "coll.", "trace");
     for (const auto& s : scores) {
-        out += fmt::format("{:<{}} {:>12} {:>5} {:<{}}{} {:>8.4f} {:>8.4f} {:>10.3f} {:>7.4f} {:>10.1f} {:>9.3f} {:>9.3f} "
-                           "{:>6} {}\n",
-                           s.dataset, name_width, demand_of(s), seed_of(s), trajectories_of(s), source_width,
-                           params([&](std::size_t c) { return value_of(s, extra[c]); }), s.reward, s.coverage,
-                           s.mean_delay_s * 1e6, s.deadline_miss_share, s.energy_j_per_hour / 1e3, s.mean_risky_time_s,
-                           s.mean_blocking_time_s, s.collisions, trace_of(s));
+        out += line(
+            s.dataset, demand_of(s), seed_of(s), trajectories_of(s), [&](std::size_t c) { return value_of(s, extra[c]); },
+            [&](const Metric& m) {
+                const double v = s.*m.member;
+                return std::isfinite(v) ? fmt::format("{:.{}f}", v * m.table_scale, m.decimals) : std::string("-");
+            },
+            std::to_string(s.collisions), trace_of(s));
     }
     for (const auto& s : scores) {
         if (!s.idle_uavs.empty()) out += fmt::format("note: {}: {}\n", s.dataset, idle_uavs_note(s.idle_uavs));

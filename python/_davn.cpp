@@ -11,6 +11,7 @@
 #include "pipeline/config.hpp"
 #include "pipeline/env.hpp"
 #include "pipeline/score.hpp"
+#include "pipeline/score_fields.hpp"
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -211,6 +212,11 @@ PYBIND11_MODULE(_davn, m) {
         metrics.append(py::make_tuple(std::string(metric.key), std::string(metric.unit), std::string(metric.description)));
     }
     m.attr("metrics") = metrics;  // (key, unit, description) of davn score's metrics
+    py::list fields;
+    for (const auto& f : davn::pipeline::score_fields()) {
+        fields.append(py::make_tuple(std::string(f.key), std::string(f.unit), std::string(f.meaning)));
+    }
+    m.attr("score_fields") = fields;  // (key, unit, meaning) of every key of a score row
     m.def(
         "score",
         [](const std::vector<std::string>& inputs, const std::string& split, double coverage_weight,

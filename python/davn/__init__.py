@@ -31,7 +31,9 @@ def __getattr__(name):
 
         return getattr(env, name)
     if name == "score":
-        from davn.score import score
+        # The function lives in davn.scoring: a submodule named `score` would
+        # replace it as the package's attribute once imported.
+        from davn.scoring import score
 
         return score
     if name == "benchmark":

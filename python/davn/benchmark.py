@@ -16,17 +16,26 @@ velocity scores exactly as the hover baseline does.
 import csv
 import json
 import os
+import shutil
+import tempfile
 
 from davn.trace import open_trace
 
 
+FORMAT = "davn-benchmark/1"
+
+
 def read_task(directory):
-    """DIR/task.json of `davn benchmark make` as a dict."""
+    """DIR/task.json of `davn benchmark make` as a dict; ValueError naming
+    the file for another format."""
     path = os.path.join(os.fspath(directory), "task.json")
     if not os.path.isfile(path):
         raise FileNotFoundError(f"{path}: no task.json; make the benchmark folder with 'davn benchmark make'")
     with open(path) as f:
-        return json.load(f)
+        task = json.load(f)
+    if task.get("format") != FORMAT:
+        raise ValueError(f"{path}: format {task.get('format')!r}; davn.benchmark reads {FORMAT!r}")
+    return task
 
 
 def _episodes(policy, directory):
@@ -74,26 +83,38 @@ def evaluate(policy, directory, name="policy"):
 def write_submission(policy, directory, output):
     """Runs `policy` as evaluate() does and writes the UAVs' positions, one
     OUTPUT/NAME.csv per test trace (docs/PLACEMENT.md's trajectory file),
-    for `davn benchmark score DIR OUTPUT`. Returns the files written."""
+    for `davn benchmark score DIR OUTPUT`. The folder is written under a
+    temporary name and renamed when complete: OUTPUT must not exist yet.
+    Returns the files written."""
     from davn.env import FEATURES
 
-    os.makedirs(output, exist_ok=True)
+    output = os.fspath(output)
+    if os.path.exists(output):
+        raise FileExistsError(f"{output}: exists; write a submission to a new folder")
+    parent = os.path.dirname(os.path.abspath(output))
+    temp = tempfile.mkdtemp(prefix=f".{os.path.basename(output)}.tmp-", dir=parent)
     ix, iy, iz = (FEATURES.index(f) for f in ("x", "y", "z"))
-    files, writer, handle, current = [], None, None, None
+    names, writer, handle, current = [], None, None, None
     try:
         for trace, env, time, obs in _episodes(policy, directory):
             if trace is not current:
                 if handle is not None:
                     handle.close()
                 current = trace
-                files.append(os.path.join(output, trace["name"] + ".csv"))
-                handle = open(files[-1], "w", newline="")
+                names.append(trace["name"] + ".csv")
+                handle = open(os.path.join(temp, names[-1]), "w", newline="")
                 writer = csv.writer(handle)
                 writer.writerow(["time", "uav", "x", "y", "z"])
             for u, row in enumerate(obs["uav"], start=1):
                 # repr: the shortest text that reads back as the same double.
                 writer.writerow([repr(float(time)), u, repr(float(row[ix])), repr(float(row[iy])), repr(float(row[iz]))])
+        if handle is not None:
+            handle.close()
+            handle = None
+        os.rename(temp, output)
     finally:
         if handle is not None:
             handle.close()
-    return files
+        if os.path.isdir(temp):
+            shutil.rmtree(temp)
+    return [os.path.join(output, n) for n in names]

@@ -7,6 +7,7 @@
 #include "tests/support/run.hpp"
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 namespace fs = std::filesystem;
 using davn::test::TempDir;
@@ -48,8 +49,8 @@ TEST_CASE("a task file fixes traffic, split, replay and metric, under a hash of 
     CHECK(t.scenario.empty());  // davn's ring
     CHECK(t.scenario_name == "ring");
     CHECK(t.baselines == std::vector<std::string>{"report", "hover", "random-waypoint", "greedy"});
-    CHECK(t.weights.energy == 0.2);
-    CHECK(t.weights.coverage == 1.0);
+    CHECK_THAT(t.weights.energy, Catch::WithinRel(0.2, 1e-15));
+    CHECK(t.weights.coverage == 1.0);  // the default
     CHECK(t.replay_toml == "seed = 1\n\n[uav]\nrange_m = 300.0\n");  // the seed always, as sweeps write configs
     // The sweep: every split's seeds, the baselines as the grid, the split kept.
     const auto sweep = davn::pipeline::task_sweep_text(t);
@@ -105,6 +106,34 @@ TEST_CASE("task file errors name the file and place", "[pipeline][benchmark]") {
     CHECK_THAT(with("version = 1", "version = 0"), Catch::Contains("'version' must be a whole number >= 1"));
     CHECK_THAT(with("[traffic]", "[traffic]\nscenario = \"nowhere\""),
                Catch::Contains("no scenario 'nowhere': neither a folder beside the task nor one of davn's scenarios"));
-    CHECK_THAT(error_of(dir / "none.toml", ""), Catch::Contains("none.toml"));
+    CHECK_THAT(with("densities", "densites"),
+               Catch::Contains("unknown task key 'traffic.densites' at " + f.string() + ":4:1") &&
+                   Catch::Contains("did you mean 'traffic.densities'?"));
+    CHECK_THAT(with("version = 1", "version = 1\nbaselines = [\"hover\", \"hovr\"]"),
+               Catch::Contains("invalid baseline 'hovr' at " + f.string() + ":3:13") &&
+                   Catch::Contains("did you mean 'hover'?"));
+    CHECK_THAT(with("version = 1", "version = 1\nbaselines = [\"greedy\"]"),
+               Catch::Contains("'baselines' must include \"hover\": the UAVs start at its points"));
+    CHECK_THAT(with("energy_weight = 0.2", "energy_weight = \"0.2\""),
+               Catch::Contains("wrong type for 'metric.energy_weight' at " + f.string() + ":12:17: expected a number"));
+    CHECK_THAT(with("energy_weight = 0.2", "sort = \"coverag\""),
+               Catch::Contains("invalid 'metric.sort' 'coverag': no such metric; did you mean 'coverage'? at " +
+                               f.string() + ":12:8"));
+    CHECK_THAT(with("[traffic]", "[traffic]\nscenario = 5"),
+               Catch::Contains("wrong type for 'traffic.scenario' at " + f.string() + ":4:12: expected a string"));
+    CHECK_THAT(error_of(dir / "empty.toml", ""),
+               Catch::Contains("task " + (dir / "empty.toml").string() + ": 'name' must be a plain name"));
+    CHECK_THROWS_WITH(davn::pipeline::load_task(dir / "none.toml"),
+                      "cannot read task '" + (dir / "none.toml").string() + "': no such file");
     CHECK_THAT(with("name = \"t\"", "name = \"a b\""), Catch::Contains("'name' must be a plain name"));
+}
+
+TEST_CASE("the shipped tasks' hashes are those their boards in docs/BENCHMARK.md name", "[pipeline][benchmark]") {
+    // A task edited without its boards remade fails here: examples/benchmark_boards.sh remakes them.
+    const auto doc = davn::test::read_file(davn::test::source_dir() / "docs/BENCHMARK.md");
+    for (const std::string name : {"ring", "highway"}) {
+        const auto t = davn::pipeline::load_task(davn::test::source_dir() / "data/benchmarks" / (name + ".toml"));
+        INFO(name);
+        CHECK_THAT(doc, Catch::Contains(fmt::format("Task `{}` version {}, sha256 `{}`", name, t.version, t.sha256)));
+    }
 }

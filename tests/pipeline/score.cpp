@@ -76,7 +76,8 @@ TEST_CASE("davn score over a sweep with two seeds and a range grid: sorted rows,
             CHECK(group["n"] == 2);
             CHECK(group["traffic_seeds"] == nlohmann::json::array({3, 4}));
             if (g > 0) CHECK(groups[g - 1]["reward"]["mean"] >= group["reward"]["mean"]);
-            // The rows it stands for, by hand: mean and mean +- t(0.975, 1) * s / sqrt(2), t = 12.7062.
+            // The rows it stands for, by hand: mean and mean +- t(0.975, 1) * s / sqrt(2), where t(0.975, 1) =
+            // tan(0.475 pi) = 12.7062 (the Cauchy quantile, which t with one degree of freedom is).
             std::vector<double> rewards;
             for (const auto& row : rows) {
                 if (row["parameters"]["trajectory.policy"] == group["parameters"]["trajectory.policy"] &&
@@ -98,6 +99,13 @@ TEST_CASE("davn score over a sweep with two seeds and a range grid: sorted rows,
         REQUIRE(r.status == 0);
         CHECK_THAT(r.out, Catch::StartsWith("trajectory.policy,") && Catch::Contains(",n,traffic_seeds,reward_mean,"));
     }
+    SECTION("two sweep folders: each row's path starts with its folder") {
+        r = run_davn({"score", out.string(), (out / "index.json").string(), "--json"});
+        REQUIRE(r.status == 0);
+        const auto both = nlohmann::json::parse(r.out)["scores"];
+        REQUIRE(both.size() == 16);
+        for (const auto& row : both) CHECK_THAT(row["dataset"].get<std::string>(), Catch::StartsWith(out.string() + "/datasets/"));
+    }
     SECTION("--split test keeps the test seed's datasets; one seed has no interval") {
         r = run_davn({"score", out.string(), "--split", "test", "--csv"});
         REQUIRE(r.status == 0);
@@ -108,7 +116,9 @@ TEST_CASE("davn score over a sweep with two seeds and a range grid: sorted rows,
         for (std::size_t i = 1; i < lines.size(); ++i) CHECK_THAT(lines[i], Catch::Contains(",test,policy "));
         r = run_davn({"score", out.string(), "--split", "test", "--by", "policy"});
         CHECK(r.status == 2);
-        CHECK_THAT(r.err, Catch::Contains("it has 1 traffic seed (4); an interval needs 2 or more"));
+        CHECK_THAT(r.err, Catch::Contains("cannot give a 95 % interval for trajectory.policy=") &&
+                              Catch::Contains(" uav.range_m=") &&
+                              Catch::Contains("it has 1 traffic seed (4); an interval needs 2 or more"));
         r = run_davn({"score", out.string(), "--split", "tes"});
         CHECK(r.status == 2);
         CHECK_THAT(r.err, Catch::Contains("invalid --split 'tes': sweep 'cmp' has the splits \"train\" or \"test\"") &&

@@ -40,7 +40,7 @@ std::vector<nlohmann::json> rows() {
 
 bool kind_fits(ScoreKind kind, const nlohmann::json& v) {
     switch (kind) {
-    case ScoreKind::text: return v.is_string() || v.is_null();  // null: an unknown trace name
+    case ScoreKind::text: return v.is_string();
     case ScoreKind::integer: return v.is_number_integer();
     case ScoreKind::number: return v.is_number() || v.is_null();
     case ScoreKind::integers: return v.is_array();
@@ -78,7 +78,9 @@ TEST_CASE("each score field's kind is that of the value score_row writes", "[pip
             const auto key = std::string(f.key);
             if (!row.contains(key)) continue;  // the case above names it
             INFO(key << " = " << row.at(key).dump());
-            CHECK(kind_fits(f.kind, row.at(key)));
+            // A trace's name and a split are null where no sweep gives them.
+            const bool may_be_null = key == "trace" || key == "split";
+            CHECK((kind_fits(f.kind, row.at(key)) || (may_be_null && row.at(key).is_null())));
         }
     }
 }

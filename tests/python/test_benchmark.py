@@ -76,7 +76,8 @@ def test_hover_submission_scores_as_hover_and_evaluate_agrees(davn, bench, hover
     assert {**hover, "name": "hold", "baseline": False} == mine
     # The environment's route gives the same row as the files' route.
     assert evaluated == mine
-    # The interval, by hand: each seed's mean over its two densities, then t(0.975, 1) = 12.7062 over the two seeds.
+    # The interval, by hand: each seed's mean over its two densities, then over the two seeds with
+    # t(0.975, 1) = tan(0.475 pi) = 12.7062 (t with one degree of freedom is the Cauchy distribution).
     rows = json.loads(run([davn, "score", "--json"] + [str(bench / task["baselines"][1]["datasets"][n])
                                                        for n in ("d025-s2", "d075-s2", "d025-s3", "d075-s3")]).stdout)
     per = {r["dataset"]: r["coverage"] for r in rows["scores"]}
@@ -86,7 +87,7 @@ def test_hover_submission_scores_as_hover_and_evaluate_agrees(davn, bench, hover
     half = 12.7062 * np.std(seeds, ddof=1) / np.sqrt(2)
     assert mine["coverage"]["high"] - mine["coverage"]["mean"] == pytest.approx(half, rel=1e-4, abs=1e-12)
     md = score(davn, bench, sub).stdout
-    assert md.startswith(f"Task `ring-quick` version 1, sha256 `{task['sha256']}`; davn ")
+    assert md.startswith(f"Task `ring-quick` version 1, sha256 `{task['sha256']}`; baselines made by davn ")
     assert "| **hold** |" in md and "| hover (baseline) |" in md and md.count("\n| ") == 6  # header and 5 rows
 
 
@@ -128,15 +129,26 @@ def test_bad_submissions_are_refused_naming_the_file(davn, bench, hover_submissi
     shutil.copy(good / "d075-s3.csv", sub / "x1-s5.csv")
     refused(f"{sub / 'x1-s5.csv'}: task 'ring-quick' has no test trace 'x1-s5'")
     (sub / "x1-s5.csv").unlink()
-    # Positions for another trace's steps (the first 10 s of one): the replay names the file.
+    # Positions for another trace's steps (the first 10 s of one): the replay names the file and line.
     lines = (good / "d025-s2.csv").read_text().splitlines()
     (sub / "d025-s2.csv").write_text("\n".join(lines[:101]) + "\n")
-    refused("d025-s2.csv")
+    refused("cannot use d025-s2.csv: UAV 1 has no position at step 25 (t = 10 s)")
+    # UAVs that start elsewhere than the task's start positions, or jump.
+    rows = [line.split(",") for line in lines[1:]]
+    moved = [r[:] for r in rows]
+    moved[0][2] = repr(float(moved[0][2]) + 1.0)  # UAV 1 at the first step, 1 m off
+    (sub / "d025-s2.csv").write_text("\n".join([lines[0]] + [",".join(r) for r in moved]) + "\n")
+    refused(f"{sub / 'd025-s2.csv'}: UAV 1 starts at (")
+    jump = [r[:] for r in rows]
+    jump[4 * 10][2] = repr(float(jump[4 * 10][2]) + 50.0)  # UAV 1 at step 10, 50 m off: faster than 5 km/h
+    (sub / "d025-s2.csv").write_text("\n".join([lines[0]] + [",".join(r) for r in jump]) + "\n")
+    refused(f"{sub / 'd025-s2.csv'}: UAV 1 moves 50.000 m across and 0.000 m up or down from step 9 to 10 (t = 4 s)")
     assert score(davn, bench, good).returncode == 0
 
 
 def test_score_as_xarray_matches_davn_score(davn, bench):
     scores = package.score(bench, split="test")
+    assert package.score(bench / "index.json", split="test").equals(scores)  # a second call, by the index
     rows = json.loads(run([davn, "score", str(bench), "--split", "test", "--json", "--sort", "coverage"]).stdout)["scores"]
     assert scores.sizes["dataset"] == 16  # 4 test traces x 4 baselines
     by_path = {r["dataset"]: r for r in rows}

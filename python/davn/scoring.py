@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-"""davn score's table as an xarray.Dataset (docs/PYTHON.md).
+"""davn score's table as an xarray.Dataset (docs/PYTHON.md): davn.score.
 
     scores = davn.score("out/report")              # a sweep folder, its index.json, or datasets
     scores["reward"].sortby(scores["reward"], ascending=False)
@@ -17,8 +17,8 @@ import os
 import numpy as np
 import xarray as xr
 
-# (JSON key, units) of the numbers of a row, besides the parameters.
-_NUMBERS = (("steps", "1"), ("uavs", "1"), ("collisions", "1"))
+# The counts of a row, besides the metrics; units and meanings are the score's (_davn.score_fields).
+_COUNTS = ("steps", "uavs", "collisions")
 
 
 def _inputs(paths_or_index):
@@ -53,13 +53,14 @@ def score(paths_or_index, split=None, reward=None):
             raise ValueError(f"unknown reward weight {key!r}: use {sorted(weights)}")
         weights[key] = float(value)
     rows = json.loads(_davn.score(_inputs(paths_or_index), split or "", weights["coverage"], weights["energy"]))
-    metrics = [m for m in _davn.metrics]
+    fields = {key: (units, meaning) for key, units, meaning in _davn.score_fields}
     data = {}
-    for key, units, description in metrics:
+    for key, units, description in _davn.metrics:
         values = np.array([np.nan if r[key] is None else r[key] for r in rows], dtype=np.float64)
         data[key] = xr.Variable("dataset", values, {"units": units, "long_name": description})
-    for key, units in _NUMBERS:
-        data[key] = xr.Variable("dataset", np.array([r[key] for r in rows]), {"units": units})
+    for key in _COUNTS:
+        units, meaning = fields[key]
+        data[key] = xr.Variable("dataset", np.array([r[key] for r in rows]), {"units": units, "long_name": meaning})
     coords = {"dataset": [r["dataset"] for r in rows],
               "trace": ("dataset", np.array([r["trace"] or "" for r in rows], dtype=object)),
               "split": ("dataset", np.array([r.get("split") or "" for r in rows], dtype=object)),
