@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "common/files.hpp"
 #include "pipeline/config.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,8 +37,19 @@ pipeline::Config effective_config(const std::string& file, const std::vector<std
                                   std::optional<std::uint64_t> seed, const std::string& trajectories = {});
 
 // For a flag that keeps an existing output (a sweep's store names its
-// outputs by what they come from): true when `path` exists, logged as
-// "KEEPING 'PATH'". `flag` and --force contradict each other.
-bool keep_existing(const std::string& path, bool force, const char* flag, const char* keeping);
+// outputs by what they come from, and several writers may meet there):
+// takes the output's lock into `lock` (waiting while another writer makes
+// it), then true when `path` exists and `check` accepts it, logged as
+// "KEEPING 'PATH'", with ": another writer made it" when it waited for one
+// or `others_make_it` (a sweep starts such a job only while its output is
+// missing); false with the lock held, for this command to make it.
+// `check` throws davn::Error for an output that is not this job's or is
+// damaged. `flag` and --force contradict each other.
+bool keep_existing(const std::string& path, bool force, const char* flag, const char* keeping,
+                   std::optional<OutputLock>& lock, const std::function<void(const std::string&)>& check,
+                   bool others_make_it = false);
+// The check of a trace or dataset that keep_existing keeps: its layout and
+// structure (davn validate --quick), read in a child process.
+void check_h5_output(const std::string& path);
 
 } // namespace davn::cli

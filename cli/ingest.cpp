@@ -3,8 +3,11 @@
 #include "common/error.hpp"
 #include "common/log.hpp"
 #include "pipeline/ingest.hpp"
+#include "pipeline/isolated.hpp"
+#include "pipeline/validate.hpp"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <memory>
@@ -29,12 +32,38 @@ struct IngestArgs {
 
 } // namespace
 
-bool keep_existing(const std::string& path, bool force, const char* flag, const char* keeping) {
+bool keep_existing(const std::string& path, bool force, const char* flag, const char* keeping,
+                   std::optional<OutputLock>& lock, const std::function<void(const std::string&)>& check,
+                   bool others_make_it) {
     if (force) throw UsageError(fmt::format("{} and --force contradict each other", flag));
     std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) return false;
-    log("{} '{}'", keeping, path);
+    if (const auto parent = std::filesystem::path(path).parent_path(); !parent.empty()) {
+        std::filesystem::create_directories(parent, ec);
+    }
+    bool waited = false;
+    lock.emplace(path, [&] {
+        waited = true;
+        log("davn: waiting for another writer of '{}'", path);
+    });
+    // An empty folder is none: an engine may make a job's folder before the job.
+    if (!std::filesystem::exists(path, ec) || (std::filesystem::is_directory(path, ec) && std::filesystem::is_empty(path, ec)))
+        return false;
+    check(path);
+    log("{} '{}'{}", keeping, path, waited || others_make_it ? ": another writer made it" : "");
+    lock.reset();
     return true;
+}
+
+void check_h5_output(const std::string& path) {
+    const auto r = pipeline::read_isolated_json(path, [&] {
+        const auto report = pipeline::validate_file(path, true);
+        if (report.violations.empty()) return nlohmann::json{{"violation", ""}};
+        const auto& v = report.violations.front();
+        return nlohmann::json{{"violation", fmt::format("{}: {}", v.where, v.what)}};
+    });
+    if (const auto v = r.at("violation").get<std::string>(); !v.empty()) {
+        throw Error(fmt::format("'{}' exists but is not sound ({}); remove it to make it again", path, v));
+    }
 }
 
 void add_ingest(CLI::App& app) {
@@ -64,7 +93,10 @@ void add_ingest(CLI::App& app) {
         ->capture_default_str();
     sub->callback([args] {
         namespace fs = std::filesystem;
-        if (args->if_missing && keep_existing(args->out, args->force, "--if-missing", "davn ingest: keeping")) return;
+        std::optional<OutputLock> lock;
+        if (args->if_missing &&
+            keep_existing(args->out, args->force, "--if-missing", "davn ingest: keeping", lock, check_h5_output))
+            return;
         pipeline::IngestOptions o;
         if (fs::is_directory(args->input)) {
             if (!args->collisions.empty() || !args->emergency_types.empty() || !args->net.empty())

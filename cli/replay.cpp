@@ -21,6 +21,7 @@ struct ReplayArgs {
     bool per_vehicle = false;
     bool force = false;
     bool quiet = false;
+    bool if_missing = false;
 };
 
 } // namespace
@@ -56,8 +57,15 @@ void add_replay(CLI::App& app) {
                     "docs/PLACEMENT.md) instead of the config's trajectory.policy; it sets the UAV count");
     sub->add_flag("--per-vehicle", a->per_vehicle, "also store serving UAV, SINR, rate and delay per trace record");
     sub->add_flag("--force", a->force, "replace an existing output");
+    sub->add_flag("--if-missing", a->if_missing,
+                  "keep an existing output (a sweep's store names datasets by what makes them), waiting while "
+                  "another writer makes it; not with --force");
     sub->add_flag("-q,--quiet", a->quiet, "no progress output");
     sub->callback([a] {
+        std::optional<OutputLock> lock;
+        if (a->if_missing &&
+            keep_existing(a->output, a->force, "--if-missing", "davn replay: keeping", lock, check_h5_output, true))
+            return;
         pipeline::ReplayOptions opt;
         opt.trace = a->trace;
         opt.output = a->output;

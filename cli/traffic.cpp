@@ -4,6 +4,7 @@
 #include "common/log.hpp"
 #include "common/text.hpp"
 #include "pipeline/traffic.hpp"
+#include "traffic/manifest.hpp"
 #include "traffic/parameters.hpp"
 #include "traffic/scenario.hpp"
 
@@ -35,6 +36,7 @@ struct TrafficArgs {
     std::string expect_scenario;
     std::string trace;
     std::string trace_if_missing;
+    bool if_missing = false;
 
     std::vector<std::string> given() const {
         std::vector<std::string> names;
@@ -68,6 +70,26 @@ std::vector<std::string> command_line() {
         words.push_back(word);
     }
     return words;
+}
+
+} // namespace
+
+namespace {
+
+// A run folder found in place of a --if-missing job's output must be this
+// job's run: its manifest ok and of the same inputs (as the plan expects
+// them: SUMO's version and the scenario's hash, when given).
+void check_run(const std::string& dir, const traffic::RunOptions& run) {
+    const auto m = traffic::read_manifest(dir);
+    traffic::RunInputs expected = m.inputs;
+    expected.parameters = run.parameters;
+    if (!run.expect_sumo_version.empty()) expected.sumo_version = run.expect_sumo_version;
+    if (!run.expect_scenario_sha256.empty()) expected.scenario_sha256 = run.expect_scenario_sha256;
+    if (traffic::job_key(expected) != m.job) {
+        throw Error(fmt::format("'{}' holds another run (its manifest's job key is {}, this one's {}); remove it to "
+                                "make this one",
+                                dir, m.job, traffic::job_key(expected)));
+    }
 }
 
 } // namespace
@@ -106,6 +128,9 @@ void add_traffic(CLI::App& app) {
                     "also make the trace of the run (.h5) from SUMO's FCD as it is written: the trace `davn "
                     "ingest RUN_DIR` would make, ready when SUMO ends (--force replaces it too)");
 
+    sub->add_flag("--if-missing", args->if_missing,
+                  "keep RUN_DIR when it holds this run already (its manifest says so), waiting while another "
+                  "writer makes it (a sweep's store); not with --force");
     sub->add_option("--trace-if-missing", args->trace_if_missing,
                     "as --trace, unless the file exists: then it is kept (a sweep's store, whose traces are named "
                     "by the run they come from); not with --force")
@@ -122,8 +147,17 @@ void add_traffic(CLI::App& app) {
         o.run.expect_sumo_version = args->expect_sumo;
         o.run.expect_scenario_sha256 = args->expect_scenario;
         o.run.command_line = command_line();
+        // The run folder's lock before the trace's, always in this order (an ingest locks only the trace).
+        std::optional<OutputLock> run_lock, trace_lock;
+        if (args->if_missing &&
+            keep_existing(args->out, args->force, "--if-missing", "davn traffic: keeping", run_lock,
+                          [&](const std::string& dir) { check_run(dir, o.run); }, true)) {
+            // The chain's ingest makes the trace from the run if it is missing.
+            return;
+        }
         if (!args->trace_if_missing.empty() &&
-            !keep_existing(args->trace_if_missing, args->force, "--trace-if-missing", "davn traffic: keeping the trace"))
+            !keep_existing(args->trace_if_missing, args->force, "--trace-if-missing", "davn traffic: keeping the trace",
+                           trace_lock, check_h5_output))
             args->trace = args->trace_if_missing;
         o.trace = args->trace;
         const auto result = pipeline::run_traffic(o);

@@ -2,6 +2,7 @@
 #include "common/files.hpp"
 
 #include "common/error.hpp"
+#include "common/log.hpp"
 
 #include <fmt/format.h>
 
@@ -11,10 +12,14 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <sstream>
 #include <random>
 #include <system_error>
 #include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -32,6 +37,62 @@ fs::path temp_sibling(const fs::path& target) {
     const auto tag = fmt::format(".{}.tmp-{}-{}-{:08x}", target.filename().string(), host_name(),
                                  static_cast<long>(::getpid()), rd());
     return target.parent_path() / tag;
+}
+
+fs::path lock_path(const fs::path& target) {
+    return target.parent_path() / fmt::format(".{}.lock", target.filename().string());
+}
+
+// The locks this process holds, by lock file: its descriptor and how many
+// OutputLocks share it (a command may lock an output it then writes).
+struct HeldLock {
+    int fd = -1;
+    int count = 0;
+};
+std::mutex held_mutex;
+std::map<fs::path, HeldLock>& held_locks() {
+    static std::map<fs::path, HeldLock> held;
+    return held;
+}
+
+// Locks `path` (creating it) and returns its descriptor, or -1 when `wait`
+// is false and another holds it. The file may be removed by a holder that
+// releases it between our open and our lock: then the lock is on a name
+// no one else sees, and we take the new file's instead.
+int lock_file(const fs::path& path, bool wait, const std::function<void()>& waiting) {
+    bool said = false;
+    for (;;) {
+        const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+        if (fd < 0) throw Error(fmt::format("cannot open the lock '{}': {}", path.string(), std::strerror(errno)));
+        if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+            if (errno != EWOULDBLOCK || !wait) {
+                const int e = errno;
+                ::close(fd);
+                if (e == EWOULDBLOCK) return -1;
+                throw Error(fmt::format("cannot lock '{}': {}", path.string(), std::strerror(e)));
+            }
+            if (!said && waiting) waiting();
+            said = true;
+            int r;
+            while ((r = ::flock(fd, LOCK_EX)) != 0 && errno == EINTR) {}
+            if (r != 0) {
+                const int e = errno;
+                ::close(fd);
+                throw Error(fmt::format("cannot lock '{}': {}", path.string(), std::strerror(e)));
+            }
+        }
+        struct stat locked {}, named {};
+        if (::fstat(fd, &locked) == 0 && ::stat(path.c_str(), &named) == 0 && locked.st_ino == named.st_ino &&
+            locked.st_dev == named.st_dev)
+            return fd;
+        ::close(fd);  // released and removed meanwhile: lock the file that has the name now
+    }
+}
+
+// Removes the lock file while still holding it, then releases it.
+void unlock_file(const fs::path& path, int fd) {
+    ::unlink(path.c_str());
+    ::close(fd);
 }
 
 // The newest modification time of a file, or of anything in a folder.
@@ -53,28 +114,43 @@ fs::file_time_type last_change(const fs::path& p) {
     return newest;
 }
 
-// Whether PID is a process that has ended but not been reaped: a zombie
-// answers kill(pid, 0) though it writes nothing, and a killed job's parent
-// or init may take a while to reap it.
-bool zombie(long pid) {
-    std::ifstream in(fmt::format("/proc/{}/stat", pid));
-    std::string stat;
-    std::getline(in, stat);
-    const auto close = stat.rfind(')');  // "PID (COMM) STATE ...": COMM may hold anything
-    return close != std::string::npos && close + 2 < stat.size() &&
-           (stat[close + 2] == 'Z' || stat[close + 2] == 'X');
-}
-
-// Whether PID runs a davn here (not another program that reused the number).
-bool davn_runs(long pid) {
-    if (zombie(pid)) return false;
-    std::error_code ec;
-    const auto exe = fs::read_symlink(fmt::format("/proc/{}/exe", pid), ec);
-    if (!ec) return exe.filename().string().starts_with("davn");
-    return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;  // not ours to read: trust the PID
-}
-
 } // namespace
+
+OutputLock::OutputLock(fs::path target, const std::function<void()>& waiting)
+    : m_target(lock_path(target.filename().empty() ? target.parent_path() : target)) {
+    {
+        std::lock_guard guard(held_mutex);
+        if (auto it = held_locks().find(m_target); it != held_locks().end()) {
+            ++it->second.count;
+            return;
+        }
+    }
+    const int fd = lock_file(m_target, true, waiting);
+    std::lock_guard guard(held_mutex);
+    held_locks()[m_target] = {fd, 1};
+}
+
+OutputLock::~OutputLock() {
+    std::lock_guard guard(held_mutex);
+    auto it = held_locks().find(m_target);
+    if (it == held_locks().end() || --it->second.count > 0) return;
+    unlock_file(m_target, it->second.fd);
+    held_locks().erase(it);
+}
+
+bool OutputLock::held(const fs::path& target) {
+    const auto path = lock_path(target.filename().empty() ? target.parent_path() : target);
+    {
+        std::lock_guard guard(held_mutex);
+        if (held_locks().contains(path)) return true;
+    }
+    std::error_code ec;
+    if (!fs::exists(path, ec)) return false;  // no writer has it: each removes it when done
+    const int fd = lock_file(path, false, {});
+    if (fd < 0) return true;
+    unlock_file(path, fd);
+    return false;
+}
 
 AtomicOutput::AtomicOutput(fs::path target, bool force, Kind kind)
     : m_target(std::move(target)), m_kind(kind), m_force(force) {
@@ -82,16 +158,17 @@ AtomicOutput::AtomicOutput(fs::path target, bool force, Kind kind)
         m_target = m_target.parent_path();
     }
     std::error_code ec;
+    const auto parent_dir = m_target.parent_path().empty() ? fs::path(".") : m_target.parent_path();
+    if (!fs::is_directory(parent_dir, ec)) {
+        throw Error(fmt::format("cannot write '{}': folder '{}' does not exist", m_target.string(), parent_dir.string()));
+    }
+    // Before looking at the target: another writer may be making it.
+    m_lock.emplace(m_target, [&] { log_line(fmt::format("davn: waiting for another writer of '{}'", m_target.string())); });
     // An empty folder holds nothing to lose (an engine may make it before
     // the job that fills it): rename() replaces it.
     const bool empty_folder = m_kind == Kind::directory && fs::is_directory(m_target, ec) && fs::is_empty(m_target, ec);
     if (fs::exists(m_target, ec) && !m_force && !empty_folder) {
         throw Error(fmt::format("'{}' exists; use --force to replace it", m_target.string()));
-    }
-    const auto parent = m_target.parent_path().empty() ? fs::path(".") : m_target.parent_path();
-    if (!fs::is_directory(parent, ec)) {
-        throw Error(fmt::format("cannot write '{}': folder '{}' does not exist",
-                                m_target.string(), parent.string()));
     }
     m_temp = temp_sibling(m_target);
     if (m_kind == Kind::directory) {
@@ -106,6 +183,7 @@ AtomicOutput::~AtomicOutput() {
         std::error_code ec;
         fs::remove_all(m_temp, ec);
     }
+    m_lock.reset();  // after the temporary is gone: a held lock marks a live temporary
 }
 
 namespace {
@@ -141,9 +219,10 @@ void AtomicOutput::commit() {
     }
     if (std::rename(m_temp.c_str(), m_target.c_str()) != 0) {
         const int e = errno;
-        throw Error(fmt::format("cannot rename '{}' to '{}': {}{}", m_temp.string(), m_target.string(),
-                                std::strerror(e),
-                                e == ENOTEMPTY || e == EEXIST ? " (another writer made it meanwhile)" : ""));
+        const auto text = fmt::format("cannot rename '{}' to '{}': {}", m_temp.string(), m_target.string(),
+                                      std::strerror(e));
+        if (e == ENOTEMPTY || e == EEXIST) throw MadeMeanwhile(text + " (another writer made it meanwhile)");
+        throw Error(text);
     }
     m_done = true;
     sync_path(m_target.parent_path().empty() ? fs::path(".") : m_target.parent_path());
@@ -199,16 +278,17 @@ std::vector<Temporary> temporaries_in(const fs::path& folder, std::chrono::secon
         } catch (const std::exception&) {
             continue;
         }
-        if (t.host == here) {
-            t.alive = davn_runs(t.pid);
-            if (!t.alive) t.why_stale = fmt::format("process {} on {} is gone", t.pid, t.host);
-        } else {
+        // Its writer holds the output's lock while it lives (PIDs are reused: they prove nothing).
+        t.alive = OutputLock::held(t.target);
+        if (!t.alive && t.host != here) {
             const auto idle = fs::file_time_type::clock::now() - last_change(t.path);
             t.alive = idle < max_age;
             if (!t.alive) {
-                t.why_stale = fmt::format("untouched for {} h, written on host {}",
+                t.why_stale = fmt::format("untouched for {} h, written on host {}, and unlocked",
                                           std::chrono::duration_cast<std::chrono::hours>(idle).count(), t.host);
             }
+        } else if (!t.alive) {
+            t.why_stale = fmt::format("its writer, process {} on {}, holds no lock on it: it is gone", t.pid, t.host);
         }
         out.push_back(std::move(t));
     }

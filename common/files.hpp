@@ -1,8 +1,12 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "common/error.hpp"
+
 #include <chrono>
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -10,10 +14,35 @@
 // Files: outputs written atomically, and whole-file reads and writes.
 namespace davn {
 
+// The lock of one output while it is made: an exclusive flock(2) on a
+// sibling ".NAME.lock", held by the writer from before it looks at the
+// output until after it committed or gave up, and released by the kernel
+// when the writer dies, so a killed writer never blocks anyone. Two writers
+// of one output never make it at once where locks are honoured (any local
+// file system; NFS with its lock manager, docs/JOBS.md). A process may take
+// the lock of an output it holds again (the count goes up). The lock file
+// is removed when the lock is released.
+class OutputLock {
+public:
+    // Waits for the lock; `waiting` is called once first if another writer holds it.
+    explicit OutputLock(std::filesystem::path target, const std::function<void()>& waiting = {});
+    ~OutputLock();
+    OutputLock(const OutputLock&) = delete;
+    OutputLock& operator=(const OutputLock&) = delete;
+
+    // Whether some writer (this process included) holds the lock of `target` now.
+    static bool held(const std::filesystem::path& target);
+
+private:
+    std::filesystem::path m_target;
+};
+
 // A file or folder written under a temporary sibling name and renamed to its
 // final name only by commit(), so a failed or killed run never leaves a
 // half-written output under the final name. Without commit() the temporary
-// is removed on destruction.
+// is removed on destruction. It holds the output's OutputLock for its life:
+// a second writer of the same output waits (saying so on stderr) until the
+// first has committed or given up, then finds its output, or makes it.
 class AtomicOutput {
 public:
     enum class Kind { file, directory };
@@ -35,10 +64,18 @@ public:
 
 private:
     std::filesystem::path m_target;
+    std::optional<OutputLock> m_lock;
     std::filesystem::path m_temp;
     Kind m_kind;
     bool m_force;
     bool m_done = false;
+};
+
+// A folder another writer committed between this writer's look and its
+// rename (where locks are not honoured): what it made is there.
+class MadeMeanwhile : public Error {
+public:
+    using Error::Error;
 };
 
 // The whole content of a file; davn::Error naming it when it cannot be read.
@@ -67,10 +104,10 @@ struct Temporary {
     std::string why_stale;    // "process 123 on h is gone", "untouched for 26 h on host h"
 };
 
-// The temporaries in `folder` (not below it). A writer on this host is
-// alive while its PID runs davn; on another host (a shared filesystem) the
-// PID says nothing here, so a temporary counts as alive until nothing in it
-// changed for `max_age`.
+// The temporaries in `folder` (not below it). A temporary is alive while
+// its output's OutputLock is held: its writer runs. One written on another
+// host (a shared file system, whose locks may not be honoured here) also
+// counts as alive until nothing in it changed for `max_age`.
 std::vector<Temporary> temporaries_in(const std::filesystem::path& folder, std::chrono::seconds max_age);
 
 // This machine's host name, as temporaries record it.

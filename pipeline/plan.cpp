@@ -297,7 +297,7 @@ PlanStatus plan_status(const fs::path& output_dir, const SweepPlan& plan) {
         if (fs::exists(output_dir / job.done_marker(), ec)) {
             f = Found::done;
             ++s.done;
-        } else if (live.contains(output.lexically_normal())) {
+        } else if (live.contains(output.lexically_normal()) || OutputLock::held(output)) {
             f = Found::running;
             ++s.running;
         } else if (fs::exists(output_dir / job.log(), ec)) {

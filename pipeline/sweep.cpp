@@ -471,7 +471,7 @@ void plan_chain(const SweepSpec& spec, const traffic::Parameters& parameters, co
     for (auto& a : traffic::command_args(parameters)) run.args.push_back(std::move(a));
     if (!plan.scenario.empty()) run.args.insert(run.args.end(), {"--scenario", plan.scenario.string()});
     run.args.insert(run.args.end(), {"--expect-sumo", plan.sumo_version, "--expect-scenario", plan.scenario_sha256, "-o",
-                                     run.output.string()});
+                                     run.output.string(), "--if-missing"});
     // The trace is content-addressed: one present under its name is this run's.
     const auto ingest_key = sha256_hex(fmt::format("ingest\n{}\ncontent hash {}\n{}\n", formats::trace_layout,
                                                    formats::content_hash_version, run.key));
@@ -504,8 +504,9 @@ void plan_chain(const SweepSpec& spec, const traffic::Parameters& parameters, co
                                        formats::dataset_layout, ingest.key, spec.per_vehicle, replay.text));
         r.group = run.group;
         r.output = in_store(store, fs::path("datasets") / (short_digest(r.key) + ".h5"));
+        // --if-missing: another sweep on the store may make the same dataset meanwhile.
         r.args = {"replay", ingest.output.string(), "--config", replay.config_file.string(), "-o",
-                  r.output.string(), "--quiet"};
+                  r.output.string(), "--quiet", "--if-missing"};
         if (spec.per_vehicle) {
             r.args.push_back("--per-vehicle");
         }
@@ -617,6 +618,7 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepPlan& plan, const fs::p
 
     Progress progress(fmt::format("sweep {}", spec.name), static_cast<double>(to_run), "jobs");
     std::size_t finished = 0;
+    std::vector<bool> made_by_another(plan.jobs.size(), false);
     const auto state = run_graph(graph, parallel, [&](std::size_t i, const ExitStatus& status) {
         const auto& job = plan.jobs[i];
         std::error_code ec;
@@ -624,13 +626,17 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepPlan& plan, const fs::p
         if (!ok) {
             log("sweep: {} failed ({}); log {}:\n{}", job.label, status.text(), (out / job.log()).string(),
                 log_tail(out / job.log(), 5));
+        } else {
+            // The job found its output made meanwhile by another writer of the store (keep_existing says so).
+            for (const auto& line : last_lines(out / job.log(), 3))
+                if (line.ends_with(": another writer made it")) made_by_another[i] = true;
         }
         if (show_progress) progress.update(static_cast<double>(++finished));
         return ok;
     });
     for (std::size_t i = 0; i < state.size(); ++i) {
         if (graph[i].done) continue;
-        if (state[i] == JobState::ok) ++summary.ran;
+        if (state[i] == JobState::ok) ++(made_by_another[i] ? summary.reused : summary.ran);
         else if (state[i] == JobState::failed) ++summary.failed;
         else if (state[i] == JobState::skipped) ++summary.skipped;
     }

@@ -6,10 +6,15 @@
 
 #include <catch2/catch.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <fstream>
 #include <string>
 #include <thread>
+
+#include <csignal>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 using davn::AtomicOutput;
@@ -95,29 +100,91 @@ TEST_CASE("atomic output into a missing folder is an error naming it", "[common]
                       "cannot write '/nonexistent/dir/out.h5': folder '/nonexistent/dir' does not exist");
 }
 
-TEST_CASE("a temporary of a writer that ended but is not reaped yet is stale", "[common][atomic]") {
-    // A job killed with its sweep stays a zombie until init reaps it; it
-    // answers kill(pid, 0), but writes nothing any more.
-    davn::Command c;
-    c.program = davn::find_program("sh");
-    c.args = {"-c", "exit 0"};
-    auto child = davn::Process::start(c);
-    const auto pid = static_cast<long>(child.pid());
-    const auto state = [&] {
-        std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
-        std::string stat;
-        std::getline(in, stat);
-        const auto close = stat.rfind(')');
-        return close == std::string::npos || close + 2 >= stat.size() ? '?' : stat[close + 2];
-    };
-    for (int i = 0; i < 500 && state() != 'Z'; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    REQUIRE(state() == 'Z');  // ended, not yet waited for
+namespace {
+
+// A child process that holds the lock of `target` until it is killed; returns its PID once it holds it.
+pid_t lock_holder(const fs::path& target) {
+    int ready[2];
+    REQUIRE(::pipe(ready) == 0);
+    const pid_t pid = ::fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+        davn::OutputLock lock(target);
+        (void)!::write(ready[1], "1", 1);
+        for (;;) ::pause();
+    }
+    ::close(ready[1]);
+    char c = 0;
+    REQUIRE(::read(ready[0], &c, 1) == 1);
+    ::close(ready[0]);
+    return pid;
+}
+
+void kill_and_reap(pid_t pid) {
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+}
+
+} // namespace
+
+TEST_CASE("a temporary is alive while its writer holds the output's lock, whatever its PID", "[common][atomic][lock]") {
     davn::test::TempDir dir;
-    const auto name = ".out.h5.tmp-" + davn::host_name() + "-" + std::to_string(pid) + "-0000abcd";
+    const auto target = dir / "out.h5";
+    const auto holder = lock_holder(target);
+    // Its name may carry any PID: a live one of another program (this test's), as after PID reuse.
+    const auto name = ".out.h5.tmp-" + davn::host_name() + "-" + std::to_string(::getpid()) + "-0000abcd";
     davn::test::write_file(dir / name, "");
-    const auto found = davn::temporaries_in(dir.path(), std::chrono::hours(6));
+    auto found = davn::temporaries_in(dir.path(), std::chrono::hours(6));
+    REQUIRE(found.size() == 1);
+    CHECK(found[0].alive);
+    CHECK(davn::OutputLock::held(target));
+    // Killed: the kernel releases the lock, and the temporary is stale though its PID runs.
+    kill_and_reap(holder);
+    found = davn::temporaries_in(dir.path(), std::chrono::hours(6));
     REQUIRE(found.size() == 1);
     CHECK_FALSE(found[0].alive);
-    CHECK(found[0].why_stale == "process " + std::to_string(pid) + " on " + davn::host_name() + " is gone");
-    CHECK(child.wait().ok());
+    CHECK(found[0].why_stale == "its writer, process " + std::to_string(::getpid()) + " on " + davn::host_name() +
+                                    ", holds no lock on it: it is gone");
+    CHECK_FALSE(fs::exists(dir / ".out.h5.lock"));  // the killed writer's lock file, removed by the look
+}
+
+TEST_CASE("an output's lock: a second writer waits for the first, which may be killed", "[common][atomic][lock]") {
+    davn::test::TempDir dir;
+    const auto target = dir / "run";
+    const auto holder = lock_holder(target);
+    std::atomic<bool> waiting{false}, got{false};
+    std::thread second([&] {
+        davn::OutputLock lock(target, [&] { waiting = true; });
+        got = true;
+    });
+    for (int i = 0; i < 500 && !waiting; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    CHECK(waiting);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    CHECK_FALSE(got);  // still the first writer's
+    kill_and_reap(holder);
+    second.join();
+    CHECK(got);
+    // Released on destruction, its file removed; a process may take its own lock again.
+    CHECK_FALSE(davn::OutputLock::held(target));
+    CHECK_FALSE(fs::exists(dir / ".run.lock"));
+    {
+        davn::OutputLock a(target), b(target);
+        CHECK(davn::OutputLock::held(target));
+        CHECK(fs::exists(dir / ".run.lock"));
+    }
+    CHECK_FALSE(fs::exists(dir / ".run.lock"));
+}
+
+TEST_CASE("an atomic output holds its target's lock until it is committed", "[common][atomic][lock]") {
+    davn::test::TempDir dir;
+    {
+        AtomicOutput out(dir / "x.txt", false);
+        CHECK(davn::OutputLock::held(dir / "x.txt"));
+        davn::test::write_file(out.temp_path(), "x");
+        out.commit();
+    }
+    CHECK_FALSE(davn::OutputLock::held(dir / "x.txt"));
+    CHECK(davn::test::read_file(dir / "x.txt") == "x");
+    CHECK_FALSE(fs::exists(dir / ".x.txt.lock"));
 }
