@@ -160,7 +160,17 @@ void add_traffic(CLI::App& app) {
                            trace_lock, check_h5_output))
             args->trace = args->trace_if_missing;
         o.trace = args->trace;
-        const auto result = pipeline::run_traffic(o);
+        std::optional<pipeline::TrafficResult> made;
+        try {
+            made = pipeline::run_traffic(o);
+        } catch (const MadeMeanwhile&) {
+            // Where locks are not honoured, another writer may commit first: its run is this job's.
+            if (!args->if_missing) throw;
+            check_run(args->out, o.run);
+            log("davn traffic: keeping '{}': another writer made it", args->out);
+            return;
+        }
+        const auto& result = *made;
         const auto& r = result.run;
         if (!r.ok) {
             log("davn traffic: the run failed: {}", r.failure);
