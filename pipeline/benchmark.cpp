@@ -24,6 +24,8 @@
 #include <set>
 #include <sstream>
 
+#include <unistd.h>
+
 namespace davn::pipeline {
 
 namespace fs = std::filesystem;
@@ -556,7 +558,9 @@ std::vector<Score> score_submission(const TaskRecord& task, const fs::path& subm
     const auto tests = task.test_traces();
     const auto config = load_config(task.dir / task.config);
     // The replays' datasets are scratch: only their scores stay.
-    const AtomicOutput scratch(fs::temp_directory_path() / "davn-benchmark-score", true, AtomicOutput::Kind::directory);
+    // Named by this process: another scoring at the same time has its own, and no lock to wait for.
+    const AtomicOutput scratch(fs::temp_directory_path() / fmt::format("davn-benchmark-score-{}", ::getpid()), true,
+                               AtomicOutput::Kind::directory);
     std::vector<Score> out;
     for (std::size_t i = 0; i < files.size(); ++i) {
         ReplayOptions opt;

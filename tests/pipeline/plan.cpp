@@ -243,8 +243,9 @@ TEST_CASE("temporaries of killed jobs are removed, live ones are kept", "[pipeli
     const auto run = fs::path(plan["jobs"][0]["outputs"][0].get<std::string>());
     const auto host = davn::host_name();
 
-    // A process that is gone on this host; a davn that runs (this test's own
-    // davn child); another host's, old and recent.
+    // A writer that is gone on this host (no one holds its output's lock);
+    // a davn that runs (this test's own davn child, which holds it);
+    // another host's, old and recent.
     const auto gone = out / "runs" / fmt::format(".{}.tmp-{}-{}-0000abcd", run.filename().string(), host, 999999999);
     const auto trace = fs::path(plan["jobs"][1]["outputs"][0].get<std::string>());
     const auto old = out / "traces" / fmt::format(".{}.tmp-elsewhere-12-0000abcd", trace.filename().string());
@@ -258,7 +259,8 @@ TEST_CASE("temporaries of killed jobs are removed, live ones are kept", "[pipeli
     const auto r = run_davn({"sweep", (out / "jobs.json").string(), "--status"});
     INFO(r.err);
     REQUIRE(r.status == 0);
-    CHECK_THAT(r.err, Catch::Contains(fmt::format("removed the stale temporary {} (process 999999999 on {} is gone)",
+    CHECK_THAT(r.err, Catch::Contains(fmt::format("removed the stale temporary {} (its writer, process 999999999 on "
+                                                  "{}, holds no lock on it: it is gone)",
                                                   gone.string(), host)));
     CHECK_THAT(r.err, Catch::Contains("untouched for 7 h, written on host elsewhere"));
     CHECK_FALSE(fs::exists(gone));
