@@ -558,6 +558,11 @@ std::vector<Score> score_submission(const TaskRecord& task, const fs::path& subm
     const auto tests = task.test_traces();
     const auto config = load_config(task.dir / task.config);
     // The replays' datasets are scratch: only their scores stay.
+    // What killed scorings left: their scratch folders, whose locks no one holds.
+    for (const auto& t : temporaries_in(fs::temp_directory_path(), std::chrono::hours(6))) {
+        std::error_code ec;
+        if (!t.alive && t.target.filename().string().starts_with("davn-benchmark-score-")) fs::remove_all(t.path, ec);
+    }
     // Named by this process: another scoring at the same time has its own, and no lock to wait for.
     const AtomicOutput scratch(fs::temp_directory_path() / fmt::format("davn-benchmark-score-{}", ::getpid()), true,
                                AtomicOutput::Kind::directory);
