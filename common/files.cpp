@@ -39,7 +39,11 @@ fs::path temp_sibling(const fs::path& target) {
     return target.parent_path() / tag;
 }
 
-fs::path lock_path(const fs::path& target) {
+// The lock file of an output, as one absolute name: however a command
+// spells the path ("runs/K", "./runs/K/"), a process finds the lock it holds.
+fs::path lock_path(fs::path target) {
+    target = fs::absolute(target).lexically_normal();
+    if (target.filename().empty()) target = target.parent_path();
     return target.parent_path() / fmt::format(".{}.lock", target.filename().string());
 }
 
@@ -117,7 +121,7 @@ fs::file_time_type last_change(const fs::path& p) {
 } // namespace
 
 OutputLock::OutputLock(fs::path target, const std::function<void()>& waiting)
-    : m_target(lock_path(target.filename().empty() ? target.parent_path() : target)) {
+    : m_target(lock_path(std::move(target))) {
     {
         std::lock_guard guard(held_mutex);
         if (auto it = held_locks().find(m_target); it != held_locks().end()) {
@@ -139,7 +143,7 @@ OutputLock::~OutputLock() {
 }
 
 bool OutputLock::held(const fs::path& target) {
-    const auto path = lock_path(target.filename().empty() ? target.parent_path() : target);
+    const auto path = lock_path(target);
     {
         std::lock_guard guard(held_mutex);
         if (held_locks().contains(path)) return true;
@@ -293,6 +297,19 @@ std::vector<Temporary> temporaries_in(const fs::path& folder, std::chrono::secon
         out.push_back(std::move(t));
     }
     std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.path < b.path; });
+    return out;
+}
+
+std::vector<fs::path> remove_stale_locks(const fs::path& folder) {
+    std::vector<fs::path> out;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(folder, ec)) {
+        const auto name = e.path().filename().string();
+        if (name.size() < 7 || name[0] != '.' || !name.ends_with(".lock")) continue;
+        const auto target = folder / name.substr(1, name.size() - 6);
+        if (!OutputLock::held(target)) out.push_back(target);  // held() removes a lock no one holds
+    }
+    std::sort(out.begin(), out.end());
     return out;
 }
 

@@ -110,6 +110,11 @@ struct Temporary {
 // counts as alive until nothing in it changed for `max_age`.
 std::vector<Temporary> temporaries_in(const std::filesystem::path& folder, std::chrono::seconds max_age);
 
+// Removes the lock files in `folder` (not below it) that no writer holds:
+// those of writers killed between their commit and their release. Returns
+// the outputs they were for.
+std::vector<std::filesystem::path> remove_stale_locks(const std::filesystem::path& folder);
+
 // This machine's host name, as temporaries record it.
 std::string host_name();
 

@@ -278,6 +278,7 @@ PlanStatus plan_status(const fs::path& output_dir, const SweepPlan& plan) {
     std::vector<fs::path> folders{output_dir, output_dir / "sweep", output_dir / "slurm"};
     for (const char* f : store_folders) folders.push_back(store / f);
     for (const auto& folder : folders) {
+        remove_stale_locks(folder);  // a killed writer's, after its commit: nothing to say
         for (const auto& t : temporaries_in(folder, stale_after)) {
             if (t.alive) {
                 live[t.target.lexically_normal()] = true;

@@ -147,6 +147,13 @@ TEST_CASE("a temporary is alive while its writer holds the output's lock, whatev
     CHECK(found[0].why_stale == "its writer, process " + std::to_string(::getpid()) + " on " + davn::host_name() +
                                     ", holds no lock on it: it is gone");
     CHECK_FALSE(fs::exists(dir / ".out.h5.lock"));  // the killed writer's lock file, removed by the look
+
+    // A lock file a writer killed after its commit left, with no temporary: removed, the output named.
+    const auto committed = lock_holder(dir / "done.h5");
+    kill_and_reap(committed);
+    REQUIRE(fs::exists(dir / ".done.h5.lock"));
+    CHECK(davn::remove_stale_locks(dir.path()) == std::vector<fs::path>{dir / "done.h5"});
+    CHECK_FALSE(fs::exists(dir / ".done.h5.lock"));
 }
 
 TEST_CASE("an output's lock: a second writer waits for the first, which may be killed", "[common][atomic][lock]") {
@@ -169,7 +176,8 @@ TEST_CASE("an output's lock: a second writer waits for the first, which may be k
     CHECK_FALSE(davn::OutputLock::held(target));
     CHECK_FALSE(fs::exists(dir / ".run.lock"));
     {
-        davn::OutputLock a(target), b(target);
+        // Spelt another way, the same output: the process finds the lock it holds.
+        davn::OutputLock a(target), b(dir / "." / "run" / "");
         CHECK(davn::OutputLock::held(target));
         CHECK(fs::exists(dir / ".run.lock"));
     }

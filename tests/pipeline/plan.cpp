@@ -363,7 +363,7 @@ TEST_CASE("a sweep killed in every stage and resumed gives the datasets of one r
     CHECK(resumed == expected);
     for (const auto& sub : {"runs", "traces", "datasets", "configs"}) {
         for (const auto& e : fs::directory_iterator(out / sub)) {
-            CHECK_THAT(e.path().filename().string(), !Catch::Contains(".tmp-"));
+            CHECK_THAT(e.path().filename().string(), !Catch::Contains(".tmp-") && !Catch::EndsWith(".lock"));
         }
     }
 }
