@@ -3,6 +3,7 @@
 #include "common/error.hpp"
 #include "common/log.hpp"
 #include "common/text.hpp"
+#include "pipeline/ingest.hpp"
 #include "pipeline/traffic.hpp"
 #include "traffic/manifest.hpp"
 #include "traffic/parameters.hpp"
@@ -147,13 +148,25 @@ void add_traffic(CLI::App& app) {
         o.run.expect_sumo_version = args->expect_sumo;
         o.run.expect_scenario_sha256 = args->expect_scenario;
         o.run.command_line = command_line();
-        // The run folder's lock before the trace's, always in this order (an ingest locks only the trace).
+        // The run folder's lock before the trace's, always in this order
+        // (an ingest locks only the trace): two writers never wait on each other.
         std::optional<OutputLock> run_lock, trace_lock;
-        if (args->if_missing &&
-            keep_existing(args->out, args->force, "--if-missing", "davn traffic: keeping", run_lock,
-                          [&](const std::string& dir) { check_run(dir, o.run); }, true)) {
-            // The chain's ingest makes the trace from the run if it is missing.
-            return;
+        if (args->if_missing) {
+            if (keep_existing(args->out, args->force, "--if-missing", "davn traffic: keeping", run_lock,
+                              [&](const std::string& dir) { check_run(dir, o.run); }, true)) {
+                // A run kept without its trace (its writer died before the trace's rename): made from the run,
+                // as engines count on the traffic job for it.
+                if (!args->trace_if_missing.empty() &&
+                    !keep_existing(args->trace_if_missing, false, "--trace-if-missing", "davn traffic: keeping the trace",
+                                   trace_lock, check_h5_output)) {
+                    auto in = pipeline::ingest_options_for_run(args->out);
+                    in.output = args->trace_if_missing;
+                    pipeline::ingest_trace(in);
+                }
+                return;
+            }
+        } else {
+            run_lock.emplace(args->out, [&] { log("davn: waiting for another writer of '{}'", args->out); });
         }
         if (!args->trace_if_missing.empty() &&
             !keep_existing(args->trace_if_missing, args->force, "--trace-if-missing", "davn traffic: keeping the trace",

@@ -63,12 +63,30 @@ std::map<fs::path, HeldLock>& held_locks() {
 // is false and another holds it. The file may be removed by a holder that
 // releases it between our open and our lock: then the lock is on a name
 // no one else sees, and we take the new file's instead.
+// A file system that has no locks (NFS without its lock manager, some
+// FUSE ones): writers go on unlocked, and meet as docs/JOBS.md says.
+constexpr int unlocked = -2;
+bool no_locks(int e) { return e == ENOLCK || e == ENOSYS || e == EOPNOTSUPP || e == EINVAL; }
+void warn_no_locks(const fs::path& path, int e) {
+    static std::once_flag once;
+    std::call_once(once, [&] {
+        log_line(fmt::format("warning: cannot lock '{}' ({}): writers of this folder go on without locks",
+                             path.string(), std::strerror(e)));
+    });
+}
+
 int lock_file(const fs::path& path, bool wait, const std::function<void()>& waiting) {
     bool said = false;
     for (;;) {
-        const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+        // Writable by all the umask allows: the writers of a shared store may be several people.
+        const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
         if (fd < 0) throw Error(fmt::format("cannot open the lock '{}': {}", path.string(), std::strerror(errno)));
         if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+            if (no_locks(errno)) {
+                warn_no_locks(path, errno);
+                ::close(fd);
+                return unlocked;
+            }
             if (errno != EWOULDBLOCK || !wait) {
                 const int e = errno;
                 ::close(fd);
@@ -95,6 +113,7 @@ int lock_file(const fs::path& path, bool wait, const std::function<void()>& wait
 
 // Removes the lock file while still holding it, then releases it.
 void unlock_file(const fs::path& path, int fd) {
+    if (fd == unlocked) return;
     ::unlink(path.c_str());
     ::close(fd);
 }
@@ -148,12 +167,23 @@ bool OutputLock::held(const fs::path& target) {
         std::lock_guard guard(held_mutex);
         if (held_locks().contains(path)) return true;
     }
-    std::error_code ec;
-    if (!fs::exists(path, ec)) return false;  // no writer has it: each removes it when done
-    const int fd = lock_file(path, false, {});
-    if (fd < 0) return true;
-    unlock_file(path, fd);
+    // Read-only and without creating it: a look needs no right to write.
+    // A shared lock conflicts with a writer's exclusive one.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return false;  // no writer has it: each removes it when done
+    if (::flock(fd, LOCK_SH | LOCK_NB) != 0) {
+        const int e = errno;
+        ::close(fd);
+        return e == EWOULDBLOCK;
+    }
+    ::unlink(path.c_str());  // a killed writer's, or a look's race with a release: either way no one's
+    ::close(fd);
     return false;
+}
+
+void close_held_locks() noexcept {
+    for (const auto& [path, lock] : held_locks())
+        if (lock.fd >= 0) ::close(lock.fd);
 }
 
 AtomicOutput::AtomicOutput(fs::path target, bool force, Kind kind)

@@ -30,12 +30,18 @@ public:
     OutputLock(const OutputLock&) = delete;
     OutputLock& operator=(const OutputLock&) = delete;
 
-    // Whether some writer (this process included) holds the lock of `target` now.
+    // Whether some writer (this process included) holds the lock of `target`
+    // now. Looks only: it opens an existing lock file read-only, and removes
+    // it when no one holds it and the folder lets it.
     static bool held(const std::filesystem::path& target);
 
 private:
     std::filesystem::path m_target;
 };
+
+// In a child forked without exec: closes the descriptors of the parent's
+// locks (the parent keeps them; the child must not hold them after it).
+void close_held_locks() noexcept;
 
 // A file or folder written under a temporary sibling name and renamed to its
 // final name only by commit(), so a failed or killed run never leaves a

@@ -2,6 +2,7 @@
 #include "common/process.hpp"
 
 #include "common/error.hpp"
+#include "common/files.hpp"
 
 #include <fmt/format.h>
 
@@ -276,6 +277,11 @@ std::optional<std::string> run_forked(const std::function<std::string()>& body, 
     }
     if (pid == 0) {
         ::close(fds[0]);
+        // The child shares the parent's lock descriptors (no exec closes
+        // them): it gives them up, and dies with its parent, so that a killed
+        // writer's locks go with it.
+        close_held_locks();
+        ::prctl(PR_SET_PDEATHSIG, SIGKILL);
         // A leading mark tells a returned text from a child that died mid-way.
         std::string text(1, 'R');
         try {
