@@ -166,6 +166,11 @@ void add_traffic(CLI::App& app) {
                 return;
             }
         } else {
+            // The lock lies beside the run folder: its parent first, as the run makes it.
+            if (const auto parent = fs::path(args->out).lexically_normal().parent_path(); !parent.empty()) {
+                std::error_code ec;
+                fs::create_directories(parent, ec);
+            }
             run_lock.emplace(args->out, [&] { log("davn: waiting for another writer of '{}'", args->out); });
         }
         if (!args->trace_if_missing.empty() &&
