@@ -5,7 +5,6 @@
 #include "common/log.hpp"
 #include "common/process.hpp"
 #include "pipeline/benchmark.hpp"
-#include "pipeline/slurm.hpp"
 #include "pipeline/sweep.hpp"
 #include "traffic/sumo.hpp"
 
