@@ -594,9 +594,7 @@ void rank_rows(const TaskRecord& task, std::vector<LeaderRow>& rows) {
     const auto& metric = *found;
     const auto m = static_cast<std::size_t>(&metric - metrics().data());
     std::stable_sort(rows.begin(), rows.end(), [&](const LeaderRow& a, const LeaderRow& b) {
-        const double x = a.metrics[m].mean, y = b.metrics[m].mean;
-        if (std::isnan(x) || std::isnan(y)) return !std::isnan(x) && std::isnan(y);
-        return metric.higher_is_better ? x > y : x < y;
+        return ranks_before(metric, a.metrics[m].mean, b.metrics[m].mean);
     });
 }
 

@@ -99,6 +99,11 @@ std::span<const Metric> metrics() {
     return table;
 }
 
+bool ranks_before(const Metric& metric, double a, double b) {
+    if (std::isnan(a) || std::isnan(b)) return !std::isnan(a) && std::isnan(b);
+    return metric.higher_is_better ? a > b : a < b;
+}
+
 const Metric& find_metric(std::string_view key, std::string_view flag) {
     std::vector<std::string> names;
     for (const auto& m : metrics()) {

@@ -91,6 +91,8 @@ struct Metric {
     std::string_view description;
 };
 std::span<const Metric> metrics();
+// Whether `a` ranks before `b` by `metric`: better first, NaN (no value) last.
+bool ranks_before(const Metric& metric, double a, double b);
 // The metric named `key`; davn::UsageError naming `flag` with the nearest name.
 const Metric& find_metric(std::string_view key, std::string_view flag);
 

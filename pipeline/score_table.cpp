@@ -137,9 +137,7 @@ std::string parameter_display(const std::string& text) {
 
 void sort_scores(std::vector<Score>& scores, const Metric& metric) {
     std::stable_sort(scores.begin(), scores.end(), [&](const Score& a, const Score& b) {
-        const double x = a.*metric.member, y = b.*metric.member;
-        if (std::isnan(x) || std::isnan(y)) return !std::isnan(x) && std::isnan(y);
-        return metric.higher_is_better ? x > y : x < y;
+        return ranks_before(metric, a.*metric.member, b.*metric.member);
     });
 }
 
@@ -214,9 +212,7 @@ std::vector<ScoreGroup> group_scores(std::span<const Score> scores, std::span<co
 void sort_groups(std::vector<ScoreGroup>& groups, const Metric& metric) {
     const auto m = static_cast<std::size_t>(&metric - metrics().data());
     std::stable_sort(groups.begin(), groups.end(), [&](const ScoreGroup& a, const ScoreGroup& b) {
-        const double x = a.metrics[m].mean, y = b.metrics[m].mean;
-        if (std::isnan(x) || std::isnan(y)) return !std::isnan(x) && std::isnan(y);
-        return metric.higher_is_better ? x > y : x < y;
+        return ranks_before(metric, a.metrics[m].mean, b.metrics[m].mean);
     });
 }
 
