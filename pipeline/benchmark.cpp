@@ -13,6 +13,7 @@
 #include "models/version.hpp"
 #include "pipeline/replay.hpp"
 #include "pipeline/sweep.hpp"
+#include "pipeline/toml_keys.hpp"
 #include "traffic/parameters.hpp"
 #include "traffic/scenario.hpp"
 
@@ -33,9 +34,7 @@ using json = nlohmann::json;
 
 namespace {
 
-std::string place(const fs::path& file, const toml::source_region& r) {
-    return file_place(file.string(), r.begin.line, r.begin.column);
-}
+std::string place(const fs::path& file, const toml::source_region& r) { return toml_place(file, r); }
 
 std::string node_text(const toml::node& n) {
     std::ostringstream out;
@@ -45,13 +44,7 @@ std::string node_text(const toml::node& n) {
 
 void check_keys(const toml::table& t, const std::vector<std::string>& allowed, const std::string& prefix,
                 const fs::path& file) {
-    for (const auto& [k, v] : t) {
-        if (std::find(allowed.begin(), allowed.end(), k.str()) != allowed.end()) continue;
-        std::vector<std::string> keys;
-        for (const auto& a : allowed) keys.push_back(prefix + a);
-        throw Error(fmt::format("unknown task key '{}{}' at {}{}", prefix, k.str(), place(file, k.source()),
-                                did_you_mean(prefix + std::string(k.str()), keys)));
-    }
+    check_toml_keys(t, allowed, prefix, file, "task");
 }
 
 const toml::table& table_at(const toml::table& doc, const std::string& key, const fs::path& file, bool required) {
@@ -108,8 +101,6 @@ std::string seeds_text(const std::vector<std::uint64_t>& seeds) {
     for (std::size_t i = 0; i < seeds.size(); ++i) out += fmt::format("{}{}", i ? ", " : "", seeds[i]);
     return out + "]";
 }
-
-json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 } // namespace
 
@@ -266,7 +257,7 @@ BenchmarkTask load_task(const fs::path& path) {
     json content = {{"name", t.name},       {"version", t.version},   {"description", t.description},
                     {"traffic", t.traffic_toml}, {"split", json::object()}, {"replay", t.replay_toml},
                     {"baselines", t.baselines},  {"sort", t.sort},
-                    {"weights", {{"coverage", t.weights.coverage}, {"energy", t.weights.energy}}}};
+                    {"weights", reward_weights_json(t.weights)}};
     for (const auto& [name, seeds] : t.split) content["split"][name] = seeds;
     t.sha256 = sha256_hex(fmt::format("davn benchmark task v1\n{}\nscenario {}\n", content.dump(), t.scenario_sha256));
     return t;
@@ -332,7 +323,7 @@ nlohmann::json task_record(const BenchmarkTask& task, const SweepSpec& spec, con
             {"davn_version", std::string(version())},
             {"model_version", models::model_version},
             {"metric", {{"sort", task.sort},
-                        {"reward_weights", {{"coverage", task.weights.coverage}, {"energy", task.weights.energy}}}}},
+                        {"reward_weights", reward_weights_json(task.weights)}}},
             {"config", "task-config.toml"},
             {"start", "the hover baseline's positions at each trace's first step (D31)"},
             {"traces", traces},
@@ -462,11 +453,7 @@ LeaderRow leader_row(const TaskRecord& task, std::string name, bool baseline, st
 
 json leader_row_json(const LeaderRow& row) {
     json r = {{"name", row.name}, {"baseline", row.baseline}, {"traces", row.traces}, {"traffic_seeds", row.traffic_seeds}};
-    for (std::size_t m = 0; m < metrics().size(); ++m) {
-        const auto& v = row.metrics[m];
-        r[std::string(metrics()[m].key)] = {
-            {"mean", number_or_null(v.mean)}, {"low", number_or_null(v.low())}, {"high", number_or_null(v.high())}};
-    }
+    add_metric_intervals(r, row.metrics);
     return r;
 }
 
@@ -642,7 +629,7 @@ std::string leaderboard_json(const TaskRecord& task, const std::optional<LeaderR
                       {"baselines_davn_version", task.davn_version},
                       {"model_version", models::model_version},
                       {"metric", {{"sort", task.sort},
-                                  {"reward_weights", {{"coverage", task.weights.coverage}, {"energy", task.weights.energy}}}}},
+                                  {"reward_weights", reward_weights_json(task.weights)}}},
                       {"interval", {{"level", 0.95}, {"method", "Student's t over the test traffic seeds, n - 1 degrees of freedom"}}},
                       {"submission", submission ? leader_row_json(*submission) : json(nullptr)},
                       {"leaderboard", board}};

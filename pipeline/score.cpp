@@ -46,8 +46,6 @@ std::size_t parameter_rank(const std::string& key) {
     return static_cast<std::size_t>(std::find(order.begin(), order.end(), key) - order.begin());
 }
 
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 } // namespace
 
 std::vector<std::size_t> idle_uavs(std::span<const std::uint64_t> served) {
@@ -295,6 +293,18 @@ std::vector<ScoreField> score_fields() {
     return out;
 }
 
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json reward_weights_json(const RewardWeights& w) { return {{"coverage", w.coverage}, {"energy", w.energy}}; }
+
+void add_metric_intervals(nlohmann::json& row, std::span<const MeanInterval> per_metric) {
+    for (std::size_t m = 0; m < metrics().size(); ++m) {
+        const auto& v = per_metric[m];
+        row[std::string(metrics()[m].key)] = {
+            {"mean", number_or_null(v.mean)}, {"low", number_or_null(v.low())}, {"high", number_or_null(v.high())}};
+    }
+}
+
 nlohmann::json score_row(const Score& s) {
     nlohmann::json r;
     r["dataset"] = s.dataset;
@@ -307,7 +317,7 @@ nlohmann::json score_row(const Score& s) {
     r["steps"] = s.steps;
     r["uavs"] = s.uavs;
     r["duration_s"] = s.duration_s;
-    r["reward_weights"] = {{"coverage", s.weights.coverage}, {"energy", s.weights.energy}};
+    r["reward_weights"] = reward_weights_json(s.weights);
     for (const auto& m : metrics()) r[std::string(m.key)] = number_or_null(s.*m.member);
     r["collisions"] = s.collisions;
     r["idle_uavs"] = s.idle_uavs;

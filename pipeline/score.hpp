@@ -6,6 +6,7 @@
 // The comparison of many scores (sorting, grouping over traffic seeds, the
 // tables) is pipeline/score_table.hpp's.
 
+#include "pipeline/statistics.hpp"
 #include "traffic/parameters.hpp"
 
 #include <nlohmann/json.hpp>
@@ -150,6 +151,13 @@ Score score_dataset(const std::filesystem::path& path, const RewardWeights& weig
 // index that lists no dataset.
 std::vector<Score> score_inputs(const std::vector<std::string>& inputs, const std::string& split,
                                 const RewardWeights& weights);
+
+// JSON pieces every score output shares: a number, null where it is not
+// finite; the reward's weights {"coverage", "energy"}; and per metric of
+// metrics() its mean and 95 % interval, {"mean", "low", "high"}, into `row`.
+nlohmann::json number_or_null(double v);
+nlohmann::json reward_weights_json(const RewardWeights& w);
+void add_metric_intervals(nlohmann::json& row, std::span<const MeanInterval> per_metric);
 
 // One score as JSON (SI units; non-finite values as null; parameters with
 // typed values), and back (null as NaN; davn::Error naming `file`, the

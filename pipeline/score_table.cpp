@@ -31,7 +31,6 @@ bool replicate_key(const std::string& key) {
     return key == traffic_seed || key == "trajectory.file" || key == "trajectory.file_sha256";
 }
 
-json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 std::string value_of(const Score& s, const std::string& key) {
     const auto* v = s.parameter(key);
@@ -119,7 +118,7 @@ std::vector<std::string> all_keys(std::span<const Score> scores) {
 
 json weights_json(std::span<const Score> scores) {
     if (scores.empty()) return nullptr;
-    return {{"coverage", scores.front().weights.coverage}, {"energy", scores.front().weights.energy}};
+    return reward_weights_json(scores.front().weights);
 }
 
 std::string interval_text(const MeanInterval& m, const Metric& metric) {
@@ -360,12 +359,7 @@ std::string group_json(std::span<const Score> scores, std::span<const ScoreGroup
         json datasets = json::array();
         for (const auto r : g.rows) datasets.push_back(scores[r].dataset);
         row["datasets"] = datasets;
-        for (std::size_t m = 0; m < metrics().size(); ++m) {
-            const auto& v = g.metrics[m];
-            row[std::string(metrics()[m].key)] = {{"mean", number_or_null(v.mean)},
-                                                  {"low", number_or_null(v.low())},
-                                                  {"high", number_or_null(v.high())}};
-        }
+        add_metric_intervals(row, g.metrics);
         rows.push_back(std::move(row));
     }
     const json doc = {{"sort", sort.key},

@@ -13,6 +13,7 @@
 #include "models/version.hpp"
 #include "pipeline/config.hpp"
 #include "pipeline/scenario.hpp"
+#include "pipeline/toml_keys.hpp"
 #include "traffic/parameters.hpp"
 #include "traffic/scenario.hpp"
 
@@ -34,9 +35,7 @@ using json = nlohmann::json;
 
 namespace {
 
-std::string place(const fs::path& file, const toml::source_region& r) {
-    return file_place(file.string(), r.begin.line, r.begin.column);
-}
+std::string place(const fs::path& file, const toml::source_region& r) { return toml_place(file, r); }
 
 // A value of `key` or each of its list, as given; nothing when absent.
 // davn::Error for an empty list.
@@ -96,17 +95,9 @@ std::vector<std::uint64_t> whole_numbers(const toml::table& t, const std::string
     return out;
 }
 
-// davn::Error for a key not in `allowed`, with the nearest one.
 void check_keys(const toml::table& t, const std::vector<std::string>& allowed, const std::string& prefix,
                 const fs::path& file) {
-    for (const auto& [k, v] : t) {
-        if (std::find(allowed.begin(), allowed.end(), k.str()) == allowed.end()) {
-            std::vector<std::string> keys;
-            for (const auto& a : allowed) keys.push_back(prefix + a);
-            throw Error(fmt::format("unknown sweep key '{}{}' at {}{}", prefix, k.str(), place(file, k.source()),
-                                    did_you_mean(prefix + std::string(k.str()), keys)));
-        }
-    }
+    check_toml_keys(t, allowed, prefix, file, "sweep");
 }
 
 // TOML text of one value node, in the form config keys read.
