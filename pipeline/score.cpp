@@ -165,7 +165,7 @@ void ScoreSum::finish(Score& s, double step_s) const {
 }
 
 std::vector<std::pair<std::string, std::string>> score_parameters(const std::optional<traffic::RunInputs>& run,
-                                                                  std::string_view config_text) {
+                                                                  const Config& config, std::string_view config_text) {
     std::vector<std::pair<std::string, std::string>> out;
     if (run) {
         if (!run->scenario_name.empty()) out.emplace_back("scenario", fmt::format("\"{}\"", run->scenario_name));
@@ -173,12 +173,10 @@ std::vector<std::pair<std::string, std::string>> score_parameters(const std::opt
     }
     // The keys the effective config holds (normalised text leaves out those
     // that do not apply), in the config's order, with davn's value text.
-    Config c;
-    apply_config_text(c, config_text, "the dataset's config");
     const auto doc = toml::parse(config_text);
     for (const auto& key : config_keys()) {
         if (!doc.at_path(key)) continue;
-        if (auto v = value_text(c, key); !v.empty()) out.emplace_back(key, std::move(v));
+        if (auto v = value_text(config, key); !v.empty()) out.emplace_back(key, std::move(v));
     }
     return out;
 }
@@ -192,9 +190,9 @@ Score score_dataset(const std::filesystem::path& path, const RewardWeights& weig
     s.trajectory_source = info.trajectory_source;
     s.trace_content_hash = info.trace_content_hash;
     s.traffic = run_inputs(info.traffic, path);
-    s.parameters = score_parameters(s.traffic, info.config);
     Config config;
     apply_config_text(config, info.config, path.string());
+    s.parameters = score_parameters(s.traffic, config, info.config);
     const auto& p = config.params;
     ScoreSum sum(static_cast<std::size_t>(info.uav_count), weights,
                  models::propulsion_power_w(0.0, p.energy) * info.step_length);

@@ -6,6 +6,7 @@
 // The comparison of many scores (sorting, grouping over traffic seeds, the
 // tables) is pipeline/score_table.hpp's.
 
+#include "pipeline/config.hpp"
 #include "pipeline/statistics.hpp"
 #include "traffic/parameters.hpp"
 
@@ -134,10 +135,11 @@ std::vector<std::size_t> idle_uavs(std::span<const std::uint64_t> served);
 // "UAV 2 served no vehicle over the whole replay", "UAVs 2, 3 served ...".
 std::string idle_uavs_note(std::span<const std::size_t> uavs);
 
-// The parameters of a score (Score::parameters) from the effective config's
-// text and the run's inputs.
+// The parameters of a score (Score::parameters) from the run's inputs and
+// the effective config, read (`config`) and as its text (which says which
+// keys it holds).
 std::vector<std::pair<std::string, std::string>> score_parameters(const std::optional<traffic::RunInputs>& run,
-                                                                  std::string_view config_text);
+                                                                  const Config& config, std::string_view config_text);
 
 // Reads a dataset (proving its content) and scores it; `dataset` is its path.
 Score score_dataset(const std::filesystem::path& path, const RewardWeights& weights = {});
