@@ -2,85 +2,72 @@
 #include "models/step.hpp"
 
 #include "common/error.hpp"
-#include "models/channel.hpp"
-#include "models/delay.hpp"
 #include "models/energy.hpp"
 #include "models/queue.hpp"
+#include "models/step_kernel.hpp"
 
-#include <Eigen/Core>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
-#include <cmath>
+#include <cstdlib>
 #include <limits>
-#include <numbers>
 
 namespace davn::models {
 namespace {
 
-// Vehicles are processed in blocks of fixed-size Eigen arrays: the compiler
-// sees the trip count and unrolls, 8 independent packets per operation hide
-// the latency of the divisions and exp/log, and Eigen's SSE2 exp/log
-// (deterministic polynomial kernels, no fast-math) do the transcendental
-// work. 16 measured fastest here (32: +8 %, 64: +15 %, 4: +70 % time).
-constexpr Eigen::Index block = 16;
-using Blk = Eigen::Array<double, block, 1>;
-using BlkMap = Eigen::Map<Blk>;
-using CBlkMap = Eigen::Map<const Blk>;
-
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-constexpr double inf = std::numeric_limits<double>::infinity();
-constexpr double pi = std::numbers::pi;
+using detail::padded;
 
-// atan2(z, d_hor) in degrees for z > 0, d_hor >= 0: reduce to t in [0, 1],
-// then Cephes' atan (rational minimax on |x| <= 0.66, relative error ~1e-17).
-Blk atan2_deg(double z, const Blk& dh) {
-    constexpr double P0 = -8.750608600031904122785e-1, P1 = -1.615753718733365076637e1,
-                     P2 = -7.500855792314704667340e1, P3 = -1.228866684490136173410e2,
-                     P4 = -6.485021904942025371773e1;
-    constexpr double Q0 = 2.485846490142306297962e1, Q1 = 1.650270098316988542046e2,
-                     Q2 = 4.328810604912902668951e2, Q3 = 4.853903996359136964868e2,
-                     Q4 = 1.945506571482613964425e2;
-    // t = lo / hi; above 0.66 use atan(t) = pi/4 + atan((t - 1) / (t + 1)),
-    // written as (lo - hi) / (lo + hi) so that each lane divides once.
-    const Blk lo = dh.min(z), hi = dh.max(z);
-    const auto reduce = lo > 0.66 * hi;
-    const Blk x = reduce.select(lo - hi, lo) / reduce.select(lo + hi, hi);
-    const Blk y0 = reduce.select(Blk::Constant(pi / 4.0), Blk::Zero());
-    const Blk x2 = x * x;
-    const Blk num = (((P0 * x2 + P1) * x2 + P2) * x2 + P3) * x2 + P4;
-    const Blk den = ((((x2 + Q0) * x2 + Q1) * x2 + Q2) * x2 + Q3) * x2 + Q4;
-    const Blk at = y0 + (x + x * x2 * num / den);
-    return (dh <= z).select(pi / 2.0 - at, at) * (180.0 / pi);
+const detail::Kernel& kernel_for(Isa isa) {
+    switch (isa) {
+    case Isa::reference: return detail::reference_kernel;
+    case Isa::baseline: return detail::lanes_baseline;
+#if defined(DAVN_LANES_X86)
+    case Isa::avx2: return detail::lanes_avx2;
+    case Isa::avx512: return detail::lanes_avx512;
+#else
+    case Isa::avx2:
+    case Isa::avx512: break;
+#endif
+    }
+    throw Error(fmt::format("the step kernel has no {} path in this build", isa_name(isa)));
 }
 
-} // namespace
+bool cpu_has(Isa isa) {
+    switch (isa) {
+    case Isa::reference:
+    case Isa::baseline: return true;
+#if defined(DAVN_LANES_X86)
+    case Isa::avx2: return __builtin_cpu_supports("avx2");
+    case Isa::avx512: return __builtin_cpu_supports("avx512f");
+#else
+    case Isa::avx2:
+    case Isa::avx512: return false;
+#endif
+    }
+    return false;
+}
 
-// The equations' elementwise functions on whole blocks: Eigen's SSE2
-// exp and log (deterministic polynomial kernels, no fast-math) and the
-// atan above.
-template <> struct Ops<Blk> {
-    static Blk exp(const Blk& x) { return x.exp(); }
-    static Blk log2(const Blk& x) { return x.log() * (1.0 / std::numbers::ln2); }
-    static Blk atan2_deg(double y, const Blk& x) { return davn::models::atan2_deg(y, x); }
-    static Blk above(const Blk& x, double limit) { return (x > limit).cast<double>(); }
-};
+// DAVN_ISA when set (checked against the CPU), else the widest path the CPU has.
+Isa choose_isa() {
+    if (const char* env = std::getenv("DAVN_ISA"); env != nullptr && *env != '\0') {
+        for (Isa isa : {Isa::reference, Isa::baseline, Isa::avx2, Isa::avx512})
+            if (isa_name(isa) == env) {
+                if (!cpu_has(isa))
+                    throw Error(fmt::format("DAVN_ISA={}: this CPU or build has no {} path (it has: {})", env, env,
+                                            fmt::join(supported_isa_names(), ", ")));
+                return isa;
+            }
+        throw Error(fmt::format("DAVN_ISA={}: unknown; use reference, baseline, avx2 or avx512", env));
+    }
+    for (Isa isa : {Isa::avx512, Isa::avx2})
+        if (cpu_has(isa)) return isa;
+    return Isa::baseline;
+}
 
-namespace {
-
-// Everything the kernel needs from Params, in SI and pre-multiplied.
-struct Derived {
-    ChannelConstants ch;
-    std::size_t uavs = 0;
-    double range_m = 0;
-    double message_bits = 0; // 8 S: D2V/D2D message and the response of D22
-    double req1_bits = 0, req2_bits = 0;
-    double l1 = 0, l2 = 0; // per-vehicle arrival rates (D19)
-    double deadline_s = 0;
-};
-
-Derived derive(const Params& p, std::size_t uavs) {
-    Derived d;
+detail::KernelConstants derive(const Params& p, std::size_t uavs) {
+    detail::KernelConstants d;
     d.ch = channel_constants(p);
     d.uavs = uavs;
     d.range_m = p.uav.range_m;
@@ -114,72 +101,20 @@ template <class T> void fit(std::vector<T>& v, std::size_t n) {
     if (v.size() != n) v.resize(n);
 }
 
-std::size_t padded(std::size_t n) { return (n + block - 1) / block * block; }
-
-// Pass 1 (D8-D13): geometry, received power and SINR of every link, and the
-// serving UAV (in range, highest SINR, ties to the lowest index). Fills
-// scratch: d_hor, d2, rx, sinr at [i * np + j]; best (SINR, or 1 when
-// uncovered) and best_index (-1 when uncovered) at [j].
-void links_pass(const Derived& k, const StepInput& in, detail::StepScratch& s) {
+// Pass 1 into the scratch arrays, and D8's serving UAV and counts.
+void links_pass(const detail::Kernel& kernel, const detail::KernelConstants& k, const StepInput& in,
+                detail::StepScratch& s, std::vector<std::int32_t>& serving, std::vector<std::uint32_t>& vehicles,
+                std::vector<std::uint32_t>& in_range) {
     const std::size_t n = in.vehicle_x_m.size(), np = padded(n), U = k.uavs;
-    fit(s.d_hor, U * np);
-    fit(s.d2, U * np);
-    fit(s.rx, U * np);
-    fit(s.sinr, U * np);
+    for (auto* v : {&s.d_hor, &s.d2, &s.rx, &s.sinr}) fit(*v, U * np);
     fit(s.best, np);
     fit(s.best_index, np);
-    Blk vx, vy;
-    for (std::size_t b = 0; b < np; b += block) {
-        const std::size_t m = std::min<std::size_t>(block, n - b);
-        // Padding rows (beyond n) sit at the origin; their results are never read.
-        vx.setZero();
-        vy.setZero();
-        for (std::size_t j = 0; j < m; ++j) {
-            vx[j] = in.vehicle_x_m[b + j];
-            vy[j] = in.vehicle_y_m[b + j];
-        }
-        for (std::size_t i = 0; i < U; ++i) {
-            const double z = in.uav_z_m[i];
-            BlkMap dh(s.d_hor.data() + i * np + b), d2(s.d2.data() + i * np + b), rx(s.rx.data() + i * np + b);
-            const Blk dh2 = (vx - in.uav_x_m[i]).square() + (vy - in.uav_y_m[i]).square();
-            dh = dh2.sqrt();
-            d2 = dh2 + z * z;
-            const Blk theta = elevation_deg<Blk>(dh, z);
-            const Blk plos = los_probability(theta, k.ch);
-            rx = d2v_received_power_w<Blk>(d2, plos, k.ch);
-        }
-        Blk best = Blk::Constant(-inf), best_index = Blk::Constant(-1.0);
-        for (std::size_t i = 0; i < U; ++i) {
-            Blk interference = Blk::Zero();
-            if (k.ch.interference)
-                for (std::size_t o = 0; o < U; ++o)
-                    if (o != i) interference += CBlkMap(s.rx.data() + o * np + b);
-            BlkMap sinr(s.sinr.data() + i * np + b);
-            sinr = models::sinr<Blk>(CBlkMap(s.rx.data() + i * np + b), interference, k.ch.noise_w);
-            // Evaluated once: a lazy expression would see `best` after its update.
-            const Eigen::Array<bool, block, 1> take = (CBlkMap(s.d_hor.data() + i * np + b) <= k.range_m) && (sinr > best);
-            best = take.select(sinr, best);
-            best_index = take.select(Blk::Constant(static_cast<double>(i)), best_index);
-        }
-        BlkMap(s.best.data() + b) = (best_index < 0.0).select(Blk::Ones(), best);
-        BlkMap(s.best_index.data() + b) = best_index;
-    }
-}
-
-// D13, D14, D22 over one block of links with SINR `sinr`, squared 3-D
-// distance `d2` and sojourn times s1, s2 of their UAV.
-struct LinkBlock {
-    Blk rate, energy, w1, w2;
-};
-void link_block(const Derived& k, const Blk& sinr, const Blk& d2, const Blk& s1, const Blk& s2, LinkBlock& o) {
-    o.rate = shannon_rate_bps(sinr, k.ch.bandwidth_hz);
-    // transmission_s of the link's four messages, with one division.
-    const Blk per_bit = 1.0 / o.rate;
-    const Blk message = k.message_bits * per_bit;
-    o.energy = message_energy_j(message, k.ch.tx_power_w);
-    const Blk prop = propagation_s<Blk>(d2.sqrt(), k.ch);
-    o.w1 = request_delay_s<Blk>(prop, k.req1_bits * per_bit, s1, message);
-    o.w2 = request_delay_s<Blk>(prop, k.req2_bits * per_bit, s2, message);
+    fit(serving, n);
+    fit(vehicles, U);
+    fit(in_range, U);
+    kernel.links(k, {in.vehicle_x_m.data(), in.vehicle_y_m.data(), n, in.uav_x_m.data(), in.uav_y_m.data(),
+                     in.uav_z_m.data(), s.d_hor.data(), s.d2.data(), s.rx.data(), s.sinr.data(), s.best.data(),
+                     s.best_index.data(), serving.data(), vehicles.data(), in_range.data()});
 }
 
 void queues(const Params& p, std::span<const std::uint32_t> vehicles, std::vector<Sojourn>& q) {
@@ -189,7 +124,7 @@ void queues(const Params& p, std::span<const std::uint32_t> vehicles, std::vecto
 
 // D15: sum over m != i of E_D2D_im; interferers of i -> m are the UAVs other
 // than i and m.
-void d2d_sums(const Derived& k, const StepInput& in, std::span<double> out) {
+void d2d_sums(const detail::KernelConstants& k, const StepInput& in, std::span<double> out) {
     const std::size_t U = k.uavs;
     double rx[16 * 16];
     std::vector<double> big;
@@ -219,72 +154,35 @@ void d2d_sums(const Derived& k, const StepInput& in, std::span<double> out) {
     }
 }
 
-// D8: each vehicle's serving UAV from the links pass (-1 when in no UAV's
-// range) and the number each UAV serves.
-void assign_serving(const detail::StepScratch& s, std::size_t n, std::size_t U, std::vector<std::int32_t>& serving,
-                    std::vector<std::uint32_t>& vehicles) {
-    fit(serving, n);
-    fit(vehicles, U);
-    std::fill(vehicles.begin(), vehicles.end(), 0u);
-    for (std::size_t j = 0; j < n; ++j) {
-        serving[j] = static_cast<std::int32_t>(s.best_index[j]);
-        if (serving[j] >= 0) ++vehicles[static_cast<std::size_t>(serving[j])];
-    }
-}
-
 } // namespace
 
 void evaluate_step(const Params& p, const StepInput& in, StepResult& out) {
+    evaluate_step(p, in, out, active_isa());
+}
+
+void evaluate_step(const Params& p, const StepInput& in, StepResult& out, Isa isa) {
     check_sizes(in);
-    const Derived k = derive(p, in.uav_x_m.size());
-    const std::size_t n = in.vehicle_x_m.size(), np = padded(n), U = k.uavs;
+    const detail::Kernel& kernel = kernel_for(isa);
+    const detail::KernelConstants k = derive(p, in.uav_x_m.size());
+    const std::size_t n = in.vehicle_x_m.size(), U = k.uavs;
     auto& s = out.scratch;
-    links_pass(k, in, s);
-    assign_serving(s, n, U, out.serving, out.vehicles);
-    out.uncovered = static_cast<std::uint32_t>(std::count(out.serving.begin(), out.serving.end(), -1));
-    fit(out.in_range, U);
-    std::fill(out.in_range.begin(), out.in_range.end(), 0u);
-    for (std::size_t j = 0; j < n; ++j)
-        for (std::size_t i = 0; i < U; ++i) out.in_range[i] += s.d_hor[i * np + j] <= k.range_m;
+    links_pass(kernel, k, in, s, out.serving, out.vehicles, out.in_range);
+    std::uint32_t served = 0;
+    for (std::size_t i = 0; i < U; ++i) served += out.vehicles[i];
+    out.uncovered = static_cast<std::uint32_t>(n) - served;
     auto& q = s.queues;
     queues(p, out.vehicles, q);
-
-    fit(out.sinr, n);
-    fit(out.rate_bps, n);
-    fit(out.d2v_energy_j, n);
-    fit(out.delay1_s, n);
-    fit(out.delay2_s, n);
-    fit(out.delay_s, n);
-    fit(out.miss, n);
-    LinkBlock o;
-    Blk d2, s1, s2;
-    for (std::size_t b = 0; b < np; b += block) {
-        const std::size_t m = std::min<std::size_t>(block, n - b);
-        d2.setOnes();
-        s1.setZero();
-        s2.setZero();
-        for (std::size_t j = 0; j < m; ++j) {
-            const std::int32_t i = out.serving[b + j];
-            if (i < 0) continue;
-            d2[j] = s.d2[i * np + b + j];
-            s1[j] = q[i].s1_s;
-            s2[j] = q[i].s2_s;
-        }
-        const CBlkMap sinr(s.best.data() + b);
-        link_block(k, sinr, d2, s1, s2, o);
-        const Blk mean = arrival_weighted_mean(o.w1, o.w2, k.l1, k.l2);
-        const Blk miss = deadline_miss_share(o.w1, o.w2, k.l1, k.l2, k.deadline_s);
-        for (std::size_t j = 0; j < m; ++j) {
-            const bool served = out.serving[b + j] >= 0;
-            out.sinr[b + j] = served ? sinr[j] : nan;
-            out.rate_bps[b + j] = served ? o.rate[j] : nan;
-            out.d2v_energy_j[b + j] = served ? o.energy[j] : nan;
-            out.delay1_s[b + j] = served ? o.w1[j] : nan;
-            out.delay2_s[b + j] = served ? o.w2[j] : nan;
-            out.delay_s[b + j] = served ? mean[j] : nan;
-            out.miss[b + j] = served ? miss[j] : nan;
-        }
+    fit(s.link_s1, U);
+    fit(s.link_s2, U);
+    for (std::size_t i = 0; i < U; ++i) {
+        s.link_s1[i] = q[i].s1_s;
+        s.link_s2[i] = q[i].s2_s;
     }
+    for (auto* v : {&out.sinr, &out.rate_bps, &out.d2v_energy_j, &out.delay1_s, &out.delay2_s, &out.delay_s, &out.miss})
+        fit(*v, n);
+    kernel.served(k, {s.best.data(), s.best_index.data(), s.d2.data(), s.link_s1.data(), s.link_s2.data(), n,
+                      out.sinr.data(), out.rate_bps.data(), out.d2v_energy_j.data(), out.delay1_s.data(),
+                      out.delay2_s.data(), out.delay_s.data(), out.miss.data()});
 
     // Per-UAV aggregates, summed in row order.
     for (auto* v : {&out.mean_delay_s, &out.mean_delay1_s, &out.mean_delay2_s, &out.miss_share,
@@ -293,16 +191,31 @@ void evaluate_step(const Params& p, const StepInput& in, StepResult& out) {
         std::fill(v->begin(), v->end(), 0.0);
     }
     const bool risky = !in.risky_time_s.empty(), blocking = !in.blocking_time_s.empty();
-    for (std::size_t j = 0; j < n; ++j) {
-        const std::int32_t i = out.serving[j];
-        if (i < 0) continue;
-        out.mean_delay_s[i] += out.delay_s[j];
-        out.mean_delay1_s[i] += out.delay1_s[j];
-        out.mean_delay2_s[i] += out.delay2_s[j];
-        out.miss_share[i] += out.miss[j];
-        out.d2v_energy_sum_j[i] += out.d2v_energy_j[j];
-        if (risky) out.mean_risky_time_s[i] += in.risky_time_s[j];
-        if (blocking) out.mean_blocking_time_s[i] += in.blocking_time_s[j];
+    {
+        // Through restrict pointers: the sums alias none of the rows, and the
+        // compiler need not reload seven vectors' data per row.
+        double* __restrict delay = out.mean_delay_s.data();
+        double* __restrict delay1 = out.mean_delay1_s.data();
+        double* __restrict delay2 = out.mean_delay2_s.data();
+        double* __restrict miss = out.miss_share.data();
+        double* __restrict energy = out.d2v_energy_sum_j.data();
+        double* __restrict risk = out.mean_risky_time_s.data();
+        double* __restrict block = out.mean_blocking_time_s.data();
+        const std::int32_t* __restrict serving = out.serving.data();
+        const double *__restrict row_delay = out.delay_s.data(), *__restrict row_delay1 = out.delay1_s.data(),
+                     *__restrict row_delay2 = out.delay2_s.data(), *__restrict row_miss = out.miss.data(),
+                     *__restrict row_energy = out.d2v_energy_j.data();
+        for (std::size_t j = 0; j < n; ++j) {
+            const std::int32_t i = serving[j];
+            if (i < 0) continue;
+            delay[i] += row_delay[j];
+            delay1[i] += row_delay1[j];
+            delay2[i] += row_delay2[j];
+            miss[i] += row_miss[j];
+            energy[i] += row_energy[j];
+            if (risky) risk[i] += in.risky_time_s[j];
+            if (blocking) block[i] += in.blocking_time_s[j];
+        }
     }
     fit(out.d2v_energy_mean_j, U);
     fit(out.d2d_energy_sum_j, U);
@@ -333,34 +246,63 @@ void evaluate_step(const Params& p, const StepInput& in, StepResult& out) {
 }
 
 void evaluate_links(const Params& p, const StepInput& in, LinkResult& out) {
+    evaluate_links(p, in, out, active_isa());
+}
+
+void evaluate_links(const Params& p, const StepInput& in, LinkResult& out, Isa isa) {
     check_sizes(in);
-    const Derived k = derive(p, in.uav_x_m.size());
+    const detail::Kernel& kernel = kernel_for(isa);
+    const detail::KernelConstants k = derive(p, in.uav_x_m.size());
     const std::size_t n = in.vehicle_x_m.size(), np = padded(n), U = k.uavs;
     auto& s = out.scratch;
-    links_pass(k, in, s);
-    assign_serving(s, n, U, out.serving, out.vehicles);
+    std::vector<std::uint32_t>& in_range = s.in_range;
+    links_pass(kernel, k, in, s, out.serving, out.vehicles, in_range);
     auto& q = s.queues;
     queues(p, out.vehicles, q);
     for (auto* v : {&out.sinr, &out.rate_bps, &out.d2v_energy_j, &out.delay1_s, &out.delay2_s}) fit(*v, U * n);
     fit(out.in_range, U * n);
-    LinkBlock o;
+    for (auto* v : {&s.rate, &s.energy, &s.w1, &s.w2}) fit(*v, np);
     for (std::size_t i = 0; i < U; ++i) {
-        const Blk s1 = Blk::Constant(q[i].s1_s), s2 = Blk::Constant(q[i].s2_s);
-        for (std::size_t b = 0; b < np; b += block) {
-            const std::size_t m = std::min<std::size_t>(block, n - b);
-            const CBlkMap sinr(s.sinr.data() + i * np + b), d2(s.d2.data() + i * np + b);
-            link_block(k, sinr, d2, s1, s2, o);
-            const std::size_t at = i * n + b;
-            for (std::size_t j = 0; j < m; ++j) {
-                out.sinr[at + j] = sinr[j];
-                out.rate_bps[at + j] = o.rate[j];
-                out.d2v_energy_j[at + j] = o.energy[j];
-                out.delay1_s[at + j] = o.w1[j];
-                out.delay2_s[at + j] = o.w2[j];
-                out.in_range[at + j] = s.d_hor[i * np + b + j] <= k.range_m;
-            }
+        kernel.link_row(k, {s.sinr.data() + i * np, s.d2.data() + i * np, q[i].s1_s, q[i].s2_s, np, s.rate.data(),
+                            s.energy.data(), s.w1.data(), s.w2.data()});
+        const std::size_t at = i * n;
+        for (std::size_t j = 0; j < n; ++j) {
+            out.sinr[at + j] = s.sinr[i * np + j];
+            out.rate_bps[at + j] = s.rate[j];
+            out.d2v_energy_j[at + j] = s.energy[j];
+            out.delay1_s[at + j] = s.w1[j];
+            out.delay2_s[at + j] = s.w2[j];
+            out.in_range[at + j] = s.d_hor[i * np + j] <= k.range_m;
         }
     }
+}
+
+std::string_view isa_name(Isa isa) noexcept {
+    switch (isa) {
+    case Isa::reference: return "reference";
+    case Isa::baseline: return "baseline";
+    case Isa::avx2: return "avx2";
+    case Isa::avx512: return "avx512";
+    }
+    return "?";
+}
+
+std::vector<Isa> supported_isas() {
+    std::vector<Isa> out;
+    for (Isa isa : {Isa::reference, Isa::baseline, Isa::avx2, Isa::avx512})
+        if (cpu_has(isa)) out.push_back(isa);
+    return out;
+}
+
+std::vector<std::string_view> supported_isa_names() {
+    std::vector<std::string_view> out;
+    for (Isa isa : supported_isas()) out.push_back(isa_name(isa));
+    return out;
+}
+
+Isa active_isa() {
+    static const Isa isa = choose_isa();
+    return isa;
 }
 
 } // namespace davn::models

@@ -14,7 +14,8 @@
 // Outputs go into a caller-owned StepResult, reused across steps: its
 // buffers grow when n does and are never shrunk, so a replay allocates only
 // while n reaches its maximum. Results depend on nothing but the inputs
-// (no threads, no state, same operation order every call).
+// (no threads, no state, same operation order every call), and not on the
+// instruction set: every path below gives the reference's bits.
 
 #include "models/params.hpp"
 #include "models/queue.hpp"
@@ -22,6 +23,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string_view>
 #include <vector>
 
 namespace davn::models {
@@ -40,7 +42,10 @@ struct StepInput {
 namespace detail {
 // Working arrays of the kernel (U * n each); not part of the results.
 struct StepScratch {
-    std::vector<double> d_hor, d2, rx, sinr, best, best_index;
+    std::vector<double> d_hor, d2, rx, sinr, best, best_index;  // pass 1
+    std::vector<double> link_s1, link_s2;                        // per UAV, pass 2's inputs
+    std::vector<double> rate, energy, w1, w2;                    // one UAV's links (evaluate_links)
+    std::vector<std::uint32_t> in_range;                         // per UAV (evaluate_links)
     std::vector<Sojourn> queues;
 };
 } // namespace detail
@@ -82,8 +87,24 @@ struct StepResult {
     detail::StepScratch scratch;
 };
 
+// The kernel's paths: the reference (Eigen's SSE2 blocks, the kernel every
+// dataset of model version 2 was first made with) and the lanes on each
+// instruction set (models/lanes.hpp). Each gives the same bits; they differ
+// in speed.
+enum class Isa { reference, baseline, avx2, avx512 };
+std::string_view isa_name(Isa isa) noexcept;
+// The paths this CPU and build can run, reference first.
+std::vector<Isa> supported_isas();
+std::vector<std::string_view> supported_isa_names();
+// The path evaluate_step takes: DAVN_ISA (reference, baseline, avx2, avx512)
+// when set, else the widest the CPU has. davn::Error, on first use, for a
+// DAVN_ISA that is unknown or that this CPU cannot run.
+Isa active_isa();
+
 // D8-D23 for one step. Throws davn::Error when the spans' lengths disagree.
 void evaluate_step(const Params& p, const StepInput& in, StepResult& out);
+// The same on a given path (davn::Error when this CPU or build has none).
+void evaluate_step(const Params& p, const StepInput& in, StepResult& out, Isa isa);
 
 // Every link evaluated in full (n * U links): SINR, rate, D2V energy and
 // both delay classes (with the queue of that UAV as loaded by its served
@@ -97,5 +118,6 @@ struct LinkResult {
     detail::StepScratch scratch;
 };
 void evaluate_links(const Params& p, const StepInput& in, LinkResult& out);
+void evaluate_links(const Params& p, const StepInput& in, LinkResult& out, Isa isa);
 
 } // namespace davn::models
