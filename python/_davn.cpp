@@ -111,7 +111,10 @@ private:
         std::copy(o.begin(), o.end(), uav.mutable_data());
         py::dict d;
         d["uav"] = std::move(uav);
-        d["collisions"] = m_env.collisions();
+        // A 0-d int32 array, as its space (not a Python int).
+        py::array_t<std::int32_t> collisions(std::vector<py::ssize_t>{});
+        *collisions.mutable_data() = m_env.collisions();
+        d["collisions"] = std::move(collisions);
         if (const auto G = static_cast<py::ssize_t>(m_env.options().density_grid); G > 0) {
             py::array_t<double> grid({G, G});
             const auto g = m_env.density();

@@ -50,9 +50,14 @@ class Box:
         return self._rng.uniform(low, high).astype(self.dtype)
 
     def contains(self, x):
-        """NaN is in the box: it marks a mean over no served vehicle (D27)."""
-        x = np.asarray(x, dtype=np.float64)
-        return x.shape == self.shape and bool(np.all(((x >= self.low) & (x <= self.high)) | np.isnan(x)))
+        """As gymnasium's: the shape, a dtype that casts safely to the box's,
+        within the bounds; but NaN is in the box: it marks a mean over no
+        served vehicle (D27)."""
+        x = np.asarray(x)
+        if x.shape != self.shape or not np.can_cast(x.dtype, self.dtype):
+            return False
+        x = x.astype(np.float64)
+        return bool(np.all(((x >= self.low) & (x <= self.high)) | np.isnan(x)))
 
     def __repr__(self):
         return f"Box({self.low.min()}, {self.high.max()}, {self.shape}, {self.dtype})"

@@ -139,6 +139,26 @@ def test_spaces_seeds_and_determinism(replayed):
     assert info["step"] == env.start_for_seed(5)
 
 
+@pytest.mark.parametrize("grid", [0, 4])
+def test_observations_have_their_spaces_dtypes_and_shapes(replayed, grid):
+    env = davn.Env(replayed[0], seed=2, episode_steps=40, density_grid=grid)
+    env.action_space.seed(2)
+    space = env.observation_space
+    obs, _ = env.reset()
+    checked = 0
+    for i in range(300):
+        assert set(obs) == set(space), i
+        assert space.contains(obs), i
+        for k in space:
+            assert isinstance(obs[k], np.ndarray), (i, k, type(obs[k]))
+            assert (obs[k].dtype, obs[k].shape) == (space[k].dtype, space[k].shape), (i, k)
+        checked += 1
+        obs, _, _, truncated, _ = env.step(env.action_space.sample())
+        if truncated:
+            obs, _ = env.reset()
+    assert checked == 300
+
+
 def test_threads_step_environments_alike(replayed):
     # The step runs without the GIL: environments in threads give what they
     # give one after the other, and so does one environment two threads share.
