@@ -83,6 +83,43 @@ def _box(low, high, shape, dtype):
     return Box(low, high, shape, dtype)
 
 
+def _velocity_sample(rng, horizontal, vertical):
+    """[U, 3] commands the environment leaves as they are: (vx, vy) uniform
+    over the disc of each UAV's horizontal speed, vz uniform in +-vertical.
+    The box's corners lie beyond the disc and would be clipped (docs/ENV.md)."""
+    u = len(horizontal)
+    r = horizontal * np.sqrt(rng.random(u))  # sqrt: uniform in area, not in radius
+    a = rng.uniform(0.0, 2.0 * np.pi, u)
+    return np.stack([r * np.cos(a), r * np.sin(a), rng.uniform(-vertical, vertical, u)], axis=1)
+
+
+class VelocityBox(Box):
+    """The action space: the box of the per-axis limits, sampled in the
+    speed limit's disc (_velocity_sample)."""
+
+    def __init__(self, horizontal, vertical, seed=None):
+        h, v = np.asarray(horizontal, dtype=np.float64), np.full(len(horizontal), float(vertical))
+        super().__init__(np.stack([-h, -h, -v], axis=1), np.stack([h, h, v], axis=1), (len(h), 3), np.float64, seed)
+
+    def sample(self):
+        return _velocity_sample(self._rng, self.high[:, 0], self.high[:, 2])
+
+
+if _spaces is not None:
+    class _GymVelocityBox(_spaces.Box):
+        """VelocityBox as a gymnasium.spaces.Box, drawn from its np_random."""
+
+        def __init__(self, horizontal, vertical):
+            h, v = np.asarray(horizontal, dtype=np.float64), np.full(len(horizontal), float(vertical))
+            super().__init__(low=np.stack([-h, -h, -v], axis=1), high=np.stack([h, h, v], axis=1),
+                             shape=(len(h), 3), dtype=np.float64)
+
+        def sample(self, mask=None):
+            if mask is not None:
+                raise ValueError("the action space takes no sample mask")
+            return _velocity_sample(self.np_random, self.high[:, 0], self.high[:, 2])
+
+
 def _dict(spaces):
     return _spaces.Dict(spaces) if _spaces is not None else Dict(spaces)
 
@@ -172,9 +209,9 @@ class Env(_Base):
         h = np.asarray(self._core.max_horizontal_mps)
         v = self._core.max_vertical_mps
         z_min, z_max = self._core.z_range_m
-        # Per axis; the horizontal norm is clipped too, so a corner of the box is clipped.
-        self.action_space = _box(np.stack([-h, -h, np.full(U, -v)], axis=1), np.stack([h, h, np.full(U, v)], axis=1),
-                                 (U, 3), np.float64)
+        # Per axis; the horizontal norm is clipped too, so a corner of the box
+        # is clipped, and sample() draws from the disc.
+        self.action_space = _GymVelocityBox(h, v) if _spaces is not None else VelocityBox(h, v)
         low = np.full((U, len(FEATURES)), -np.inf)
         high = np.full((U, len(FEATURES)), np.inf)
         low[:, FEATURES.index("z")], high[:, FEATURES.index("z")] = z_min, z_max

@@ -159,6 +159,39 @@ def test_observations_have_their_spaces_dtypes_and_shapes(replayed, grid):
     assert checked == 300
 
 
+def test_action_samples_fill_the_speed_disc_and_are_never_clipped(replayed):
+    env = davn.Env(replayed[0], episode_steps=100)
+    h, v = env.action_space.high[:, 0], env.action_space.high[:, 2]
+    assert len(set(h)) > 1  # the UAVs' horizontal speeds differ (report D5)
+    env.action_space.seed(11)
+    samples = np.array([env.action_space.sample() for _ in range(2000)])
+    env.action_space.seed(11)
+    np.testing.assert_array_equal(samples, [env.action_space.sample() for _ in range(2000)])
+    env.action_space.seed(12)
+    assert not np.array_equal(samples[0], env.action_space.sample())
+
+    env.reset(seed=1)
+    for a in samples:
+        assert a.dtype == np.float64 and env.action_space.contains(a)
+        _, _, _, truncated, info = env.step(a)
+        assert not info["uav"]["clipped"].any(), a
+        if truncated:
+            env.reset()
+    # Uniform over each disc: P(r > 0.9 R) = 1 - 0.81; the quadrants alike;
+    # vz uniform over +-v. 8000 draws: a standard error near 0.005.
+    r = np.hypot(samples[:, :, 0], samples[:, :, 1]) / h
+    assert r.max() <= 1.0
+    assert (r > 0.9).mean() == pytest.approx(0.19, abs=0.02)
+    assert (r < 0.5).mean() == pytest.approx(0.25, abs=0.02)
+    assert (samples[:, :, 0] > 0).mean() == pytest.approx(0.5, abs=0.02)
+    assert (samples[:, :, 1] > 0).mean() == pytest.approx(0.5, abs=0.02)
+    assert np.abs(samples[:, :, 2]).max() <= v.min()
+    assert (np.abs(samples[:, :, 2]) > v / 2).mean() == pytest.approx(0.5, abs=0.02)
+    # The box's corner is beyond the disc, and the environment says so.
+    _, _, _, _, info = env.step(env.action_space.high)
+    assert info["uav"]["clipped"].all()
+
+
 def test_threads_step_environments_alike(replayed):
     # The step runs without the GIL: environments in threads give what they
     # give one after the other, and so does one environment two threads share.
