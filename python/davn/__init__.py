@@ -20,7 +20,7 @@ from davn.trace import RECORD_COLUMNS, TRACE_LAYOUTS, Area, Road, Trace, open_tr
 __all__ = ["DELAY_UNITS", "LAYOUTS", "RECORD_COLUMNS", "TRACE_LAYOUTS", "Area", "Road", "Trace", "config",
            "open_dataset", "open_sweep", "open_trace", "read_index", "read_road", "traffic", "variable"]
 
-# The environment needs the native module _davn (built with davn); the data
+# The environment needs the native module davn._davn (built with davn); the data
 # loaders do not, so it is imported on first use.
 __all__ += ["Env", "FEATURES", "benchmark", "score"]
 

@@ -68,7 +68,7 @@ def evaluate(policy, directory, name="policy"):
     """The leaderboard row of `policy` over the test traces of the benchmark
     folder `directory`: the same dict as the "submission" of `davn benchmark
     score --json` for a submission of the same positions."""
-    import _davn
+    from davn import _davn
 
     rows, last = [], None
     for trace, env, time, obs in _episodes(policy, directory):

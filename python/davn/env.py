@@ -6,7 +6,7 @@
     obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
 
 The traffic is the trace's; each step is the replay's kernel (the native
-module _davn), so no SUMO runs and a step takes microseconds. The API is
+module davn._davn), so no SUMO runs and a step takes microseconds. The API is
 Gymnasium's; when gymnasium imports, Env subclasses gymnasium.Env and the
 spaces are gymnasium's, otherwise the small Box and Dict below stand in.
 """
@@ -17,7 +17,7 @@ import tomllib
 
 import numpy as np
 
-import _davn
+from davn import _davn
 from davn.trace import Area, read_road
 
 try:  # Debian 12 does not package gymnasium

@@ -8,7 +8,7 @@
 One entry along `dataset` per dataset, in the order davn score reads them;
 the metrics are data variables in SI units (docs/PLACEMENT.md), every
 parameter (the run's, then every key of the effective config) a coordinate.
-The scores are computed by the native module (_davn), exactly as `davn score
+The scores are computed by the native module (davn._davn), exactly as `davn score
 --json` computes them.
 """
 import json
@@ -45,7 +45,7 @@ def score(paths_or_index, split=None, reward=None):
     as an xarray.Dataset along `dataset`. split: one split of the sweeps
     ("train", "val", "test"). reward: the D30 weights {"coverage": 1.0,
     "energy": 0.1}."""
-    import _davn
+    from davn import _davn
 
     weights = {"coverage": 1.0, "energy": 0.1}
     for key, value in (reward or {}).items():

@@ -2,8 +2,9 @@
 # SPDX-License-Identifier: MIT
 # davn installed into a temporary prefix runs from any folder without the
 # source tree, makes the same bytes as the build tree's davn, and
-# names DAVN_DATA_DIR when it cannot find its data.
-# Usage: install.sh CMAKE BUILD_DIR BUILD_DAVN
+# names DAVN_DATA_DIR when it cannot find its data; its Python package
+# imports and opens its datasets through xarray (check_python.py).
+# Usage: DAVN_VERSION=X.Y.Z install.sh CMAKE BUILD_DIR BUILD_DAVN
 set -euo pipefail
 
 if [[ $# -ne 3 ]]; then
@@ -12,6 +13,8 @@ if [[ $# -ne 3 ]]; then
 fi
 cmake=$1 build=$2 build_davn=$3
 
+here=$(cd "$(dirname "$0")" && pwd)
+: "${DAVN_VERSION:?must be the version of davn (ctest sets it)}"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/davn-install-XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 unset DAVN_DATA_DIR
@@ -90,23 +93,20 @@ cmp "$tmp/installed/dataset.h5" "$tmp/alone-run/dataset.h5" \
 mkdir "$tmp/empty"
 DAVN_DATA_DIR=$tmp/empty expect_data_error "$prefix/bin/davn"
 grep -q "cannot use DAVN_DATA_DIR '$tmp/empty'" "$tmp/log" || { cat "$tmp/log" >&2; fail "the message does not name the folder"; }
-# The installed Python package, where Debian's python3 looks under PREFIX:
-# it opens the installed davn's dataset and runs an environment episode.
+# The installed Python package, where Debian's python3 looks under PREFIX,
+# with its native module inside it and its dist-info beside it: run from
+# a folder of its own, xarray opens the installed davn's dataset through
+# the engine "davn" and an environment episode runs (check_python.py).
 pydir=$prefix/lib/$(/usr/bin/python3 -c 'import sys; print(f"python{sys.version_info[0]}.{sys.version_info[1]}")')/dist-packages
 [[ -f $pydir/davn/__init__.py ]] || fail "cmake --install left out the Python package in $pydir"
-cd "$tmp"
+compgen -G "$pydir/davn/_davn.*.so" >/dev/null || fail "cmake --install left out the native module davn/_davn in $pydir"
+! compgen -G "$pydir/_davn*" >/dev/null || fail "cmake --install put a top-level _davn in $pydir"
+for f in METADATA entry_points.txt; do
+    [[ -f $pydir/davn-$DAVN_VERSION.dist-info/$f ]] || fail "cmake --install left out davn-$DAVN_VERSION.dist-info/$f"
+done
+mkdir "$tmp/elsewhere" && cd "$tmp/elsewhere"
 # DAVN_PYTHON_PRELOAD: the sanitizer runtimes of a sanitizer build (tests/CMakeLists.txt).
-PYTHONPATH=$pydir LD_PRELOAD=${DAVN_PYTHON_PRELOAD:-} ASAN_OPTIONS=detect_leaks=0 run /usr/bin/python3 -c '
-import sys, numpy as np, davn, _davn
-prefix = sys.argv[1]
-for m in (davn, _davn):
-    assert m.__file__.startswith(prefix), f"{m.__name__} imported from {m.__file__}"
-ds = davn.open_dataset(sys.argv[2])
-assert ds.sizes["uav"] == 4, ds
-env = davn.Env(sys.argv[3], episode_steps=5)
-obs, info = env.reset(seed=1)
-for _ in range(5):
-    obs, reward, terminated, truncated, info = env.step(np.zeros((4, 3)))
-assert truncated and np.isfinite(reward)
-' "$prefix" "$tmp/installed/dataset.h5" "$tmp/installed/trace.h5"
+PYTHONPATH=$pydir LD_PRELOAD=${DAVN_PYTHON_PRELOAD:-} ASAN_OPTIONS=detect_leaks=0 \
+    run /usr/bin/python3 "$here/check_python.py" "$pydir" "$DAVN_VERSION" "$tmp/installed/dataset.h5" "$tmp/installed/trace.h5"
+cd "$tmp"
 echo "ok: the installed davn runs without the source tree, and so does its Python package"
