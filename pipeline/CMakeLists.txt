@@ -4,6 +4,7 @@
 add_library(davn_pipeline STATIC
   config.cpp
   env.cpp
+  vector_env.cpp
   ingest.cpp
   isolated.cpp
   replay.cpp

@@ -65,47 +65,49 @@ Environment::Environment(const std::filesystem::path& trace_path, Config config,
     const auto& p = m_config.params;
     check_step_length(trace, name, p.scenario.step_s);
     m_steps = trace.step_count();
+    auto traffic_side = std::make_shared<Traffic>();
+    auto& side = *traffic_side;
     if (m_steps < 2) {
         throw Error(fmt::format("trace '{}' has {} step(s): an episode needs two at least", name, m_steps));
     }
-    m_time = trace.tables().time;
-    m_collisions = trace_collision_events(trace, p.scenario.step_s);
+    side.time = trace.tables().time;
+    side.collisions = trace_collision_events(trace, p.scenario.step_s);
 
     // The traffic side of every step, as the replay computes it.
     StepTraffic traffic(trace, p.safety, p.scenario.step_s);
-    const bool leader = m_has_leader = traffic.has_leader();
+    const bool leader = side.has_leader = traffic.has_leader();
     const auto records = trace.record_count();
-    m_offset.reserve(m_steps + 1);
-    m_offset.push_back(0);
-    m_x.reserve(records);
-    m_y.reserve(records);
+    side.offset.reserve(m_steps + 1);
+    side.offset.push_back(0);
+    side.x.reserve(records);
+    side.y.reserve(records);
     if (leader) {
-        m_risky.reserve(records);
-        m_blocking.reserve(records);
+        side.risky.reserve(records);
+        side.blocking.reserve(records);
     }
     for_each_step(trace, replay_columns(leader),
                   [&](std::uint64_t t, const formats::TraceRecords& rec, std::size_t first, std::size_t n) {
                       traffic.step(t, rec, first, n);
-                      m_x.insert(m_x.end(), rec.x.begin() + first, rec.x.begin() + first + n);
-                      m_y.insert(m_y.end(), rec.y.begin() + first, rec.y.begin() + first + n);
+                      side.x.insert(side.x.end(), rec.x.begin() + first, rec.x.begin() + first + n);
+                      side.y.insert(side.y.end(), rec.y.begin() + first, rec.y.begin() + first + n);
                       const auto r = traffic.risky_time_s();
                       const auto b = traffic.blocking_time_s();
-                      m_risky.insert(m_risky.end(), r.begin(), r.end());
-                      m_blocking.insert(m_blocking.end(), b.begin(), b.end());
-                      m_offset.push_back(m_x.size());
+                      side.risky.insert(side.risky.end(), r.begin(), r.end());
+                      side.blocking.insert(side.blocking.end(), b.begin(), b.end());
+                      side.offset.push_back(side.x.size());
                   });
 
     // The UAVs are those of the config's policy (D29), whose states at every
     // step are the episodes' starts (advanced from step 0, as the replay does).
     const auto placement = models::make_placement(p, m_config.seed, m_steps);
     m_uavs = placement->uavs();
-    m_policy.resize(m_steps * m_uavs);
+    side.policy.resize(m_steps * m_uavs);
     models::UavStates at;
     for (std::uint64_t t = 0; t < m_steps; ++t) {
-        const auto a = m_offset[t], n = m_offset[t + 1] - a;
-        placement->next(t, std::span<const double>(m_x).subspan(a, n), std::span<const double>(m_y).subspan(a, n), at);
+        const auto a = side.offset[t], n = side.offset[t + 1] - a;
+        placement->next(t, std::span<const double>(side.x).subspan(a, n), std::span<const double>(side.y).subspan(a, n), at);
         for (std::size_t i = 0; i < m_uavs; ++i) {
-            m_policy[t * m_uavs + i] = {at.x_m[i], at.y_m[i], at.z_m[i], at.move_energy_j[i], at.heading[i]};
+            side.policy[t * m_uavs + i] = {at.x_m[i], at.y_m[i], at.z_m[i], at.move_energy_j[i], at.heading[i]};
         }
     }
     if (p.uav.speeds_kmh.size() != m_uavs) {
@@ -115,6 +117,7 @@ Environment::Environment(const std::filesystem::path& trace_path, Config config,
     for (const double v : p.uav.speeds_kmh) {
         m_max_horizontal_mps.push_back(v / 3.6);
     }
+    m_traffic = std::move(traffic_side);
     m_reference_energy_j = models::propulsion_power_w(0.0, p.energy) * p.scenario.step_s;
     m_observation.resize(m_uavs * formats::feature_count);
     m_density.resize(m_options.density_grid * m_options.density_grid);
@@ -136,9 +139,9 @@ std::uint64_t Environment::start_for_seed(std::uint64_t seed) const {
     return std::min(starts - 1, static_cast<std::uint64_t>(rng.next_double() * static_cast<double>(starts)));
 }
 
-double Environment::time_s() const { return m_time.at(m_t); }
+double Environment::time_s() const { return m_traffic->time.at(m_t); }
 
-std::int32_t Environment::collisions() const { return m_collisions.at(m_t); }
+std::int32_t Environment::collisions() const { return m_traffic->collisions.at(m_t); }
 
 void Environment::reset(std::uint64_t start, std::span<const double> positions) {
     if (start >= m_steps - 1) {
@@ -167,7 +170,7 @@ void Environment::reset(std::uint64_t start, std::span<const double> positions) 
     } else {
         m_uav.resize(m_uavs);
         for (std::size_t i = 0; i < m_uavs; ++i) {
-            const auto& at = m_policy[start * m_uavs + i];
+            const auto& at = m_traffic->policy[start * m_uavs + i];
             m_uav.x_m[i] = at.x_m;
             m_uav.y_m[i] = at.y_m;
             m_uav.z_m[i] = at.z_m;
@@ -241,9 +244,9 @@ void Environment::evaluate() {
     in.uav_y_m = m_uav.y_m;
     in.uav_z_m = m_uav.z_m;
     in.move_energy_j = m_uav.move_energy_j;
-    if (m_has_leader) {
-        in.risky_time_s = step_rows(m_risky);
-        in.blocking_time_s = step_rows(m_blocking);
+    if (m_traffic->has_leader) {
+        in.risky_time_s = step_rows(m_traffic->risky);
+        in.blocking_time_s = step_rows(m_traffic->blocking);
     }
     models::evaluate_step(p, in, m_result);
     const auto n = in.vehicle_x_m.size();

@@ -20,6 +20,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -43,6 +44,7 @@ inline constexpr Area ring_density_area{-700.0, -700.0, 700.0, 700.0};
 
 class Environment {
 public:
+    // A copy shares the trace's side (read-only) and has its own episode.
     // Reads the trace and computes its traffic side. davn::Error for a trace
     // that cannot be replayed with `config` (the replay's checks).
     Environment(const std::filesystem::path& trace, Config config, EnvOptions options);
@@ -95,8 +97,8 @@ public:
     std::span<const double> density() const noexcept { return m_density; }          // density_grid^2
     std::span<const std::uint8_t> clipped() const noexcept { return m_clipped; }     // per UAV, last command
     // The vehicles on the road at this step, as the step saw them (m).
-    std::span<const double> vehicle_x() const { return step_rows(m_x); }
-    std::span<const double> vehicle_y() const { return step_rows(m_y); }
+    std::span<const double> vehicle_x() const { return step_rows(m_traffic->x); }
+    std::span<const double> vehicle_y() const { return step_rows(m_traffic->y); }
     const models::UavStates& uav_states() const noexcept { return m_uav; }
     const models::StepResult& result() const noexcept { return m_result; }
     // The score of the steps since the last reset() (pipeline/score.hpp), as
@@ -106,7 +108,8 @@ public:
 private:
     void evaluate();
     std::span<const double> step_rows(const std::vector<double>& column) const {
-        return std::span<const double>(column).subspan(m_offset[m_t], m_offset[m_t + 1] - m_offset[m_t]);
+        const auto& o = m_traffic->offset;
+        return std::span<const double>(column).subspan(o[m_t], o[m_t + 1] - o[m_t]);
     }
 
     Config m_config;
@@ -118,18 +121,21 @@ private:
     Area m_density_area = ring_density_area;
     bool m_density_counts_outside = false;
 
-    // The traffic side, per step t: rows [m_offset[t], m_offset[t + 1]).
-    std::vector<double> m_time;
-    std::vector<std::uint64_t> m_offset;
-    bool m_has_leader = false;
-    std::vector<double> m_x, m_y, m_risky, m_blocking;  // risky/blocking only with leader attributes
-    std::vector<std::int32_t> m_collisions;
-    // The config's policy at every step, [t * U + i].
+    // The traffic side, per step t: rows [offset[t], offset[t + 1]). Copies
+    // of an environment share it (a VectorEnv's environments over one trace).
     struct PolicyState {
         double x_m, y_m, z_m, move_energy_j;
         std::int8_t heading;
     };
-    std::vector<PolicyState> m_policy;
+    struct Traffic {
+        std::vector<double> time;
+        std::vector<std::uint64_t> offset;
+        bool has_leader = false;
+        std::vector<double> x, y, risky, blocking;  // risky/blocking only with leader attributes
+        std::vector<std::int32_t> collisions;
+        std::vector<PolicyState> policy;  // the config's policy at every step, [t * U + i]
+    };
+    std::shared_ptr<const Traffic> m_traffic;
 
     std::uint64_t m_t = 0, m_k = 0;
     bool m_started = false, m_truncated = false;

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 // The native part of the Python package: pipeline::Environment for
-// davn.Env (python/davn/env.py), which adds the Gym-style API around it.
-// Observations and info are fresh numpy arrays each call (a caller may keep
-// them); the step itself runs without the GIL.
+// davn.Env (python/davn/env.py), which adds the Gym-style API around it,
+// and pipeline::VectorEnvironment for davn.VectorEnv (python/davn/vector.py).
+// Env's observations and info are fresh numpy arrays each call (a caller
+// may keep them); VectorEnv's are views of its batch buffers. Steps run
+// without the GIL.
 
 #include "common/error.hpp"
 #include "common/road.hpp"
@@ -12,6 +14,7 @@
 #include "pipeline/env.hpp"
 #include "pipeline/score.hpp"
 #include "pipeline/score_fields.hpp"
+#include "pipeline/vector_env.hpp"
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -28,15 +31,7 @@ using davn::pipeline::Environment;
 
 namespace {
 
-// info["uav"]: one record per UAV.
-struct UavDetail {
-    bool clipped;  // the command was clipped to the UAV's speeds
-    std::int32_t vehicles_in_range;
-    double energy_d2v_mean, energy_d2v_sum, energy_d2d, energy_move;
-    double delay_safety_mean, delay_state_mean, deadline_miss_share;
-    double queue_sojourn_safety, queue_sojourn_state, queue_load;
-    bool queue_unstable;
-};
+using davn::pipeline::UavDetail;
 
 class Core {
 public:
@@ -130,17 +125,7 @@ private:
         const auto& r = m_env.result();
         const auto U = m_env.uavs();
         py::array_t<UavDetail> uav(static_cast<py::ssize_t>(U));
-        auto* d = uav.mutable_data();
-        const auto clipped = m_env.clipped();
-        for (std::size_t i = 0; i < U; ++i) {
-            d[i] = {clipped[i] != 0,        static_cast<std::int32_t>(r.in_range[i]),
-                    r.d2v_energy_mean_j[i], r.d2v_energy_sum_j[i],
-                    r.d2d_energy_sum_j[i],  r.move_energy_j[i],
-                    r.mean_delay1_s[i],     r.mean_delay2_s[i],
-                    r.miss_share[i],        r.sojourn1_s[i],
-                    r.sojourn2_s[i],        r.load[i],
-                    r.unstable[i] != 0};
-        }
+        davn::pipeline::uav_details(m_env, std::span<UavDetail>(uav.mutable_data(), U));
         py::dict out;
         out["step"] = m_env.step_index();
         out["episode_step"] = m_env.episode_step();
@@ -155,11 +140,93 @@ private:
     mutable std::mutex m_mutex;
 };
 
+// N environments over copies of Cores' environments, and their batch
+// buffers as numpy views that keep this object alive.
+class VectorCore {
+public:
+    using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
+    using Ids = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>;
+
+    VectorCore(const std::vector<const Core*>& prototypes, std::size_t envs, std::size_t threads,
+               std::uint64_t first_seed)
+        : m_vec(envs_of(prototypes), envs, threads, first_seed) {}
+
+    const davn::pipeline::VectorEnvironment& vec() const { return m_vec; }
+
+    void reset(std::optional<std::uint64_t> seed, const std::optional<py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>>& mask,
+               const std::optional<Ids>& starts, const std::optional<Doubles>& positions) {
+        std::span<const std::uint8_t> m;
+        std::span<const std::int64_t> s;
+        std::span<const double> p;
+        if (mask) m = {mask->data(), static_cast<std::size_t>(mask->size())};
+        if (starts) s = {starts->data(), static_cast<std::size_t>(starts->size())};
+        if (positions) p = {positions->data(), static_cast<std::size_t>(positions->size())};
+        py::gil_scoped_release unlocked;
+        m_vec.reset(seed, m, s, p);
+    }
+
+    void step(const Doubles& actions) {
+        const std::span<const double> a(actions.data(), static_cast<std::size_t>(actions.size()));
+        py::gil_scoped_release unlocked;
+        m_vec.step(a);
+    }
+
+    void send(const Doubles& actions, const Ids& ids) {
+        const std::span<const double> a(actions.data(), static_cast<std::size_t>(actions.size()));
+        const std::span<const std::int64_t> i(ids.data(), static_cast<std::size_t>(ids.size()));
+        py::gil_scoped_release unlocked;
+        m_vec.send(a, i);
+    }
+
+    py::array_t<std::int64_t> recv() {
+        std::vector<std::int64_t> ids;
+        {
+            py::gil_scoped_release unlocked;
+            ids = m_vec.recv();
+        }
+        return py::array_t<std::int64_t>(static_cast<py::ssize_t>(ids.size()), ids.data());
+    }
+
+    // The batch buffers, as views with `self` as their base.
+    static py::dict buffers(const py::object& self) {
+        const auto& b = self.cast<const VectorCore&>().m_vec.batch();
+        const auto N = static_cast<py::ssize_t>(b.envs), U = static_cast<py::ssize_t>(b.uavs),
+                   F = static_cast<py::ssize_t>(b.features), G = static_cast<py::ssize_t>(b.grid);
+        py::dict d;
+        auto view = [&](auto* data, std::vector<py::ssize_t> shape) {
+            using T = std::remove_cv_t<std::remove_pointer_t<decltype(data)>>;
+            return py::array_t<T>(shape, data, self);
+        };
+        d["uav"] = view(b.observation.data(), {N, U, F});
+        d["collisions"] = view(b.collisions.data(), {N});
+        if (G > 0) d["density"] = view(b.density.data(), {N, G, G});
+        d["reward"] = view(b.reward.data(), {N});
+        d["terminated"] = view(b.terminated.data(), {N});
+        d["truncated"] = view(b.truncated.data(), {N});
+        d["step"] = view(b.step.data(), {N});
+        d["episode_step"] = view(b.episode_step.data(), {N});
+        d["time"] = view(b.time_s.data(), {N});
+        d["vehicles"] = view(b.vehicles.data(), {N});
+        d["uncovered_vehicles"] = view(b.uncovered.data(), {N});
+        d["details"] = view(b.details.data(), {N, U});
+        return d;
+    }
+
+private:
+    static std::vector<const Environment*> envs_of(const std::vector<const Core*>& cores) {
+        std::vector<const Environment*> out;
+        for (const Core* c : cores) out.push_back(&c->env());
+        return out;
+    }
+
+    davn::pipeline::VectorEnvironment m_vec;
+};
+
 } // namespace
 
 PYBIND11_MODULE(_davn, m) {
     m.doc() = "davn's native environment core; use davn.Env";
-    PYBIND11_NUMPY_DTYPE(UavDetail, clipped, vehicles_in_range, energy_d2v_mean, energy_d2v_sum, energy_d2d,
+    PYBIND11_NUMPY_DTYPE(davn::pipeline::UavDetail, clipped, vehicles_in_range, energy_d2v_mean, energy_d2v_sum, energy_d2d,
                          energy_move, delay_safety_mean, delay_state_mean, deadline_miss_share,
                          queue_sojourn_safety, queue_sojourn_state, queue_load, queue_unstable);
     py::register_exception_translator([](std::exception_ptr e) {
@@ -209,6 +276,18 @@ PYBIND11_MODULE(_davn, m) {
                                [](const Core& c) { return davn::pipeline::normalised_text(c.env().config()); })
         // The score of the episode so far, as davn score's JSON row.
         .def("episode_score", [](const Core& c) { return davn::pipeline::score_row(c.env().episode_score()).dump(); });
+
+    py::class_<VectorCore>(m, "VectorCore")
+        .def(py::init<const std::vector<const Core*>&, std::size_t, std::size_t, std::uint64_t>(), py::arg("prototypes"),
+             py::arg("num_envs"), py::arg("num_threads"), py::arg("first_seed"))
+        .def("reset", &VectorCore::reset, py::arg("seed") = py::none(), py::arg("mask") = py::none(),
+             py::arg("starts") = py::none(), py::arg("positions") = py::none())
+        .def("step", &VectorCore::step, py::arg("actions"))
+        .def("send", &VectorCore::send, py::arg("actions"), py::arg("env_ids"))
+        .def("recv", &VectorCore::recv)
+        .def("buffers", &VectorCore::buffers)
+        .def_property_readonly("num_envs", [](const VectorCore& v) { return v.vec().size(); })
+        .def_property_readonly("num_threads", [](const VectorCore& v) { return v.vec().threads() == 0 ? 1 : v.vec().threads(); });
 
     py::list metrics;
     for (const auto& metric : davn::pipeline::metrics()) {

@@ -22,7 +22,7 @@ __all__ = ["DELAY_UNITS", "LAYOUTS", "RECORD_COLUMNS", "TRACE_LAYOUTS", "Area", 
 
 # The environment needs the native module davn._davn (built with davn); the data
 # loaders do not, so it is imported on first use.
-__all__ += ["Env", "FEATURES", "benchmark", "score"]
+__all__ += ["Env", "FEATURES", "VectorEnv", "benchmark", "score"]
 
 
 def __getattr__(name):
@@ -30,6 +30,10 @@ def __getattr__(name):
         from davn import env
 
         return getattr(env, name)
+    if name == "VectorEnv":
+        from davn.vector import VectorEnv
+
+        return VectorEnv
     if name == "score":
         # The function lives in davn.scoring: a submodule named `score` would
         # replace it as the package's attribute once imported.

@@ -1,0 +1,335 @@
+// SPDX-License-Identifier: MIT
+#include "pipeline/vector_env.hpp"
+
+#include "common/error.hpp"
+#include "formats/dataset.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <functional>
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
+namespace davn::pipeline {
+
+void uav_details(const Environment& env, std::span<UavDetail> out) {
+    const auto& r = env.result();
+    const auto clipped = env.clipped();
+    for (std::size_t i = 0; i < env.uavs(); ++i) {
+        out[i] = {clipped[i] != 0,        static_cast<std::int32_t>(r.in_range[i]),
+                  r.d2v_energy_mean_j[i], r.d2v_energy_sum_j[i],
+                  r.d2d_energy_sum_j[i],  r.move_energy_j[i],
+                  r.mean_delay1_s[i],     r.mean_delay2_s[i],
+                  r.miss_share[i],        r.sojourn1_s[i],
+                  r.sojourn2_s[i],        r.load[i],
+                  r.unstable[i] != 0};
+    }
+}
+
+// One call's work: `count` items, item k done by fn(k); a failure is kept
+// per item and rethrown, the first by item, once all are done.
+struct VectorEnvironment::Job {
+    std::size_t count = 0;
+    std::function<void(std::size_t)> fn;
+    std::vector<std::exception_ptr> errors;
+    std::vector<std::size_t> env_of;  // the environment of each item, for the error's message
+};
+
+namespace {
+
+void pause() noexcept {
+#if defined(__x86_64__) || defined(__i386__)
+    _mm_pause();
+#endif
+}
+
+void rethrow_first(std::vector<std::exception_ptr>& errors, const std::vector<std::size_t>& env_of) {
+    for (std::size_t k = 0; k < errors.size(); ++k) {
+        if (!errors[k]) continue;
+        const auto e = std::exchange(errors[k], nullptr);
+        try {
+            std::rethrow_exception(e);
+        } catch (const UsageError& u) {
+            throw UsageError(fmt::format("environment {}: {}", env_of[k], u.what()));
+        } catch (const Error& x) {
+            throw Error(fmt::format("environment {}: {}", env_of[k], x.what()));
+        }
+    }
+}
+
+} // namespace
+
+VectorEnvironment::VectorEnvironment(std::span<const Environment* const> prototypes, std::size_t envs,
+                                     std::size_t threads, std::uint64_t first_seed) {
+    if (prototypes.empty()) throw UsageError("a vector environment needs at least one trace");
+    if (envs == 0) throw UsageError("a vector environment needs at least one environment (num_envs >= 1)");
+    const Environment& first = *prototypes[0];
+    for (const Environment* p : prototypes) {
+        if (p->uavs() != first.uavs() || p->options().density_grid != first.options().density_grid) {
+            throw UsageError(fmt::format(
+                "the environments of a vector environment must have one shape: {} UAVs and a density grid of {} "
+                "against {} UAVs and {}",
+                p->uavs(), p->options().density_grid, first.uavs(), first.options().density_grid));
+        }
+    }
+    m_envs.reserve(envs);
+    for (std::size_t i = 0; i < envs; ++i) m_envs.push_back(*prototypes[i % prototypes.size()]);
+    m_next_seed.resize(envs);
+    for (std::size_t i = 0; i < envs; ++i) m_next_seed[i] = first_seed + i;
+    m_needs_reset.assign(envs, 0);
+    m_pending.assign(envs, 0);
+
+    auto& b = m_batch;
+    b.envs = envs;
+    b.uavs = first.uavs();
+    b.features = formats::feature_count;
+    b.grid = first.options().density_grid;
+    b.observation.assign(envs * b.uavs * b.features, 0.0);
+    b.collisions.assign(envs, 0);
+    b.density.assign(envs * b.grid * b.grid, 0.0);
+    b.reward.assign(envs, 0.0);
+    b.terminated.assign(envs, 0);
+    b.truncated.assign(envs, 0);
+    b.step.assign(envs, 0);
+    b.episode_step.assign(envs, 0);
+    b.time_s.assign(envs, 0.0);
+    b.vehicles.assign(envs, 0);
+    b.uncovered.assign(envs, 0);
+    b.details.assign(envs * b.uavs, UavDetail{});
+
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    threads = std::min(threads, envs);
+    // One thread runs the work where it is asked for; more get a pool.
+    if (threads > 1) {
+        for (std::size_t w = 0; w < threads; ++w) m_threads.emplace_back([this, w] { work(w); });
+    }
+}
+
+VectorEnvironment::~VectorEnvironment() {
+    try {
+        wait_sent();
+    } catch (...) {  // an error of the last send, never received
+    }
+    m_stop.store(true, std::memory_order_release);
+    m_generation.fetch_add(1, std::memory_order_acq_rel);
+    m_generation.notify_all();
+    for (auto& t : m_threads) t.join();
+}
+
+void VectorEnvironment::work(std::size_t) {
+    std::uint64_t seen = 0;
+    for (;;) {
+        // Spin briefly (a batch's next call usually follows at once), then sleep.
+        std::uint64_t g = m_generation.load(std::memory_order_acquire);
+        for (int k = 0; g == seen && k < 4000; ++k) {
+            pause();
+            g = m_generation.load(std::memory_order_acquire);
+        }
+        while (g == seen) {
+            m_generation.wait(seen, std::memory_order_acquire);
+            g = m_generation.load(std::memory_order_acquire);
+        }
+        seen = g;
+        if (m_stop.load(std::memory_order_acquire)) return;
+        Job& job = *m_job;
+        for (;;) {
+            const std::size_t k = m_next.fetch_add(1, std::memory_order_relaxed);
+            if (k >= job.count) break;
+            try {
+                job.fn(k);
+            } catch (...) {
+                job.errors[k] = std::current_exception();
+            }
+        }
+        // The job is done when every worker has left it: none still holds it
+        // when the next one starts.
+        if (m_done.fetch_add(1, std::memory_order_acq_rel) + 1 == m_threads.size()) m_done.notify_all();
+    }
+}
+
+void VectorEnvironment::run(Job& job) {
+    job.errors.assign(job.count, nullptr);
+    if (m_threads.empty()) {
+        for (std::size_t k = 0; k < job.count; ++k) {
+            try {
+                job.fn(k);
+            } catch (...) {
+                job.errors[k] = std::current_exception();
+            }
+        }
+        return;
+    }
+    m_job = &job;
+    m_next.store(0, std::memory_order_relaxed);
+    m_done.store(0, std::memory_order_relaxed);
+    m_generation.fetch_add(1, std::memory_order_acq_rel);
+    m_generation.notify_all();
+}
+
+namespace {
+
+// Waits until every worker has left the job.
+void wait_done(std::atomic<std::size_t>& done, std::size_t workers) {
+    std::size_t d = done.load(std::memory_order_acquire);
+    for (int k = 0; d != workers && k < 4000; ++k) {
+        pause();
+        d = done.load(std::memory_order_acquire);
+    }
+    while (d != workers) {
+        done.wait(d, std::memory_order_acquire);
+        d = done.load(std::memory_order_acquire);
+    }
+}
+
+} // namespace
+
+void VectorEnvironment::record(std::size_t i) {
+    const Environment& env = m_envs[i];
+    auto& b = m_batch;
+    const auto o = env.observation();
+    std::copy(o.begin(), o.end(), b.observation.begin() + static_cast<std::ptrdiff_t>(i * b.uavs * b.features));
+    b.collisions[i] = env.collisions();
+    if (b.grid > 0) {
+        const auto g = env.density();
+        std::copy(g.begin(), g.end(), b.density.begin() + static_cast<std::ptrdiff_t>(i * b.grid * b.grid));
+    }
+    b.reward[i] = env.reward();
+    b.terminated[i] = 0;  // episodes end by the time limit or the trace's end, never in a terminal state
+    b.truncated[i] = env.truncated() ? 1 : 0;
+    b.step[i] = env.step_index();
+    b.episode_step[i] = env.episode_step();
+    b.time_s[i] = env.time_s();
+    b.vehicles[i] = env.vehicles();
+    b.uncovered[i] = env.result().uncovered;
+    uav_details(env, std::span<UavDetail>(b.details).subspan(i * b.uavs, b.uavs));
+}
+
+void VectorEnvironment::do_reset(std::size_t i, std::optional<std::uint64_t> seed, std::optional<std::uint64_t> start,
+                                 std::span<const double> positions) {
+    Environment& env = m_envs[i];
+    // As davn.Env: every reset takes the next seed, whether it uses it or not.
+    const std::uint64_t s = seed ? *seed : m_next_seed[i];
+    m_next_seed[i] = s + 1;
+    env.reset(start ? *start : env.start_for_seed(s), positions);
+    m_needs_reset[i] = 0;
+    record(i);
+    m_batch.reward[i] = 0.0;
+}
+
+void VectorEnvironment::do_step(std::size_t i, const double* action) {
+    Environment& env = m_envs[i];
+    if (m_needs_reset[i] || !env.started()) {
+        do_reset(i, std::nullopt, std::nullopt, {});
+        return;
+    }
+    env.step(std::span<const double>(action, env.uavs() * 3));
+    m_needs_reset[i] = env.truncated() ? 1 : 0;
+    record(i);
+}
+
+void VectorEnvironment::reset(std::optional<std::uint64_t> base_seed, std::span<const std::uint8_t> mask,
+                              std::span<const std::int64_t> starts, std::span<const double> positions) {
+    wait_sent();
+    const std::size_t N = size(), U = m_batch.uavs;
+    if (!mask.empty() && mask.size() != N)
+        throw UsageError(fmt::format("reset mask: {} values given for {} environments", mask.size(), N));
+    if (!starts.empty() && starts.size() != N)
+        throw UsageError(fmt::format("reset starts: {} values given for {} environments", starts.size(), N));
+    if (!positions.empty() && positions.size() != N * U * 3)
+        throw UsageError(fmt::format("reset positions: {} values given, {} environments of {} UAVs need {}",
+                                     positions.size(), N, U, N * U * 3));
+    Job job;
+    for (std::size_t i = 0; i < N; ++i)
+        if (mask.empty() || mask[i]) job.env_of.push_back(i);
+    job.count = job.env_of.size();
+    job.fn = [&](std::size_t k) {
+        const std::size_t i = job.env_of[k];
+        std::optional<std::uint64_t> start;
+        if (!starts.empty()) {
+            if (starts[i] < 0) throw UsageError(fmt::format("start {} is not a step", starts[i]));
+            start = static_cast<std::uint64_t>(starts[i]);
+        }
+        do_reset(i, base_seed ? std::optional<std::uint64_t>(*base_seed + i) : std::nullopt, start,
+                 positions.empty() ? std::span<const double>{} : positions.subspan(i * U * 3, U * 3));
+    };
+    run(job);
+    if (!m_threads.empty()) wait_done(m_done, m_threads.size());
+    rethrow_first(job.errors, job.env_of);
+}
+
+void VectorEnvironment::step(std::span<const double> actions) {
+    wait_sent();
+    const std::size_t N = size(), U = m_batch.uavs;
+    if (actions.size() != N * U * 3)
+        throw UsageError(fmt::format("actions: {} values given, {} environments of {} UAVs need {}", actions.size(), N,
+                                     U, N * U * 3));
+    Job job;
+    job.count = N;
+    job.env_of.resize(N);
+    for (std::size_t i = 0; i < N; ++i) job.env_of[i] = i;
+    job.fn = [&](std::size_t i) { do_step(i, actions.data() + i * U * 3); };
+    run(job);
+    if (!m_threads.empty()) wait_done(m_done, m_threads.size());
+    rethrow_first(job.errors, job.env_of);
+}
+
+void VectorEnvironment::send(std::span<const double> actions, std::span<const std::int64_t> ids) {
+    const std::size_t N = size(), U = m_batch.uavs;
+    if (actions.size() != ids.size() * U * 3)
+        throw UsageError(fmt::format("send: {} values of actions given, {} environments of {} UAVs need {}",
+                                     actions.size(), ids.size(), U, ids.size() * U * 3));
+    for (const auto id : ids) {
+        if (id < 0 || static_cast<std::size_t>(id) >= N)
+            throw UsageError(fmt::format("send: environment {} does not exist (0 to {})", id, N - 1));
+        if (m_pending[static_cast<std::size_t>(id)])
+            throw UsageError(fmt::format("send: environment {} was sent already; recv() it first", id));
+    }
+    // The previous send's work finishes first: one job runs at a time.
+    wait_sent();
+    const std::size_t first = m_sent.size();
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+        m_pending[static_cast<std::size_t>(ids[k])] = 1;
+        m_sent.push_back(ids[k]);
+    }
+    m_sent_actions.assign(actions.begin(), actions.end());
+    m_async = std::make_unique<Job>();
+    Job& job = *m_async;
+    job.count = ids.size();
+    for (std::size_t k = 0; k < ids.size(); ++k) job.env_of.push_back(static_cast<std::size_t>(m_sent[first + k]));
+    job.fn = [this, &job](std::size_t k) { do_step(job.env_of[k], m_sent_actions.data() + k * m_batch.uavs * 3); };
+    run(job);
+    if (m_threads.empty()) {
+        m_async_errors.insert(m_async_errors.end(), job.errors.begin(), job.errors.end());
+        m_async_env_of.insert(m_async_env_of.end(), job.env_of.begin(), job.env_of.end());
+    } else {
+        m_in_flight = true;
+    }
+}
+
+void VectorEnvironment::wait_sent() {
+    if (m_in_flight) {
+        wait_done(m_done, m_threads.size());
+        m_in_flight = false;
+        m_async_errors.insert(m_async_errors.end(), m_async->errors.begin(), m_async->errors.end());
+        m_async_env_of.insert(m_async_env_of.end(), m_async->env_of.begin(), m_async->env_of.end());
+    }
+}
+
+std::vector<std::int64_t> VectorEnvironment::recv() {
+    if (m_sent.empty()) throw UsageError("recv: nothing was sent");
+    wait_sent();
+    std::vector<std::int64_t> ids = std::move(m_sent);
+    m_sent.clear();
+    for (const auto id : ids) m_pending[static_cast<std::size_t>(id)] = 0;
+    auto errors = std::move(m_async_errors);
+    auto env_of = std::move(m_async_env_of);
+    m_async_errors.clear();
+    m_async_env_of.clear();
+    rethrow_first(errors, env_of);
+    return ids;
+}
+
+} // namespace davn::pipeline
