@@ -49,7 +49,7 @@ bool cpu_has(Isa isa) {
     return false;
 }
 
-// DAVN_ISA when set (checked against the CPU), else the widest path the CPU has.
+// DAVN_ISA when set (checked against the CPU), else the fastest path the CPU has.
 Isa choose_isa() {
     if (const char* env = std::getenv("DAVN_ISA"); env != nullptr && *env != '\0') {
         for (Isa isa : {Isa::reference, Isa::baseline, Isa::avx2, Isa::avx512})
@@ -63,7 +63,9 @@ Isa choose_isa() {
     }
     for (Isa isa : {Isa::avx512, Isa::avx2})
         if (cpu_has(isa)) return isa;
-    return Isa::baseline;
+    // Two SSE2 lanes run slower than the reference's blocks of 16: the same
+    // bits, sooner.
+    return Isa::reference;
 }
 
 detail::KernelConstants derive(const Params& p, std::size_t uavs) {
@@ -191,32 +193,14 @@ void evaluate_step(const Params& p, const StepInput& in, StepResult& out, Isa is
         std::fill(v->begin(), v->end(), 0.0);
     }
     const bool risky = !in.risky_time_s.empty(), blocking = !in.blocking_time_s.empty();
-    {
-        // Through restrict pointers: the sums alias none of the rows, and the
-        // compiler need not reload seven vectors' data per row.
-        double* __restrict delay = out.mean_delay_s.data();
-        double* __restrict delay1 = out.mean_delay1_s.data();
-        double* __restrict delay2 = out.mean_delay2_s.data();
-        double* __restrict miss = out.miss_share.data();
-        double* __restrict energy = out.d2v_energy_sum_j.data();
-        double* __restrict risk = out.mean_risky_time_s.data();
-        double* __restrict block = out.mean_blocking_time_s.data();
-        const std::int32_t* __restrict serving = out.serving.data();
-        const double *__restrict row_delay = out.delay_s.data(), *__restrict row_delay1 = out.delay1_s.data(),
-                     *__restrict row_delay2 = out.delay2_s.data(), *__restrict row_miss = out.miss.data(),
-                     *__restrict row_energy = out.d2v_energy_j.data();
-        for (std::size_t j = 0; j < n; ++j) {
-            const std::int32_t i = serving[j];
-            if (i < 0) continue;
-            delay[i] += row_delay[j];
-            delay1[i] += row_delay1[j];
-            delay2[i] += row_delay2[j];
-            miss[i] += row_miss[j];
-            energy[i] += row_energy[j];
-            if (risky) risk[i] += in.risky_time_s[j];
-            if (blocking) block[i] += in.blocking_time_s[j];
-        }
-    }
+    kernel.sums(k, {out.serving.data(),
+                    n,
+                    {out.delay_s.data(), out.delay1_s.data(), out.delay2_s.data(), out.miss.data(),
+                     out.d2v_energy_j.data(), risky ? in.risky_time_s.data() : nullptr,
+                     blocking ? in.blocking_time_s.data() : nullptr},
+                    {out.mean_delay_s.data(), out.mean_delay1_s.data(), out.mean_delay2_s.data(),
+                     out.miss_share.data(), out.d2v_energy_sum_j.data(), out.mean_risky_time_s.data(),
+                     out.mean_blocking_time_s.data()}});
     fit(out.d2v_energy_mean_j, U);
     fit(out.d2d_energy_sum_j, U);
     fit(out.move_energy_j, U);

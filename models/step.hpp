@@ -97,7 +97,8 @@ std::string_view isa_name(Isa isa) noexcept;
 std::vector<Isa> supported_isas();
 std::vector<std::string_view> supported_isa_names();
 // The path evaluate_step takes: DAVN_ISA (reference, baseline, avx2, avx512)
-// when set, else the widest the CPU has. davn::Error, on first use, for a
+// when set, else the fastest the CPU has (AVX-512, AVX2, else the
+// reference: SSE2's two lanes are slower than its blocks). davn::Error, on first use, for a
 // DAVN_ISA that is unknown or that this CPU cannot run.
 Isa active_isa();
 

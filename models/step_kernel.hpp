@@ -64,12 +64,27 @@ struct LinkRowArrays {
     double *rate_bps, *energy_j, *delay1_s, *delay2_s;  // np
 };
 
+// D23, D26: per UAV, the sums over its served vehicles in row order of
+// sums_of (delay, delay1, delay2, miss, D2V energy, risky, blocking; the
+// last two may be null) into sums[k][i], which start at 0.
+struct SumArrays {
+    const std::int32_t* serving;  // n
+    std::size_t n;
+    const double* rows[7];  // n each
+    double* sums[7];        // U each
+};
+
 struct Kernel {
     const char* name;
     void (*links)(const KernelConstants&, const LinksArrays&);
     void (*served)(const KernelConstants&, const ServedArrays&);
     void (*link_row)(const KernelConstants&, const LinkRowArrays&);
+    void (*sums)(const KernelConstants&, const SumArrays&);
 };
+
+// The sums in row order, one UAV's at a time through memory: the
+// reference's, and the lanes' when the UAVs outnumber a lane.
+void scalar_sums(const KernelConstants& k, const SumArrays& a);
 
 extern const Kernel reference_kernel;
 extern const Kernel lanes_baseline;

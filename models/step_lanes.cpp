@@ -74,39 +74,40 @@ double lane_sum(V x) {
     return s;
 }
 
+// The first m of a lane at p (m <= lanes), zeros after them.
+V load_first(const double* p, std::size_t m) {
+    if (m == lanes) return V::load(p);
+    double t[lanes];
+    for (std::size_t j = 0; j < lanes; ++j) t[j] = j < m ? p[j] : 0.0;
+    return V::load(t);
+}
+
 void links(const detail::KernelConstants& k, const detail::LinksArrays& a) {
     const std::size_t n = a.n, np = detail::padded(n), U = k.uavs;
     const V lane = iota();
-    V vehicles[max_uavs], in_range[max_uavs];
-    for (std::size_t i = 0; i < U; ++i) vehicles[i] = in_range[i] = V::all(0.0);
-    double px[lanes], py[lanes];
-    for (std::size_t b = 0; b < np; b += lanes) {
-        // Padding rows (beyond n) sit at the origin, as in the reference.
-        const std::size_t m = b >= n ? 0 : n - b < lanes ? n - b : lanes;
-        V vx, vy;
-        if (m == lanes) {
-            vx = V::load(a.vehicle_x_m + b);
-            vy = V::load(a.vehicle_y_m + b);
-        } else {
-            for (std::size_t j = 0; j < lanes; ++j) {
-                px[j] = j < m ? a.vehicle_x_m[b + j] : 0.0;
-                py[j] = j < m ? a.vehicle_y_m[b + j] : 0.0;
-            }
-            vx = V::load(px);
-            vy = V::load(py);
-        }
-        const M valid = lane < static_cast<double>(m);
-        for (std::size_t i = 0; i < U; ++i) {
-            const double z = a.uav_z_m[i];
-            const V ex = vx - a.uav_x_m[i], ey = vy - a.uav_y_m[i];
+    auto first = [n](std::size_t b) { return b >= n ? 0 : n - b < lanes ? n - b : lanes; };
+    // UAV by UAV over all vehicles: a long stream of independent lanes.
+    // Padding rows (beyond n) sit at the origin, as in the reference.
+    for (std::size_t i = 0; i < U; ++i) {
+        const double z = a.uav_z_m[i], ux = a.uav_x_m[i], uy = a.uav_y_m[i];
+        V in_range = V::all(0.0);
+        for (std::size_t b = 0; b < np; b += lanes) {
+            const std::size_t m = first(b);
+            const V ex = load_first(a.vehicle_x_m + b, m) - ux, ey = load_first(a.vehicle_y_m + b, m) - uy;
             const V dh2 = ex * ex + ey * ey;
             const V dh = sqrt(dh2), d2 = dh2 + z * z;
             dh.store(a.d_hor + i * np + b);
             d2.store(a.d2 + i * np + b);
-            in_range[i] = in_range[i] + select(valid && (dh <= k.range_m), V::all(1.0), V::all(0.0));
+            in_range = in_range + select((lane < static_cast<double>(m)) && (dh <= k.range_m), V::all(1.0), V::all(0.0));
             const V plos = los_probability(elevation_deg<V>(dh, z), k.ch);
             d2v_received_power_w<V>(d2, plos, k.ch).store(a.rx + i * np + b);
         }
+        a.in_range[i] = static_cast<std::uint32_t>(lane_sum(in_range));
+    }
+    V vehicles[max_uavs];
+    for (std::size_t i = 0; i < U; ++i) vehicles[i] = V::all(0.0);
+    for (std::size_t b = 0; b < np; b += lanes) {
+        const std::size_t m = first(b);
         V best = V::all(-__builtin_inf()), best_index = V::all(-1.0);
         for (std::size_t i = 0; i < U; ++i) {
             V interference = V::all(0.0);
@@ -121,15 +122,13 @@ void links(const detail::KernelConstants& k, const detail::LinksArrays& a) {
         }
         select(best_index < 0.0, V::all(1.0), best).store(a.best + b);
         best_index.store(a.best_index + b);
+        const M valid = lane < static_cast<double>(m);
         for (std::size_t i = 0; i < U; ++i)
             vehicles[i] = vehicles[i] + select(valid && (best_index == static_cast<double>(i)), V::all(1.0), V::all(0.0));
         const RawI32 serving = __builtin_convertvector(best_index.v, RawI32);
         __builtin_memcpy(a.serving + b, &serving, m * sizeof(std::int32_t));
     }
-    for (std::size_t i = 0; i < U; ++i) {
-        a.vehicles[i] = static_cast<std::uint32_t>(lane_sum(vehicles[i]));
-        a.in_range[i] = static_cast<std::uint32_t>(lane_sum(in_range[i]));
-    }
+    for (std::size_t i = 0; i < U; ++i) a.vehicles[i] = static_cast<std::uint32_t>(lane_sum(vehicles[i]));
 }
 
 // D13, D14, D22 of a lane of links.
@@ -188,12 +187,38 @@ void link_row(const detail::KernelConstants& k, const detail::LinkRowArrays& a) 
     }
 }
 
+// The sums with UAV i in lane i, in registers: each row adds its value to
+// its UAV's lane and +0 to the others, which leaves them as they are, so
+// each UAV's sum takes the reference's additions in the reference's order.
+void sums(const detail::KernelConstants& k, const detail::SumArrays& a) {
+    const std::size_t U = k.uavs;
+    if (U > static_cast<std::size_t>(lanes)) {
+        detail::scalar_sums(k, a);
+        return;
+    }
+    const V lane = iota(), zero = V::all(0.0);
+    V acc[7];
+    for (auto& x : acc) x = zero;
+    const bool risky = a.rows[5] != nullptr, blocking = a.rows[6] != nullptr;
+    for (std::size_t j = 0; j < a.n; ++j) {
+        const std::int32_t i = a.serving[j];
+        if (i < 0) continue;
+        const M mine = lane == static_cast<double>(i);
+        for (std::size_t f = 0; f < 5; ++f) acc[f] = acc[f] + select(mine, V::all(a.rows[f][j]), zero);
+        if (risky) acc[5] = acc[5] + select(mine, V::all(a.rows[5][j]), zero);
+        if (blocking) acc[6] = acc[6] + select(mine, V::all(a.rows[6][j]), zero);
+    }
+    for (std::size_t f = 0; f < 7; ++f)
+        if (a.rows[f] != nullptr)
+            for (std::size_t i = 0; i < U; ++i) a.sums[f][i] = acc[f].v[i];
+}
+
 } // namespace
 
 #define DAVN_KERNEL_NAME_(v) lanes_##v
 #define DAVN_KERNEL_NAME(v) DAVN_KERNEL_NAME_(v)
 #define DAVN_STR_(v) #v
 #define DAVN_STR(v) DAVN_STR_(v)
-const detail::Kernel detail::DAVN_KERNEL_NAME(DAVN_LANES){DAVN_STR(DAVN_LANES), links, served, link_row};
+const detail::Kernel detail::DAVN_KERNEL_NAME(DAVN_LANES){DAVN_STR(DAVN_LANES), links, served, link_row, sums};
 
 } // namespace davn::models

@@ -168,6 +168,15 @@ void link_row(const detail::KernelConstants& k, const detail::LinkRowArrays& a) 
 
 } // namespace
 
-const detail::Kernel detail::reference_kernel{"reference", links, served, link_row};
+void detail::scalar_sums(const KernelConstants&, const SumArrays& a) {
+    for (std::size_t j = 0; j < a.n; ++j) {
+        const std::int32_t i = a.serving[j];
+        if (i < 0) continue;
+        for (std::size_t f = 0; f < 7; ++f)
+            if (a.rows[f] != nullptr) a.sums[f][i] += a.rows[f][j];
+    }
+}
+
+const detail::Kernel detail::reference_kernel{"reference", links, served, link_row, detail::scalar_sums};
 
 } // namespace davn::models

@@ -93,10 +93,10 @@ TEST_CASE("the kernel's paths: this CPU's list", "[models][step][isa]") {
     REQUIRE(paths.size() >= 2);
     CHECK(paths[0] == Isa::reference);
     CHECK(paths[1] == Isa::baseline);
-    // The default is the widest the CPU has, unless DAVN_ISA names one.
+    // The default is the fastest the CPU has, unless DAVN_ISA names one.
     const char* forced = std::getenv("DAVN_ISA");
     if (forced != nullptr && *forced != '\0') CHECK(isa_name(active_isa()) == forced);
-    else CHECK(active_isa() == paths.back());
+    else CHECK(active_isa() == (paths.back() == Isa::baseline ? Isa::reference : paths.back()));
 #if defined(__x86_64__)
     // Whether this CPU has the wide paths, from the kernel's own view of it.
     const bool avx512 = __builtin_cpu_supports("avx512f"), avx2 = __builtin_cpu_supports("avx2");
