@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <ctime>
 #include <numbers>
+#include <string>
 #include <vector>
 
 using namespace davn::models;
@@ -139,5 +140,31 @@ int main() {
                 step_s, step_cpu, steps, links / step_s / 1e6, links / step_cpu / 1e6);
     std::printf("uav_trajectory: %.3f s for %zu UAVs x %zu steps\n", traj_s, U, steps);
     std::printf("safety_step: %.3f s for %zu steps x %zu vehicles\n", safety_s, steps, n);
+
+    // Each path of the step kernel against the reference (the kernel before
+    // the lanes), in turn, five rounds: the ratio of each round's pair, and
+    // their median (target: the path evaluate_step takes >= 2.5x).
+    const auto paths = supported_isas();
+    std::vector<std::vector<double>> cpu(paths.size());
+    for (int round = 0; round < 5; ++round)
+        for (std::size_t k = 0; k < paths.size(); ++k) {
+            const double c0 = thread_cpu_s();
+            for (std::size_t t = 0; t < steps; ++t) {
+                evaluate_step(p, input(t), sr, paths[k]);
+                checksum += sr.mean_energy_j[0];
+            }
+            cpu[k].push_back(thread_cpu_s() - c0);
+        }
+    for (std::size_t k = 0; k < paths.size(); ++k) {
+        std::vector<double> ratio;
+        for (int round = 0; round < 5; ++round) ratio.push_back(cpu[0][round] / cpu[k][round]);
+        auto sorted = cpu[k];
+        std::sort(sorted.begin(), sorted.end());
+        std::sort(ratio.begin(), ratio.end());
+        std::printf("kernel path %-9s: %.3f s CPU (median of 5) for %zu steps, %.2fx the reference (pairs %.2f-%.2f)%s\n",
+                    std::string(isa_name(paths[k])).c_str(), sorted[2], steps, ratio[2], ratio[0], ratio[4],
+                    paths[k] == active_isa() ? ", the default" : "");
+    }
+    std::printf("(checksum %.6g)\n", checksum);
     return 0;
 }

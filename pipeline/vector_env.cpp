@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <functional>
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -40,11 +41,32 @@ struct VectorEnvironment::Job {
 
 namespace {
 
+// How long a waiting thread spins before it sleeps: a batch's next call
+// usually comes sooner (the caller's Python between two steps), and waking
+// a sleeping thread takes far longer on a virtual machine.
 void pause() noexcept {
 #if defined(__x86_64__) || defined(__i386__)
     _mm_pause();
 #endif
 }
+
+constexpr auto spin_for = std::chrono::microseconds(2000);
+
+// Spins until done() or spin_for has passed; true when done.
+template <class Done> bool spin_until(Done done) {
+    const auto until = std::chrono::steady_clock::now() + spin_for;
+    for (;;) {
+        for (int k = 0; k < 64; ++k) {
+            if (done()) return true;
+            pause();
+        }
+        // Another thread may need this core more (the one this waits for,
+        // on a machine with other work).
+        std::this_thread::yield();
+        if (std::chrono::steady_clock::now() >= until) return false;
+    }
+}
+
 
 void rethrow_first(std::vector<std::exception_ptr>& errors, const std::vector<std::size_t>& env_of) {
     for (std::size_t k = 0; k < errors.size(); ++k) {
@@ -101,10 +123,12 @@ VectorEnvironment::VectorEnvironment(std::span<const Environment* const> prototy
     b.details.assign(envs * b.uavs, UavDetail{});
 
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-    threads = std::min(threads, envs);
-    // One thread runs the work where it is asked for; more get a pool.
+    m_thread_count = threads = std::min(threads, envs);
+    // The caller's thread works beside threads - 1 others in step() and
+    // reset(); send()'s work runs on those others alone (at least one),
+    // leaving the caller's thread to the learner. One thread needs no pool.
     if (threads > 1) {
-        for (std::size_t w = 0; w < threads; ++w) m_threads.emplace_back([this, w] { work(w); });
+        for (std::size_t w = 0; w + 1 < threads; ++w) m_threads.emplace_back([this, w] { work(w); });
     }
 }
 
@@ -123,61 +147,27 @@ void VectorEnvironment::work(std::size_t) {
     std::uint64_t seen = 0;
     for (;;) {
         // Spin briefly (a batch's next call usually follows at once), then sleep.
-        std::uint64_t g = m_generation.load(std::memory_order_acquire);
-        for (int k = 0; g == seen && k < 4000; ++k) {
-            pause();
-            g = m_generation.load(std::memory_order_acquire);
-        }
+        std::uint64_t g = seen;
+        spin_until([&] { return (g = m_generation.load(std::memory_order_acquire)) != seen; });
         while (g == seen) {
             m_generation.wait(seen, std::memory_order_acquire);
             g = m_generation.load(std::memory_order_acquire);
         }
         seen = g;
         if (m_stop.load(std::memory_order_acquire)) return;
-        Job& job = *m_job;
-        for (;;) {
-            const std::size_t k = m_next.fetch_add(1, std::memory_order_relaxed);
-            if (k >= job.count) break;
-            try {
-                job.fn(k);
-            } catch (...) {
-                job.errors[k] = std::current_exception();
-            }
-        }
+        run_items(*m_job);
         // The job is done when every worker has left it: none still holds it
         // when the next one starts.
         if (m_done.fetch_add(1, std::memory_order_acq_rel) + 1 == m_threads.size()) m_done.notify_all();
     }
 }
 
-void VectorEnvironment::run(Job& job) {
-    job.errors.assign(job.count, nullptr);
-    if (m_threads.empty()) {
-        for (std::size_t k = 0; k < job.count; ++k) {
-            try {
-                job.fn(k);
-            } catch (...) {
-                job.errors[k] = std::current_exception();
-            }
-        }
-        return;
-    }
-    m_job = &job;
-    m_next.store(0, std::memory_order_relaxed);
-    m_done.store(0, std::memory_order_relaxed);
-    m_generation.fetch_add(1, std::memory_order_acq_rel);
-    m_generation.notify_all();
-}
-
 namespace {
 
 // Waits until every worker has left the job.
 void wait_done(std::atomic<std::size_t>& done, std::size_t workers) {
-    std::size_t d = done.load(std::memory_order_acquire);
-    for (int k = 0; d != workers && k < 4000; ++k) {
-        pause();
-        d = done.load(std::memory_order_acquire);
-    }
+    std::size_t d = 0;
+    spin_until([&] { return (d = done.load(std::memory_order_acquire)) == workers; });
     while (d != workers) {
         done.wait(d, std::memory_order_acquire);
         d = done.load(std::memory_order_acquire);
@@ -185,6 +175,39 @@ void wait_done(std::atomic<std::size_t>& done, std::size_t workers) {
 }
 
 } // namespace
+
+void VectorEnvironment::run_items(Job& job) {
+    for (;;) {
+        const std::size_t k = m_next.fetch_add(1, std::memory_order_relaxed);
+        if (k >= job.count) return;
+        try {
+            job.fn(k);
+        } catch (...) {
+            job.errors[k] = std::current_exception();
+        }
+    }
+}
+
+void VectorEnvironment::start(Job& job) {
+    job.errors.assign(job.count, nullptr);
+    m_job = &job;
+    m_next.store(0, std::memory_order_relaxed);
+    m_done.store(0, std::memory_order_relaxed);
+    if (m_threads.empty()) {
+        run_items(job);
+        return;
+    }
+    m_generation.fetch_add(1, std::memory_order_acq_rel);
+    m_generation.notify_all();
+}
+
+void VectorEnvironment::execute(Job& job) {
+    start(job);
+    if (m_threads.empty()) return;
+    run_items(job);  // beside the pool
+    wait_done(m_done, m_threads.size());
+}
+
 
 void VectorEnvironment::record(std::size_t i) {
     const Environment& env = m_envs[i];
@@ -255,8 +278,7 @@ void VectorEnvironment::reset(std::optional<std::uint64_t> base_seed, std::span<
         do_reset(i, base_seed ? std::optional<std::uint64_t>(*base_seed + i) : std::nullopt, start,
                  positions.empty() ? std::span<const double>{} : positions.subspan(i * U * 3, U * 3));
     };
-    run(job);
-    if (!m_threads.empty()) wait_done(m_done, m_threads.size());
+    execute(job);
     rethrow_first(job.errors, job.env_of);
 }
 
@@ -271,8 +293,7 @@ void VectorEnvironment::step(std::span<const double> actions) {
     job.env_of.resize(N);
     for (std::size_t i = 0; i < N; ++i) job.env_of[i] = i;
     job.fn = [&](std::size_t i) { do_step(i, actions.data() + i * U * 3); };
-    run(job);
-    if (!m_threads.empty()) wait_done(m_done, m_threads.size());
+    execute(job);
     rethrow_first(job.errors, job.env_of);
 }
 
@@ -300,7 +321,7 @@ void VectorEnvironment::send(std::span<const double> actions, std::span<const st
     job.count = ids.size();
     for (std::size_t k = 0; k < ids.size(); ++k) job.env_of.push_back(static_cast<std::size_t>(m_sent[first + k]));
     job.fn = [this, &job](std::size_t k) { do_step(job.env_of[k], m_sent_actions.data() + k * m_batch.uavs * 3); };
-    run(job);
+    start(job);
     if (m_threads.empty()) {
         m_async_errors.insert(m_async_errors.end(), job.errors.begin(), job.errors.end());
         m_async_env_of.insert(m_async_env_of.end(), job.env_of.begin(), job.env_of.end());

@@ -70,7 +70,8 @@ public:
     VectorEnvironment& operator=(const VectorEnvironment&) = delete;
 
     std::size_t size() const noexcept { return m_envs.size(); }
-    std::size_t threads() const noexcept { return m_threads.size(); }
+    // The threads step() uses: the caller's and threads() - 1 others.
+    std::size_t threads() const noexcept { return m_thread_count; }
     const Environment& env(std::size_t i) const { return m_envs.at(i); }
     const Batch& batch() const noexcept { return m_batch; }
 
@@ -96,7 +97,9 @@ public:
     struct Job;
 
 private:
-    void run(Job& job);  // on the pool; returns when the job is done
+    void start(Job& job);    // the pool starts it (runs it here without a pool)
+    void execute(Job& job);  // the pool and this thread, until done
+    void run_items(Job& job);
     void work(std::size_t worker);
     void do_step(std::size_t i, const double* action);
     void do_reset(std::size_t i, std::optional<std::uint64_t> seed, std::optional<std::uint64_t> start,
@@ -110,6 +113,7 @@ private:
     Batch m_batch;
 
     // The pool: a job is a list of environments and what to do with each.
+    std::size_t m_thread_count = 1;
     std::vector<std::thread> m_threads;
     std::mutex m_mutex;
     std::atomic<std::uint64_t> m_generation{0};

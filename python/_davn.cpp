@@ -201,8 +201,9 @@ public:
         d["collisions"] = view(b.collisions.data(), {N});
         if (G > 0) d["density"] = view(b.density.data(), {N, G, G});
         d["reward"] = view(b.reward.data(), {N});
-        d["terminated"] = view(b.terminated.data(), {N});
-        d["truncated"] = view(b.truncated.data(), {N});
+        // One byte, 0 or 1: numpy's bool.
+        d["terminated"] = py::array(py::dtype("?"), {N}, {py::ssize_t{1}}, b.terminated.data(), self);
+        d["truncated"] = py::array(py::dtype("?"), {N}, {py::ssize_t{1}}, b.truncated.data(), self);
         d["step"] = view(b.step.data(), {N});
         d["episode_step"] = view(b.episode_step.data(), {N});
         d["time"] = view(b.time_s.data(), {N});
@@ -287,7 +288,7 @@ PYBIND11_MODULE(_davn, m) {
         .def("recv", &VectorCore::recv)
         .def("buffers", &VectorCore::buffers)
         .def_property_readonly("num_envs", [](const VectorCore& v) { return v.vec().size(); })
-        .def_property_readonly("num_threads", [](const VectorCore& v) { return v.vec().threads() == 0 ? 1 : v.vec().threads(); });
+        .def_property_readonly("num_threads", [](const VectorCore& v) { return v.vec().threads(); });
 
     py::list metrics;
     for (const auto& metric : davn::pipeline::metrics()) {

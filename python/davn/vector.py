@@ -45,7 +45,9 @@ def _batch_space(space, n):
 class VectorEnv:
     """num_envs davn.Env over one trace, or over several (environment i on
     traces[i % len(traces)]), stepped on num_threads C++ threads (default:
-    the machine's cores) with the GIL released.
+    the machine's cores) with the GIL released: step() and reset() on the
+    caller's thread and num_threads - 1 others; send()'s work on those others
+    alone (at least one), leaving the caller's thread to the learner.
 
     The other keywords are davn.Env's (config, episode_steps, reward,
     density_grid, ...), the same for every environment. seed: environment i's
@@ -89,6 +91,8 @@ class VectorEnv:
         self.observation_space = _batch_space(first.observation_space, self.num_envs)
         self.action_space = _batch_space(first.action_space, self.num_envs)
         self._all = np.arange(self.num_envs, dtype=np.int64)
+        self._every = np.ones(self.num_envs, dtype=bool)
+        self._every.flags.writeable = False
         self._closed = False
 
     def _out(self, a, ids=None):
@@ -107,15 +111,16 @@ class VectorEnv:
         b = self._buffers
         info = {k: self._out(b[k], ids) for k in ("step", "episode_step", "time", "vehicles", "uncovered_vehicles")}
         info["uav"] = self._out(b["details"], ids)
-        n = self.num_envs if ids is None else len(ids)
-        for k in list(info):  # Gymnasium's vector info: which environments have each key
-            info["_" + k] = np.ones(n, dtype=bool)
+        # Gymnasium's vector info: which environments have each key (all).
+        mask = self._every if ids is None else np.ones(len(ids), dtype=bool)
+        for k in list(info):
+            info["_" + k] = mask
         return info
 
     def _results(self, ids=None):
         b = self._buffers
-        return (self._observation(ids), self._out(b["reward"], ids), self._out(b["terminated"], ids).astype(bool),
-                self._out(b["truncated"], ids).astype(bool), self._info(ids))
+        return (self._observation(ids), self._out(b["reward"], ids), self._out(b["terminated"], ids),
+                self._out(b["truncated"], ids), self._info(ids))
 
     def _check_open(self):
         if self._closed:
