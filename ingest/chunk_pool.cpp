@@ -6,8 +6,8 @@
 
 namespace davn::ingest::detail {
 
-ChunkPool::ChunkPool(const Namer& namer, unsigned workers) : m_queue(2 * workers + 1) {
-    for (unsigned i = 0; i < 2 * workers + 1; ++i) m_slots.emplace_back(namer);
+ChunkPool::ChunkPool(const Namer& namer, unsigned workers, bool dom_only) : m_queue(2 * workers + 1) {
+    for (unsigned i = 0; i < 2 * workers + 1; ++i) m_slots.emplace_back(namer).chunk.dom_only = dom_only;
     for (unsigned i = 0; i < workers; ++i)
         m_threads.emplace_back([this] {
             pthread_setname_np(pthread_self(), "davn-parse");

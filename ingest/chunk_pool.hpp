@@ -18,7 +18,7 @@ namespace davn::ingest::detail {
 
 class ChunkPool {
 public:
-    ChunkPool(const Namer& namer, unsigned workers);
+    ChunkPool(const Namer& namer, unsigned workers, bool dom_only);
     ~ChunkPool();
     ChunkPool(const ChunkPool&) = delete;
     ChunkPool& operator=(const ChunkPool&) = delete;

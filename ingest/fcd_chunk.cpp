@@ -13,35 +13,88 @@ namespace davn::ingest::detail {
 
 namespace {
 
-// NUL-terminated `s` equals the literal.
-template <std::size_t N> bool is(const char* s, const char (&lit)[N]) {
-    for (std::size_t i = 0; i < N; ++i)
-        if (s[i] != lit[i]) return false;
-    return true;
+// The scan's fallback: the chunk is parsed again by pugixml's DOM.
+struct Refused {};
+
+// XML name characters as pugixml classes them, ASCII only: the scan leaves
+// any other byte to the DOM.
+constexpr bool is_name_start(char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' || c == ':';
+}
+constexpr bool is_name_char(char c) { return is_name_start(c) || (c >= '0' && c <= '9') || c == '-' || c == '.'; }
+
+const char* skip_space(const char* p, const char* e) {
+    while (p < e && is_space(*p)) ++p;
+    return p;
+}
+
+// [p, e) starts with `tag` followed by what may end an element's name.
+template <std::size_t N> bool starts_tag(const char* p, const char* e, const char (&tag)[N]) {
+    constexpr std::size_t n = N - 1;
+    return static_cast<std::size_t>(e - p) > n && std::memcmp(p, tag, n) == 0 &&
+           (is_space(p[n]) || p[n] == '/' || p[n] == '>');
+}
+
+// The attributes of a start tag from just after its name to past its '>',
+// each given to on(name, value); `closed` for "/>". Only what pugixml reads
+// the same way: names of name characters, '=', a quoted value without NUL
+// (the chunk holds no '&'), white space between attributes. Anything else
+// is Refused.
+template <class F> const char* scan_attributes(const char* p, const char* e, bool& closed, F&& on) {
+    for (;;) {
+        if (p == e) throw Refused{};
+        if (*p == '>') {
+            closed = false;
+            return p + 1;
+        }
+        if (*p == '/') {
+            if (e - p < 2 || p[1] != '>') throw Refused{};
+            closed = true;
+            return p + 2;
+        }
+        if (!is_space(*p)) throw Refused{};
+        p = skip_space(p, e);
+        if (p == e) throw Refused{};
+        if (*p == '>' || *p == '/') continue;
+        if (!is_name_start(*p)) throw Refused{};
+        const char* n0 = p++;
+        while (p < e && is_name_char(*p)) ++p;
+        const std::string_view name(n0, static_cast<std::size_t>(p - n0));
+        p = skip_space(p, e);
+        if (p == e || *p != '=') throw Refused{};
+        p = skip_space(p + 1, e);
+        if (p == e || (*p != '"' && *p != '\'')) throw Refused{};
+        const char quote = *p++;
+        const char* v0 = p;
+        while (p < e && *p != quote && *p != '\0') ++p;
+        if (p == e || *p != quote) throw Refused{};
+        on(name, std::string_view(v0, static_cast<std::size_t>(p - v0)));
+        ++p;
+    }
 }
 
 // Exact fast path for the plain decimals SUMO prints ("-12.34"): with at
 // most 15 significant digits the mantissa and 10^k are exact doubles, and
 // one IEEE division rounds correctly, so the result equals std::from_chars.
 // Anything else (exponents, more digits, junk) returns false.
-bool fast_decimal(const char* s, double& out) {
+bool fast_decimal(const char* s, const char* e, double& out) {
     static constexpr double pow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
                                        1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-    const bool neg = *s == '-';
+    const bool neg = s < e && *s == '-';
     if (neg) ++s;
     std::uint64_t m = 0;
     int digits = 0, frac = 0;
     const char* d0 = s;
-    while (static_cast<unsigned>(*s - '0') < 10u) {
+    while (s < e && static_cast<unsigned>(*s - '0') < 10u) {
         m = m * 10 + static_cast<unsigned>(*s - '0');
         ++s;
         ++digits;
     }
     if (s == d0) return false;
-    if (*s == '.') {
+    if (s < e && *s == '.') {
         ++s;
         const char* f0 = s;
-        while (static_cast<unsigned>(*s - '0') < 10u) {
+        while (s < e && static_cast<unsigned>(*s - '0') < 10u) {
             m = m * 10 + static_cast<unsigned>(*s - '0');
             ++s;
             ++digits;
@@ -49,7 +102,7 @@ bool fast_decimal(const char* s, double& out) {
         }
         if (s == f0) return false;
     }
-    if (*s != '\0' || digits > 15) return false;
+    if (s != e || digits > 15) return false;
     double v = static_cast<double>(m);
     if (frac) v /= pow10[frac];
     out = neg ? -v : v;
@@ -84,7 +137,7 @@ void note_ignored(std::vector<std::string>& list, std::string_view what) {
     list.emplace_back(what);
 }
 
-void Chunk::parse() {
+void Chunk::reset() {
     vehicles.clear();
     lanes.clear();
     types.clear();
@@ -100,8 +153,21 @@ void Chunk::parse() {
     present_seen = 0;
     error = nullptr;
     at_boundary = false;
+}
+
+void Chunk::refuse() const {
+    if (scanning) throw Refused{};
+}
+
+void Chunk::parse() {
+    reset();
     try {
-        parse_all();
+        if (size == 0) return;
+        // Entity decoding costs time on every value; most FCD has no '&' at all.
+        const bool escapes = std::memchr(data, '&', size) != nullptr;
+        if (!escapes && !dom_only && scan()) return;
+        reset();
+        parse_dom(escapes);
     } catch (...) {
         error = std::current_exception();
         error_after_boundary = at_boundary;
@@ -113,28 +179,77 @@ std::uint64_t Chunk::offset_of(const char* p) const {
     return offset;
 }
 
-double Chunk::number(const char* value, const char* attr, pugi::xml_node v, const char* id) {
-    double fast = 0.0;
-    if (fast_decimal(value, fast)) return fast;
-    const char* end = value + std::strlen(value);
+double Chunk::number(std::string_view value, const char* attr, const char* element, std::string_view id) {
+    const char* b = value.data();
+    const char* e = b + value.size();
     double d = 0.0;
-    const auto [ptr, ec] = std::from_chars(value, end, d);
-    if (ec != std::errc() || ptr != end || !std::isfinite(d) || value == end) {
-        const char* what = (ec == std::errc() && ptr == end && value != end) ? "not a finite number"
-                                                                             : "not a number";
-        if (id)
-            throw Error(fmt::format("cannot parse attribute '{}' of {} '{}' at {}: '{}' is {}", attr, v.name(),
-                                    id, where_ptr(value), value, what));
-        throw Error(fmt::format("cannot parse attribute '{}' of {} at {}: '{}' is {}", attr, v.name(),
-                                where_ptr(value), value, what));
+    if (fast_decimal(b, e, d)) return d;
+    const auto [ptr, ec] = std::from_chars(b, e, d);
+    if (ec != std::errc() || ptr != e || !std::isfinite(d) || b == e) {
+        refuse();
+        const char* what = (ec == std::errc() && ptr == e && b != e) ? "not a finite number" : "not a number";
+        if (id.data())
+            throw Error(fmt::format("cannot parse attribute '{}' of {} '{}' at {}: '{}' is {}", attr, element, id,
+                                    where_ptr(b), value, what));
+        throw Error(fmt::format("cannot parse attribute '{}' of {} at {}: '{}' is {}", attr, element, where_ptr(b),
+                                value, what));
     }
     return d;
 }
 
-void Chunk::parse_all() {
-    if (size == 0) return;
-    // Entity decoding costs time on every value; most FCD has no '&' at all.
-    const bool escapes = std::memchr(data, '&', size) != nullptr;
+// The chunk as SUMO writes it, read without building a DOM: white space,
+// <timestep> elements with their time, <vehicle .../> records in them.
+// False (nothing kept) at anything else, an error included: pugixml's DOM
+// then reads the chunk, so what is accepted and every message stay its.
+bool Chunk::scan() {
+    scanning = true;
+    try {
+        const char* p = data;
+        const char* e = data + size;
+        for (;;) {
+            p = skip_space(p, e);
+            if (p == e) break;
+            if (!starts_tag(p, e, "<timestep")) throw Refused{};
+            const char* lt = p;
+            std::string_view time_text;
+            bool closed = false;
+            p = scan_attributes(p + 9, e, closed, [&](std::string_view name, std::string_view value) {
+                if (name == "time") time_text = value;
+                else note_ignored(ignored_attributes, std::string("timestep/").append(name));
+            });
+            const double t = begin_step(time_text, lt);
+            const std::uint64_t step_no = steps;
+            while (!closed) {
+                p = skip_space(p, e);
+                if (starts_tag(p, e, "<vehicle")) {
+                    const char* vlt = p;
+                    RecordText r;
+                    bool empty = false;
+                    p = scan_attributes(p + 8, e, empty, [&](std::string_view name, std::string_view value) {
+                        if (!r.take(name, value)) note_ignored(ignored_attributes, name);
+                    });
+                    if (!empty) throw Refused{};
+                    record(r, vlt, step_no);
+                } else if (e - p >= 10 && std::memcmp(p, "</timestep", 10) == 0) {
+                    p = skip_space(p + 10, e);
+                    if (p == e || *p != '>') throw Refused{};
+                    ++p;
+                    closed = true;
+                } else {
+                    throw Refused{};
+                }
+            }
+            end_step(t);
+        }
+    } catch (const Refused&) {
+        scanning = false;
+        return false;
+    }
+    scanning = false;
+    return true;
+}
+
+void Chunk::parse_dom(bool escapes) {
     const auto res = doc.load_buffer_inplace(data, size,
                                              escapes ? parse_flags : parse_flags & ~pugi::parse_escapes,
                                              pugi::encoding_utf8);
@@ -153,46 +268,61 @@ void Chunk::parse_all() {
 }
 
 void Chunk::timestep(pugi::xml_node ts) {
-    const char* time_text = nullptr;
+    std::string_view time_text;
     for (pugi::xml_attribute a = ts.first_attribute(); a; a = a.next_attribute()) {
         if (std::strcmp(a.name(), "time") == 0)
             time_text = a.value();
         else
             note_ignored(ignored_attributes, std::string("timestep/") + a.name());
     }
-    if (!time_text)
-        throw Error(fmt::format("cannot find attribute 'time' of the timestep at {}", where_node(ts)));
-    const double t = number(time_text, "time", ts, nullptr);
-    if (steps == 0) {
-        // The first step's order against the previous chunk is checked
-        // when the chunks are merged, here in the file.
-        first_time = t;
-        first_time_text = time_text;
-        first_step_offset = offset_of(ts.name() - 1);
-        at_boundary = true;
-    } else {
-        if (!(t > last_time))
-            throw Error(fmt::format("cannot accept the timestep t={} at {}: time does not increase (previous "
-                                    "timestep t={})",
-                                    time_text, where_node(ts), last_time_text));
-        diffs.push_back(step_difference(t, std::string(time_text), last_time, last_time_text));
-    }
-    last_time = t;
-    last_time_text = time_text;
-    const std::uint64_t step_no = ++steps;  // 1-based mark for seen_in_step
-
-    const std::size_t first = batch.records();
-    step_first = first;
-    order.clear();
-    pending.clear();
+    const double t = begin_step(time_text, ts.name() - 1);
+    const std::uint64_t step_no = steps;
     for (pugi::xml_node v = ts.first_child(); v; v = v.next_sibling()) {
         if (v.type() != pugi::node_element) continue;
         if (std::strcmp(v.name(), "vehicle") != 0) {
             note_ignored(ignored_elements, std::string("timestep/") + v.name());
             continue;
         }
-        record(v, step_no);
+        RecordText r;
+        for (pugi::xml_attribute a = v.first_attribute(); a; a = a.next_attribute())
+            if (!r.take(a.name(), a.value())) note_ignored(ignored_attributes, a.name());
+        record(r, v.name() - 1, step_no);
     }
+    end_step(t);
+}
+
+double Chunk::begin_step(std::string_view time_text, const char* lt) {
+    if (!time_text.data()) {
+        refuse();
+        throw Error(fmt::format("cannot find attribute 'time' of the timestep at {}", where_ptr(lt)));
+    }
+    const double t = number(time_text, "time", "timestep", {});
+    if (steps == 0) {
+        // The first step's order against the previous chunk is checked
+        // when the chunks are merged, here in the file.
+        first_time = t;
+        first_time_text = time_text;
+        first_step_offset = offset_of(lt);
+        at_boundary = true;
+    } else {
+        if (!(t > last_time)) {
+            refuse();
+            throw Error(fmt::format("cannot accept the timestep t={} at {}: time does not increase (previous "
+                                    "timestep t={})",
+                                    time_text, where_ptr(lt), last_time_text));
+        }
+        diffs.push_back(step_difference(t, std::string(time_text), last_time, last_time_text));
+    }
+    last_time = t;
+    last_time_text = time_text;
+    ++steps;  // 1-based mark for seen_in_step
+    step_first = batch.records();
+    order.clear();
+    pending.clear();
+    return t;
+}
+
+void Chunk::end_step(double t) {
     // Leaders named before their own record in this step.
     for (const auto& p : pending) {
         bool added = false;
@@ -200,7 +330,7 @@ void Chunk::timestep(pugi::xml_node ts) {
         if (added) add_vehicle_slot("");
         batch.leader[p.record] = li;
     }
-    const auto n = batch.records() - first;
+    const auto n = batch.records() - step_first;
     order.resize(n);
     std::swap(order, prev_order);
     batch.time.push_back(t);
@@ -214,52 +344,53 @@ void Chunk::add_vehicle_slot(std::string_view type) {
     leader_cache.push_back(-1);
 }
 
-void Chunk::record(pugi::xml_node v, std::uint64_t step_no) {
-    const char *id = nullptr, *type = nullptr, *lane = nullptr, *leader = nullptr;
-    const char *x = nullptr, *y = nullptr, *speed = nullptr, *angle = nullptr, *pos = nullptr;
-    const char *accel = nullptr, *lgap = nullptr, *lspeed = nullptr;
-    for (pugi::xml_attribute a = v.first_attribute(); a; a = a.next_attribute()) {
-        const char* an = a.name();
-        const char* val = a.value();
-        switch (an[0]) {
-        case 'x':
-            if (an[1] == 0) { x = val; continue; }
-            break;
-        case 'y':
-            if (an[1] == 0) { y = val; continue; }
-            break;
-        case 'i':
-            if (is(an, "id")) { id = val; continue; }
-            break;
-        case 'p':
-            if (is(an, "pos")) { pos = val; continue; }
-            break;
-        case 't':
-            if (is(an, "type")) { type = val; continue; }
-            break;
-        case 's':
-            if (is(an, "speed")) { speed = val; continue; }
-            break;
-        case 'a':
-            if (is(an, "angle")) { angle = val; continue; }
-            if (is(an, "acceleration")) { accel = val; continue; }
-            break;
-        case 'l':
-            if (is(an, "lane")) { lane = val; continue; }
-            if (is(an, "leaderID")) { leader = val; continue; }
-            if (is(an, "leaderGap")) { lgap = val; continue; }
-            if (is(an, "leaderSpeed")) { lspeed = val; continue; }
-            break;
-        default:
-            break;
-        }
-        note_ignored(ignored_attributes, an);
+bool Chunk::RecordText::take(std::string_view name, std::string_view value) {
+    switch (name.empty() ? '\0' : name[0]) {
+    case 'x':
+        if (name.size() == 1) return x = value, true;
+        break;
+    case 'y':
+        if (name.size() == 1) return y = value, true;
+        break;
+    case 'i':
+        if (name == "id") return id = value, true;
+        break;
+    case 'p':
+        if (name == "pos") return pos = value, true;
+        break;
+    case 't':
+        if (name == "type") return type = value, true;
+        break;
+    case 's':
+        if (name == "speed") return speed = value, true;
+        break;
+    case 'a':
+        if (name == "angle") return angle = value, true;
+        if (name == "acceleration") return accel = value, true;
+        break;
+    case 'l':
+        if (name == "lane") return lane = value, true;
+        if (name == "leaderID") return leader = value, true;
+        if (name == "leaderGap") return lgap = value, true;
+        if (name == "leaderSpeed") return lspeed = value, true;
+        break;
+    default:
+        break;
     }
-    if (!id)
-        throw Error(fmt::format("cannot find attribute 'id' of the vehicle at {}", where_node(v)));
-    for (const auto& [value, attr] : {std::pair{x, "x"}, std::pair{y, "y"}, std::pair{speed, "speed"}})
-        if (!value)
-            throw Error(fmt::format("cannot find attribute '{}' of vehicle '{}' at {}", attr, id, where_node(v)));
+    return false;
+}
+
+void Chunk::record(const RecordText& r, const char* lt, std::uint64_t step_no) {
+    const auto id = r.id;
+    if (!id.data()) {
+        refuse();
+        throw Error(fmt::format("cannot find attribute 'id' of the vehicle at {}", where_ptr(lt)));
+    }
+    for (const auto& [value, attr] : {std::pair{r.x, "x"}, std::pair{r.y, "y"}, std::pair{r.speed, "speed"}})
+        if (!value.data()) {
+            refuse();
+            throw Error(fmt::format("cannot find attribute '{}' of vehicle '{}' at {}", attr, id, where_ptr(lt)));
+        }
 
     // Steps list mostly the same vehicles in the same order: try the
     // vehicle at this position of the previous step before hashing.
@@ -271,39 +402,39 @@ void Chunk::record(pugi::xml_node v, std::uint64_t step_no) {
     if (k < order.size()) order[k] = vi;
     else order.push_back(vi);
     std::string_view base;
-    if (type) {
-        base = type;
-        base = base.substr(0, base.find('@'));  // bluelight renames: car@veh.12
-    }
+    if (r.type.data()) base = r.type.substr(0, r.type.find('@'));  // bluelight renames: car@veh.12
     if (added) add_vehicle_slot(base);
     else if (types[vi].empty() && !base.empty()) types[vi] = base;
-    if (seen_in_step[vi] == step_no)
+    if (seen_in_step[vi] == step_no) {
+        refuse();
         throw Error(fmt::format("cannot accept vehicle '{}' at {}: it appears twice in the timestep t={}", id,
-                                where_node(v), last_time_text));
+                                where_ptr(lt), last_time_text));
+    }
     seen_in_step[vi] = step_no;
 
+    const auto num = [&](std::string_view value, const char* attr) { return number(value, attr, "vehicle", id); };
     unsigned present = 0;
     batch.vehicle.push_back(vi);
-    batch.x.push_back(number(x, "x", v, id));
-    batch.y.push_back(number(y, "y", v, id));
-    batch.speed.push_back(number(speed, "speed", v, id));
-    if (angle) present |= attr_angle;
-    batch.angle.push_back(angle ? number(angle, "angle", v, id) : nan);
-    if (pos) present |= attr_pos;
-    batch.pos.push_back(pos ? number(pos, "pos", v, id) : nan);
-    if (accel) present |= attr_acceleration;
-    batch.acceleration.push_back(accel ? number(accel, "acceleration", v, id) : nan);
-    if (type) present |= attr_type;
+    batch.x.push_back(num(r.x, "x"));
+    batch.y.push_back(num(r.y, "y"));
+    batch.speed.push_back(num(r.speed, "speed"));
+    if (r.angle.data()) present |= attr_angle;
+    batch.angle.push_back(r.angle.data() ? num(r.angle, "angle") : nan);
+    if (r.pos.data()) present |= attr_pos;
+    batch.pos.push_back(r.pos.data() ? num(r.pos, "pos") : nan);
+    if (r.accel.data()) present |= attr_acceleration;
+    batch.acceleration.push_back(r.accel.data() ? num(r.accel, "acceleration") : nan);
+    if (r.type.data()) present |= attr_type;
 
     std::int32_t li = -1;
-    if (lane) {
+    if (r.lane.data()) {
         present |= attr_lane;
         const auto c = lane_cache[vi];
-        if (c >= 0 && lanes.names()[c] == lane) {
+        if (c >= 0 && lanes.names()[c] == r.lane) {
             li = c;
         } else {
             bool lane_added = false;
-            li = lanes.intern(lane, lane_added);
+            li = lanes.intern(r.lane, lane_added);
             lane_cache[vi] = li;
         }
     }
@@ -311,28 +442,29 @@ void Chunk::record(pugi::xml_node v, std::uint64_t step_no) {
 
     std::int32_t ldr = -1;
     double gap = nan, lsp = nan;
-    if (leader || lgap || lspeed) present |= attr_leader;
-    if (leader && *leader) {
+    const bool lgap = r.lgap.data(), lspeed = r.lspeed.data();
+    if (r.leader.data() || lgap || lspeed) present |= attr_leader;
+    if (!r.leader.empty()) {
         const auto c = leader_cache[vi];
-        if (c >= 0 && vehicles.names()[c] == leader) {
+        if (c >= 0 && vehicles.names()[c] == r.leader) {
             ldr = c;
         } else {
-            ldr = vehicles.find(leader);
-            if (ldr < 0) pending.push_back({batch.records() - 1, leader});
+            ldr = vehicles.find(r.leader);
+            if (ldr < 0) pending.push_back({batch.records() - 1, r.leader});
             else leader_cache[vi] = ldr;
         }
-        if (lgap) gap = number(lgap, "leaderGap", v, id);
-        if (lspeed) lsp = number(lspeed, "leaderSpeed", v, id);
-    } else if (!leader) {
+        if (lgap) gap = num(r.lgap, "leaderGap");
+        if (lspeed) lsp = num(r.lspeed, "leaderSpeed");
+    } else if (!r.leader.data()) {
         // Without leaderID the numbers stand for themselves, except SUMO's
         // "no leader" pair -1, -1, which is never stored.
-        if (lgap) gap = number(lgap, "leaderGap", v, id);
-        if (lspeed) lsp = number(lspeed, "leaderSpeed", v, id);
+        if (lgap) gap = num(r.lgap, "leaderGap");
+        if (lspeed) lsp = num(r.lspeed, "leaderSpeed");
         if (gap == -1.0 && lsp == -1.0) gap = lsp = nan;
     } else {
         // leaderID="": no leader; SUMO's -1 placeholders must still be numbers.
-        if (lgap) number(lgap, "leaderGap", v, id);
-        if (lspeed) number(lspeed, "leaderSpeed", v, id);
+        if (lgap) num(r.lgap, "leaderGap");
+        if (lspeed) num(r.lspeed, "leaderSpeed");
     }
     batch.leader.push_back(ldr);
     batch.leader_gap.push_back(gap);

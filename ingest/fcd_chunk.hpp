@@ -137,33 +137,52 @@ struct Chunk {
 
     // Parses the chunk; an error is kept in `error`, never thrown.
     void parse();
+    // Parse with pugixml's DOM only (tests: the scan must give the same).
+    bool dom_only = false;
 
 private:
+    // The texts of a record's attributes: pointers into the chunk, null
+    // data when the attribute is absent.
+    struct RecordText {
+        std::string_view id, type, lane, leader, x, y, speed, angle, pos, accel, lgap, lspeed;
+        // Takes a kept attribute; false for one the reader ignores.
+        bool take(std::string_view name, std::string_view value);
+    };
+
     pugi::xml_document doc;
     std::vector<std::uint64_t> seen_in_step;  // per vehicle: 1 + last step number
     std::vector<std::int32_t> lane_cache, leader_cache;
     struct Pending {
         std::size_t record;
-        const char* id;
+        std::string_view id;
     };
     std::vector<Pending> pending;
     std::vector<std::int32_t> order, prev_order;  // vehicles of this and the previous step
     std::size_t step_first = 0;
     bool at_boundary = false;
+    bool scanning = false;  // in scan(): errors fall back to the DOM, which names them
 
     std::uint64_t offset_of(const char* p) const;
     std::string where_ptr(const char* p) const { return namer.where(offset_of(p)); }
     // An element's place: its '<', just before the name pugixml points at.
     std::string where_node(pugi::xml_node n) const { return where_ptr(n.name() - 1); }
 
-    // ---- numbers
-    double number(const char* value, const char* attr, pugi::xml_node v, const char* id);
+    void reset();
+    // The scan found what it leaves to the DOM (or an error): parse again.
+    void refuse() const;
 
-    // ---- the chunk's timesteps
-    void parse_all();
+    // ---- numbers
+    double number(std::string_view value, const char* attr, const char* element, std::string_view id);
+
+    // ---- the chunk's timesteps, by the scan or by pugixml's DOM
+    bool scan();
+    void parse_dom(bool escapes);
     void timestep(pugi::xml_node ts);
+    // A step's start (its time, at its '<'), its records, its end.
+    double begin_step(std::string_view time_text, const char* lt);
+    void record(const RecordText& r, const char* lt, std::uint64_t step_no);
+    void end_step(double t);
     void add_vehicle_slot(std::string_view type);
-    void record(pugi::xml_node v, std::uint64_t step_no);
 };
 
 } // namespace davn::ingest::detail

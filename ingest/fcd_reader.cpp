@@ -84,12 +84,13 @@ struct FcdReader::Impl {
         namer.path = &path;
         namer.memory = memory;
         here.emplace(namer);
+        here->dom_only = options.dom;
         // By default the cores left over by the reading and writing threads.
         const unsigned cores = std::thread::hardware_concurrency();
         // At most 8: each slot may hold a timestep of up to max_buffer_bytes.
         const unsigned threads =
             std::min(8u, options.threads != 0 ? options.threads : (cores > 3 ? cores - 2 : 1));
-        if (threads > 1) pool = std::make_unique<ChunkPool>(namer, threads);
+        if (threads > 1) pool = std::make_unique<ChunkPool>(namer, threads, options.dom);
     }
 
     // Parses the complete timesteps [b, b + n) of the buffer and hands them

@@ -43,6 +43,8 @@ struct FcdOptions {
     unsigned threads = 0;                   // chunks parsed on this many workers, merged in order
                                             // (0: the cores beyond the reading and writing
                                             // threads'; 1: none, on the calling thread)
+    bool dom = false;                       // parse every chunk with pugixml's DOM, never the scan
+                                            // of SUMO's plain layout (tests: both give the same)
 };
 
 // Optional per-record attributes, as bits of FcdSummary::present.

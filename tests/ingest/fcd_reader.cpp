@@ -57,6 +57,8 @@ std::string error_of(const std::string& text, const std::string& name = "bad.xml
     o.threads = 3;
     o.chunk_bytes = 4096;
     CHECK(error_in(dir / name, o) == once);
+    o.dom = true;  // the message is pugixml's DOM's, whatever the scan saw
+    CHECK(error_in(dir / name, o) == once);
     return once;
 }
 
@@ -360,6 +362,46 @@ TEST_CASE("chunks parsed on workers and merged in order give what one pass gives
                    }()),
                    Catch::Matchers::StartsWith("cannot accept the timestep t=10 at bad.xml:") &&
                        Catch::Matchers::EndsWith("time does not increase (previous timestep t=149)"));
+    }
+}
+
+TEST_CASE("the scan of SUMO's layout reads what pugixml's DOM reads", "[ingest][fcd][scan]") {
+    davn::test::TempDir dir;
+    FcdOptions dom;
+    dom.dom = true;
+    for (std::size_t chunk : {std::size_t{4096}, std::size_t{512} << 10}) {
+        FcdOptions scan;
+        dom.chunk_bytes = scan.chunk_bytes = chunk;
+        for (const char* run : {"ring-small", "ring-collision"}) {
+            INFO(run << " chunk " << chunk);
+            check_same_reading(davn::test::source_dir() / "data/fixtures" / run / "fcd.xml.gz", dom, scan);
+        }
+        // What XML allows and SUMO does not write: the scan reads it or leaves
+        // the chunk to the DOM, and either way the reading is the DOM's.
+        const std::vector<std::string> variants = {
+            "<vehicle id='a' x='1' y='2' speed='3'/>",
+            "<vehicle\tid = \"a\"\r\n x=\"1\" y=\"2\" speed=\"3\" />",
+            "<vehicle speed=\"3\" y=\"2\" x=\"1\" id=\"a\" slope=\"0\" foo:bar=\"1\" z-z.1=\"\"/>",
+            "<vehicle id=\"a\" x=\"1\" y=\"2\" speed=\"3\" x=\"5\"/>",
+            "<vehicle id=\"a&lt;\" x=\"1\" y=\"2\" speed=\"3\"/>",
+            "<vehicle id=\"a<b\" x=\"1e2\" y=\"-0\" speed=\"3.000000000000000001\"/>",
+            "<vehicle id=\"a\" x=\"1\" y=\"2\" speed=\"3\"></vehicle>",
+            "<!-- a comment --><vehicle id=\"a\" x=\"1\" y=\"2\" speed=\"3\"/>",
+            "text<vehicle id=\"a\" x=\"1\" y=\"2\" speed=\"3\"/><person id=\"p\"/>",
+            "<vehicle id=\"\xC3\xA9\" x=\"1\" y=\"2\" speed=\"3\" \xC3\xA9=\"1\"/>",
+            "<vehicle id=\"a\" x=\"1\" y=\"2\" speed=\"3\" leaderID=\"\" leaderGap=\"-1\" leaderSpeed=\"-1\"/>",
+        };
+        for (std::size_t i = 0; i < variants.size(); ++i) {
+            std::string body;
+            for (int step = 0; step < 60; ++step)
+                body += "<timestep time=\"" + std::to_string(step) + ".40\" >\n  " +
+                        (step % 7 == 3 ? variants[i] : variants[0]) + "\n</timestep >\n<timestep time=\"" +
+                        std::to_string(step) + ".50\"/>\n";
+            const auto file = dir / ("v" + std::to_string(i) + ".xml");
+            davn::test::write_file(file, doc(body));
+            INFO("variant " << i << ": " << variants[i] << " chunk " << chunk);
+            check_same_reading(file, dom, scan);
+        }
     }
 }
 
