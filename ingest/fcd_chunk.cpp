@@ -35,13 +35,33 @@ template <std::size_t N> bool starts_tag(const char* p, const char* e, const cha
            (is_space(p[n]) || p[n] == '/' || p[n] == '>');
 }
 
-// The attributes of a start tag from just after its name to past its '>',
-// each given to on(name, value); `closed` for "/>". Only what pugixml reads
-// the same way: names of name characters, '=', a quoted value without NUL
-// (the chunk holds no '&'), white space between attributes. Anything else
-// is Refused.
-template <class F> const char* scan_attributes(const char* p, const char* e, bool& closed, F&& on) {
+// The attributes of a start tag from just after its name to past its '>';
+// `closed` for "/>". Only what pugixml reads the same way: names of name
+// characters, '=', a quoted value without NUL (the chunk holds no '&'),
+// white space between attributes. Anything else is Refused. Each attribute
+// goes to on(name, value, known), which returns the field it fills; with a
+// `layout`, an attribute whose bytes up to its value repeat the last tag's
+// comes with its field as `known` (else -2) and no name.
+template <class Layout, class F>
+const char* scan_attributes(const char* p, const char* e, bool& closed, Layout* layout, F&& on) {
+    std::size_t k = 0;
+    const auto value_from = [&](const char*& q) {
+        const char quote = q[-1];
+        const char* v0 = q;
+        while (q < e && *q != quote && *q != '\0') ++q;
+        if (q == e || *q != quote) throw Refused{};
+        return std::string_view(v0, static_cast<std::size_t>(q++ - v0));
+    };
     for (;;) {
+        if (layout && k < layout->prefix.size()) {
+            const auto& pre = layout->prefix[k];
+            if (static_cast<std::size_t>(e - p) > pre.size() && std::memcmp(p, pre.data(), pre.size()) == 0) {
+                p += pre.size();
+                on(std::string_view(), value_from(p), layout->field[k]);
+                ++k;
+                continue;
+            }
+        }
         if (p == e) throw Refused{};
         if (*p == '>') {
             closed = false;
@@ -53,6 +73,7 @@ template <class F> const char* scan_attributes(const char* p, const char* e, boo
             return p + 2;
         }
         if (!is_space(*p)) throw Refused{};
+        const char* a0 = p;
         p = skip_space(p, e);
         if (p == e) throw Refused{};
         if (*p == '>' || *p == '/') continue;
@@ -64,12 +85,16 @@ template <class F> const char* scan_attributes(const char* p, const char* e, boo
         if (p == e || *p != '=') throw Refused{};
         p = skip_space(p + 1, e);
         if (p == e || (*p != '"' && *p != '\'')) throw Refused{};
-        const char quote = *p++;
-        const char* v0 = p;
-        while (p < e && *p != quote && *p != '\0') ++p;
-        if (p == e || *p != quote) throw Refused{};
-        on(name, std::string_view(v0, static_cast<std::size_t>(p - v0)));
         ++p;
+        const char* pre_end = p;
+        const int field = on(name, value_from(p), -2);
+        if (layout) {
+            layout->prefix.resize(k);
+            layout->field.resize(k);
+            layout->prefix.emplace_back(a0, pre_end);
+            layout->field.push_back(field);
+        }
+        ++k;
     }
 }
 
@@ -153,6 +178,8 @@ void Chunk::reset() {
     present_seen = 0;
     error = nullptr;
     at_boundary = false;
+    layout.prefix.clear();
+    layout.field.clear();
 }
 
 void Chunk::refuse() const {
@@ -213,10 +240,12 @@ bool Chunk::scan() {
             const char* lt = p;
             std::string_view time_text;
             bool closed = false;
-            p = scan_attributes(p + 9, e, closed, [&](std::string_view name, std::string_view value) {
-                if (name == "time") time_text = value;
-                else note_ignored(ignored_attributes, std::string("timestep/").append(name));
-            });
+            p = scan_attributes(p + 9, e, closed, static_cast<Layout*>(nullptr),
+                                [&](std::string_view name, std::string_view value, int) {
+                                    if (name == "time") time_text = value;
+                                    else note_ignored(ignored_attributes, std::string("timestep/").append(name));
+                                    return 0;
+                                });
             const double t = begin_step(time_text, lt);
             const std::uint64_t step_no = steps;
             while (!closed) {
@@ -225,9 +254,13 @@ bool Chunk::scan() {
                     const char* vlt = p;
                     RecordText r;
                     bool empty = false;
-                    p = scan_attributes(p + 8, e, empty, [&](std::string_view name, std::string_view value) {
-                        if (!r.take(name, value)) note_ignored(ignored_attributes, name);
-                    });
+                    p = scan_attributes(p + 8, e, empty, &layout,
+                                        [&](std::string_view name, std::string_view value, int known) {
+                                            const int f = known != -2 ? known : RecordText::field_of(name);
+                                            if (f >= 0) r.v[f] = value;
+                                            else if (known == -2) note_ignored(ignored_attributes, name);
+                                            return f;
+                                        });
                     if (!empty) throw Refused{};
                     record(r, vlt, step_no);
                 } else if (e - p >= 10 && std::memcmp(p, "</timestep", 10) == 0) {
@@ -284,8 +317,11 @@ void Chunk::timestep(pugi::xml_node ts) {
             continue;
         }
         RecordText r;
-        for (pugi::xml_attribute a = v.first_attribute(); a; a = a.next_attribute())
-            if (!r.take(a.name(), a.value())) note_ignored(ignored_attributes, a.name());
+        for (pugi::xml_attribute a = v.first_attribute(); a; a = a.next_attribute()) {
+            const int f = RecordText::field_of(a.name());
+            if (f >= 0) r.v[f] = a.value();
+            else note_ignored(ignored_attributes, a.name());
+        }
         record(r, v.name() - 1, step_no);
     }
     end_step(t);
@@ -344,49 +380,49 @@ void Chunk::add_vehicle_slot(std::string_view type) {
     leader_cache.push_back(-1);
 }
 
-bool Chunk::RecordText::take(std::string_view name, std::string_view value) {
+int Chunk::RecordText::field_of(std::string_view name) {
     switch (name.empty() ? '\0' : name[0]) {
     case 'x':
-        if (name.size() == 1) return x = value, true;
+        if (name.size() == 1) return x;
         break;
     case 'y':
-        if (name.size() == 1) return y = value, true;
+        if (name.size() == 1) return y;
         break;
     case 'i':
-        if (name == "id") return id = value, true;
+        if (name == "id") return id;
         break;
     case 'p':
-        if (name == "pos") return pos = value, true;
+        if (name == "pos") return pos;
         break;
     case 't':
-        if (name == "type") return type = value, true;
+        if (name == "type") return type;
         break;
     case 's':
-        if (name == "speed") return speed = value, true;
+        if (name == "speed") return speed;
         break;
     case 'a':
-        if (name == "angle") return angle = value, true;
-        if (name == "acceleration") return accel = value, true;
+        if (name == "angle") return angle;
+        if (name == "acceleration") return accel;
         break;
     case 'l':
-        if (name == "lane") return lane = value, true;
-        if (name == "leaderID") return leader = value, true;
-        if (name == "leaderGap") return lgap = value, true;
-        if (name == "leaderSpeed") return lspeed = value, true;
+        if (name == "lane") return lane;
+        if (name == "leaderID") return leader;
+        if (name == "leaderGap") return lgap;
+        if (name == "leaderSpeed") return lspeed;
         break;
     default:
         break;
     }
-    return false;
+    return -1;
 }
 
 void Chunk::record(const RecordText& r, const char* lt, std::uint64_t step_no) {
-    const auto id = r.id;
+    const auto& [id, type, lane, leader, x, y, speed, angle, pos, accel, lgap_text, lspeed_text] = r.v;
     if (!id.data()) {
         refuse();
         throw Error(fmt::format("cannot find attribute 'id' of the vehicle at {}", where_ptr(lt)));
     }
-    for (const auto& [value, attr] : {std::pair{r.x, "x"}, std::pair{r.y, "y"}, std::pair{r.speed, "speed"}})
+    for (const auto& [value, attr] : {std::pair{x, "x"}, std::pair{y, "y"}, std::pair{speed, "speed"}})
         if (!value.data()) {
             refuse();
             throw Error(fmt::format("cannot find attribute '{}' of vehicle '{}' at {}", attr, id, where_ptr(lt)));
@@ -402,7 +438,7 @@ void Chunk::record(const RecordText& r, const char* lt, std::uint64_t step_no) {
     if (k < order.size()) order[k] = vi;
     else order.push_back(vi);
     std::string_view base;
-    if (r.type.data()) base = r.type.substr(0, r.type.find('@'));  // bluelight renames: car@veh.12
+    if (type.data()) base = type.substr(0, type.find('@'));  // bluelight renames: car@veh.12
     if (added) add_vehicle_slot(base);
     else if (types[vi].empty() && !base.empty()) types[vi] = base;
     if (seen_in_step[vi] == step_no) {
@@ -415,26 +451,26 @@ void Chunk::record(const RecordText& r, const char* lt, std::uint64_t step_no) {
     const auto num = [&](std::string_view value, const char* attr) { return number(value, attr, "vehicle", id); };
     unsigned present = 0;
     batch.vehicle.push_back(vi);
-    batch.x.push_back(num(r.x, "x"));
-    batch.y.push_back(num(r.y, "y"));
-    batch.speed.push_back(num(r.speed, "speed"));
-    if (r.angle.data()) present |= attr_angle;
-    batch.angle.push_back(r.angle.data() ? num(r.angle, "angle") : nan);
-    if (r.pos.data()) present |= attr_pos;
-    batch.pos.push_back(r.pos.data() ? num(r.pos, "pos") : nan);
-    if (r.accel.data()) present |= attr_acceleration;
-    batch.acceleration.push_back(r.accel.data() ? num(r.accel, "acceleration") : nan);
-    if (r.type.data()) present |= attr_type;
+    batch.x.push_back(num(x, "x"));
+    batch.y.push_back(num(y, "y"));
+    batch.speed.push_back(num(speed, "speed"));
+    if (angle.data()) present |= attr_angle;
+    batch.angle.push_back(angle.data() ? num(angle, "angle") : nan);
+    if (pos.data()) present |= attr_pos;
+    batch.pos.push_back(pos.data() ? num(pos, "pos") : nan);
+    if (accel.data()) present |= attr_acceleration;
+    batch.acceleration.push_back(accel.data() ? num(accel, "acceleration") : nan);
+    if (type.data()) present |= attr_type;
 
     std::int32_t li = -1;
-    if (r.lane.data()) {
+    if (lane.data()) {
         present |= attr_lane;
         const auto c = lane_cache[vi];
-        if (c >= 0 && lanes.names()[c] == r.lane) {
+        if (c >= 0 && lanes.names()[c] == lane) {
             li = c;
         } else {
             bool lane_added = false;
-            li = lanes.intern(r.lane, lane_added);
+            li = lanes.intern(lane, lane_added);
             lane_cache[vi] = li;
         }
     }
@@ -442,29 +478,29 @@ void Chunk::record(const RecordText& r, const char* lt, std::uint64_t step_no) {
 
     std::int32_t ldr = -1;
     double gap = nan, lsp = nan;
-    const bool lgap = r.lgap.data(), lspeed = r.lspeed.data();
-    if (r.leader.data() || lgap || lspeed) present |= attr_leader;
-    if (!r.leader.empty()) {
+    const bool lgap = lgap_text.data(), lspeed = lspeed_text.data();
+    if (leader.data() || lgap || lspeed) present |= attr_leader;
+    if (!leader.empty()) {
         const auto c = leader_cache[vi];
-        if (c >= 0 && vehicles.names()[c] == r.leader) {
+        if (c >= 0 && vehicles.names()[c] == leader) {
             ldr = c;
         } else {
-            ldr = vehicles.find(r.leader);
-            if (ldr < 0) pending.push_back({batch.records() - 1, r.leader});
+            ldr = vehicles.find(leader);
+            if (ldr < 0) pending.push_back({batch.records() - 1, leader});
             else leader_cache[vi] = ldr;
         }
-        if (lgap) gap = num(r.lgap, "leaderGap");
-        if (lspeed) lsp = num(r.lspeed, "leaderSpeed");
-    } else if (!r.leader.data()) {
+        if (lgap) gap = num(lgap_text, "leaderGap");
+        if (lspeed) lsp = num(lspeed_text, "leaderSpeed");
+    } else if (!leader.data()) {
         // Without leaderID the numbers stand for themselves, except SUMO's
         // "no leader" pair -1, -1, which is never stored.
-        if (lgap) gap = num(r.lgap, "leaderGap");
-        if (lspeed) lsp = num(r.lspeed, "leaderSpeed");
+        if (lgap) gap = num(lgap_text, "leaderGap");
+        if (lspeed) lsp = num(lspeed_text, "leaderSpeed");
         if (gap == -1.0 && lsp == -1.0) gap = lsp = nan;
     } else {
         // leaderID="": no leader; SUMO's -1 placeholders must still be numbers.
-        if (lgap) num(r.lgap, "leaderGap");
-        if (lspeed) num(r.lspeed, "leaderSpeed");
+        if (lgap) num(lgap_text, "leaderGap");
+        if (lspeed) num(lspeed_text, "leaderSpeed");
     }
     batch.leader.push_back(ldr);
     batch.leader_gap.push_back(gap);

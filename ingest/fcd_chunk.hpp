@@ -144,10 +144,18 @@ private:
     // The texts of a record's attributes: pointers into the chunk, null
     // data when the attribute is absent.
     struct RecordText {
-        std::string_view id, type, lane, leader, x, y, speed, angle, pos, accel, lgap, lspeed;
-        // Takes a kept attribute; false for one the reader ignores.
-        bool take(std::string_view name, std::string_view value);
+        enum Field { id, type, lane, leader, x, y, speed, angle, pos, accel, lgap, lspeed, fields };
+        std::string_view v[fields];
+        static int field_of(std::string_view name);  // -1: an attribute the reader ignores
     };
+    // The attributes of the last <vehicle> scanned, in order: the bytes from
+    // the previous value's end to the opening quote, and the field each fills.
+    // A record that repeats them (SUMO writes them all alike) skips the names.
+    struct Layout {
+        std::vector<std::string> prefix;
+        std::vector<int> field;
+    };
+    Layout layout;
 
     pugi::xml_document doc;
     std::vector<std::uint64_t> seen_in_step;  // per vehicle: 1 + last step number
