@@ -88,8 +88,7 @@ void add_ingest(CLI::App& app) {
                   "keep an existing output and do nothing (a sweep's store, whose traces are named by the run "
                   "they come from); not with --force");
     sub->add_option("--threads", args->threads,
-                    "parse the XML on this many threads (default 0: the cores beyond the two that read and write; the "
-                    "trace is the same)")
+                    "parse the XML on this many threads (default 0: one per core; the trace is the same)")
         ->capture_default_str();
     sub->callback([args] {
         namespace fs = std::filesystem;

@@ -85,11 +85,11 @@ struct FcdReader::Impl {
         namer.memory = memory;
         here.emplace(namer);
         here->dom_only = options.dom;
-        // By default the cores left over by the reading and writing threads.
+        // By default one worker per core: reading and hashing, and writing,
+        // take well under a core each and share the cores with the workers.
         const unsigned cores = std::thread::hardware_concurrency();
         // At most 8: each slot may hold a timestep of up to max_buffer_bytes.
-        const unsigned threads =
-            std::min(8u, options.threads != 0 ? options.threads : (cores > 3 ? cores - 2 : 1));
+        const unsigned threads = std::min(8u, options.threads != 0 ? options.threads : std::max(1u, cores));
         if (threads > 1) pool = std::make_unique<ChunkPool>(namer, threads, options.dom);
     }
 

@@ -38,11 +38,10 @@ public:
 struct FcdOptions {
     bool allow_truncated = false;           // keep the complete timesteps of a cut file
     std::size_t chunk_bytes = 512 << 10;    // XML parsed per chunk (grows for a bigger timestep);
-                                            // small enough for the DOM to stay in cache
+                                            // small enough to stay in cache while parsed
     bool prefetch = true;                   // read/decompress/hash on a second thread
     unsigned threads = 0;                   // chunks parsed on this many workers, merged in order
-                                            // (0: the cores beyond the reading and writing
-                                            // threads'; 1: none, on the calling thread)
+                                            // (0: one per core; 1: none, on the calling thread)
     bool dom = false;                       // parse every chunk with pugixml's DOM, never the scan
                                             // of SUMO's plain layout (tests: both give the same)
 };
@@ -85,8 +84,9 @@ struct FcdSummary {
 std::vector<std::string> attribute_names(unsigned present);
 
 // Streams an FCD file (.xml or .xml.gz, detected by magic bytes): cuts the
-// XML at timestep boundaries, parses each chunk with pugixml into reused
-// memory and hands out timestep-aligned column batches. Vehicles and lanes
+// XML at timestep boundaries, parses each chunk into reused memory (SUMO's
+// plain layout by a scan, anything else by pugixml's DOM) and hands out
+// timestep-aligned column batches. Vehicles and lanes
 // are numbered in order of first appearance. Bad input throws davn::Error
 // naming file:line:column.
 class FcdReader {
