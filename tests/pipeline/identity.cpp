@@ -62,3 +62,24 @@ TEST_CASE("the same SUMO job run twice gives the same trace and dataset content 
     CHECK(root_attr(dir / "d1.h5", "trace_content_hash") == trace);
     CHECK(validated_hash(dir / "d1.h5") == validated_hash(dir / "d2.h5"));
 }
+
+TEST_CASE("ingest writes the same trace bytes whatever the number of parse threads", "[pipeline][identity][threads]") {
+    // ring-small's XML spans a few chunks, so two workers parse it in turns.
+    TempDir dir("davn-identity-threads");
+    const auto gz = davn::test::source_dir() / "data/fixtures/ring-small/fcd.xml.gz";
+    davn::test::write_file(dir / "fcd.xml", davn::test::gunzip(davn::test::read_file(gz)));
+    for (const auto& fcd : {gz, dir / "fcd.xml"}) {
+        std::vector<std::string> traces;
+        for (const char* threads : {"1", "2"}) {
+            const auto out = dir / fmt::format("t{}.h5", threads);
+            const auto r = run_davn({"ingest", fcd.string(), "-o", out.string(), "--force", "--threads", threads});
+            INFO(r.err);
+            REQUIRE(r.status == 0);
+            traces.push_back(davn::test::read_file(out));
+            // A second apart: equal bytes are no accident of the same clock second.
+            std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+        }
+        INFO(fcd.filename().string());
+        CHECK(traces[0] == traces[1]);
+    }
+}
