@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Figures for bench/bench-ingest:
 //   bench_ingest parse FCD [CHUNK_KB]               FCD reader alone (null handler)
+//   bench_ingest stages FCD.xml OUT THREADS         each stage of ingest on its own: read+hash,
+//                                                   parse (from the mapped file), write (of batches
+//                                                   held in memory)
 //   bench_ingest ingest FCD OUT GZIP SHUFFLE CHUNK  whole ingest with a given record storage
 //   bench_ingest readback TRACE [STEPS]             the replay's 8 columns, in blocks of STEPS
 //   bench_ingest compress FCD.xml                   the gzip compressors on one core: MB/s and size
@@ -10,7 +13,15 @@
 #include "pipeline/ingest.hpp"
 #include "pipeline/replay.hpp"
 
+#include "common/sha256.hpp"
+#include "ingest/source.hpp"
+
 #include <chrono>
+#include <deque>
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <fstream>
 #include <isa-l/igzip_lib.h>
 #include <iterator>
@@ -32,6 +43,70 @@ struct Null final : davn::ingest::FcdHandler {
     std::uint64_t records = 0;
     void on_batch(davn::ingest::FcdBatch& b) override { records += b.records(); }
 };
+
+// Keeps every batch (the write stage's input).
+struct Keep final : davn::ingest::FcdHandler {
+    std::deque<davn::ingest::FcdBatch> batches;
+    void on_batch(davn::ingest::FcdBatch& b) override { std::swap(batches.emplace_back(), b); }
+};
+
+// The file's bytes mapped from the page cache: no copy, nothing allocated.
+struct Mapped {
+    explicit Mapped(const char* path) {
+        const int fd = ::open(path, O_RDONLY);
+        struct stat st {};
+        if (fd < 0 || ::fstat(fd, &st) != 0) throw std::runtime_error(std::string("cannot open ") + path);
+        size = static_cast<std::size_t>(st.st_size);
+        data = static_cast<const char*>(::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0));
+        ::close(fd);
+        if (data == MAP_FAILED) throw std::runtime_error(std::string("cannot map ") + path);
+    }
+    ~Mapped() { ::munmap(const_cast<char*>(data), size); }
+    const char* data = nullptr;
+    std::size_t size = 0;
+};
+
+// One line per stage: MB/s of XML by wall time, and the whole for scale.
+void stages(const char* fcd, const char* out, unsigned threads) {
+    const double mb = static_cast<double>(std::filesystem::file_size(fcd)) / 1e6;
+    {
+        // Read and hash as ingest does it: on the prefetch thread, handed over in blocks.
+        const auto t0 = std::chrono::steady_clock::now();
+        davn::ingest::ByteStream in(fcd);
+        std::vector<char> buf(512 << 10);
+        while (in.read(buf.data(), buf.size()) > 0) {
+        }
+        const auto digest = in.sha256();
+        const double s = seconds_since(t0);
+        std::printf("stage read+hash: %.3f s = %.0f MB/s (sha256 %s)\n", s, mb / s, digest.substr(0, 16).c_str());
+    }
+    const Mapped map(fcd);
+    for (unsigned t : {1u, threads}) {
+        davn::ingest::FcdOptions o;
+        o.threads = t;
+        const auto t0 = std::chrono::steady_clock::now();
+        davn::ingest::FcdReader r(davn::ingest::FcdReader::Text{{map.data, map.size}}, o);
+        Null h;
+        r.read(h);
+        const double s = seconds_since(t0);
+        std::printf("stage parse, %u thread%s: %.3f s = %.0f MB/s\n", t, t == 1 ? "" : "s", s, mb / s);
+        if (t == threads) break;
+    }
+    davn::ingest::FcdOptions o;
+    o.threads = threads;
+    davn::ingest::FcdReader r(davn::ingest::FcdReader::Text{{map.data, map.size}}, o);
+    Keep keep;
+    r.read(keep);
+    const auto t0 = std::chrono::steady_clock::now();
+    {
+        davn::formats::TraceWriter w(out);
+        for (auto& b : keep.batches) w.on_batch(b);
+        w.finish(r, {});
+    }
+    const double s = seconds_since(t0);
+    std::printf("stage write: %.3f s = %.0f MB/s of XML (%.1f MB of trace, no fsync)\n", s, mb / s,
+                static_cast<double>(std::filesystem::file_size(out)) / 1e6);
+}
 
 std::string slurp(const char* path) {
     std::ifstream in(path, std::ios::binary);
@@ -129,6 +204,8 @@ int main(int argc, char** argv) try {
         std::printf("ingest gzip=%s shuffle=%s chunk=%s: %.3f s, %.0f MB/s, trace %.1f MB\n", argv[4], argv[5],
                     argv[6], r.seconds, static_cast<double>(r.summary.xml_bytes) / 1e6 / r.seconds,
                     static_cast<double>(std::filesystem::file_size(o.output)) / 1e6);
+    } else if (mode == "stages" && argc == 5) {
+        stages(argv[2], argv[3], static_cast<unsigned>(std::atoi(argv[4])));
     } else if (mode == "compress" && argc == 3) {
         compressors(slurp(argv[2]));
     } else if (mode == "readback" && argc >= 3) {
@@ -148,7 +225,7 @@ int main(int argc, char** argv) try {
                     static_cast<unsigned long long>(n), static_cast<unsigned long long>(block), s,
                     static_cast<double>(n) / 1e6 / s, check);
     } else {
-        std::fprintf(stderr, "usage: bench_ingest parse FCD [CHUNK_KB] | ingest FCD OUT GZIP SHUFFLE CHUNK | readback TRACE [STEPS]\n");
+        std::fprintf(stderr, "usage: bench_ingest parse FCD [CHUNK_KB] | stages FCD.xml OUT THREADS | ingest FCD OUT GZIP SHUFFLE CHUNK | readback TRACE [STEPS]\n");
         return 2;
     }
     return 0;
