@@ -202,3 +202,17 @@ def test_environments_of_different_shapes_are_refused(traces):
     four = davn.Env(a)
     with pytest.raises(ValueError, match="must have one shape"):
         davn._davn.VectorCore([four._core, five._core], 2, 1, 0)
+
+
+def test_vector_rollout_example_runs(traces):
+    import subprocess
+    from conftest import PYTHON
+    r = subprocess.run([PYTHON, os.path.join(SOURCE, "examples/vector_rollout.py"), str(traces[0]), "--envs", "3",
+                        "--steps", "40", "--episode-steps", "15", "--updates", "2"],
+                       capture_output=True, text=True, env=os.environ.copy())
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    assert [x.split(":")[0] for x in lines[:2]] == ["update 0", "update 1"]
+    ended = int(lines[0].split("episodes ended")[1])
+    assert ended == 3 * 2  # 40 steps of 15-step episodes (and their autoreset steps): 2 ends per environment
+    assert "3 environments on" in lines[-1] and "steps/s" in lines[-1]
