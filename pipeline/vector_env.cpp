@@ -37,6 +37,8 @@ struct VectorEnvironment::Job {
     std::function<void(std::size_t)> fn;
     std::vector<std::exception_ptr> errors;
     std::vector<std::size_t> env_of;  // the environment of each item, for the error's message
+    std::size_t parts = 1;            // threads that share the items
+    bool caller_works = false;        // the calling thread takes part 0
 };
 
 namespace {
@@ -128,6 +130,7 @@ VectorEnvironment::VectorEnvironment(std::span<const Environment* const> prototy
     // reset(); send()'s work runs on those others alone (at least one),
     // leaving the caller's thread to the learner. One thread needs no pool.
     if (threads > 1) {
+        m_ranges = std::make_unique<Range[]>(threads);
         for (std::size_t w = 0; w + 1 < threads; ++w) m_threads.emplace_back([this, w] { work(w); });
     }
 }
@@ -143,7 +146,7 @@ VectorEnvironment::~VectorEnvironment() {
     for (auto& t : m_threads) t.join();
 }
 
-void VectorEnvironment::work(std::size_t) {
+void VectorEnvironment::work(std::size_t worker) {
     std::uint64_t seen = 0;
     for (;;) {
         // Spin briefly (a batch's next call usually follows at once), then sleep.
@@ -155,7 +158,8 @@ void VectorEnvironment::work(std::size_t) {
         }
         seen = g;
         if (m_stop.load(std::memory_order_acquire)) return;
-        run_items(*m_job);
+        Job& job = *m_job;
+        run_items(job, worker + (job.caller_works ? 1 : 0));
         // The job is done when every worker has left it: none still holds it
         // when the next one starts.
         if (m_done.fetch_add(1, std::memory_order_acq_rel) + 1 == m_threads.size()) m_done.notify_all();
@@ -176,35 +180,63 @@ void wait_done(std::atomic<std::size_t>& done, std::size_t workers) {
 
 } // namespace
 
-void VectorEnvironment::run_items(Job& job) {
-    for (;;) {
-        const std::size_t k = m_next.fetch_add(1, std::memory_order_relaxed);
-        if (k >= job.count) return;
-        try {
-            job.fn(k);
-        } catch (...) {
-            job.errors[k] = std::current_exception();
+// Each thread takes the items of its own contiguous range from the front,
+// so that it writes its own rows of the batch buffers (rows of several
+// threads on one cache line would travel between the cores at every
+// write); one that runs out takes from the back of another's range, since
+// cores differ in speed (on virtual machines, by a fifth).
+namespace {
+std::uint64_t pack(std::uint32_t next, std::uint32_t end) { return (std::uint64_t{end} << 32) | next; }
+std::uint32_t next_of(std::uint64_t r) { return static_cast<std::uint32_t>(r); }
+std::uint32_t end_of(std::uint64_t r) { return static_cast<std::uint32_t>(r >> 32); }
+} // namespace
+
+void VectorEnvironment::run_item(Job& job, std::size_t k) {
+    try {
+        job.fn(k);
+    } catch (...) {
+        job.errors[k] = std::current_exception();
+    }
+}
+
+void VectorEnvironment::run_items(Job& job, std::size_t part) {
+    auto& mine = m_ranges[part].range;
+    for (std::uint64_t r = mine.load(std::memory_order_acquire); next_of(r) < end_of(r);) {
+        if (mine.compare_exchange_weak(r, pack(next_of(r) + 1, end_of(r)), std::memory_order_acq_rel))
+            run_item(job, next_of(r));
+    }
+    for (std::size_t v = 1; v < job.parts; ++v) {
+        auto& theirs = m_ranges[(part + v) % job.parts].range;
+        for (std::uint64_t r = theirs.load(std::memory_order_acquire); next_of(r) < end_of(r);) {
+            if (theirs.compare_exchange_weak(r, pack(next_of(r), end_of(r) - 1), std::memory_order_acq_rel))
+                run_item(job, end_of(r) - 1);
         }
     }
 }
 
-void VectorEnvironment::start(Job& job) {
+void VectorEnvironment::start(Job& job, bool caller_works) {
     job.errors.assign(job.count, nullptr);
-    m_job = &job;
-    m_next.store(0, std::memory_order_relaxed);
-    m_done.store(0, std::memory_order_relaxed);
     if (m_threads.empty()) {
-        run_items(job);
+        for (std::size_t k = 0; k < job.count; ++k) run_item(job, k);
         return;
     }
+    job.caller_works = caller_works;
+    job.parts = m_threads.size() + (caller_works ? 1 : 0);
+    for (std::size_t p = 0; p < job.parts; ++p) {
+        const auto begin = static_cast<std::uint32_t>(job.count * p / job.parts),
+                   end = static_cast<std::uint32_t>(job.count * (p + 1) / job.parts);
+        m_ranges[p].range.store(pack(begin, end), std::memory_order_relaxed);
+    }
+    m_job = &job;
+    m_done.store(0, std::memory_order_relaxed);
     m_generation.fetch_add(1, std::memory_order_acq_rel);
     m_generation.notify_all();
 }
 
 void VectorEnvironment::execute(Job& job) {
-    start(job);
+    start(job, true);
     if (m_threads.empty()) return;
-    run_items(job);  // beside the pool
+    run_items(job, 0);  // beside the pool
     wait_done(m_done, m_threads.size());
 }
 
@@ -321,7 +353,7 @@ void VectorEnvironment::send(std::span<const double> actions, std::span<const st
     job.count = ids.size();
     for (std::size_t k = 0; k < ids.size(); ++k) job.env_of.push_back(static_cast<std::size_t>(m_sent[first + k]));
     job.fn = [this, &job](std::size_t k) { do_step(job.env_of[k], m_sent_actions.data() + k * m_batch.uavs * 3); };
-    start(job);
+    start(job, false);
     if (m_threads.empty()) {
         m_async_errors.insert(m_async_errors.end(), job.errors.begin(), job.errors.end());
         m_async_env_of.insert(m_async_env_of.end(), job.env_of.begin(), job.env_of.end());

@@ -97,9 +97,10 @@ public:
     struct Job;
 
 private:
-    void start(Job& job);    // the pool starts it (runs it here without a pool)
-    void execute(Job& job);  // the pool and this thread, until done
-    void run_items(Job& job);
+    void start(Job& job, bool caller_works);  // the pool starts it (runs it here without a pool)
+    void execute(Job& job);                   // the pool and this thread, until done
+    void run_items(Job& job, std::size_t part);
+    static void run_item(Job& job, std::size_t k);
     void work(std::size_t worker);
     void do_step(std::size_t i, const double* action);
     void do_reset(std::size_t i, std::optional<std::uint64_t> seed, std::optional<std::uint64_t> start,
@@ -117,7 +118,11 @@ private:
     std::vector<std::thread> m_threads;
     std::mutex m_mutex;
     std::atomic<std::uint64_t> m_generation{0};
-    std::atomic<std::size_t> m_next{0}, m_done{0};
+    std::atomic<std::size_t> m_done{0};
+    struct alignas(64) Range {
+        std::atomic<std::uint64_t> range{0};  // a part's items not yet taken: end << 32 | next
+    };
+    std::unique_ptr<Range[]> m_ranges;
     std::atomic<bool> m_stop{false};
     Job* m_job = nullptr;
 
