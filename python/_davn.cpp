@@ -187,30 +187,54 @@ public:
         return py::array_t<std::int64_t>(static_cast<py::ssize_t>(ids.size()), ids.data());
     }
 
-    // The batch buffers, as views with `self` as their base.
-    static py::dict buffers(const py::object& self) {
+    // What reset() or step() returns, (obs, reward, terminated, truncated,
+    // info), for environments `ids` (all when none): copies of their rows of
+    // the batch buffers, or, with copy false and all, views of the buffers
+    // (self their base). Built here: one call instead of one per array.
+    static py::tuple results(const py::object& self, bool copy, const std::optional<Ids>& ids) {
         const auto& b = self.cast<const VectorCore&>().m_vec.batch();
-        const auto N = static_cast<py::ssize_t>(b.envs), U = static_cast<py::ssize_t>(b.uavs),
-                   F = static_cast<py::ssize_t>(b.features), G = static_cast<py::ssize_t>(b.grid);
-        py::dict d;
-        auto view = [&](auto* data, std::vector<py::ssize_t> shape) {
+        const auto U = static_cast<py::ssize_t>(b.uavs), F = static_cast<py::ssize_t>(b.features),
+                   G = static_cast<py::ssize_t>(b.grid);
+        const auto n = ids ? static_cast<py::ssize_t>(ids->size()) : static_cast<py::ssize_t>(b.envs);
+        const std::int64_t* rows = ids ? ids->data() : nullptr;
+        auto field = [&](const auto* data, py::dtype dtype, std::vector<py::ssize_t> shape) -> py::array {
             using T = std::remove_cv_t<std::remove_pointer_t<decltype(data)>>;
-            return py::array_t<T>(shape, data, self);
+            std::size_t per_row = 1;
+            for (const auto d : shape) per_row *= static_cast<std::size_t>(d);
+            shape.insert(shape.begin(), n);
+            if (!copy && rows == nullptr) return py::array(dtype, shape, data, self);
+            py::array out(dtype, shape);
+            auto* to = static_cast<T*>(out.mutable_data());
+            if (rows == nullptr) {
+                std::copy(data, data + static_cast<std::size_t>(n) * per_row, to);
+            } else {
+                for (py::ssize_t k = 0; k < n; ++k) {
+                    const auto* from = data + static_cast<std::size_t>(rows[k]) * per_row;
+                    std::copy(from, from + per_row, to + static_cast<std::size_t>(k) * per_row);
+                }
+            }
+            return out;
         };
-        d["uav"] = view(b.observation.data(), {N, U, F});
-        d["collisions"] = view(b.collisions.data(), {N});
-        if (G > 0) d["density"] = view(b.density.data(), {N, G, G});
-        d["reward"] = view(b.reward.data(), {N});
-        // One byte, 0 or 1: numpy's bool.
-        d["terminated"] = py::array(py::dtype("?"), {N}, {py::ssize_t{1}}, b.terminated.data(), self);
-        d["truncated"] = py::array(py::dtype("?"), {N}, {py::ssize_t{1}}, b.truncated.data(), self);
-        d["step"] = view(b.step.data(), {N});
-        d["episode_step"] = view(b.episode_step.data(), {N});
-        d["time"] = view(b.time_s.data(), {N});
-        d["vehicles"] = view(b.vehicles.data(), {N});
-        d["uncovered_vehicles"] = view(b.uncovered.data(), {N});
-        d["details"] = view(b.details.data(), {N, U});
-        return d;
+        const auto boolean = py::dtype("?");  // the buffers' bytes are 0 or 1
+        py::dict obs;
+        obs["uav"] = field(b.observation.data(), py::dtype::of<double>(), {U, F});
+        obs["collisions"] = field(b.collisions.data(), py::dtype::of<std::int32_t>(), {});
+        if (G > 0) obs["density"] = field(b.density.data(), py::dtype::of<double>(), {G, G});
+        py::dict info;
+        info["step"] = field(b.step.data(), py::dtype::of<std::uint64_t>(), {});
+        info["episode_step"] = field(b.episode_step.data(), py::dtype::of<std::uint64_t>(), {});
+        info["time"] = field(b.time_s.data(), py::dtype::of<double>(), {});
+        info["vehicles"] = field(b.vehicles.data(), py::dtype::of<std::uint32_t>(), {});
+        info["uncovered_vehicles"] = field(b.uncovered.data(), py::dtype::of<std::uint32_t>(), {});
+        info["uav"] = field(b.details.data(), py::dtype::of<UavDetail>(), {U});
+        // Gymnasium's vector info: which environments have each key (all).
+        py::array every(boolean, std::vector<py::ssize_t>{n});
+        std::fill_n(static_cast<std::uint8_t*>(every.mutable_data()), n, std::uint8_t{1});
+        for (const char* key : {"step", "episode_step", "time", "vehicles", "uncovered_vehicles", "uav"})
+            info[(std::string("_") + key).c_str()] = every;
+        return py::make_tuple(std::move(obs), field(b.reward.data(), py::dtype::of<double>(), {}),
+                              field(b.terminated.data(), boolean, {}), field(b.truncated.data(), boolean, {}),
+                              std::move(info));
     }
 
 private:
@@ -286,7 +310,7 @@ PYBIND11_MODULE(_davn, m) {
         .def("step", &VectorCore::step, py::arg("actions"))
         .def("send", &VectorCore::send, py::arg("actions"), py::arg("env_ids"))
         .def("recv", &VectorCore::recv)
-        .def("buffers", &VectorCore::buffers)
+        .def("results", &VectorCore::results, py::arg("copy"), py::arg("env_ids") = py::none())
         .def_property_readonly("num_envs", [](const VectorCore& v) { return v.vec().size(); })
         .def_property_readonly("num_threads", [](const VectorCore& v) { return v.vec().threads(); });
 

@@ -79,7 +79,6 @@ class VectorEnv:
         first_seed = first._core.dataset_seed if seed is None else int(seed)
         cores = [self._prototypes[traces[i % len(traces)]]._core for i in range(int(num_envs))]
         self._core = _davn.VectorCore(cores, int(num_envs), 0 if num_threads is None else int(num_threads), first_seed)
-        self._buffers = self._core.buffers()
         self._copy = bool(copy)
         self.num_envs = int(num_envs)
         self.num_threads = self._core.num_threads
@@ -91,36 +90,10 @@ class VectorEnv:
         self.observation_space = _batch_space(first.observation_space, self.num_envs)
         self.action_space = _batch_space(first.action_space, self.num_envs)
         self._all = np.arange(self.num_envs, dtype=np.int64)
-        self._every = np.ones(self.num_envs, dtype=bool)
-        self._every.flags.writeable = False
         self._closed = False
 
-    def _out(self, a, ids=None):
-        if ids is not None:
-            return a[ids]  # fancy indexing copies
-        return a.copy() if self._copy else a
-
-    def _observation(self, ids=None):
-        b = self._buffers
-        obs = {"uav": self._out(b["uav"], ids), "collisions": self._out(b["collisions"], ids)}
-        if "density" in b:
-            obs["density"] = self._out(b["density"], ids)
-        return obs
-
-    def _info(self, ids=None):
-        b = self._buffers
-        info = {k: self._out(b[k], ids) for k in ("step", "episode_step", "time", "vehicles", "uncovered_vehicles")}
-        info["uav"] = self._out(b["details"], ids)
-        # Gymnasium's vector info: which environments have each key (all).
-        mask = self._every if ids is None else np.ones(len(ids), dtype=bool)
-        for k in list(info):
-            info["_" + k] = mask
-        return info
-
     def _results(self, ids=None):
-        b = self._buffers
-        return (self._observation(ids), self._out(b["reward"], ids), self._out(b["terminated"], ids),
-                self._out(b["truncated"], ids), self._info(ids))
+        return self._core.results(self._copy, ids)
 
     def _check_open(self):
         if self._closed:
@@ -156,7 +129,8 @@ class VectorEnv:
             if positions.shape != (self.num_envs, self.uavs, 3):
                 raise ValueError(f"positions must have shape ({self.num_envs}, {self.uavs}, 3), not {positions.shape}")
         self._core.reset(None if seed is None else int(seed), mask, starts, positions)
-        return self._observation(), self._info()
+        obs, _, _, _, info = self._results()
+        return obs, info
 
     def _actions(self, actions, n):
         actions = np.asarray(actions, dtype=np.float64)
@@ -191,7 +165,6 @@ class VectorEnv:
     def close(self):
         if not self._closed:
             self._core = None
-            self._buffers = None
             self._closed = True
 
     def __enter__(self):
