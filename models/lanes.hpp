@@ -9,9 +9,12 @@
 // Same bytes on every instruction set: every operation here is an IEEE
 // operation rounded once (+, -, *, /, sqrt, comparisons, bit moves), never
 // fused (-ffp-contract=off, and the variants are built without FMA), and
-// exp and log are Cephes' rational approximations evaluated in exactly the
-// order of Eigen's packet functions, which the reference kernel uses
-// (models/step_reference.cpp). So each lane gives the reference's bits.
+// exp and log are Cephes' rational approximations evaluated in the order of
+// Eigen's packet functions, which the reference kernel uses
+// (models/step_reference.cpp). So each lane gives the reference's bits on
+// the kernel's domain: finite positions, heights > 0, SINR >= 0. (NaN
+// payloads, signed zeros in min/max and signalling NaNs may differ from
+// Eigen's; the kernel never sees them.)
 //
 // Everything is in an unnamed namespace: the variants' functions must never
 // be merged by the linker with another variant's (a test checks the objects
@@ -47,7 +50,11 @@ using RawU = std::uint64_t __attribute__((vector_size(lanes * sizeof(double))));
 // the variant.
 struct V {
     RawD v;
-    static V all(double x) { return {RawD{} + x}; }
+    static V all(double x) {
+        V r;
+        for (int i = 0; i < lanes; ++i) r.v[i] = x;  // a broadcast (keeps -0.0)
+        return r;
+    }
     static V load(const double* p) {
         V r;
         __builtin_memcpy(&r.v, p, sizeof r.v);
@@ -82,8 +89,8 @@ inline M operator==(V a, double b) { return {a.v == b}; }
 inline M operator&&(M a, M b) { return {a.m & b.m}; }
 inline M operator||(M a, M b) { return {a.m | b.m}; }
 inline V select(M m, V a, V b) { return {m.m ? a.v : b.v}; }
-// As SSE's minpd/maxpd and Eigen's pmin/pmax on them: the second operand
-// when either is NaN.
+// The smaller (larger) of a and b; equal to Eigen's pmin/pmax for numbers
+// (they differ only on NaN and on signed zeros).
 inline V min(V a, V b) { return {a.v < b.v ? a.v : b.v}; }
 inline V max(V a, V b) { return {a.v > b.v ? a.v : b.v}; }
 
@@ -126,7 +133,8 @@ inline V exp2_int(V n) {
 }
 
 // a * 2^n, n integer-valued in [-2044, 2046]: in two halves, so that the
-// first product is exact and only the second rounds (as Eigen's pldexp).
+// first product is exact and only the second rounds. Eigen's pldexp takes
+// four factors, also exact but the last: the same result.
 inline V ldexp(V a, V n) {
     const V h = floor(n * 0.5);
     return (a * exp2_int(h)) * exp2_int(n - h);

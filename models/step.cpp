@@ -19,7 +19,10 @@ namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 using detail::padded;
 
+bool cpu_has(Isa isa);
+
 const detail::Kernel& kernel_for(Isa isa) {
+    if (!cpu_has(isa)) throw Error(fmt::format("cannot run the step kernel's {} path on this CPU", isa_name(isa)));
     switch (isa) {
     case Isa::reference: return detail::reference_kernel;
     case Isa::baseline: return detail::lanes_baseline;
@@ -55,11 +58,11 @@ Isa choose_isa() {
         for (Isa isa : {Isa::reference, Isa::baseline, Isa::avx2, Isa::avx512})
             if (isa_name(isa) == env) {
                 if (!cpu_has(isa))
-                    throw Error(fmt::format("DAVN_ISA={}: this CPU or build has no {} path (it has: {})", env, env,
-                                            fmt::join(supported_isa_names(), ", ")));
+                    throw Error(fmt::format("cannot use DAVN_ISA={}: this CPU or build has no {} path (it has: {})",
+                                            env, env, fmt::join(supported_isa_names(), ", ")));
                 return isa;
             }
-        throw Error(fmt::format("DAVN_ISA={}: unknown; use reference, baseline, avx2 or avx512", env));
+        throw Error(fmt::format("cannot use DAVN_ISA={}: use reference, baseline, avx2 or avx512", env));
     }
     for (Isa isa : {Isa::avx512, Isa::avx2})
         if (cpu_has(isa)) return isa;

@@ -15,8 +15,11 @@
 namespace davn::models::detail {
 
 // Vehicles are processed in blocks; every per-link array is padded to it.
+// (Internal linkage: each instruction set's lanes keep their own copy.)
 inline constexpr std::size_t kernel_block = 16;
-inline std::size_t padded(std::size_t n) { return (n + kernel_block - 1) / kernel_block * kernel_block; }
+namespace {
+constexpr std::size_t padded(std::size_t n) { return (n + kernel_block - 1) / kernel_block * kernel_block; }
+} // namespace
 
 // Everything the passes need from Params, in SI and pre-multiplied.
 struct KernelConstants {

@@ -10,6 +10,12 @@
 
 #include <Eigen/Core>
 
+// The reference's bits are Eigen's SSE2 packet functions without FMA: a build
+// with FMA or AVX enabled for this file would fuse or widen them.
+#if defined(EIGEN_VECTORIZE_FMA) || defined(__FMA__) || defined(__AVX__)
+#error "models/step_reference.cpp must be built for SSE2 without FMA (the x86-64 baseline)"
+#endif
+
 #include <limits>
 #include <numbers>
 

@@ -139,6 +139,10 @@ std::uint64_t Environment::start_for_seed(std::uint64_t seed) const {
     return std::min(starts - 1, static_cast<std::uint64_t>(rng.next_double() * static_cast<double>(starts)));
 }
 
+std::uint64_t Environment::next_episode_seed(std::uint64_t seed) noexcept {
+    return splitmix64_mix(seed + 0x9e3779b97f4a7c15ULL);
+}
+
 double Environment::time_s() const { return m_traffic->time.at(m_t); }
 
 std::int32_t Environment::collisions() const { return m_traffic->collisions.at(m_t); }

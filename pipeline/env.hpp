@@ -71,6 +71,13 @@ public:
     // leave a whole episode, by xoshiro256** seeded with splitmix64_mix(seed).
     std::uint64_t start_for_seed(std::uint64_t seed) const;
 
+    // The seed of the episode after one of `seed` (davn.Env's reset without
+    // a seed, VectorEnv's autoreset): splitmix64's next output after state
+    // `seed`, so that the sequences of seeds s and s + 1 share no seed
+    // (s + 1 would give environment i's second episode environment i + 1's
+    // first).
+    static std::uint64_t next_episode_seed(std::uint64_t seed) noexcept;
+
     // Starts an episode at step `start`, with the UAVs where the config's
     // policy has them at that step (heading and move energy as the policy
     // gives them), or at `positions` (U * 3: x, y, z per UAV; heading and

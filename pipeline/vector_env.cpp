@@ -240,7 +240,6 @@ void VectorEnvironment::execute(Job& job) {
     wait_done(m_done, m_threads.size());
 }
 
-
 void VectorEnvironment::record(std::size_t i) {
     const Environment& env = m_envs[i];
     auto& b = m_batch;
@@ -267,7 +266,7 @@ void VectorEnvironment::do_reset(std::size_t i, std::optional<std::uint64_t> see
     Environment& env = m_envs[i];
     // As davn.Env: every reset takes the next seed, whether it uses it or not.
     const std::uint64_t s = seed ? *seed : m_next_seed[i];
-    m_next_seed[i] = s + 1;
+    m_next_seed[i] = Environment::next_episode_seed(s);
     env.reset(start ? *start : env.start_for_seed(s), positions);
     m_needs_reset[i] = 0;
     record(i);
@@ -287,7 +286,8 @@ void VectorEnvironment::do_step(std::size_t i, const double* action) {
 
 void VectorEnvironment::reset(std::optional<std::uint64_t> base_seed, std::span<const std::uint8_t> mask,
                               std::span<const std::int64_t> starts, std::span<const double> positions) {
-    wait_sent();
+    const std::lock_guard lock(m_mutex);
+    refuse_if_sent("reset");
     const std::size_t N = size(), U = m_batch.uavs;
     if (!mask.empty() && mask.size() != N)
         throw UsageError(fmt::format("reset mask: {} values given for {} environments", mask.size(), N));
@@ -315,7 +315,8 @@ void VectorEnvironment::reset(std::optional<std::uint64_t> base_seed, std::span<
 }
 
 void VectorEnvironment::step(std::span<const double> actions) {
-    wait_sent();
+    const std::lock_guard lock(m_mutex);
+    refuse_if_sent("step");
     const std::size_t N = size(), U = m_batch.uavs;
     if (actions.size() != N * U * 3)
         throw UsageError(fmt::format("actions: {} values given, {} environments of {} UAVs need {}", actions.size(), N,
@@ -330,15 +331,18 @@ void VectorEnvironment::step(std::span<const double> actions) {
 }
 
 void VectorEnvironment::send(std::span<const double> actions, std::span<const std::int64_t> ids) {
+    const std::lock_guard lock(m_mutex);
     const std::size_t N = size(), U = m_batch.uavs;
     if (actions.size() != ids.size() * U * 3)
         throw UsageError(fmt::format("send: {} values of actions given, {} environments of {} UAVs need {}",
                                      actions.size(), ids.size(), U, ids.size() * U * 3));
+    std::vector<std::uint8_t> here(N, 0);
     for (const auto id : ids) {
         if (id < 0 || static_cast<std::size_t>(id) >= N)
             throw UsageError(fmt::format("send: environment {} does not exist (0 to {})", id, N - 1));
-        if (m_pending[static_cast<std::size_t>(id)])
+        if (m_pending[static_cast<std::size_t>(id)] || here[static_cast<std::size_t>(id)])
             throw UsageError(fmt::format("send: environment {} was sent already; recv() it first", id));
+        here[static_cast<std::size_t>(id)] = 1;
     }
     // The previous send's work finishes first: one job runs at a time.
     wait_sent();
@@ -362,6 +366,13 @@ void VectorEnvironment::send(std::span<const double> actions, std::span<const st
     }
 }
 
+// The sent environments' rows are recv()'s: another call would overwrite them.
+void VectorEnvironment::refuse_if_sent(const char* what) const {
+    if (!m_sent.empty())
+        throw UsageError(fmt::format("{}: {} environments were sent and not received; recv() them first", what,
+                                     m_sent.size()));
+}
+
 void VectorEnvironment::wait_sent() {
     if (m_in_flight) {
         wait_done(m_done, m_threads.size());
@@ -372,6 +383,7 @@ void VectorEnvironment::wait_sent() {
 }
 
 std::vector<std::int64_t> VectorEnvironment::recv() {
+    const std::lock_guard lock(m_mutex);
     if (m_sent.empty()) throw UsageError("recv: nothing was sent");
     wait_sent();
     std::vector<std::int64_t> ids = std::move(m_sent);

@@ -90,7 +90,9 @@ public:
     // The asynchronous form: starts stepping the environments `ids` by their
     // commands (ids.size() * U * 3) and returns; recv() waits for them and
     // returns their ids in the order sent. An environment cannot be sent
-    // twice before its recv. step() and reset() wait for what was sent.
+    // twice before its recv, nor step() or reset() called before it. With
+    // one thread, send() steps them before it returns. Calls from several
+    // threads take turns.
     void send(std::span<const double> actions, std::span<const std::int64_t> ids);
     std::vector<std::int64_t> recv();
 
@@ -107,6 +109,7 @@ private:
                   std::span<const double> positions);
     void record(std::size_t i);
     void wait_sent();
+    void refuse_if_sent(const char* what) const;
 
     std::vector<Environment> m_envs;
     std::vector<std::uint64_t> m_next_seed;
@@ -116,7 +119,7 @@ private:
     // The pool: a job is a list of environments and what to do with each.
     std::size_t m_thread_count = 1;
     std::vector<std::thread> m_threads;
-    std::mutex m_mutex;
+    std::mutex m_mutex;  // one public call at a time
     std::atomic<std::uint64_t> m_generation{0};
     std::atomic<std::size_t> m_done{0};
     struct alignas(64) Range {

@@ -16,6 +16,7 @@
 #include "pipeline/score_fields.hpp"
 #include "pipeline/vector_env.hpp"
 
+#include <fmt/format.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -197,6 +198,9 @@ public:
                    G = static_cast<py::ssize_t>(b.grid);
         const auto n = ids ? static_cast<py::ssize_t>(ids->size()) : static_cast<py::ssize_t>(b.envs);
         const std::int64_t* rows = ids ? ids->data() : nullptr;
+        for (py::ssize_t k = 0; rows != nullptr && k < n; ++k)
+            if (rows[k] < 0 || static_cast<std::size_t>(rows[k]) >= b.envs)
+                throw davn::UsageError(fmt::format("environment {} does not exist (0 to {})", rows[k], b.envs - 1));
         auto field = [&](const auto* data, py::dtype dtype, std::vector<py::ssize_t> shape) -> py::array {
             using T = std::remove_cv_t<std::remove_pointer_t<decltype(data)>>;
             std::size_t per_row = 1;
@@ -228,10 +232,11 @@ public:
         info["uncovered_vehicles"] = field(b.uncovered.data(), py::dtype::of<std::uint32_t>(), {});
         info["uav"] = field(b.details.data(), py::dtype::of<UavDetail>(), {U});
         // Gymnasium's vector info: which environments have each key (all).
-        py::array every(boolean, std::vector<py::ssize_t>{n});
-        std::fill_n(static_cast<std::uint8_t*>(every.mutable_data()), n, std::uint8_t{1});
-        for (const char* key : {"step", "episode_step", "time", "vehicles", "uncovered_vehicles", "uav"})
-            info[(std::string("_") + key).c_str()] = every;
+        for (const char* key : {"step", "episode_step", "time", "vehicles", "uncovered_vehicles", "uav"}) {
+            py::array every(boolean, std::vector<py::ssize_t>{n});
+            std::fill_n(static_cast<std::uint8_t*>(every.mutable_data()), n, std::uint8_t{1});
+            info[(std::string("_") + key).c_str()] = std::move(every);
+        }
         return py::make_tuple(std::move(obs), field(b.reward.data(), py::dtype::of<double>(), {}),
                               field(b.terminated.data(), boolean, {}), field(b.truncated.data(), boolean, {}),
                               std::move(info));
@@ -275,6 +280,7 @@ PYBIND11_MODULE(_davn, m) {
         .def("step", &Core::step, py::arg("action"))
         .def("vehicle_positions", &Core::vehicle_positions)
         .def("start_for_seed", [](const Core& c, std::uint64_t seed) { return c.env().start_for_seed(seed); })
+        .def_static("next_episode_seed", &Environment::next_episode_seed, py::arg("seed"))
         .def_property_readonly("uavs", [](const Core& c) { return c.env().uavs(); })
         .def_property_readonly("trace_steps", [](const Core& c) { return c.env().trace_steps(); })
         .def_property_readonly("step_s", [](const Core& c) { return c.env().step_s(); })

@@ -147,8 +147,8 @@ class Env(_Base):
     a replay config file (TOML), or a dict of config keys to values
     ({"uav.range_m": 400}); `config_overrides` applies such a dict on top of
     a file. seed: the first reset()'s episode seed (default: the config's
-    dataset seed); the k-th reset after reset(seed=s) starts where seed
-    s + k says. reward: weights {"coverage": 1.0, "energy": 0.1} (D30).
+    dataset seed); a reset without a seed takes the seed after the last
+    reset's (davn._davn.Core.next_episode_seed, docs/ENV.md). reward: weights {"coverage": 1.0, "energy": 0.1} (D30).
     density_grid: cells per side of an optional vehicle-count grid in the
     observation, over `density_area` (x_min, y_min, x_max, y_max) in m; by
     default the trace's road area (D31), or |x|, |y| <= 700 m for a trace
@@ -258,7 +258,7 @@ class Env(_Base):
         if unknown:
             raise ValueError(f"unknown reset options {sorted(unknown)}: use 'start' and 'positions'")
         # Every reset takes the next seed, whether it uses it or not.
-        episode_seed, self._seed = self._seed, self._seed + 1
+        episode_seed, self._seed = self._seed, self._core.next_episode_seed(self._seed)
         start = options.get("start")
         if start is None:
             start = self._core.start_for_seed(episode_seed)

@@ -21,6 +21,12 @@ from davn import _davn
 from davn import env as _env
 
 
+try:  # Debian 12 does not package gymnasium
+    from gymnasium.vector import VectorEnv as _Base
+except ImportError:
+    _Base = object
+
+
 def _autoreset_mode():
     try:
         from gymnasium.vector import AutoresetMode
@@ -29,20 +35,42 @@ def _autoreset_mode():
         return "NextStep"
 
 
-def _batch_box(space, n):
-    """Space `space` stacked n times, as gymnasium.vector.utils.batch_space."""
-    low = np.broadcast_to(space.low, (n,) + space.shape)
-    high = np.broadcast_to(space.high, (n,) + space.shape)
-    return _env._box(low, high, (n,) + space.shape, space.dtype)
+class _Batched:
+    """Space `space` stacked n times, as gymnasium.vector.utils.batch_space,
+    whose sample() stacks n samples of the single space (the action space
+    samples each UAV's speed disc)."""
+
+    def __init__(self, space, n):
+        self.single, self.n = space, n
+        self.shape = (n,) + tuple(space.shape)
+        self.dtype = space.dtype
+        self.low = np.broadcast_to(space.low, self.shape)
+        self.high = np.broadcast_to(space.high, self.shape)
+
+    def sample(self):
+        return np.stack([self.single.sample() for _ in range(self.n)])
+
+    def seed(self, seed=None):
+        self.single.seed(seed)
+
+    def contains(self, x):
+        x = np.asarray(x)
+        return x.shape == self.shape and all(self.single.contains(row) for row in x)
+
+    def __repr__(self):
+        return f"Batched({self.single!r}, {self.n})"
 
 
 def _batch_space(space, n):
+    if _Base is not object:  # gymnasium's own (its batched Box samples the box)
+        from gymnasium.vector.utils import batch_space
+        return batch_space(space, n)
     if hasattr(space, "low"):
-        return _batch_box(space, n)
+        return _Batched(space, n)
     return _env._dict({k: _batch_space(v, n) for k, v in space.items()})
 
 
-class VectorEnv:
+class VectorEnv(_Base):
     """num_envs davn.Env over one trace, or over several (environment i on
     traces[i % len(traces)]), stepped on num_threads C++ threads (default:
     the machine's cores) with the GIL released: step() and reset() on the

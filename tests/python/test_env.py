@@ -130,13 +130,27 @@ def test_spaces_seeds_and_determinism(replayed):
     np.testing.assert_array_equal(ra, rb)
     assert len(ra) == 20 and ia["episode_step"] == 20
     assert ia["uav"]["clipped"].any()  # +-10 m/s exceeds UAV 1's 1.39 m/s
-    # reset() without a seed goes on with seed + 1, also after a given start.
+    # reset() without a seed goes on with the next seed, also after a given
+    # start: splitmix64's next output after state 9 (computed here).
+    def splitmix64_next(s):
+        z = (s + 0x9E3779B97F4A7C15) % 2**64
+        z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) % 2**64
+        z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) % 2**64
+        return z ^ (z >> 31)
+    assert davn.env._davn.Core.next_episode_seed(9) == splitmix64_next(9)
     env.reset(seed=9)
     _, info = env.reset()
-    assert info["step"] == env.start_for_seed(10)
+    assert info["step"] == env.start_for_seed(splitmix64_next(9))
     env.reset(seed=4, options={"start": 3})
     _, info = env.reset()
-    assert info["step"] == env.start_for_seed(5)
+    assert info["step"] == env.start_for_seed(splitmix64_next(4))
+    # The sequences of seeds s and s + 1 share no seed: VectorEnv's
+    # environments i and i + 1 never play one episode's start twice.
+    a, b = [9], [10]
+    for _ in range(50):
+        a.append(splitmix64_next(a[-1]))
+        b.append(splitmix64_next(b[-1]))
+    assert not set(a) & set(b)
 
 
 @pytest.mark.parametrize("grid", [0, 4])

@@ -216,3 +216,53 @@ def test_vector_rollout_example_runs(traces):
     ended = int(lines[0].split("episodes ended")[1])
     assert ended == 3 * 2  # 40 steps of 15-step episodes (and their autoreset steps): 2 ends per environment
     assert "3 environments on" in lines[-1] and "steps/s" in lines[-1]
+
+
+def test_the_batched_action_space_samples_each_speed_disc(traces):
+    a, _ = traces
+    vec = davn.VectorEnv(a, num_envs=4, num_threads=2, episode_steps=100)
+    vec.reset(seed=3)
+    vec.action_space.seed(7)
+    clipped = 0
+    for _ in range(60):
+        actions = vec.action_space.sample()
+        assert actions.shape == (4, vec.uavs, 3) and vec.action_space.contains(actions)
+        obs, reward, terminated, truncated, info = vec.step(actions)
+        clipped += int(info["uav"]["clipped"].sum())
+    assert clipped == 0  # the box's corners would be clipped about a fifth of the time
+
+
+def test_send_refuses_repeats_and_other_calls_wait_for_recv(traces):
+    a, _ = traces
+    vec = davn.VectorEnv(a, num_envs=3, num_threads=3)
+    vec.reset(seed=0)
+    U = vec.uavs
+    with pytest.raises(ValueError, match="environment 0 was sent already"):
+        vec.send(np.zeros((2, U, 3)), env_ids=[0, 0])
+    vec.send(np.zeros((1, U, 3)), env_ids=[2])
+    with pytest.raises(ValueError, match="step: 1 environments were sent and not received"):
+        vec.step(np.zeros((3, U, 3)))
+    with pytest.raises(ValueError, match="reset: 1 environments were sent"):
+        vec.reset()
+    _, _, _, _, info = vec.recv()
+    assert list(info["env_id"]) == [2] and info["episode_step"][0] == 1
+    vec.step(np.zeros((3, U, 3)))  # after the recv, as usual
+
+
+def test_every_kernel_path_replays_the_same_bytes(traces, davn, tmp_path):
+    """DAVN_ISA forces a path of the step kernel (docs/MODEL.md); each path
+    this CPU has gives the same dataset, byte for byte, and a name that is
+    no path is refused."""
+    import subprocess
+    flags = open("/proc/cpuinfo").read().split()
+    paths = ["reference", "baseline"] + [p for p, f in (("avx2", "avx2"), ("avx512", "avx512f")) if f in flags]
+    out = {}
+    for p in paths:
+        ds = tmp_path / f"{p}.h5"
+        run([davn, "replay", str(traces[0]), "-o", str(ds), "-q"], env={**os.environ, "DAVN_ISA": p})
+        out[p] = ds.read_bytes()
+    assert all(b == out["reference"] for b in out.values()), [p for p in out if out[p] != out["reference"]]
+    r = subprocess.run([davn, "replay", str(traces[0]), "-o", str(tmp_path / "x.h5"), "-q"],
+                       env={**os.environ, "DAVN_ISA": "avx1024"}, capture_output=True, text=True)
+    assert r.returncode != 0 and "cannot use DAVN_ISA=avx1024" in r.stderr
+    assert not (tmp_path / "x.h5").exists()
