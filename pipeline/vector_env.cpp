@@ -43,15 +43,15 @@ struct VectorEnvironment::Job {
 
 namespace {
 
-// How long a waiting thread spins before it sleeps: a batch's next call
-// usually comes sooner (the caller's Python between two steps), and waking
-// a sleeping thread takes far longer on a virtual machine.
 void pause() noexcept {
 #if defined(__x86_64__) || defined(__i386__)
     _mm_pause();
 #endif
 }
 
+// How long a waiting thread spins before it sleeps: a batch's next call
+// usually comes sooner (the caller's Python between two steps), and waking
+// a sleeping thread takes far longer on a virtual machine.
 constexpr auto spin_for = std::chrono::microseconds(2000);
 
 // Spins until done() or spin_for has passed; true when done.
@@ -68,7 +68,6 @@ template <class Done> bool spin_until(Done done) {
         if (std::chrono::steady_clock::now() >= until) return false;
     }
 }
-
 
 void rethrow_first(std::vector<std::exception_ptr>& errors, const std::vector<std::size_t>& env_of) {
     for (std::size_t k = 0; k < errors.size(); ++k) {

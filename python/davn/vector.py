@@ -75,7 +75,8 @@ class VectorEnv(_Base):
     traces[i % len(traces)]), stepped on num_threads C++ threads (default:
     the machine's cores) with the GIL released: step() and reset() on the
     caller's thread and num_threads - 1 others; send()'s work on those others
-    alone (at least one), leaving the caller's thread to the learner.
+    alone, leaving the caller's thread to the learner (with num_threads=1,
+    send() steps before it returns).
 
     The other keywords are davn.Env's (config, episode_steps, reward,
     density_grid, ...), the same for every environment. seed: environment i's
