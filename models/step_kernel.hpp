@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <numbers>
 
 namespace davn::models::detail {
 
@@ -76,6 +77,31 @@ struct SumArrays {
     const double* rows[7];  // n each
     double* sums[7];        // U each
 };
+
+// D9's elevation atan2(z, d_hor) in degrees for z > 0, d_hor >= 0, on a
+// block type T of a kernel whose L gives min(T, double), max(T, double),
+// select(mask, T, T) and constant(double): reduce to t = lo / hi in [0, 1];
+// above 0.66 use atan(t) = pi/4 + atan((t - 1) / (t + 1)), written as
+// (lo - hi) / (lo + hi) so that each lane divides once; then Cephes' atan
+// (rational minimax on |x| <= 0.66, relative error ~1e-17).
+template <class L, class T> T atan2_deg(double z, const T& dh) {
+    constexpr double P0 = -8.750608600031904122785e-1, P1 = -1.615753718733365076637e1,
+                     P2 = -7.500855792314704667340e1, P3 = -1.228866684490136173410e2,
+                     P4 = -6.485021904942025371773e1;
+    constexpr double Q0 = 2.485846490142306297962e1, Q1 = 1.650270098316988542046e2,
+                     Q2 = 4.328810604912902668951e2, Q3 = 4.853903996359136964868e2,
+                     Q4 = 1.945506571482613964425e2;
+    constexpr double pi = std::numbers::pi;
+    const T lo = L::min(dh, z), hi = L::max(dh, z);
+    const auto reduce = lo > 0.66 * hi;
+    const T x = L::select(reduce, lo - hi, lo) / L::select(reduce, lo + hi, hi);
+    const T y0 = L::select(reduce, L::constant(pi / 4.0), L::constant(0.0));
+    const T x2 = x * x;
+    const T num = (((P0 * x2 + P1) * x2 + P2) * x2 + P3) * x2 + P4;
+    const T den = ((((x2 + Q0) * x2 + Q1) * x2 + Q2) * x2 + Q3) * x2 + Q4;
+    const T at = y0 + (x + x * x2 * num / den);
+    return L::select(dh <= z, pi / 2.0 - at, at) * (180.0 / pi);
+}
 
 struct Kernel {
     const char* name;

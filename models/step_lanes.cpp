@@ -18,31 +18,17 @@
 namespace davn::models {
 namespace {
 
-// atan2(z, d_hor) in degrees, in the reference's order (Cephes' atan after
-// a reduction to [0, 1]).
-V atan2_deg(double z, V dh) {
-    constexpr double P0 = -8.750608600031904122785e-1, P1 = -1.615753718733365076637e1,
-                     P2 = -7.500855792314704667340e1, P3 = -1.228866684490136173410e2,
-                     P4 = -6.485021904942025371773e1;
-    constexpr double Q0 = 2.485846490142306297962e1, Q1 = 1.650270098316988542046e2,
-                     Q2 = 4.328810604912902668951e2, Q3 = 4.853903996359136964868e2,
-                     Q4 = 1.945506571482613964425e2;
-    constexpr double pi = std::numbers::pi;
-    const V zz = V::all(z);
-    const V lo = min(dh, zz), hi = max(dh, zz);
-    const M reduce = lo > 0.66 * hi;
-    const V x = select(reduce, lo - hi, lo) / select(reduce, lo + hi, hi);
-    const V y0 = select(reduce, V::all(pi / 4.0), V::all(0.0));
-    const V x2 = x * x;
-    const V num = (((P0 * x2 + P1) * x2 + P2) * x2 + P3) * x2 + P4;
-    const V den = ((((x2 + Q0) * x2 + Q1) * x2 + Q2) * x2 + Q3) * x2 + Q4;
-    const V at = y0 + (x + x * x2 * num / den);
-    return select(dh <= z, pi / 2.0 - at, at) * (180.0 / pi);
-}
+// What detail::atan2_deg needs of the lanes.
+struct LaneOps {
+    static V min(V a, double b) { return models::min(a, V::all(b)); }
+    static V max(V a, double b) { return models::max(a, V::all(b)); }
+    static V select(M m, V a, V b) { return models::select(m, a, b); }
+    static V constant(double x) { return V::all(x); }
+};
 
 } // namespace
 
-V Ops<V>::atan2_deg(double y, const V& x) { return models::atan2_deg(y, x); }
+V Ops<V>::atan2_deg(double y, const V& x) { return detail::atan2_deg<LaneOps>(y, x); }
 
 namespace {
 

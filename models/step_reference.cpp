@@ -28,36 +28,21 @@ using BlkMap = Eigen::Map<Blk>;
 using CBlkMap = Eigen::Map<const Blk>;
 
 constexpr double inf = std::numeric_limits<double>::infinity();
-constexpr double pi = std::numbers::pi;
 
-// atan2(z, d_hor) in degrees for z > 0, d_hor >= 0: reduce to t in [0, 1],
-// then Cephes' atan (rational minimax on |x| <= 0.66, relative error ~1e-17).
-Blk atan2_deg(double z, const Blk& dh) {
-    constexpr double P0 = -8.750608600031904122785e-1, P1 = -1.615753718733365076637e1,
-                     P2 = -7.500855792314704667340e1, P3 = -1.228866684490136173410e2,
-                     P4 = -6.485021904942025371773e1;
-    constexpr double Q0 = 2.485846490142306297962e1, Q1 = 1.650270098316988542046e2,
-                     Q2 = 4.328810604912902668951e2, Q3 = 4.853903996359136964868e2,
-                     Q4 = 1.945506571482613964425e2;
-    // t = lo / hi; above 0.66 use atan(t) = pi/4 + atan((t - 1) / (t + 1)),
-    // written as (lo - hi) / (lo + hi) so that each lane divides once.
-    const Blk lo = dh.min(z), hi = dh.max(z);
-    const auto reduce = lo > 0.66 * hi;
-    const Blk x = reduce.select(lo - hi, lo) / reduce.select(lo + hi, hi);
-    const Blk y0 = reduce.select(Blk::Constant(pi / 4.0), Blk::Zero());
-    const Blk x2 = x * x;
-    const Blk num = (((P0 * x2 + P1) * x2 + P2) * x2 + P3) * x2 + P4;
-    const Blk den = ((((x2 + Q0) * x2 + Q1) * x2 + Q2) * x2 + Q3) * x2 + Q4;
-    const Blk at = y0 + (x + x * x2 * num / den);
-    return (dh <= z).select(pi / 2.0 - at, at) * (180.0 / pi);
-}
+// What detail::atan2_deg needs of the blocks.
+struct BlkOps {
+    static Blk min(const Blk& a, double b) { return a.min(b); }
+    static Blk max(const Blk& a, double b) { return a.max(b); }
+    template <class Mask, class A, class B> static Blk select(const Mask& m, const A& a, const B& b) { return m.select(a, b); }
+    static Blk constant(double x) { return Blk::Constant(x); }
+};
 
 } // namespace
 
 template <> struct Ops<Blk> {
     static Blk exp(const Blk& x) { return x.exp(); }
     static Blk log2(const Blk& x) { return x.log() * (1.0 / std::numbers::ln2); }
-    static Blk atan2_deg(double y, const Blk& x) { return davn::models::atan2_deg(y, x); }
+    static Blk atan2_deg(double y, const Blk& x) { return detail::atan2_deg<BlkOps>(y, x); }
     static Blk above(const Blk& x, double limit) { return (x > limit).cast<double>(); }
 };
 
