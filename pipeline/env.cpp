@@ -294,6 +294,20 @@ void Environment::evaluate() {
     m_truncated = m_k >= m_options.episode_steps || m_t + 1 >= m_steps;
 }
 
+void uav_details(const Environment& env, std::span<UavDetail> out) {
+    const auto& r = env.result();
+    const auto clipped = env.clipped();
+    for (std::size_t i = 0; i < env.uavs(); ++i) {
+        out[i] = {clipped[i] != 0,        static_cast<std::int32_t>(r.in_range[i]),
+                  r.d2v_energy_mean_j[i], r.d2v_energy_sum_j[i],
+                  r.d2d_energy_sum_j[i],  r.move_energy_j[i],
+                  r.mean_delay1_s[i],     r.mean_delay2_s[i],
+                  r.miss_share[i],        r.sojourn1_s[i],
+                  r.sojourn2_s[i],        r.load[i],
+                  r.unstable[i] != 0};
+    }
+}
+
 Score Environment::episode_score() const {
     if (!m_score) throw UsageError("call reset() before asking for the episode's score");
     Score s;

@@ -42,6 +42,20 @@ struct EnvOptions {
 // A trace without a road (trace-v1): the grid's box is the ring's square.
 inline constexpr Area ring_density_area{-700.0, -700.0, 700.0, 700.0};
 
+class Environment;
+
+// info["uav"] of one UAV at one step: named as the dataset's /details.
+struct UavDetail {
+    bool clipped;  // the command was clipped to the UAV's speeds
+    std::int32_t vehicles_in_range;
+    double energy_d2v_mean, energy_d2v_sum, energy_d2d, energy_move;
+    double delay_safety_mean, delay_state_mean, deadline_miss_share;
+    double queue_sojourn_safety, queue_sojourn_state, queue_load;
+    bool queue_unstable;
+};
+// The details of an environment's last reset or step, U records (info["uav"]).
+void uav_details(const Environment& env, std::span<UavDetail> out);
+
 class Environment {
 public:
     // A copy shares the trace's side (read-only) and has its own episode.

@@ -16,20 +16,6 @@
 
 namespace davn::pipeline {
 
-void uav_details(const Environment& env, std::span<UavDetail> out) {
-    const auto& r = env.result();
-    const auto clipped = env.clipped();
-    for (std::size_t i = 0; i < env.uavs(); ++i) {
-        out[i] = {clipped[i] != 0,        static_cast<std::int32_t>(r.in_range[i]),
-                  r.d2v_energy_mean_j[i], r.d2v_energy_sum_j[i],
-                  r.d2d_energy_sum_j[i],  r.move_energy_j[i],
-                  r.mean_delay1_s[i],     r.mean_delay2_s[i],
-                  r.miss_share[i],        r.sojourn1_s[i],
-                  r.sojourn2_s[i],        r.load[i],
-                  r.unstable[i] != 0};
-    }
-}
-
 // One call's work: `count` items, item k done by fn(k); a failure is kept
 // per item and rethrown, the first by item, once all are done.
 struct VectorEnvironment::Job {
@@ -102,7 +88,6 @@ VectorEnvironment::VectorEnvironment(std::span<const Environment* const> prototy
     for (std::size_t i = 0; i < envs; ++i) m_envs.push_back(*prototypes[i % prototypes.size()]);
     m_next_seed.resize(envs);
     for (std::size_t i = 0; i < envs; ++i) m_next_seed[i] = first_seed + i;
-    m_needs_reset.assign(envs, 0);
     m_pending.assign(envs, 0);
 
     auto& b = m_batch;
@@ -267,19 +252,18 @@ void VectorEnvironment::do_reset(std::size_t i, std::optional<std::uint64_t> see
     const std::uint64_t s = seed ? *seed : m_next_seed[i];
     m_next_seed[i] = Environment::next_episode_seed(s);
     env.reset(start ? *start : env.start_for_seed(s), positions);
-    m_needs_reset[i] = 0;
     record(i);
     m_batch.reward[i] = 0.0;
 }
 
 void VectorEnvironment::do_step(std::size_t i, const double* action) {
     Environment& env = m_envs[i];
-    if (m_needs_reset[i] || !env.started()) {
+    // The episode ended at the last step (or none began): next-step autoreset.
+    if (!env.started() || env.truncated()) {
         do_reset(i, std::nullopt, std::nullopt, {});
         return;
     }
     env.step(std::span<const double>(action, env.uavs() * 3));
-    m_needs_reset[i] = env.truncated() ? 1 : 0;
     record(i);
 }
 

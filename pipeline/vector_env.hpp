@@ -31,18 +31,6 @@
 
 namespace davn::pipeline {
 
-// info["uav"] of one UAV at one step: named as the dataset's /details.
-struct UavDetail {
-    bool clipped;  // the command was clipped to the UAV's speeds
-    std::int32_t vehicles_in_range;
-    double energy_d2v_mean, energy_d2v_sum, energy_d2d, energy_move;
-    double delay_safety_mean, delay_state_mean, deadline_miss_share;
-    double queue_sojourn_safety, queue_sojourn_state, queue_load;
-    bool queue_unstable;
-};
-// The details of an environment's last reset or step, U records.
-void uav_details(const Environment& env, std::span<UavDetail> out);
-
 // What a batch of environments gave, one row per environment.
 struct Batch {
     std::size_t envs = 0, uavs = 0, features = 0, grid = 0;
@@ -113,7 +101,6 @@ private:
 
     std::vector<Environment> m_envs;
     std::vector<std::uint64_t> m_next_seed;
-    std::vector<std::uint8_t> m_needs_reset;  // the episode ended at the last step
     Batch m_batch;
 
     // The pool: a job is a list of environments and what to do with each.
